@@ -1,0 +1,113 @@
+//! Output formats shared by every subcommand: aligned text tables in
+//! engineering units, JSON (SI, one object) and CSV.
+
+use std::io::Write;
+
+use serde::Serialize;
+
+use super::CliError;
+
+/// `--format` of every analysis subcommand.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, clap::ValueEnum)]
+pub enum OutputFormat {
+    /// Aligned text table in engineering units (the default).
+    #[default]
+    Table,
+    /// One JSON object on stdout, SI units, snake_case keys.
+    Json,
+    /// Comma-separated values with a header row.
+    Csv,
+}
+
+/// A text table: headers carry their unit, e.g. `"wheel rate [N/mm]"`.
+#[derive(Debug, Default, Clone)]
+pub struct Table {
+    pub headers: Vec<String>,
+    pub rows: Vec<Vec<String>>,
+}
+
+impl Table {
+    /// A table with these column headers.
+    pub fn new<S: Into<String>>(headers: impl IntoIterator<Item = S>) -> Self {
+        Table { headers: headers.into_iter().map(Into::into).collect(), rows: Vec::new() }
+    }
+
+    /// Append one row.
+    pub fn row<S: Into<String>>(&mut self, cells: impl IntoIterator<Item = S>) {
+        self.rows.push(cells.into_iter().map(Into::into).collect());
+    }
+
+    /// Render with columns padded to their widest cell; the first column is
+    /// left aligned, the others right aligned (numbers).
+    pub fn render(&self) -> String {
+        let columns = self.headers.len().max(self.rows.iter().map(Vec::len).max().unwrap_or(0));
+        let mut widths = vec![0usize; columns];
+        for row in std::iter::once(&self.headers).chain(&self.rows) {
+            for (i, cell) in row.iter().enumerate() {
+                widths[i] = widths[i].max(cell.chars().count());
+            }
+        }
+        let mut out = String::new();
+        let mut line = |row: &[String]| {
+            let cells: Vec<String> = (0..columns)
+                .map(|i| {
+                    let cell = row.get(i).map_or("", String::as_str);
+                    if i == 0 { format!("{cell:<w$}", w = widths[i]) } else { format!("{cell:>w$}", w = widths[i]) }
+                })
+                .collect();
+            out.push_str(cells.join("  ").trim_end());
+            out.push('\n');
+        };
+        line(&self.headers);
+        let rule: Vec<String> = widths.iter().map(|w| "-".repeat(*w)).collect();
+        line(&rule);
+        for row in &self.rows {
+            line(row);
+        }
+        out
+    }
+}
+
+/// Write `value` as pretty JSON followed by a newline.
+pub fn write_json<T: Serialize>(out: &mut dyn Write, value: &T) -> Result<(), CliError> {
+    serde_json::to_writer_pretty(&mut *out, value)?;
+    writeln!(out)?;
+    Ok(())
+}
+
+/// Write CSV rows (first row the header).
+pub fn write_csv(
+    out: &mut dyn Write,
+    header: &[&str],
+    rows: impl IntoIterator<Item = Vec<String>>,
+) -> Result<(), CliError> {
+    let mut writer = csv::Writer::from_writer(out);
+    writer.write_record(header).map_err(|e| CliError::Internal(e.to_string()))?;
+    for row in rows {
+        writer.write_record(&row).map_err(|e| CliError::Internal(e.to_string()))?;
+    }
+    writer.flush()?;
+    Ok(())
+}
+
+/// Format a number for a table with `decimals` places.
+pub fn fixed(value: f64, decimals: usize) -> String {
+    format!("{value:.decimals$}")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn table_aligns_columns() {
+        let mut t = Table::new(["name", "value [N/mm]"]);
+        t.row(["front", "20.0"]);
+        t.row(["rear", "135.5"]);
+        let text = t.render();
+        let lines: Vec<&str> = text.lines().collect();
+        assert_eq!(lines[0], "name   value [N/mm]");
+        assert_eq!(lines[2], "front          20.0");
+        assert_eq!(lines[3], "rear          135.5");
+    }
+}

@@ -1,0 +1,13 @@
+//! setupbench: a suspension design and tuning workbench.
+//!
+//! The library is pure: it takes typed inputs and returns results; only
+//! [`cli`] (and the TUI) print. Dependencies point one way:
+//! setup -> ride/tire/road -> dynamics/handling -> optimize/report -> cli/tui.
+//! See `docs/architecture.md`.
+
+pub mod cli;
+pub mod ride;
+pub mod road;
+pub mod setup;
+pub mod tire;
+pub mod units;

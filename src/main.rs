@@ -1,0 +1,34 @@
+//! The `setupbench` binary: parse arguments, dispatch, map errors to exit
+//! codes. No logic lives here.
+
+use std::io::Write;
+use std::process::ExitCode;
+
+use clap::Parser;
+use setupbench::cli::{self, Cli};
+
+fn main() -> ExitCode {
+    let args = match Cli::try_parse() {
+        Ok(args) => args,
+        Err(e) => {
+            let code = if e.use_stderr() { 2 } else { 0 };
+            let _ = e.print();
+            return ExitCode::from(code);
+        }
+    };
+    let Some(command) = args.command else {
+        let _ = <Cli as clap::CommandFactory>::command().print_help();
+        return ExitCode::from(2);
+    };
+    let stdout = std::io::stdout();
+    let mut out = stdout.lock();
+    let result = cli::run(&command, &mut out);
+    let _ = out.flush();
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("setupbench: {e}");
+            ExitCode::from(e.exit_code() as u8)
+        }
+    }
+}

@@ -1,0 +1,1 @@
+//! Roads: ISO 8608 profiles (placeholder until its issue lands).

@@ -1,0 +1,581 @@
+//! Quantities with units: parse `"20 N/mm"`, convert to SI, display in
+//! engineering units.
+//!
+//! Inside the library every quantity is SI (m, kg, s, N, N/m, N s/m, rad,
+//! Hz). Units appear only at the edges: setup files, tables, the TUI and
+//! sheets. A bare number in a setup file is SI; a string carries its unit.
+//! Each [`Dimension`] has a table of accepted units with their factor to SI
+//! and one engineering *display* unit.
+//!
+//! [`Quantity<D>`] is an SI value tagged with its dimension at the type level,
+//! so a stiffness cannot be read where a mass is expected, and so that serde
+//! can check the unit of every setup field against the field's dimension.
+
+use std::fmt;
+use std::marker::PhantomData;
+
+use serde::de::{self, Deserializer, Visitor};
+use serde::{Deserialize, Serialize, Serializer};
+
+/// Standard gravity [m/s^2] (ISO 80000-3, CGPM 1901).
+pub const STANDARD_GRAVITY: f64 = 9.80665;
+/// Degrees per radian.
+pub const DEG_PER_RAD: f64 = 180.0 / std::f64::consts::PI;
+
+/// Physical dimension of a quantity, with its accepted units.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Dimension {
+    /// A pure number (motion ratio, damping ratio); no unit accepted.
+    Ratio,
+    /// A share of a whole, stored as a fraction (0.43); accepts `%`.
+    Fraction,
+    Mass,
+    Length,
+    Force,
+    /// Linear spring rate [N/m].
+    Stiffness,
+    /// Linear damping coefficient [N s/m].
+    Damping,
+    Frequency,
+    Angle,
+    Velocity,
+    Acceleration,
+    /// Mass moment of inertia [kg m^2].
+    Inertia,
+    Pressure,
+    Time,
+    /// Roll or pitch stiffness [N m/rad].
+    AngularStiffness,
+    /// Angle per lateral acceleration [rad/(m/s^2)].
+    RollGradient,
+    /// Temperature [K]; `degC` accepted (offset conversion).
+    Temperature,
+}
+
+/// One accepted unit: its spelling and the factor that takes it to SI.
+struct Unit {
+    symbol: &'static str,
+    to_si: f64,
+}
+
+macro_rules! u {
+    ($symbol:expr, $to_si:expr) => {
+        Unit { symbol: $symbol, to_si: $to_si }
+    };
+}
+
+const INCH: f64 = 0.0254;
+const LBF: f64 = 4.448_221_615_260_5;
+const DEG: f64 = std::f64::consts::PI / 180.0;
+
+impl Dimension {
+    /// Human name used in error messages.
+    pub fn name(self) -> &'static str {
+        match self {
+            Dimension::Ratio => "ratio",
+            Dimension::Fraction => "fraction",
+            Dimension::Mass => "mass",
+            Dimension::Length => "length",
+            Dimension::Force => "force",
+            Dimension::Stiffness => "stiffness",
+            Dimension::Damping => "damping coefficient",
+            Dimension::Frequency => "frequency",
+            Dimension::Angle => "angle",
+            Dimension::Velocity => "velocity",
+            Dimension::Acceleration => "acceleration",
+            Dimension::Inertia => "moment of inertia",
+            Dimension::Pressure => "pressure",
+            Dimension::Time => "time",
+            Dimension::AngularStiffness => "angular stiffness",
+            Dimension::RollGradient => "roll gradient",
+            Dimension::Temperature => "temperature",
+        }
+    }
+
+    /// The SI unit a bare number is read in.
+    pub fn si_unit(self) -> &'static str {
+        self.units().first().map_or("", |u| u.symbol)
+    }
+
+    /// The engineering unit used for display (tables, TUI, sheets).
+    pub fn display_unit(self) -> &'static str {
+        match self {
+            Dimension::Ratio => "",
+            Dimension::Fraction => "%",
+            Dimension::Mass => "kg",
+            Dimension::Length => "mm",
+            Dimension::Force => "N",
+            Dimension::Stiffness => "N/mm",
+            Dimension::Damping => "N s/m",
+            Dimension::Frequency => "Hz",
+            Dimension::Angle => "deg",
+            Dimension::Velocity => "m/s",
+            Dimension::Acceleration => "g",
+            Dimension::Inertia => "kg m^2",
+            Dimension::Pressure => "kPa",
+            Dimension::Time => "s",
+            Dimension::AngularStiffness => "N m/deg",
+            Dimension::RollGradient => "deg/g",
+            Dimension::Temperature => "degC",
+        }
+    }
+
+    /// Accepted units, SI first.
+    fn units(self) -> &'static [Unit] {
+        match self {
+            Dimension::Ratio => &[],
+            Dimension::Fraction => &[u!("", 1.0), u!("%", 0.01)],
+            Dimension::Mass => &[u!("kg", 1.0), u!("g", 1e-3), u!("t", 1e3), u!("lb", 0.453_592_37)],
+            Dimension::Length => {
+                &[u!("m", 1.0), u!("mm", 1e-3), u!("cm", 1e-2), u!("km", 1e3), u!("in", INCH), u!("ft", 12.0 * INCH)]
+            }
+            Dimension::Force => &[u!("N", 1.0), u!("kN", 1e3), u!("lbf", LBF), u!("kgf", STANDARD_GRAVITY)],
+            Dimension::Stiffness => &[
+                u!("N/m", 1.0),
+                u!("N/mm", 1e3),
+                u!("kN/m", 1e3),
+                u!("kN/mm", 1e6),
+                u!("MN/m", 1e6),
+                u!("lbf/in", LBF / INCH),
+                u!("lb/in", LBF / INCH),
+                u!("kgf/mm", STANDARD_GRAVITY * 1e3),
+            ],
+            Dimension::Damping => &[
+                u!("Ns/m", 1.0),
+                u!("Ns/mm", 1e3),
+                u!("kNs/m", 1e3),
+                u!("lbfs/in", LBF / INCH),
+                u!("lbs/in", LBF / INCH),
+            ],
+            Dimension::Frequency => {
+                &[u!("Hz", 1.0), u!("rad/s", 1.0 / (2.0 * std::f64::consts::PI)), u!("cpm", 1.0 / 60.0)]
+            }
+            Dimension::Angle => &[u!("rad", 1.0), u!("deg", DEG), u!("mrad", 1e-3), u!("arcmin", DEG / 60.0)],
+            Dimension::Velocity => &[
+                u!("m/s", 1.0),
+                u!("km/h", 1.0 / 3.6),
+                u!("kph", 1.0 / 3.6),
+                u!("mm/s", 1e-3),
+                u!("mph", 0.447_04),
+                u!("in/s", INCH),
+            ],
+            Dimension::Acceleration => &[u!("m/s2", 1.0), u!("g", STANDARD_GRAVITY)],
+            Dimension::Inertia => &[u!("kgm2", 1.0), u!("kgmm2", 1e-6), u!("lbft2", 0.453_592_37 * 0.3048 * 0.3048)],
+            Dimension::Pressure => {
+                &[u!("Pa", 1.0), u!("kPa", 1e3), u!("MPa", 1e6), u!("bar", 1e5), u!("psi", LBF / (INCH * INCH))]
+            }
+            Dimension::Time => &[u!("s", 1.0), u!("ms", 1e-3), u!("min", 60.0), u!("h", 3600.0)],
+            Dimension::AngularStiffness => &[
+                u!("Nm/rad", 1.0),
+                u!("Nm/deg", 1.0 / DEG),
+                u!("kNm/rad", 1e3),
+                u!("kNm/deg", 1e3 / DEG),
+                u!("lbfft/deg", LBF * 0.3048 / DEG),
+            ],
+            Dimension::RollGradient => {
+                &[u!("rad/(m/s2)", 1.0), u!("deg/g", DEG / STANDARD_GRAVITY), u!("rad/g", 1.0 / STANDARD_GRAVITY)]
+            }
+            Dimension::Temperature => &[u!("K", 1.0), u!("degC", 1.0)],
+        }
+    }
+
+    /// Comma-separated list of accepted unit spellings, for error messages.
+    pub fn accepted_units(self) -> String {
+        let list: Vec<&str> = self.units().iter().map(|u| u.symbol).filter(|s| !s.is_empty()).collect();
+        if list.is_empty() { "no unit (a plain number)".to_string() } else { list.join(", ") }
+    }
+
+    /// Factor from `unit` (any accepted spelling) to SI, if `unit` is one of
+    /// this dimension's units.
+    fn factor(self, unit: &str) -> Option<f64> {
+        let key = normalize_unit(unit);
+        self.units().iter().find(|u| normalize_unit(u.symbol) == key).map(|u| u.to_si)
+    }
+
+    /// Convert an SI value to `unit` of this dimension.
+    pub fn from_si(self, si: f64, unit: &str) -> Option<f64> {
+        if self == Dimension::Temperature && normalize_unit(unit) == "degc" {
+            return Some(si - 273.15);
+        }
+        self.factor(unit).map(|f| si / f)
+    }
+
+    /// Convert an SI value to this dimension's display unit.
+    pub fn to_display(self, si: f64) -> f64 {
+        self.from_si(si, self.display_unit()).unwrap_or(si)
+    }
+
+    /// Convert a value in `unit` of this dimension to SI.
+    pub fn to_si(self, value: f64, unit: &str) -> Option<f64> {
+        if self == Dimension::Temperature && normalize_unit(unit) == "degc" {
+            return Some(value + 273.15);
+        }
+        self.factor(unit).map(|f| value * f)
+    }
+
+    /// Every dimension, for looking up which one a stray unit belongs to.
+    pub const ALL: [Dimension; 17] = [
+        Dimension::Ratio,
+        Dimension::Fraction,
+        Dimension::Mass,
+        Dimension::Length,
+        Dimension::Force,
+        Dimension::Stiffness,
+        Dimension::Damping,
+        Dimension::Frequency,
+        Dimension::Angle,
+        Dimension::Velocity,
+        Dimension::Acceleration,
+        Dimension::Inertia,
+        Dimension::Pressure,
+        Dimension::Time,
+        Dimension::AngularStiffness,
+        Dimension::RollGradient,
+        Dimension::Temperature,
+    ];
+}
+
+/// Canonical spelling for comparison: no spaces or multiplication dots,
+/// `^2`/`²` as `2`, `°` as `deg`, lower case.
+fn normalize_unit(unit: &str) -> String {
+    unit.chars()
+        .filter(|c| !c.is_whitespace() && !matches!(c, '·' | '*' | '×' | '^' | '⋅'))
+        .map(|c| if c == '²' { '2' } else { c })
+        .collect::<String>()
+        .replace('°', "deg")
+        .replace("N.s", "Ns")
+        .replace("N.m", "Nm")
+        .to_lowercase()
+}
+
+/// Why a quantity could not be read.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum UnitError {
+    #[error("{text:?} is not a number with an optional unit")]
+    NotANumber { text: String },
+    #[error("{text:?} is not finite")]
+    NotFinite { text: String },
+    #[error("unit {unit:?} is a {found} unit, but a {expected} is needed (units: {accepted})")]
+    WrongDimension { unit: String, found: &'static str, expected: &'static str, accepted: String },
+    #[error("unknown unit {unit:?} for a {expected} (units: {accepted})")]
+    UnknownUnit { unit: String, expected: &'static str, accepted: String },
+}
+
+/// Split `"20 N/mm"` into `(20.0, "N/mm")`; the unit may be empty.
+fn split_number(text: &str) -> Result<(f64, &str), UnitError> {
+    let t = text.trim();
+    let bytes = t.as_bytes();
+    let mut end = 0;
+    let mut seen_e = false;
+    while end < bytes.len() {
+        let c = bytes[end] as char;
+        let ok = c.is_ascii_digit()
+            || c == '.'
+            || ((c == '-' || c == '+') && (end == 0 || matches!(bytes[end - 1], b'e' | b'E')))
+            || ((c == 'e' || c == 'E') && !seen_e && end > 0 && next_is_exponent(&bytes[end + 1..]));
+        if !ok {
+            break;
+        }
+        seen_e |= c == 'e' || c == 'E';
+        end += 1;
+    }
+    let number: f64 = t[..end].parse().map_err(|_| UnitError::NotANumber { text: text.to_string() })?;
+    if !number.is_finite() {
+        return Err(UnitError::NotFinite { text: text.to_string() });
+    }
+    Ok((number, t[end..].trim()))
+}
+
+/// True when the bytes after an `e` form an exponent (`3`, `-3`, `+3`), so
+/// that `5e-3` is a number but `5 eV` would not be split inside the unit.
+fn next_is_exponent(rest: &[u8]) -> bool {
+    match rest {
+        [d, ..] if d.is_ascii_digit() => true,
+        [b'-' | b'+', d, ..] if d.is_ascii_digit() => true,
+        _ => false,
+    }
+}
+
+/// Parse `"20 N/mm"` (or `"20"`, read in the SI unit) as a quantity of
+/// `dimension`, returning its SI value.
+pub fn parse(text: &str, dimension: Dimension) -> Result<f64, UnitError> {
+    let (number, unit) = split_number(text)?;
+    if unit.is_empty() {
+        return Ok(number);
+    }
+    if let Some(si) = dimension.to_si(number, unit) {
+        return Ok(si);
+    }
+    match Dimension::ALL.iter().find(|d| d.factor(unit).is_some() && !d.units().is_empty()) {
+        Some(other) => Err(UnitError::WrongDimension {
+            unit: unit.to_string(),
+            found: other.name(),
+            expected: dimension.name(),
+            accepted: dimension.accepted_units(),
+        }),
+        None => Err(UnitError::UnknownUnit {
+            unit: unit.to_string(),
+            expected: dimension.name(),
+            accepted: dimension.accepted_units(),
+        }),
+    }
+}
+
+/// Parse with a default unit for bare numbers (used by the TUI, where a typed
+/// number is read in the unit the field is displayed in).
+pub fn parse_with_default_unit(text: &str, dimension: Dimension, default_unit: &str) -> Result<f64, UnitError> {
+    let (number, unit) = split_number(text)?;
+    if unit.is_empty() {
+        return dimension.to_si(number, default_unit).ok_or_else(|| UnitError::UnknownUnit {
+            unit: default_unit.to_string(),
+            expected: dimension.name(),
+            accepted: dimension.accepted_units(),
+        });
+    }
+    parse(text, dimension)
+}
+
+/// Round to `digits` significant digits, to print values without binary
+/// noise (43.00000000000001 % prints as 43 %).
+pub fn round_significant(value: f64, digits: i32) -> f64 {
+    if value == 0.0 || !value.is_finite() {
+        return value;
+    }
+    let magnitude = value.abs().log10().floor() as i32;
+    let scale = 10f64.powi(digits - 1 - magnitude);
+    (value * scale).round() / scale
+}
+
+/// Format an SI value in the dimension's display unit: `"20 N/mm"`.
+pub fn format_display(si: f64, dimension: Dimension) -> String {
+    let value = round_significant(dimension.to_display(si), 10);
+    let unit = dimension.display_unit();
+    if unit.is_empty() { format!("{value}") } else { format!("{value} {unit}") }
+}
+
+/// Type-level tag of a [`Dimension`], so setup fields carry their dimension.
+pub trait Dim {
+    const DIMENSION: Dimension;
+}
+
+/// An SI value of dimension `D`. Deserializes from a bare number (SI) or a
+/// string with a unit of that dimension; serializes as a string in the
+/// display unit, so a written setup stays readable.
+pub struct Quantity<D: Dim> {
+    si: f64,
+    dim: PhantomData<D>,
+}
+
+impl<D: Dim> Quantity<D> {
+    /// A quantity from its SI value.
+    pub const fn new(si: f64) -> Self {
+        Quantity { si, dim: PhantomData }
+    }
+    /// The SI value.
+    pub const fn si(self) -> f64 {
+        self.si
+    }
+    /// The dimension of this quantity.
+    pub const fn dimension(self) -> Dimension {
+        D::DIMENSION
+    }
+}
+
+impl<D: Dim> Clone for Quantity<D> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<D: Dim> Copy for Quantity<D> {}
+impl<D: Dim> PartialEq for Quantity<D> {
+    fn eq(&self, other: &Self) -> bool {
+        self.si == other.si
+    }
+}
+impl<D: Dim> fmt::Debug for Quantity<D> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}", format_display(self.si, D::DIMENSION))
+    }
+}
+impl<D: Dim> fmt::Display for Quantity<D> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}", format_display(self.si, D::DIMENSION))
+    }
+}
+
+impl<D: Dim> Serialize for Quantity<D> {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        if D::DIMENSION == Dimension::Ratio {
+            serializer.serialize_f64(round_significant(self.si, 12))
+        } else {
+            serializer.serialize_str(&format_display(self.si, D::DIMENSION))
+        }
+    }
+}
+
+impl<'de, D: Dim> Deserialize<'de> for Quantity<D> {
+    fn deserialize<De: Deserializer<'de>>(deserializer: De) -> Result<Self, De::Error> {
+        struct QuantityVisitor<D>(PhantomData<D>);
+        impl<D: Dim> Visitor<'_> for QuantityVisitor<D> {
+            type Value = Quantity<D>;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                let d = D::DIMENSION;
+                if d == Dimension::Ratio {
+                    write!(f, "a plain number ({})", d.name())
+                } else {
+                    write!(
+                        f,
+                        "a {}: a number in {} or a string with a unit ({})",
+                        d.name(),
+                        d.si_unit(),
+                        d.accepted_units()
+                    )
+                }
+            }
+            fn visit_f64<E: de::Error>(self, v: f64) -> Result<Self::Value, E> {
+                if v.is_finite() { Ok(Quantity::new(v)) } else { Err(E::custom(format!("{v} is not finite"))) }
+            }
+            fn visit_i64<E: de::Error>(self, v: i64) -> Result<Self::Value, E> {
+                Ok(Quantity::new(v as f64))
+            }
+            fn visit_u64<E: de::Error>(self, v: u64) -> Result<Self::Value, E> {
+                Ok(Quantity::new(v as f64))
+            }
+            fn visit_str<E: de::Error>(self, v: &str) -> Result<Self::Value, E> {
+                parse(v, D::DIMENSION).map(Quantity::new).map_err(|e| E::custom(format!("{v:?}: {e}")))
+            }
+        }
+        deserializer.deserialize_any(QuantityVisitor(PhantomData))
+    }
+}
+
+/// Marker types for [`Quantity`], one per [`Dimension`].
+pub mod dim {
+    use super::{Dim, Dimension};
+    macro_rules! dims {
+        ($($name:ident),*) => {$(
+            #[derive(Debug, Clone, Copy, PartialEq)]
+            pub struct $name;
+            impl Dim for $name { const DIMENSION: Dimension = Dimension::$name; }
+        )*};
+    }
+    dims!(
+        Ratio,
+        Fraction,
+        Mass,
+        Length,
+        Force,
+        Stiffness,
+        Damping,
+        Frequency,
+        Angle,
+        Velocity,
+        Acceleration,
+        Inertia,
+        Pressure,
+        Time,
+        AngularStiffness,
+        RollGradient,
+        Temperature
+    );
+}
+
+/// Plain number (motion ratio, damping ratio).
+pub type Ratio = Quantity<dim::Ratio>;
+/// Share of a whole as a fraction 0..1 (accepts `"43 %"`).
+pub type Fraction = Quantity<dim::Fraction>;
+/// Mass [kg].
+pub type Mass = Quantity<dim::Mass>;
+/// Length [m].
+pub type Length = Quantity<dim::Length>;
+/// Force [N].
+pub type Force = Quantity<dim::Force>;
+/// Linear stiffness [N/m].
+pub type Stiffness = Quantity<dim::Stiffness>;
+/// Linear damping [N s/m].
+pub type Damping = Quantity<dim::Damping>;
+/// Frequency [Hz].
+pub type Frequency = Quantity<dim::Frequency>;
+/// Angle [rad].
+pub type Angle = Quantity<dim::Angle>;
+/// Velocity [m/s].
+pub type Velocity = Quantity<dim::Velocity>;
+/// Acceleration [m/s^2].
+pub type Acceleration = Quantity<dim::Acceleration>;
+/// Moment of inertia [kg m^2].
+pub type Inertia = Quantity<dim::Inertia>;
+/// Pressure [Pa].
+pub type Pressure = Quantity<dim::Pressure>;
+/// Time [s].
+pub type Time = Quantity<dim::Time>;
+/// Angular stiffness [N m/rad].
+pub type AngularStiffness = Quantity<dim::AngularStiffness>;
+/// Roll gradient [rad/(m/s^2)].
+pub type RollGradient = Quantity<dim::RollGradient>;
+/// Temperature [K].
+pub type Temperature = Quantity<dim::Temperature>;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn close(a: f64, b: f64) -> bool {
+        (a - b).abs() <= 1e-12 * b.abs().max(1.0)
+    }
+
+    #[test]
+    fn parses_engineering_units_to_si() {
+        assert!(close(parse("20 N/mm", Dimension::Stiffness).unwrap(), 20_000.0));
+        // 1 lbf/in = 4.4482216152605 N / 0.0254 m = 175.126835... N/m
+        assert!(close(parse("114 lbf/in", Dimension::Stiffness).unwrap(), 114.0 * 175.126_835_246_476_4));
+        assert!(close(parse("43 %", Dimension::Fraction).unwrap(), 0.43));
+        assert!(close(parse("1.5 deg", Dimension::Angle).unwrap(), 1.5 * std::f64::consts::PI / 180.0));
+        assert!(close(parse("60 km/h", Dimension::Velocity).unwrap(), 60.0 / 3.6));
+        assert!(close(parse("1500 N s/m", Dimension::Damping).unwrap(), 1500.0));
+        assert!(close(parse("1500 N·s/m", Dimension::Damping).unwrap(), 1500.0));
+        assert!(close(parse("85kPa", Dimension::Pressure).unwrap(), 85_000.0));
+        assert!(close(parse("1.2e3", Dimension::Mass).unwrap(), 1200.0));
+        assert!(close(parse("5e-3 m", Dimension::Length).unwrap(), 0.005));
+        assert!(close(parse("50 kg m^2", Dimension::Inertia).unwrap(), 50.0));
+        assert!(close(parse("0.6 deg/g", Dimension::RollGradient).unwrap(), 0.6 * DEG / STANDARD_GRAVITY));
+        assert!(close(parse("25 degC", Dimension::Temperature).unwrap(), 298.15));
+    }
+
+    #[test]
+    fn the_same_symbol_means_what_the_dimension_needs() {
+        assert!(close(parse("500 g", Dimension::Mass).unwrap(), 0.5));
+        assert!(close(parse("1.5 g", Dimension::Acceleration).unwrap(), 1.5 * STANDARD_GRAVITY));
+    }
+
+    #[test]
+    fn wrong_dimension_names_both() {
+        let err = parse("20 kg", Dimension::Stiffness).unwrap_err();
+        let msg = err.to_string();
+        assert!(msg.contains("mass unit") && msg.contains("stiffness") && msg.contains("N/mm"), "{msg}");
+        assert!(matches!(parse("20 furlongs", Dimension::Length), Err(UnitError::UnknownUnit { .. })));
+        assert!(matches!(parse("abc", Dimension::Length), Err(UnitError::NotANumber { .. })));
+        assert!(matches!(parse("inf", Dimension::Length), Err(UnitError::NotANumber { .. })));
+    }
+
+    #[test]
+    fn display_round_trips_through_parse() {
+        for (text, dim) in [
+            ("20 N/mm", Dimension::Stiffness),
+            ("43 %", Dimension::Fraction),
+            ("1530 mm", Dimension::Length),
+            ("0.6 deg/g", Dimension::RollGradient),
+        ] {
+            let si = parse(text, dim).unwrap();
+            assert_eq!(format_display(si, dim), text);
+            assert!(close(parse(&format_display(si, dim), dim).unwrap(), si));
+        }
+    }
+
+    #[test]
+    fn bare_numbers_take_the_default_unit_in_the_tui() {
+        let si = parse_with_default_unit("25", Dimension::Stiffness, "N/mm").unwrap();
+        assert!(close(si, 25_000.0));
+        let si = parse_with_default_unit("25 N/m", Dimension::Stiffness, "N/mm").unwrap();
+        assert!(close(si, 25.0));
+    }
+}
