@@ -5,6 +5,7 @@
 //! setup -> ride/tire/road -> dynamics/handling -> optimize/report -> cli/tui.
 //! See `docs/architecture.md`.
 
+pub mod atomic_write;
 pub mod cli;
 pub mod ride;
 pub mod road;

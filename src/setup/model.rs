@@ -1,0 +1,269 @@
+//! The serde model of a setup file (`setups/*.toml`).
+//!
+//! Every quantity is a [`Quantity`](crate::units::Quantity): SI inside, read
+//! from a bare SI number or a string with a unit, written back in engineering
+//! units. Unknown keys are refused (`deny_unknown_fields`). Physical checks
+//! that serde cannot express live in [`super::validate`].
+//!
+//! Conventions: ISO 8855 vehicle axes (x forward, y left, z up). Masses per
+//! axle are axle totals (both wheels); rates, dampers and tyres are per
+//! element or per wheel as documented on each field.
+
+use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+use crate::units::{Damping, Dim, Fraction, Inertia, Length, Mass, Quantity, Ratio, Stiffness, dim};
+
+/// A whole setup: the car as data.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Setup {
+    pub car: CarInfo,
+    pub mass: MassProperties,
+    /// Driver (or ballast) carried by the sprung mass; absent means none.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub driver: Option<Driver>,
+    pub geometry: Geometry,
+    pub front: Axle,
+    pub rear: Axle,
+    /// Design bands the derived values are checked and coloured against.
+    #[serde(default)]
+    pub targets: Targets,
+}
+
+/// Which car this is.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CarInfo {
+    pub name: String,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub description: Option<String>,
+}
+
+/// Mass properties of the car without driver.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MassProperties {
+    /// Total mass of the car without driver [kg].
+    pub total: Mass,
+    /// Share of the total weight on the front axle [fraction].
+    pub front_distribution: Fraction,
+    /// Unsprung mass, in one of two forms (see [`UnsprungMass`]).
+    pub unsprung: UnsprungMass,
+    /// Height of the total centre of gravity above ground [m].
+    pub cg_height: Length,
+    /// Pitch moment of inertia of the sprung mass about its CG [kg m^2].
+    pub pitch_inertia: Inertia,
+    /// Roll moment of inertia of the sprung mass about its CG [kg m^2].
+    pub roll_inertia: Inertia,
+    /// Yaw moment of inertia of the whole car about its CG [kg m^2].
+    pub yaw_inertia: Inertia,
+}
+
+/// Unsprung mass: either per axle (`front`, `rear`), or as a total with the
+/// sprung mass distribution (`total`, `sprung_front_distribution`), from
+/// which the axle split follows: `m_uf = m front_distribution - m_s
+/// sprung_front_distribution`. Exactly one form must be given.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct UnsprungMass {
+    /// Unsprung mass of the front axle, both wheels [kg].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub front: Option<Mass>,
+    /// Unsprung mass of the rear axle, both wheels [kg].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rear: Option<Mass>,
+    /// Total unsprung mass, all four wheels [kg].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub total: Option<Mass>,
+    /// Share of the sprung weight on the front axle [fraction].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sprung_front_distribution: Option<Fraction>,
+}
+
+impl UnsprungMass {
+    /// Front and rear axle unsprung masses [kg] for a car of `total` mass
+    /// [kg] with `front_distribution` of its weight on the front axle, or why
+    /// they cannot be had.
+    pub fn per_axle(&self, total: f64, front_distribution: f64) -> Result<(f64, f64), &'static str> {
+        match (self.front, self.rear, self.total, self.sprung_front_distribution) {
+            (Some(f), Some(r), None, None) => Ok((f.si(), r.si())),
+            (None, None, Some(u), Some(sd)) => {
+                let sprung = total - u.si();
+                let front = total * front_distribution - sprung * sd.si();
+                Ok((front, u.si() - front))
+            }
+            _ => Err("give either `front` and `rear`, or `total` and `sprung_front_distribution`"),
+        }
+    }
+}
+
+/// A driver or ballast carried by the sprung mass, on the car's centreline.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Driver {
+    /// Mass [kg].
+    pub mass: Mass,
+    /// Distance of its CG behind the front axle [m].
+    pub x_from_front_axle: Length,
+    /// Height of its CG above ground [m].
+    pub cg_height: Length,
+}
+
+/// Whole-car geometry.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Geometry {
+    /// Distance between front and rear axles [m].
+    pub wheelbase: Length,
+}
+
+/// One axle: track, roll centre, tyres, springs and dampers.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Axle {
+    /// Distance between the tyre contact patch centres [m].
+    pub track: Length,
+    /// Roll centre height above ground [m] (static).
+    pub roll_centre_height: Length,
+    /// Height of the unsprung mass CG above ground, about the wheel centre [m].
+    pub unsprung_cg_height: Length,
+    /// Vertical stiffness of one tyre [N/m].
+    pub tyre_rate: Stiffness,
+    /// Tyre damping as a ratio of `2 sqrt(k_t m_u)` for one corner's
+    /// unsprung mass; give this or `tyre_damping`, or neither for none.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tyre_damping_ratio: Option<Ratio>,
+    /// Tyre damping coefficient of one tyre [N s/m].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tyre_damping: Option<Damping>,
+    /// Springs and dampers in one of the two layouts.
+    pub suspension: Suspension,
+    /// Bump stop, if fitted.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub bump_stop: Option<BumpStop>,
+}
+
+/// The spring and damper layout of an axle.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Suspension {
+    /// Decoupled heave and roll elements shared by the two wheels (the
+    /// thesis's Formula Student car, section 3.3.2).
+    Decoupled(DecoupledSuspension),
+    /// One spring and damper per corner plus an optional anti-roll bar.
+    Corner(CornerSuspension),
+}
+
+/// Decoupled layout: one heave element and one roll element per axle, each
+/// a coaxial spring and damper driven by both rockers.
+///
+/// Motion ratios are per mode: wheel travel per unit element travel with
+/// both wheels moving together (heave) or opposite (roll). For the thesis's
+/// layout, where each rocker moves its end of the element by `z / MR_rocker`,
+/// the mode motion ratio is `MR_rocker / 2`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DecoupledSuspension {
+    /// Heave spring rate [N/m].
+    pub heave_spring: Stiffness,
+    /// Roll spring rate [N/m].
+    pub roll_spring: Stiffness,
+    /// Wheel travel per unit heave-element travel, wheels together [-].
+    pub heave_motion_ratio: Ratio,
+    /// Wheel travel (each wheel) per unit roll-element travel, wheels opposite [-].
+    pub roll_motion_ratio: Ratio,
+    /// Heave damper coefficient at the damper [N s/m] (linear).
+    pub heave_damper: Damping,
+    /// Roll damper coefficient at the damper [N s/m] (linear).
+    pub roll_damper: Damping,
+}
+
+/// Conventional layout: a spring and damper per corner, anti-roll bar.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CornerSuspension {
+    /// Corner spring rate [N/m].
+    pub spring: Stiffness,
+    /// Wheel travel per unit spring travel [-] (thesis eq. 3.1).
+    pub motion_ratio: Ratio,
+    /// Corner damper coefficient at the damper [N s/m] (linear).
+    pub damper: Damping,
+    /// Wheel travel per unit damper travel [-]; the spring's if absent.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub damper_motion_ratio: Option<Ratio>,
+    /// Anti-roll bar rate: force at one drop link per unit deflection of
+    /// that end with the other end held [N/m]; no bar if absent.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub bar_rate: Option<Stiffness>,
+    /// Wheel travel per unit drop-link travel [-]; required with a bar.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub bar_motion_ratio: Option<Ratio>,
+}
+
+impl CornerSuspension {
+    /// Motion ratio of the damper [-].
+    pub fn damper_motion_ratio(&self) -> f64 {
+        self.damper_motion_ratio.unwrap_or(self.motion_ratio).si()
+    }
+}
+
+/// A bump stop, acting at the wheel.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BumpStop {
+    /// Wheel travel in bump from static ride height to contact [m].
+    pub gap: Length,
+    /// Rate of the stop referred to the wheel [N/m].
+    pub rate: Stiffness,
+}
+
+/// Design bands; each optional.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Targets {
+    /// Front heave ride frequency band [Hz].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ride_frequency_front: Option<Band<dim::Frequency>>,
+    /// Rear heave ride frequency band [Hz].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ride_frequency_rear: Option<Band<dim::Frequency>>,
+    /// Front/rear ride frequency ratio band [-].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub frequency_ratio: Option<Band<dim::Ratio>>,
+    /// Heave damping ratio band, both axles [-].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub damping_ratio: Option<Band<dim::Ratio>>,
+    /// Roll gradient band [rad/(m/s^2)].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub roll_gradient: Option<Band<dim::RollGradient>>,
+    /// Front lateral load transfer distribution band [fraction].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub lltd_front: Option<Band<dim::Fraction>>,
+}
+
+/// A closed band `[min, max]` of a quantity, written as a two-element array.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Band<D: Dim> {
+    pub min: Quantity<D>,
+    pub max: Quantity<D>,
+}
+
+impl<D: Dim> Band<D> {
+    /// Whether `si` lies in the band.
+    pub fn contains(&self, si: f64) -> bool {
+        si >= self.min.si() && si <= self.max.si()
+    }
+}
+
+impl<D: Dim> Serialize for Band<D> {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        [self.min, self.max].serialize(serializer)
+    }
+}
+
+impl<'de, D: Dim> Deserialize<'de> for Band<D> {
+    fn deserialize<De: Deserializer<'de>>(deserializer: De) -> Result<Self, De::Error> {
+        let [min, max] = <[Quantity<D>; 2]>::deserialize(deserializer)?;
+        Ok(Band { min, max })
+    }
+}

@@ -1,0 +1,190 @@
+//! Physical checks a setup must pass beyond its units and keys: positive
+//! masses and rates, unsprung less than total, distributions within 0..1,
+//! bands with min < max, roll centres below the sprung CG.
+
+use super::model::{Axle, Band, Setup, Suspension};
+use crate::units::{Dim, format_display};
+
+/// A field that fails a physical check.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Violation {
+    /// Dotted path of the field.
+    pub field: String,
+    /// The value in engineering units (used when the file has no raw text
+    /// for it, e.g. a derived quantity).
+    pub value: String,
+    /// What is allowed.
+    pub reason: String,
+}
+
+struct Checker {
+    found: Vec<Violation>,
+}
+
+impl Checker {
+    fn fail(&mut self, field: &str, value: String, reason: impl Into<String>) {
+        self.found.push(Violation { field: field.to_string(), value, reason: reason.into() });
+    }
+
+    fn positive<D: Dim>(&mut self, field: &str, q: crate::units::Quantity<D>) {
+        if q.si() <= 0.0 {
+            self.fail(field, q.to_string(), "must be greater than zero");
+        }
+    }
+
+    fn non_negative<D: Dim>(&mut self, field: &str, q: crate::units::Quantity<D>) {
+        if q.si() < 0.0 {
+            self.fail(field, q.to_string(), "must not be negative");
+        }
+    }
+
+    fn fraction<D: Dim>(&mut self, field: &str, q: crate::units::Quantity<D>) {
+        if q.si() <= 0.0 || q.si() >= 1.0 {
+            self.fail(field, q.to_string(), "must lie strictly between 0 % and 100 %");
+        }
+    }
+
+    fn motion_ratio(&mut self, field: &str, q: crate::units::Ratio) {
+        if !(q.si() > 0.05 && q.si() < 20.0) {
+            self.fail(
+                field,
+                q.to_string(),
+                "a motion ratio must lie between 0.05 and 20 (wheel travel per spring travel)",
+            );
+        }
+    }
+
+    fn band<D: Dim>(&mut self, field: &str, band: &Option<Band<D>>) {
+        if let Some(b) = band
+            && b.min.si() > b.max.si()
+        {
+            self.fail(
+                field,
+                format!("[{}, {}]", b.min, b.max),
+                "the band's first value (min) must not exceed its second (max)",
+            );
+        }
+    }
+}
+
+/// All physical violations of `setup` (empty when it is usable).
+pub fn validate(setup: &Setup) -> Vec<Violation> {
+    let mut c = Checker { found: Vec::new() };
+    let m = &setup.mass;
+    c.positive("mass.total", m.total);
+    c.fraction("mass.front_distribution", m.front_distribution);
+    c.positive("mass.cg_height", m.cg_height);
+    c.positive("mass.pitch_inertia", m.pitch_inertia);
+    c.positive("mass.roll_inertia", m.roll_inertia);
+    c.positive("mass.yaw_inertia", m.yaw_inertia);
+    c.positive("geometry.wheelbase", setup.geometry.wheelbase);
+
+    match m.unsprung.per_axle(m.total.si(), m.front_distribution.si()) {
+        Err(reason) => c.fail("mass.unsprung", String::new(), reason),
+        Ok((front, rear)) => {
+            let total = m.total.si();
+            if let Some(sd) = m.unsprung.sprung_front_distribution {
+                c.fraction("mass.unsprung.sprung_front_distribution", sd);
+            }
+            let field = if m.unsprung.total.is_some() { "mass.unsprung.total" } else { "mass.unsprung" };
+            if front + rear >= total {
+                c.fail(
+                    field,
+                    format_display(front + rear, crate::units::Dimension::Mass),
+                    "unsprung mass must be less than the total mass",
+                );
+            } else if front <= 0.0 || rear <= 0.0 {
+                c.fail(
+                    field,
+                    format!("front {:.2} kg, rear {:.2} kg", front, rear),
+                    "each axle's unsprung mass must be positive (check the total and sprung distributions)",
+                );
+            }
+        }
+    }
+
+    if let Some(d) = &setup.driver {
+        c.non_negative("driver.mass", d.mass);
+        c.positive("driver.cg_height", d.cg_height);
+        let x = d.x_from_front_axle.si();
+        if x < 0.0 || x > setup.geometry.wheelbase.si() {
+            c.fail(
+                "driver.x_from_front_axle",
+                d.x_from_front_axle.to_string(),
+                "must lie between the axles (0 to the wheelbase)",
+            );
+        }
+    }
+
+    for (name, axle) in [("front", &setup.front), ("rear", &setup.rear)] {
+        check_axle(&mut c, name, axle, m.cg_height.si());
+    }
+
+    let t = &setup.targets;
+    c.band("targets.ride_frequency_front", &t.ride_frequency_front);
+    c.band("targets.ride_frequency_rear", &t.ride_frequency_rear);
+    c.band("targets.frequency_ratio", &t.frequency_ratio);
+    c.band("targets.damping_ratio", &t.damping_ratio);
+    c.band("targets.roll_gradient", &t.roll_gradient);
+    c.band("targets.lltd_front", &t.lltd_front);
+    c.found
+}
+
+fn check_axle(c: &mut Checker, name: &str, axle: &Axle, cg_height: f64) {
+    let f = |key: &str| format!("{name}.{key}");
+    c.positive(&f("track"), axle.track);
+    c.positive(&f("unsprung_cg_height"), axle.unsprung_cg_height);
+    c.positive(&f("tyre_rate"), axle.tyre_rate);
+    if axle.roll_centre_height.si() >= cg_height {
+        c.fail(
+            &f("roll_centre_height"),
+            axle.roll_centre_height.to_string(),
+            "must lie below the CG height (a roll centre above the CG reverses the roll moment)",
+        );
+    }
+    match (axle.tyre_damping_ratio, axle.tyre_damping) {
+        (Some(_), Some(_)) => {
+            c.fail(&f("tyre_damping"), String::new(), "give tyre_damping or tyre_damping_ratio, not both")
+        }
+        (Some(r), None) => c.non_negative(&f("tyre_damping_ratio"), r),
+        (None, Some(d)) => c.non_negative(&f("tyre_damping"), d),
+        (None, None) => {}
+    }
+    match &axle.suspension {
+        Suspension::Decoupled(d) => {
+            let g = |key: &str| format!("{name}.suspension.decoupled.{key}");
+            c.positive(&g("heave_spring"), d.heave_spring);
+            c.positive(&g("roll_spring"), d.roll_spring);
+            c.motion_ratio(&g("heave_motion_ratio"), d.heave_motion_ratio);
+            c.motion_ratio(&g("roll_motion_ratio"), d.roll_motion_ratio);
+            c.non_negative(&g("heave_damper"), d.heave_damper);
+            c.non_negative(&g("roll_damper"), d.roll_damper);
+        }
+        Suspension::Corner(s) => {
+            let g = |key: &str| format!("{name}.suspension.corner.{key}");
+            c.positive(&g("spring"), s.spring);
+            c.motion_ratio(&g("motion_ratio"), s.motion_ratio);
+            c.non_negative(&g("damper"), s.damper);
+            if let Some(mr) = s.damper_motion_ratio {
+                c.motion_ratio(&g("damper_motion_ratio"), mr);
+            }
+            match (s.bar_rate, s.bar_motion_ratio) {
+                (Some(rate), Some(mr)) => {
+                    c.non_negative(&g("bar_rate"), rate);
+                    c.motion_ratio(&g("bar_motion_ratio"), mr);
+                }
+                (Some(_), None) => {
+                    c.fail(&g("bar_motion_ratio"), "(missing)".into(), "required when bar_rate is given")
+                }
+                (None, Some(_)) => {
+                    c.fail(&g("bar_rate"), "(missing)".into(), "required when bar_motion_ratio is given")
+                }
+                (None, None) => {}
+            }
+        }
+    }
+    if let Some(stop) = &axle.bump_stop {
+        c.non_negative(&f("bump_stop.gap"), stop.gap);
+        c.positive(&f("bump_stop.rate"), stop.rate);
+    }
+}
