@@ -42,3 +42,18 @@ impl From<serde_json::Error> for CliError {
         CliError::Internal(e.to_string())
     }
 }
+
+impl From<crate::setup::SetupError> for CliError {
+    fn from(e: crate::setup::SetupError) -> Self {
+        match e {
+            crate::setup::SetupError::Write { .. } => CliError::Internal(e.to_string()),
+            _ => CliError::BadInput(e.to_string()),
+        }
+    }
+}
+
+impl From<crate::ride::RideError> for CliError {
+    fn from(e: crate::ride::RideError) -> Self {
+        CliError::BadInput(e.to_string())
+    }
+}

@@ -1,14 +1,131 @@
-//! `setupbench springs`.
+//! `setupbench springs FILE --heave-freq F,R --roll-gradient DEG_PER_G
+//! --lltd FRACTION [--step 5N/mm] [--write OUT.toml]`: spring selection.
 
 use std::io::Write;
+use std::path::PathBuf;
 
 use super::CliError;
+use super::format::{OutputFormat, Table, write_json};
+use crate::ride::{SelectionError, SpringTargets, select_springs};
+use crate::setup::{SetupDocument, load_setup};
+use crate::units::{Dimension, format_display, parse_with_default_unit};
 
 /// Arguments of `setupbench springs`.
 #[derive(Debug, clap::Args)]
-pub struct SpringsArgs {}
+pub struct SpringsArgs {
+    /// Setup file (TOML) whose masses, geometry, layouts and motion ratios are used.
+    pub file: PathBuf,
+    /// Target heave ride frequencies front,rear (Hz unless a unit is given), e.g. `4.0,4.4`.
+    #[arg(long, value_name = "F,R")]
+    pub heave_freq: String,
+    /// Target roll gradient (deg/g unless a unit is given).
+    #[arg(long, value_name = "DEG_PER_G")]
+    pub roll_gradient: String,
+    /// Target front lateral load transfer distribution (fraction, or `48%`).
+    #[arg(long, value_name = "FRACTION")]
+    pub lltd: String,
+    /// Round rates to this catalogue step (N/mm unless a unit is given), e.g. `5N/mm`.
+    #[arg(long)]
+    pub step: Option<String>,
+    /// Write a copy of the setup with the selected rates (comments kept).
+    #[arg(long, value_name = "OUT.toml")]
+    pub write: Option<PathBuf>,
+    /// Overwrite OUT.toml if it exists.
+    #[arg(long)]
+    pub force: bool,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = OutputFormat::Table)]
+    pub format: OutputFormat,
+}
+
+impl From<SelectionError> for CliError {
+    fn from(e: SelectionError) -> Self {
+        CliError::BadInput(e.to_string())
+    }
+}
+
+fn quantity(flag: &str, text: &str, dimension: Dimension, unit: &str) -> Result<f64, CliError> {
+    parse_with_default_unit(text, dimension, unit).map_err(|e| CliError::bad(format!("--{flag} {text}: {e}")))
+}
+
+/// Parse the targets from the flags.
+fn targets(args: &SpringsArgs) -> Result<SpringTargets, CliError> {
+    let parts: Vec<&str> = args.heave_freq.split(',').collect();
+    let [front, rear] = parts[..] else {
+        return Err(CliError::bad(format!(
+            "--heave-freq {}: give two frequencies, front,rear (e.g. 4.0,4.4)",
+            args.heave_freq
+        )));
+    };
+    Ok(SpringTargets {
+        heave_frequency: [
+            quantity("heave-freq", front, Dimension::Frequency, "Hz")?,
+            quantity("heave-freq", rear, Dimension::Frequency, "Hz")?,
+        ],
+        roll_gradient: quantity("roll-gradient", &args.roll_gradient, Dimension::RollGradient, "deg/g")?,
+        lltd_front: quantity("lltd", &args.lltd, Dimension::Fraction, "")?,
+        step: args.step.as_deref().map(|s| quantity("step", s, Dimension::Stiffness, "N/mm")).transpose()?,
+    })
+}
 
 /// Run `setupbench springs`.
-pub fn run(_args: &SpringsArgs, _out: &mut dyn Write) -> Result<(), CliError> {
-    Err(CliError::Internal("not built yet".into()))
+pub fn run(args: &SpringsArgs, out: &mut dyn Write) -> Result<(), CliError> {
+    let setup = load_setup(&args.file)?;
+    let targets = targets(args)?;
+    let selection = select_springs(&setup, &targets)?;
+    if let Some(path) = &args.write {
+        if path.exists() && !args.force {
+            return Err(CliError::bad(format!("{}: exists; pass --force to overwrite it", path.display())));
+        }
+        let mut doc = SetupDocument::load(&args.file)?;
+        for rate in &selection.rates {
+            doc.set_quantity(&rate.field, rate.chosen, Dimension::Stiffness)?;
+        }
+        for (field, value) in &selection.assumed {
+            doc.set_quantity(field, *value, Dimension::Ratio)?;
+        }
+        doc.save(path, args.force)?;
+    }
+    match args.format {
+        OutputFormat::Json => write_json(out, &selection),
+        OutputFormat::Table | OutputFormat::Csv => {
+            let mut t = Table::new(["element", "exact [N/mm]", "chosen [N/mm]"]);
+            for r in &selection.rates {
+                t.row([r.field.clone(), format!("{:.2}", r.exact / 1e3), format!("{:.2}", r.chosen / 1e3)]);
+            }
+            let a = &selection.achieved;
+            let mut achieved = Table::new(["achieved", "target", "with chosen rates"]);
+            let hz = |f: f64| format!("{f:.3}");
+            achieved.row([
+                "front sprung frequency [Hz]".into(),
+                hz(targets.heave_frequency[0]),
+                hz(a.front.sprung_frequency),
+            ]);
+            achieved.row([
+                "rear sprung frequency [Hz]".into(),
+                hz(targets.heave_frequency[1]),
+                hz(a.rear.sprung_frequency),
+            ]);
+            let per_g = crate::units::STANDARD_GRAVITY * crate::units::DEG_PER_RAD;
+            achieved.row([
+                "roll gradient [deg/g]".to_string(),
+                format!("{:.3}", targets.roll_gradient * per_g),
+                format!("{:.3}", a.roll_gradient_deg_per_g),
+            ]);
+            achieved.row([
+                "LLTD front [%]".to_string(),
+                format!("{:.2}", targets.lltd_front * 100.0),
+                format!("{:.2}", a.lltd_front * 100.0),
+            ]);
+            write!(out, "{}\n{}", t.render(), achieved.render())?;
+            writeln!(out, "front roll stiffness share: {:.2} %", selection.roll_stiffness_share_front * 100.0)?;
+            for (field, value) in &selection.assumed {
+                writeln!(out, "assumed {field} = {}", format_display(*value, Dimension::Ratio))?;
+            }
+            if let Some(path) = &args.write {
+                writeln!(out, "wrote {}", path.display())?;
+            }
+            Ok(())
+        }
+    }
 }

@@ -171,7 +171,7 @@ mod tests {
     /// c_crit = 2 sqrt(28571.43 x 35.44275) = 2012.61 N s/m (eq. 3.15),
     /// equal to 4 pi f_s m_s (eq. 3.16);
     /// at the damper (eq. 3.17 with sharing 1/2): 2012.61 x 0.5^2 x 2 = 1006.31;
-    /// zeta = c_w / c_crit with c_w = 503 / (2 x 0.25) = 1006 N s/m: 0.49985.
+    /// zeta = c_w / c_crit with c_w = 503.2 / (2 x 0.25) = 1006.4 N s/m: 0.50005.
     /// WR_roll = 15 / 0.5 = 30 N/mm, K_phi = (30 x 100 / 130) N/mm x 1.22^2 / 2
     /// = 17174.15 N m/rad.
     #[test]
@@ -190,7 +190,7 @@ mod tests {
         assert!(rel(a.unsprung_frequency, (140_000.0 / 11.357_25_f64).sqrt() / (2.0 * PI)) < tol);
         assert!(rel(a.critical_damping, 4.0 * PI * fs * 35.44275) < tol);
         assert!(rel(a.critical_damping_at_damper, 4.0 * PI * fs * 35.44275 * 0.5) < tol);
-        assert!(rel(a.damping_ratio, 1006.0 / (4.0 * PI * fs * 35.44275)) < tol);
+        assert!(rel(a.damping_ratio, 1006.4 / (4.0 * PI * fs * 35.44275)) < tol);
         assert!(rel(a.roll_stiffness, 3.0e6 / 130.0 * 1.22 * 1.22 / 2.0) < tol);
         // Tyre damping: 0.027 x 2 sqrt(100000 x 11.35725) = 57.5525 N s/m.
         assert!(rel(a.tyre_damping, 0.027 * 2.0 * (100_000.0 * 11.357_25_f64).sqrt()) < tol);

@@ -11,6 +11,7 @@ pub mod installation;
 pub mod load_transfer;
 pub mod mass;
 pub mod oscillator;
+pub mod quantities;
 pub mod report;
 pub mod selection;
 
