@@ -8,7 +8,9 @@ use std::hint::black_box;
 
 fn ride(c: &mut Criterion) {
     let setup = parse_setup(EMBEDDED_DEFAULT, "bench").unwrap();
-    c.bench_function("parse_and_validate_setup", |b| b.iter(|| parse_setup(black_box(EMBEDDED_DEFAULT), "bench").unwrap()));
+    c.bench_function("parse_and_validate_setup", |b| {
+        b.iter(|| parse_setup(black_box(EMBEDDED_DEFAULT), "bench").unwrap())
+    });
     c.bench_function("ride_report", |b| b.iter(|| ride_report(black_box(&setup)).unwrap()));
     let targets = SpringTargets {
         heave_frequency: [4.0, 4.4],

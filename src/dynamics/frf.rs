@@ -1,0 +1,150 @@
+//! Frequency response of a ride model to road input, and the thesis's
+//! transmissibility ratio (eq. 3.13).
+//!
+//! For road input r_j = R e^{i omega t} under tyre j, the steady response is
+//! X(omega) = (K - omega^2 M + i omega C)^-1 (K_r + i omega C_r) e_j (complex
+//! LU, nalgebra). Outputs per unit road elevation: body vertical, pitch and
+//! roll acceleration (-omega^2 X), suspension travel per corner (travel . X)
+//! and dynamic tyre load (k_t + i omega c_t)(r - z_u).
+
+use nalgebra::{Complex, DMatrix};
+
+use super::model::RideModel;
+
+/// A response quantity of a model.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Output {
+    /// Body vertical acceleration at the sprung CG [m/s^2 per m].
+    BodyAcceleration,
+    /// Pitch acceleration [rad/s^2 per m] (full and half car).
+    PitchAcceleration,
+    /// Roll acceleration [rad/s^2 per m] (full car).
+    RollAcceleration,
+    /// Suspension compression at corner i [m per m].
+    Travel(usize),
+    /// Dynamic tyre load at corner i [N per m].
+    TyreLoad(usize),
+}
+
+impl Output {
+    /// Whether the model has this output.
+    pub fn exists_in(self, model: &RideModel) -> bool {
+        match self {
+            Output::BodyAcceleration => true,
+            Output::PitchAcceleration => model.dofs.contains(&"pitch"),
+            Output::RollAcceleration => model.dofs.contains(&"roll"),
+            Output::Travel(i) | Output::TyreLoad(i) => i < model.corners.len(),
+        }
+    }
+}
+
+/// Displacement response matrix X (n x inputs) at `frequency` [Hz]; `None`
+/// if the dynamic stiffness is singular (an undamped resonance hit exactly).
+pub fn displacement_response(model: &RideModel, frequency: f64) -> Option<DMatrix<Complex<f64>>> {
+    let w = 2.0 * std::f64::consts::PI * frequency;
+    let n = model.n();
+    let dynamic = DMatrix::from_fn(n, n, |i, j| {
+        Complex::new(model.stiffness[(i, j)] - w * w * model.mass[(i, j)], w * model.damping[(i, j)])
+    });
+    let (kr, cr) = (model.input_stiffness(), model.input_damping());
+    let rhs = DMatrix::from_fn(n, model.corners.len(), |i, j| Complex::new(kr[(i, j)], w * cr[(i, j)]));
+    dynamic.lu().solve(&rhs)
+}
+
+/// The FRF row of `output` over the road inputs at `frequency` [Hz].
+pub fn output_response(
+    model: &RideModel,
+    output: Output,
+    frequency: f64,
+    x: &DMatrix<Complex<f64>>,
+) -> Vec<Complex<f64>> {
+    let w = 2.0 * std::f64::consts::PI * frequency;
+    let dof = |name: &str| model.dofs.iter().position(|d| *d == name);
+    let inputs = model.corners.len();
+    match output {
+        Output::BodyAcceleration | Output::PitchAcceleration | Output::RollAcceleration => {
+            let name = match output {
+                Output::BodyAcceleration => "heave",
+                Output::PitchAcceleration => "pitch",
+                _ => "roll",
+            };
+            match dof(name) {
+                Some(i) => (0..inputs).map(|j| x[(i, j)] * (-w * w)).collect(),
+                None => vec![Complex::new(0.0, 0.0); inputs],
+            }
+        }
+        Output::Travel(c) => {
+            let t = &model.corners[c].travel;
+            (0..inputs).map(|j| (0..model.n()).map(|i| x[(i, j)] * t[i]).sum()).collect()
+        }
+        Output::TyreLoad(c) => {
+            let corner = &model.corners[c];
+            let stiffness = Complex::new(corner.tyre_rate, w * corner.tyre_damping);
+            (0..inputs)
+                .map(|j| {
+                    let road = if j == c { 1.0 } else { 0.0 };
+                    (Complex::new(road, 0.0) - x[(corner.wheel_dof, j)]) * stiffness
+                })
+                .collect()
+        }
+    }
+}
+
+/// The thesis's transmissibility ratio X_R(eta, zeta) of a base-excited
+/// single-DOF oscillator (eq. 3.13): output over input displacement
+/// amplitude, eta = Omega / omega_0.
+pub fn transmissibility(eta: f64, zeta: f64) -> f64 {
+    let two_zeta_eta = 2.0 * zeta * eta;
+    ((1.0 + two_zeta_eta.powi(2)) / ((1.0 - eta * eta).powi(2) + two_zeta_eta.powi(2))).sqrt()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dynamics::model::{Corner, ModelKind, RideModel, Track};
+
+    /// A base-excited SDOF as a degenerate "quarter car": a massless wheel
+    /// is not allowed, so use a very stiff tyre and a light wheel; the body
+    /// response then follows eq. 3.13.
+    fn sdof(m: f64, k: f64, c: f64) -> RideModel {
+        let (mu, kt) = (1e-3, 1e12);
+        RideModel {
+            kind: ModelKind::Quarter,
+            dofs: vec!["heave", "wheel"],
+            mass: DMatrix::from_row_slice(2, 2, &[m, 0.0, 0.0, mu]),
+            damping: DMatrix::from_row_slice(2, 2, &[c, -c, -c, c]),
+            stiffness: DMatrix::from_row_slice(2, 2, &[k, -k, -k, k + kt]),
+            corners: vec![Corner {
+                name: "front",
+                behind_front_axle: 0.0,
+                track: Track::Centre,
+                wheel_dof: 1,
+                travel: vec![-1.0, 1.0],
+                tyre_rate: kt,
+                tyre_damping: 0.0,
+                static_load: m * 9.81,
+                bump_stop: None,
+            }],
+            wheelbase: 1.0,
+        }
+    }
+
+    #[test]
+    fn body_response_of_a_base_excited_oscillator_is_eq_3_13() {
+        let (m, k, zeta): (f64, f64, f64) = (100.0, 40_000.0, 0.3);
+        let c = zeta * 2.0 * (k * m).sqrt();
+        let model = sdof(m, k, c);
+        let f0 = (k / m).sqrt() / (2.0 * std::f64::consts::PI);
+        for eta in [0.2, 0.9, 1.0, 1.414, 3.0] {
+            let x = displacement_response(&model, eta * f0).unwrap();
+            // The stiff tyre lets the wheel lag the road by about k / k_t = 4e-8
+            // relative, so the body follows eq. 3.13 to that order; 1e-6 bounds it.
+            let err = (x[(0, 0)].norm() - transmissibility(eta, zeta)).abs();
+            assert!(err < 1e-6, "eta {eta}: {err}");
+        }
+        // Crossover at sqrt(2) for every damping ratio (thesis Fig. 3.6).
+        for zeta in [0.1, 0.5, 1.0] {
+            assert!((transmissibility(2f64.sqrt(), zeta) - 1.0).abs() < 1e-12);
+        }
+    }
+}

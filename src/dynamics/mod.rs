@@ -1,0 +1,10 @@
+//! Ride dynamics: linear quarter, half and full car models assembled from a
+//! setup, modal analysis, frequency response and transmissibility, spectral
+//! and Lyapunov RMS on random roads, and Newmark time integration with
+//! nonlinear tyres and bump stops. See `docs/dynamics.md`.
+
+pub mod frf;
+pub mod modal;
+pub mod model;
+
+pub use model::{ModelKind, RideModel, build_model};

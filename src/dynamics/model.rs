@@ -1,0 +1,357 @@
+//! Linear ride models assembled from a setup: quarter car (2 DOF), half car
+//! (4 DOF: heave, pitch, front and rear wheel) and full car (7 DOF: heave,
+//! pitch, roll, four wheels).
+//!
+//! Equations of motion about static equilibrium (thesis ch. 2.3; the
+//! half-car matrices as corrected in `seed-errata.md`, eqs. 2.95-2.101):
+//!
+//!   M x'' + C x' + K x = K_r r + C_r r'
+//!
+//! with r the road elevations under the tyres. Every matrix is assembled
+//! from energies, so M, C, K are symmetric by construction:
+//!
+//! - body point above corner i: z_b = z - x_i theta + y_i phi (x_i ahead of
+//!   the sprung CG, y_i left, pitch positive nose down and roll positive
+//!   left side up, ISO 8855);
+//! - suspension compression s_i = z_u,i - z_b,i; an axle's springs store
+//!   (1/2) s^T K_w s with K_w the 2x2 wheel matrix of
+//!   [`crate::ride::installation`] (so decoupled heave/roll springs couple
+//!   the axle's two wheels and a bar acts only in roll), dampers likewise
+//!   with C_w;
+//! - tyre: (1/2) k_t (z_u - r)^2 and c_t on the rates. The tyre cannot pull:
+//!   the time-domain integrator treats it as a nonlinear element; the linear
+//!   model assumes contact.
+//!
+//! Half and quarter cars lump both wheels of an axle: the half car carries
+//! the axle heave rates (2 WR_heave, 2 c_heave, 2 k_t), the quarter car one
+//! corner of an axle in heave.
+
+use nalgebra::{DMatrix, Matrix2};
+
+use crate::ride::installation::{AxleInstallation, heave_rate};
+use crate::ride::{MassBreakdown, axle::tyre_damping, mass_breakdown};
+use crate::setup::{Axle, Setup};
+
+/// Which ride model.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ModelKind {
+    Quarter,
+    Half,
+    Full,
+}
+
+/// Which side of the car a tyre runs on (which road track it sees).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Track {
+    Left,
+    Right,
+    /// Quarter and half car: one track for both sides.
+    Centre,
+}
+
+/// One corner (or lumped axle) of a model: where its tyre is and which DOFs
+/// and parameters belong to it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Corner {
+    /// `fl`, `fr`, `rl`, `rr`, or `front`/`rear` for lumped axles.
+    pub name: &'static str,
+    /// Distance of the contact point behind the front axle [m] (sets the
+    /// road delay x / V).
+    pub behind_front_axle: f64,
+    pub track: Track,
+    /// Index of the wheel DOF.
+    pub wheel_dof: usize,
+    /// Suspension compression per unit DOF displacement: s = travel . x [-].
+    pub travel: Vec<f64>,
+    /// Tyre vertical stiffness [N/m] (lumped: both tyres).
+    pub tyre_rate: f64,
+    /// Tyre damping [N s/m] (lumped: both tyres).
+    pub tyre_damping: f64,
+    /// Static tyre load [N] (lumped: both tyres).
+    pub static_load: f64,
+    /// Bump stop: suspension compression from static to contact [m] and rate at the wheel [N/m].
+    pub bump_stop: Option<(f64, f64)>,
+}
+
+/// A linear ride model; matrices in SI, DOFs in `dofs` order.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RideModel {
+    pub kind: ModelKind,
+    /// DOF names, e.g. `heave`, `pitch`, `roll`, `wheel_fl`.
+    pub dofs: Vec<&'static str>,
+    /// Mass matrix [kg, kg m^2].
+    pub mass: DMatrix<f64>,
+    /// Damping matrix [N s/m, ...].
+    pub damping: DMatrix<f64>,
+    /// Stiffness matrix including tyres [N/m, ...].
+    pub stiffness: DMatrix<f64>,
+    /// Contacts, one per road input, in input order.
+    pub corners: Vec<Corner>,
+    /// Wheelbase [m].
+    pub wheelbase: f64,
+}
+
+impl RideModel {
+    /// Number of DOFs.
+    pub fn n(&self) -> usize {
+        self.dofs.len()
+    }
+
+    /// Road-input stiffness K_r (n x inputs): tyre force k_t r on the wheel DOF.
+    pub fn input_stiffness(&self) -> DMatrix<f64> {
+        DMatrix::from_fn(self.n(), self.corners.len(), |i, j| {
+            if self.corners[j].wheel_dof == i { self.corners[j].tyre_rate } else { 0.0 }
+        })
+    }
+
+    /// Road-input damping C_r (n x inputs).
+    pub fn input_damping(&self) -> DMatrix<f64> {
+        DMatrix::from_fn(self.n(), self.corners.len(), |i, j| {
+            if self.corners[j].wheel_dof == i { self.corners[j].tyre_damping } else { 0.0 }
+        })
+    }
+}
+
+/// Add (1/2) q^T A q with q = T x to a matrix: M += T^T A T.
+fn add_quadratic(target: &mut DMatrix<f64>, rows: &[Vec<f64>], a: &Matrix2<f64>) {
+    let n = target.nrows();
+    for i in 0..n {
+        for j in 0..n {
+            let mut v = 0.0;
+            for (p, rp) in rows.iter().enumerate() {
+                for (q, rq) in rows.iter().enumerate() {
+                    v += rp[i] * a[(p, q)] * rq[j];
+                }
+            }
+            target[(i, j)] += v;
+        }
+    }
+}
+
+fn axle_of(setup: &Setup, front: bool) -> &Axle {
+    if front { &setup.front } else { &setup.rear }
+}
+
+/// Why a model cannot be built.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ModelError {
+    #[error("the setup's masses cannot be resolved (validate it first)")]
+    UnresolvedMass,
+}
+
+/// Build the ride model of `kind` from `setup`; `front_axle` picks the
+/// quarter car's axle.
+pub fn build_model(setup: &Setup, kind: ModelKind, front_axle: bool) -> Result<RideModel, ModelError> {
+    let m = mass_breakdown(setup).ok_or(ModelError::UnresolvedMass)?;
+    Ok(match kind {
+        ModelKind::Quarter => quarter(setup, &m, front_axle),
+        ModelKind::Half => half(setup, &m),
+        ModelKind::Full => full(setup, &m),
+    })
+}
+
+fn static_corner_load(m: &MassBreakdown, front: bool) -> f64 {
+    m.axle_total(front) * crate::units::STANDARD_GRAVITY / 2.0
+}
+
+fn bump_stop(axle: &Axle) -> Option<(f64, f64)> {
+    axle.bump_stop.as_ref().map(|b| (b.gap.si(), b.rate.si()))
+}
+
+fn quarter(setup: &Setup, m: &MassBreakdown, front: bool) -> RideModel {
+    let axle = axle_of(setup, front);
+    let inst = AxleInstallation::of(axle);
+    let (k, c) = (heave_rate(&inst.stiffness_matrix()), heave_rate(&inst.damping_matrix()));
+    let (ms, mu) = (m.sprung_corner(front), m.unsprung_corner(front));
+    let (kt, ct) = (axle.tyre_rate.si(), tyre_damping(axle, mu));
+    RideModel {
+        kind: ModelKind::Quarter,
+        dofs: vec!["heave", "wheel"],
+        mass: DMatrix::from_row_slice(2, 2, &[ms, 0.0, 0.0, mu]),
+        damping: DMatrix::from_row_slice(2, 2, &[c, -c, -c, c + ct]),
+        stiffness: DMatrix::from_row_slice(2, 2, &[k, -k, -k, k + kt]),
+        corners: vec![Corner {
+            name: if front { "front" } else { "rear" },
+            behind_front_axle: 0.0,
+            track: Track::Centre,
+            wheel_dof: 1,
+            travel: vec![-1.0, 1.0],
+            tyre_rate: kt,
+            tyre_damping: ct,
+            static_load: static_corner_load(m, front),
+            bump_stop: bump_stop(axle),
+        }],
+        wheelbase: m.wheelbase,
+    }
+}
+
+fn half(setup: &Setup, m: &MassBreakdown) -> RideModel {
+    let n = 4;
+    let mut mass = DMatrix::zeros(n, n);
+    mass[(0, 0)] = m.sprung;
+    mass[(1, 1)] = m.pitch_inertia;
+    mass[(2, 2)] = m.unsprung_front;
+    mass[(3, 3)] = m.unsprung_rear;
+    let (mut k, mut c) = (DMatrix::zeros(n, n), DMatrix::zeros(n, n));
+    let mut corners = Vec::new();
+    for (front, wheel, name) in [(true, 2, "front"), (false, 3, "rear")] {
+        let axle = axle_of(setup, front);
+        let inst = AxleInstallation::of(axle);
+        let x = if front { m.sprung_cg_x } else { m.sprung_cg_x - m.wheelbase };
+        let mut travel = vec![0.0; n];
+        travel[0] = -1.0;
+        travel[1] = x;
+        travel[wheel] = 1.0;
+        let ks = 2.0 * heave_rate(&inst.stiffness_matrix());
+        let cs = 2.0 * heave_rate(&inst.damping_matrix());
+        add_quadratic(&mut k, std::slice::from_ref(&travel), &Matrix2::new(ks, 0.0, 0.0, 0.0));
+        add_quadratic(&mut c, std::slice::from_ref(&travel), &Matrix2::new(cs, 0.0, 0.0, 0.0));
+        let kt = 2.0 * axle.tyre_rate.si();
+        let ct = 2.0 * tyre_damping(axle, m.unsprung_corner(front));
+        k[(wheel, wheel)] += kt;
+        c[(wheel, wheel)] += ct;
+        corners.push(Corner {
+            name,
+            behind_front_axle: if front { 0.0 } else { m.wheelbase },
+            track: Track::Centre,
+            wheel_dof: wheel,
+            travel,
+            tyre_rate: kt,
+            tyre_damping: ct,
+            static_load: 2.0 * static_corner_load(m, front),
+            bump_stop: bump_stop(axle).map(|(gap, rate)| (gap, 2.0 * rate)),
+        });
+    }
+    RideModel {
+        kind: ModelKind::Half,
+        dofs: vec!["heave", "pitch", "wheel_front", "wheel_rear"],
+        mass,
+        damping: c,
+        stiffness: k,
+        corners,
+        wheelbase: m.wheelbase,
+    }
+}
+
+fn full(setup: &Setup, m: &MassBreakdown) -> RideModel {
+    let n = 7;
+    let mut mass = DMatrix::zeros(n, n);
+    mass[(0, 0)] = m.sprung;
+    mass[(1, 1)] = m.pitch_inertia;
+    mass[(2, 2)] = m.roll_inertia;
+    for (i, front) in [(3, true), (4, true), (5, false), (6, false)] {
+        mass[(i, i)] = m.unsprung_corner(front);
+    }
+    let (mut k, mut c) = (DMatrix::zeros(n, n), DMatrix::zeros(n, n));
+    let mut corners = Vec::new();
+    for (front, left_dof, names) in [(true, 3, ["fl", "fr"]), (false, 5, ["rl", "rr"])] {
+        let axle = axle_of(setup, front);
+        let inst = AxleInstallation::of(axle);
+        let x = if front { m.sprung_cg_x } else { m.sprung_cg_x - m.wheelbase };
+        let half_track = axle.track.si() / 2.0;
+        let rows: Vec<Vec<f64>> = [(left_dof, half_track), (left_dof + 1, -half_track)]
+            .into_iter()
+            .map(|(wheel, y)| {
+                let mut t = vec![0.0; n];
+                t[0] = -1.0;
+                t[1] = x;
+                t[2] = -y;
+                t[wheel] = 1.0;
+                t
+            })
+            .collect();
+        add_quadratic(&mut k, &rows, &inst.stiffness_matrix());
+        add_quadratic(&mut c, &rows, &inst.damping_matrix());
+        let kt = axle.tyre_rate.si();
+        let ct = tyre_damping(axle, m.unsprung_corner(front));
+        for (side, (track, name)) in [(Track::Left, names[0]), (Track::Right, names[1])].into_iter().enumerate() {
+            let wheel = left_dof + side;
+            k[(wheel, wheel)] += kt;
+            c[(wheel, wheel)] += ct;
+            corners.push(Corner {
+                name,
+                behind_front_axle: if front { 0.0 } else { m.wheelbase },
+                track,
+                wheel_dof: wheel,
+                travel: rows[side].clone(),
+                tyre_rate: kt,
+                tyre_damping: ct,
+                static_load: static_corner_load(m, front),
+                bump_stop: bump_stop(axle),
+            });
+        }
+    }
+    RideModel {
+        kind: ModelKind::Full,
+        dofs: vec!["heave", "pitch", "roll", "wheel_fl", "wheel_fr", "wheel_rl", "wheel_rr"],
+        mass,
+        damping: c,
+        stiffness: k,
+        corners,
+        wheelbase: m.wheelbase,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::setup::{EMBEDDED_DEFAULT, parse_setup};
+    use crate::units::STANDARD_GRAVITY;
+
+    fn fsae() -> Setup {
+        parse_setup(EMBEDDED_DEFAULT, "t").unwrap()
+    }
+
+    fn symmetric(a: &DMatrix<f64>) -> bool {
+        (a - a.transpose()).amax() <= 1e-9 * a.amax()
+    }
+
+    #[test]
+    fn matrices_are_symmetric_for_all_models() {
+        for kind in [ModelKind::Quarter, ModelKind::Half, ModelKind::Full] {
+            let model = build_model(&fsae(), kind, true).unwrap();
+            assert!(symmetric(&model.mass) && symmetric(&model.damping) && symmetric(&model.stiffness), "{kind:?}");
+        }
+    }
+
+    /// Static sag under gravity: K x = M g (body and wheels) plus the tyre
+    /// reactions must reproduce the hand statics of `ride::axle`: each
+    /// wheel sinks by its load over the tyre rate, the body additionally by
+    /// the spring sag.
+    #[test]
+    fn full_car_static_sag_matches_hand_statics() {
+        let setup = fsae();
+        let model = build_model(&setup, ModelKind::Full, true).unwrap();
+        let m = mass_breakdown(&setup).unwrap();
+        // Gravity force vector: weights on heave and wheel DOFs, pitch moment
+        // of the sprung weight about the CG is zero by definition.
+        let mut f = nalgebra::DVector::zeros(7);
+        f[0] = -m.sprung * STANDARD_GRAVITY;
+        for i in 3..7 {
+            f[i] = -model.mass[(i, i)] * STANDARD_GRAVITY;
+        }
+        let x = model.stiffness.clone().lu().solve(&f).unwrap();
+        let report = crate::ride::ride_report(&setup).unwrap();
+        // Front wheels sink by corner load / tyre rate.
+        assert!((x[3] + report.front.tyre_deflection).abs() < 1e-9);
+        assert!((x[5] + report.rear.tyre_deflection).abs() < 1e-9);
+        // Body over the front axle sinks by tyre deflection + spring sag.
+        let body_front = x[0] - m.sprung_cg_x * x[1];
+        assert!((body_front + report.front.tyre_deflection + report.front.spring_sag).abs() < 1e-9);
+        // Symmetric car: no static roll.
+        assert!(x[2].abs() < 1e-12);
+    }
+
+    /// Decoupled layout: a pure roll displacement of the body with wheels
+    /// held loads only the roll elements: the roll stiffness of the full
+    /// car without tyres equals the axles' WR_roll t^2 / 2 sum.
+    #[test]
+    fn roll_stiffness_of_the_body_matches_the_wheel_rates() {
+        let setup = fsae();
+        let model = build_model(&setup, ModelKind::Full, true).unwrap();
+        let r = crate::ride::ride_report(&setup).unwrap();
+        let expected = r.front.wheel_rate_roll * 1.22f64.powi(2) / 2.0 + r.rear.wheel_rate_roll * 1.18f64.powi(2) / 2.0;
+        assert!((model.stiffness[(2, 2)] - expected).abs() < 1e-6 * expected);
+    }
+}
