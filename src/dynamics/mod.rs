@@ -4,7 +4,10 @@
 //! nonlinear tyres and bump stops. See `docs/dynamics.md`.
 
 pub mod frf;
+pub mod lyapunov;
 pub mod modal;
 pub mod model;
+pub mod newmark;
+pub mod wk;
 
 pub use model::{ModelKind, RideModel, build_model};
