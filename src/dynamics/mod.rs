@@ -5,9 +5,12 @@
 
 pub mod frf;
 pub mod lyapunov;
+pub mod metrics;
 pub mod modal;
 pub mod model;
 pub mod newmark;
+pub mod spectral;
+pub mod time_domain;
 pub mod wk;
 
 pub use model::{ModelKind, RideModel, build_model};
