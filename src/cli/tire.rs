@@ -176,7 +176,7 @@ fn parse_range(flag: &str, text: &str, one: impl Fn(&str) -> Result<f64, String>
     match values.as_slice() {
         [v] => Ok(vec![*v]),
         [start, stop, step] => {
-            if !(*step > 0.0) || stop < start {
+            if *step <= 0.0 || stop < start {
                 return Err(bad("a range is start:stop:step with step > 0 and stop >= start".into()));
             }
             // Half a part-per-million of a step absorbs the rounding of (stop - start) / step.
