@@ -6,6 +6,7 @@ pub mod error;
 pub mod format;
 
 mod check;
+mod modes;
 mod ride;
 mod road;
 mod springs;
@@ -35,6 +36,8 @@ pub enum Command {
     Ride(ride::RideArgs),
     /// Select springs (and bars) for target frequencies, roll gradient and LLTD.
     Springs(springs::SpringsArgs),
+    /// Natural frequencies, damping ratios and shapes of the ride model.
+    Modes(modes::ModesArgs),
     /// Read a .tir file and evaluate its Magic Formula.
     Tire(tire::TireArgs),
     /// Generate or analyse ISO 8608 road profiles.
@@ -47,6 +50,7 @@ pub fn run(command: &Command, out: &mut dyn Write) -> Result<(), CliError> {
         Command::Check(args) => check::run(args, out),
         Command::Ride(args) => ride::run(args, out),
         Command::Springs(args) => springs::run(args, out),
+        Command::Modes(args) => modes::run(args, out),
         Command::Tire(args) => tire::run(args, out),
         Command::Road(args) => road::run(args, out),
     }
