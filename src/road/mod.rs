@@ -1,1 +1,34 @@
-//! Roads: ISO 8608 profiles (placeholder until its issue lands).
+//! Roads: ISO 8608 random profiles, two wheel paths, and analysis of
+//! measured or generated roads.
+//!
+//! - [`iso8608`]: the displacement PSD `Gd(n) = Gd(n0) (n/n0)^-w`, its n and
+//!   Omega forms, classes A–H and the 0.011–2.83 cycles/m band.
+//! - [`synthesis`]: seeded profiles by the thesis's sum of cosines (eq.
+//!   2.111 as corrected in `seed-errata.md`) or by inverse FFT.
+//! - [`two_track`]: isotropic-surface coherence of left and right paths
+//!   (Kamash & Robson).
+//! - [`welch`], [`analysis`]: Welch PSD and coherence, fitted Gd(n0) and w,
+//!   class, RMS, octave-band levels.
+//! - [`csv_import`]: measured profiles from CSV.
+//! - [`temporal`]: the road as a time signal at a given speed.
+//!
+//! All quantities are SI: distances in m, spatial frequency in cycles/m,
+//! PSD in m^3 (m^2 per cycle/m), temporal PSD in m^2/Hz.
+
+pub mod analysis;
+pub mod csv_import;
+mod error;
+pub mod iso8608;
+pub mod profile;
+mod special;
+pub mod synthesis;
+pub mod temporal;
+pub mod two_track;
+pub mod welch;
+
+pub use analysis::{AnalysisOptions, RoadAnalysis, analyze};
+pub use error::RoadError;
+pub use iso8608::{ClassLevel, FrequencyBand, RoadClass, RoadPsd};
+pub use profile::{Profile, TrackHeights};
+pub use synthesis::{Method, RoadSpec, Tracks, generate};
+pub use two_track::IsotropicCoherence;
