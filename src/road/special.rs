@@ -43,11 +43,11 @@ pub fn gamma(x: f64) -> f64 {
 /// `e^z K_nu(z)` for order `nu` >= 0 and argument `z` > 0.
 pub fn bessel_k_scaled(nu: f64, z: f64) -> f64 {
     // Integrand e^z exp(-z cosh t) cosh(nu t) = exp(-z (cosh t - 1)) cosh(nu t): it
-    // rises at most like e^(nu t) then falls doubly exponentially. Step 0.02 puts the
-    // trapezoid error near exp(-2 pi (pi/2) / 0.02) relative to the integrand's size in
-    // the strip |Im t| < pi/2, which is at most e^z larger than on the axis; for the
-    // z < 300 used here that is far below rounding.
-    let h = 0.02;
+    // rises at most like e^(nu t) then falls doubly exponentially. The trapezoid error
+    // is about exp(-2 pi (pi/2) / h) times the integrand's size in the strip
+    // |Im t| < pi/2, which is at most e^z larger than on the axis: h = 0.1 gives
+    // e^(z - 98.7), below rounding for z < 40; h = 0.02 (e^(z - 493)) beyond.
+    let h = if z < 40.0 { 0.1 } else { 0.02 };
     let term = |t: f64| (-z * (t.cosh() - 1.0) + nu * t).exp() * 0.5 * (1.0 + (-2.0 * nu * t).exp());
     let mut sum = 0.5 * term(0.0);
     let mut k = 1;
