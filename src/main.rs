@@ -25,7 +25,7 @@ fn main() -> ExitCode {
     let result = cli::run(&command, &mut out);
     let _ = out.flush();
     match result {
-        Ok(()) => ExitCode::SUCCESS,
+        Ok(()) | Err(cli::CliError::OutputClosed) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("setupbench: {e}");
             ExitCode::from(e.exit_code() as u8)

@@ -13,6 +13,9 @@ pub enum CliError {
     /// Something failed that is not the user's input. Exit code 1.
     #[error("internal error: {0}")]
     Internal(String),
+    /// The reader of stdout went away (e.g. `| head`): stop quietly, exit 0.
+    #[error("output closed")]
+    OutputClosed,
 }
 
 impl CliError {
@@ -21,6 +24,7 @@ impl CliError {
         match self {
             CliError::BadInput(_) => 2,
             CliError::CheckFailed(_) | CliError::Internal(_) => 1,
+            CliError::OutputClosed => 0,
         }
     }
 
@@ -32,8 +36,13 @@ impl CliError {
 
 impl From<std::io::Error> for CliError {
     fn from(e: std::io::Error) -> Self {
-        // Writing to stdout failed (e.g. a closed pipe): not the user's input.
-        CliError::Internal(e.to_string())
+        // Writing to stdout failed: a closed pipe is normal in scripts, any
+        // other failure is not the user's input.
+        if e.kind() == std::io::ErrorKind::BrokenPipe {
+            CliError::OutputClosed
+        } else {
+            CliError::Internal(e.to_string())
+        }
     }
 }
 

@@ -82,12 +82,21 @@ pub fn write_csv(
     rows: impl IntoIterator<Item = Vec<String>>,
 ) -> Result<(), CliError> {
     let mut writer = csv::Writer::from_writer(out);
-    writer.write_record(header).map_err(|e| CliError::Internal(e.to_string()))?;
+    writer.write_record(header).map_err(csv_error)?;
     for row in rows {
-        writer.write_record(&row).map_err(|e| CliError::Internal(e.to_string()))?;
+        writer.write_record(&row).map_err(csv_error)?;
     }
     writer.flush()?;
     Ok(())
+}
+
+/// A CSV writer's error: its I/O errors as such (so a closed pipe ends
+/// quietly), anything else internal.
+pub fn csv_error(e: csv::Error) -> CliError {
+    match e.into_kind() {
+        csv::ErrorKind::Io(io) => CliError::from(io),
+        other => CliError::Internal(format!("{other:?}")),
+    }
 }
 
 /// Format a number for a table with `decimals` places.

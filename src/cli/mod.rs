@@ -7,10 +7,13 @@ pub mod format;
 
 mod check;
 mod modes;
+mod response;
 mod ride;
 mod road;
+mod simulate;
 mod springs;
 mod tire;
+mod vehicle_args;
 
 use std::io::Write;
 
@@ -38,6 +41,10 @@ pub enum Command {
     Springs(springs::SpringsArgs),
     /// Natural frequencies, damping ratios and shapes of the ride model.
     Modes(modes::ModesArgs),
+    /// Time-domain ride simulation on an ISO 8608 road (or a scenario file).
+    Simulate(simulate::SimulateArgs),
+    /// Frequency responses and spectral RMS estimates on an ISO 8608 road.
+    Response(response::ResponseArgs),
     /// Read a .tir file and evaluate its Magic Formula.
     Tire(tire::TireArgs),
     /// Generate or analyse ISO 8608 road profiles.
@@ -51,6 +58,8 @@ pub fn run(command: &Command, out: &mut dyn Write) -> Result<(), CliError> {
         Command::Ride(args) => ride::run(args, out),
         Command::Springs(args) => springs::run(args, out),
         Command::Modes(args) => modes::run(args, out),
+        Command::Simulate(args) => simulate::run(args, out),
+        Command::Response(args) => response::run(args, out),
         Command::Tire(args) => tire::run(args, out),
         Command::Road(args) => road::run(args, out),
     }

@@ -6,36 +6,10 @@ use std::path::PathBuf;
 
 use super::CliError;
 use super::format::{OutputFormat, Table, write_csv, write_json};
+use super::vehicle_args::{AxleArg, ModelArg};
+use crate::dynamics::build_model;
 use crate::dynamics::modal::modes;
-use crate::dynamics::{ModelKind, build_model};
 use crate::setup::load_setup;
-
-/// Which ride model (CLI form).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
-pub enum ModelArg {
-    Quarter,
-    Half,
-    #[default]
-    Full,
-}
-
-impl From<ModelArg> for ModelKind {
-    fn from(m: ModelArg) -> Self {
-        match m {
-            ModelArg::Quarter => ModelKind::Quarter,
-            ModelArg::Half => ModelKind::Half,
-            ModelArg::Full => ModelKind::Full,
-        }
-    }
-}
-
-/// Axle of the quarter car (CLI form).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
-pub enum AxleArg {
-    #[default]
-    Front,
-    Rear,
-}
 
 /// Arguments of `setupbench modes`.
 #[derive(Debug, clap::Args)]

@@ -92,7 +92,7 @@ pub enum MethodArg {
     Ifft,
 }
 
-fn parse_class(text: &str) -> Result<RoadClass, String> {
+pub(super) fn parse_class(text: &str) -> Result<RoadClass, String> {
     let mut chars = text.trim().chars();
     match (chars.next(), chars.next()) {
         (Some(c), None) => RoadClass::from_letter(c),

@@ -1,0 +1,130 @@
+//! `setupbench response FILE`: frequency responses of the ride model and
+//! the spectral RMS estimates on an ISO 8608 road at a speed.
+
+use std::io::Write;
+use std::path::PathBuf;
+
+use nalgebra::Complex;
+use serde_json::{Value, json};
+
+use super::CliError;
+use super::format::{OutputFormat, write_csv, write_json};
+use super::simulate::metrics_table;
+use super::vehicle_args::{AxleArg, ModelArg, RoadChoice, metrics_json, speed};
+use crate::dynamics::frf::{Output, displacement_response, output_response};
+use crate::dynamics::model::RideModel;
+use crate::dynamics::scenario::{RoadRun, spectral_run};
+use crate::dynamics::spectral::log_grid;
+use crate::road::FrequencyBand;
+use crate::setup::load_setup;
+
+/// Arguments of `setupbench response`.
+#[derive(Debug, clap::Args)]
+pub struct ResponseArgs {
+    /// Setup file (TOML).
+    pub file: PathBuf,
+    #[command(flatten)]
+    pub road: RoadChoice,
+    /// Forward speed (bare numbers m/s); sets the wheelbase delay and the road's temporal PSD.
+    #[arg(long, default_value = "60km/h")]
+    pub speed: String,
+    /// Ride model.
+    #[arg(long, value_enum, default_value_t = ModelArg::Full)]
+    pub model: ModelArg,
+    /// Axle of the quarter car.
+    #[arg(long, value_enum, default_value_t = AxleArg::Front)]
+    pub axle: AxleArg,
+    /// Lowest and highest frequency of the FRF table [Hz].
+    #[arg(long, default_value = "0.5:30")]
+    pub frequencies: String,
+    /// Number of frequencies of the FRF table (log spaced).
+    #[arg(long, default_value_t = 200)]
+    pub points: usize,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = OutputFormat::Table)]
+    pub format: OutputFormat,
+}
+
+/// One FRF curve: the gain from a single-profile road (both tracks equal,
+/// rear delayed by wheelbase / speed) to an output.
+pub struct FrfCurve {
+    pub name: String,
+    pub magnitude: Vec<f64>,
+}
+
+/// Road-to-output gains of `model` at `speed` [m/s] over `freqs` [Hz].
+pub fn frf_curves(model: &RideModel, speed: f64, freqs: &[f64]) -> Vec<FrfCurve> {
+    let mut outputs = vec![("body_accel".to_string(), Output::BodyAcceleration)];
+    if Output::PitchAcceleration.exists_in(model) {
+        outputs.push(("pitch_accel".to_string(), Output::PitchAcceleration));
+    }
+    for (i, c) in model.corners.iter().enumerate() {
+        outputs.push((format!("travel_{}", c.name), Output::Travel(i)));
+        outputs.push((format!("tyre_load_{}", c.name), Output::TyreLoad(i)));
+    }
+    let mut curves: Vec<FrfCurve> =
+        outputs.iter().map(|(n, _)| FrfCurve { name: n.clone(), magnitude: Vec::new() }).collect();
+    for &f in freqs {
+        let x = displacement_response(model, f);
+        for (curve, (_, o)) in curves.iter_mut().zip(&outputs) {
+            let gain = x.as_ref().map_or(f64::INFINITY, |x| {
+                let row = output_response(model, *o, f, x);
+                let w = 2.0 * std::f64::consts::PI * f;
+                let total: Complex<f64> = row
+                    .iter()
+                    .zip(&model.corners)
+                    .map(|(h, c)| h * Complex::from_polar(1.0, -w * c.behind_front_axle / speed))
+                    .sum();
+                total.norm()
+            });
+            curve.magnitude.push(gain);
+        }
+    }
+    curves
+}
+
+/// Run `setupbench response`.
+pub fn run(args: &ResponseArgs, out: &mut dyn Write) -> Result<(), CliError> {
+    let setup = load_setup(&args.file)?;
+    let v = speed(&args.speed)?;
+    let (lo, hi) = args
+        .frequencies
+        .split_once(':')
+        .and_then(|(a, b)| Some((a.trim().parse::<f64>().ok()?, b.trim().parse::<f64>().ok()?)))
+        .filter(|(a, b)| *a > 0.0 && b > a)
+        .ok_or_else(|| {
+            CliError::bad(format!("--frequencies {}: give LOW:HIGH in Hz, 0 < LOW < HIGH", args.frequencies))
+        })?;
+    let run = RoadRun { psd: args.road.psd()?, band: FrequencyBand::ISO, speed: v, length: 0.0, dx: 0.05, seed: 0 };
+    let (model, metrics) = spectral_run(&setup, args.model.into(), args.axle == AxleArg::Front, &run)?;
+    let freqs = log_grid(lo, hi, args.points.max(2));
+    let curves = frf_curves(&model, v, &freqs);
+    match args.format {
+        OutputFormat::Json => {
+            let mut frf = serde_json::Map::new();
+            frf.insert("frequency".into(), json!(freqs));
+            for c in &curves {
+                frf.insert(c.name.clone(), json!(c.magnitude));
+            }
+            let mut map = metrics_json(&metrics);
+            map.insert("frf".into(), Value::Object(frf));
+            write_json(out, &Value::Object(map))
+        }
+        OutputFormat::Csv => {
+            let mut header = vec!["frequency".to_string()];
+            header.extend(curves.iter().map(|c| c.name.clone()));
+            let header: Vec<&str> = header.iter().map(String::as_str).collect();
+            let rows = (0..freqs.len()).map(|k| {
+                let mut row = vec![freqs[k].to_string()];
+                row.extend(curves.iter().map(|c| c.magnitude[k].to_string()));
+                row
+            });
+            write_csv(out, &header, rows)
+        }
+        OutputFormat::Table => {
+            writeln!(out, "{}: {:?} car, spectral estimates at {:.1} km/h\n", setup.car.name, model.kind, v * 3.6)?;
+            out.write_all(metrics_table(&metrics).as_bytes())?;
+            Ok(())
+        }
+    }
+}

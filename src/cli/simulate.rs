@@ -1,0 +1,186 @@
+//! `setupbench simulate FILE`: time-domain ride simulation on a generated
+//! ISO 8608 road (or every road of a scenario file).
+
+use std::io::Write;
+use std::path::PathBuf;
+
+use serde_json::{Value, json};
+
+use super::CliError;
+use super::format::{OutputFormat, Table, write_json};
+use super::vehicle_args::{AxleArg, ModelArg, RoadChoice, metrics_json, quarter_car_json, speed};
+use crate::dynamics::ModelKind;
+use crate::dynamics::metrics::RideMetrics;
+use crate::dynamics::model::RideModel;
+use crate::dynamics::scenario::{RoadRun, RunError, time_run};
+use crate::dynamics::scenario_file::{NamedRun, parse_scenario};
+use crate::dynamics::time_domain::TimeHistory;
+use crate::road::FrequencyBand;
+use crate::setup::load_setup;
+use crate::units::{self, Dimension};
+
+/// Arguments of `setupbench simulate`.
+#[derive(Debug, clap::Args)]
+pub struct SimulateArgs {
+    /// Setup file (TOML).
+    pub file: PathBuf,
+    #[command(flatten)]
+    pub road: RoadChoice,
+    /// Forward speed (bare numbers m/s).
+    #[arg(long, default_value = "60km/h")]
+    pub speed: String,
+    /// Road length (bare numbers m).
+    #[arg(long, default_value = "500m")]
+    pub length: String,
+    /// Road sample spacing (bare numbers m).
+    #[arg(long, default_value = "0.05m")]
+    pub dx: String,
+    /// Seed of the road's random phases.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Ride model.
+    #[arg(long, value_enum, default_value_t = ModelArg::Full)]
+    pub model: ModelArg,
+    /// Axle of the quarter car.
+    #[arg(long, value_enum, default_value_t = AxleArg::Front)]
+    pub axle: AxleArg,
+    /// Run every road of a scenario file instead of one road.
+    #[arg(long, conflicts_with_all = ["road_class", "gd0", "gd0_omega"])]
+    pub scenario: Option<PathBuf>,
+    /// Write the time histories as CSV.
+    #[arg(long = "time-series", value_name = "OUT.csv")]
+    pub time_series: Option<PathBuf>,
+    /// Output format (table or json).
+    #[arg(long, value_enum, default_value_t = OutputFormat::Table)]
+    pub format: OutputFormat,
+}
+
+impl From<RunError> for CliError {
+    fn from(e: RunError) -> Self {
+        CliError::BadInput(e.to_string())
+    }
+}
+
+fn length(flag: &str, text: &str) -> Result<f64, CliError> {
+    units::parse(text, Dimension::Length).map_err(|e| CliError::bad(format!("{flag} {text}: {e}")))
+}
+
+/// The runs the arguments ask for.
+pub fn runs(
+    args_road: &RoadChoice,
+    scenario: Option<&PathBuf>,
+    speed_text: &str,
+    length_m: f64,
+    dx: f64,
+    seed: u64,
+) -> Result<Vec<NamedRun>, CliError> {
+    if let Some(path) = scenario {
+        let text = std::fs::read_to_string(path).map_err(|e| CliError::bad(format!("{}: {e}", path.display())))?;
+        return parse_scenario(&text, &path.display().to_string()).map_err(CliError::bad);
+    }
+    let psd = args_road.psd()?;
+    let run = RoadRun { psd, band: FrequencyBand::ISO, speed: speed(speed_text)?, length: length_m, dx, seed };
+    Ok(vec![NamedRun { name: format!("class {} road", psd.class().letter()), weight: 1.0, run }])
+}
+
+/// Run `setupbench simulate`.
+pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<(), CliError> {
+    let setup = load_setup(&args.file)?;
+    let kind: ModelKind = args.model.into();
+    let list = runs(
+        &args.road,
+        args.scenario.as_ref(),
+        &args.speed,
+        length("--length", &args.length)?,
+        length("--dx", &args.dx)?,
+        args.seed,
+    )?;
+    let mut results = Vec::new();
+    for named in &list {
+        let (model, history, metrics) = time_run(&setup, kind, args.axle == AxleArg::Front, &named.run)?;
+        results.push((named, model, history, metrics));
+    }
+    if let Some(path) = &args.time_series {
+        let (_, model, history, _) = &results[0];
+        write_time_series(path, model, history)?;
+    }
+    match args.format {
+        OutputFormat::Json => {
+            let objects: Vec<Value> = results.iter().map(|(n, model, h, m)| run_json(n, model, h, m, kind)).collect();
+            if args.scenario.is_some() {
+                write_json(out, &json!({ "runs": objects }))
+            } else {
+                write_json(out, &objects[0])
+            }
+        }
+        OutputFormat::Table | OutputFormat::Csv => {
+            writeln!(out, "{}: {:?} car, time domain\n", setup.car.name, kind)?;
+            for (named, _, _, m) in &results {
+                writeln!(
+                    out,
+                    "{} at {:.1} km/h, {:.0} m, seed {}",
+                    named.name,
+                    named.run.speed * 3.6,
+                    named.run.length,
+                    named.run.seed
+                )?;
+                out.write_all(metrics_table(m).as_bytes())?;
+                writeln!(out)?;
+            }
+            Ok(())
+        }
+    }
+}
+
+fn run_json(named: &NamedRun, model: &RideModel, history: &TimeHistory, m: &RideMetrics, kind: ModelKind) -> Value {
+    let mut map = metrics_json(m);
+    map.insert("name".into(), json!(named.name));
+    map.insert("speed".into(), json!(named.run.speed));
+    map.insert("time_step".into(), json!(history.dt));
+    map.insert("unconverged_steps".into(), json!(history.unconverged_steps));
+    if kind == ModelKind::Quarter {
+        map.insert("quarter_car".into(), quarter_car_json(model));
+    }
+    Value::Object(map)
+}
+
+/// The metrics as a table in engineering units.
+pub fn metrics_table(m: &RideMetrics) -> String {
+    let mut body = Table::new(["body", "value"]);
+    body.row(["vertical accel RMS [m/s^2]".to_string(), format!("{:.4}", m.body_accel_rms)]);
+    if let Some(p) = m.body_accel_peak {
+        body.row(["vertical accel peak [m/s^2]".to_string(), format!("{p:.4}")]);
+    }
+    body.row(["vertical accel Wk RMS [m/s^2]".to_string(), format!("{:.4}", m.body_accel_weighted_rms)]);
+    body.row(["pitch accel RMS [rad/s^2]".to_string(), format!("{:.4}", m.pitch_accel_rms)]);
+    body.row(["roll accel RMS [rad/s^2]".to_string(), format!("{:.4}", m.roll_accel_rms)]);
+    let mut corners =
+        Table::new(["corner", "travel RMS [mm]", "travel max [mm]", "tyre load RMS / static", "below 10 % load [%]"]);
+    for c in &m.corners {
+        corners.row([
+            c.name.clone(),
+            format!("{:.2}", c.travel_rms * 1e3),
+            c.travel_max.map_or("-".to_string(), |t| format!("{:.2}", t * 1e3)),
+            format!("{:.4}", c.tyre_load_rms_ratio),
+            format!("{:.2}", c.lift_off_fraction * 100.0),
+        ]);
+    }
+    format!("{}{}", body.render(), corners.render())
+}
+
+fn write_time_series(path: &PathBuf, model: &RideModel, h: &TimeHistory) -> Result<(), CliError> {
+    let mut text = String::from("t,body_accel,pitch_accel,roll_accel");
+    for c in &model.corners {
+        text.push_str(&format!(",travel_{0},tyre_load_{0}", c.name));
+    }
+    text.push('\n');
+    for k in 0..h.time.len() {
+        text.push_str(&format!("{},{},{},{}", h.time[k], h.body_accel[k], h.pitch_accel[k], h.roll_accel[k]));
+        for i in 0..model.corners.len() {
+            text.push_str(&format!(",{},{}", h.travel[i][k], h.tyre_load[i][k]));
+        }
+        text.push('\n');
+    }
+    crate::atomic_write::write_atomic(path, text.as_bytes(), true)
+        .map_err(|e| CliError::bad(format!("{}: {e}", path.display())))
+}

@@ -1,0 +1,93 @@
+//! A ride run as an engineer poses it: a setup, a model, an ISO 8608 road
+//! and a speed, in the frequency domain (spectral RMS) or the time domain
+//! (a generated road, simulated). The CLI and the TUI call these.
+
+use super::metrics::RideMetrics;
+use super::model::{ModelError, ModelKind, RideModel, build_model};
+use super::road_input::{ProfileRoad, PsdRoad};
+use super::spectral::{SpectralOptions, spectral_response};
+use super::time_domain::{SimulationError, TimeHistory, TimeOptions, metrics, simulate};
+use crate::road::{FrequencyBand, IsotropicCoherence, Method, Profile, RoadError, RoadPsd, RoadSpec, Tracks, generate};
+use crate::setup::Setup;
+
+/// Why a run could not be made.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum RunError {
+    #[error(transparent)]
+    Model(#[from] ModelError),
+    #[error(transparent)]
+    Road(#[from] RoadError),
+    #[error(transparent)]
+    Simulation(#[from] SimulationError),
+}
+
+/// The road and speed of a run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RoadRun {
+    pub psd: RoadPsd,
+    /// Spatial band [cycles/m].
+    pub band: FrequencyBand,
+    /// Forward speed [m/s].
+    pub speed: f64,
+    /// Road length for the time domain [m].
+    pub length: f64,
+    /// Road sample spacing [m].
+    pub dx: f64,
+    /// Seed of the road phases.
+    pub seed: u64,
+}
+
+/// Mean track width of the car [m] (the two-track road's path spacing).
+pub fn mean_track(setup: &Setup) -> f64 {
+    (setup.front.track.si() + setup.rear.track.si()) / 2.0
+}
+
+fn spectrum(setup: &Setup, kind: ModelKind, psd: RoadPsd) -> Result<PsdRoad, RoadError> {
+    let coherence = match kind {
+        ModelKind::Full => Some(IsotropicCoherence::new(mean_track(setup), psd.w)?),
+        _ => None,
+    };
+    Ok(PsdRoad { psd, coherence })
+}
+
+/// Spectral RMS estimates of a run.
+pub fn spectral_run(
+    setup: &Setup,
+    kind: ModelKind,
+    front_axle: bool,
+    run: &RoadRun,
+) -> Result<(RideModel, RideMetrics), RunError> {
+    let model = build_model(setup, kind, front_axle)?;
+    let road = spectrum(setup, kind, run.psd)?;
+    let options = SpectralOptions { speed: run.speed, band: (run.band.n_min, run.band.n_max), points: 1200 };
+    let metrics = spectral_response(&model, &road, &options);
+    Ok((model, metrics))
+}
+
+/// The generated road of a run (two tracks for the full car).
+pub fn road_profile(setup: &Setup, kind: ModelKind, run: &RoadRun) -> Result<Profile, RoadError> {
+    let tracks = match kind {
+        ModelKind::Full => Tracks::Two { track_width: mean_track(setup) },
+        _ => Tracks::Single,
+    };
+    let spec = RoadSpec { psd: run.psd, band: run.band, length: run.length, dx: run.dx, seed: run.seed, tracks };
+    generate(&spec, Method::Ifft)
+}
+
+/// Time-domain run on a generated road; the first second is start-up and
+/// left out of the metrics.
+pub fn time_run(
+    setup: &Setup,
+    kind: ModelKind,
+    front_axle: bool,
+    run: &RoadRun,
+) -> Result<(RideModel, TimeHistory, RideMetrics), RunError> {
+    let model = build_model(setup, kind, front_axle)?;
+    let profile = road_profile(setup, kind, run)?;
+    let road = ProfileRoad::new(&profile, run.speed, model.wheelbase);
+    let warmup = 1.0_f64.min(0.2 * road.duration());
+    let options = TimeOptions { duration: road.duration(), max_step: run.dx / run.speed, warmup };
+    let history = simulate(&model, &road, &options)?;
+    let m = metrics(&model, &history, warmup);
+    Ok((model, history, m))
+}
