@@ -7,6 +7,7 @@
 
 pub mod atomic_write;
 pub mod cli;
+pub mod damper;
 pub mod ride;
 pub mod road;
 pub mod setup;

@@ -11,7 +11,9 @@
 
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
-use crate::units::{Damping, Dim, Fraction, Inertia, Length, Mass, Quantity, Ratio, Stiffness, dim};
+use std::collections::BTreeMap;
+
+use crate::units::{Damping, Dim, Force, Fraction, Inertia, Length, Mass, Quantity, Ratio, Stiffness, Velocity, dim};
 
 /// A whole setup: the car as data.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -141,6 +143,69 @@ pub struct Axle {
     /// Bump stop, if fitted.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub bump_stop: Option<BumpStop>,
+    /// Nonlinear damper curves and click settings (optional). The linear
+    /// `heave_damper`/`roll_damper`/`damper` fields keep their meaning; these
+    /// curves are what the damper module and time-domain models use.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub dampers: Option<AxleDampers>,
+}
+
+/// The damper curves of an axle: `heave` and `roll` for the decoupled
+/// layout, `corner` (left and right alike) for the corner layout.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AxleDampers {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub heave: Option<DamperSpec>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub roll: Option<DamperSpec>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub corner: Option<DamperSpec>,
+}
+
+/// One damper's force-velocity curve at the damper (bump positive): either
+/// the four slopes with a knee velocity, or a measured `table`; optional gas
+/// force and click settings.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DamperSpec {
+    /// Low-speed bump slope [N s/m].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ls_bump: Option<Damping>,
+    /// High-speed bump slope, above the knee [N s/m].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub hs_bump: Option<Damping>,
+    /// Low-speed rebound slope [N s/m].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ls_rebound: Option<Damping>,
+    /// High-speed rebound slope, above the knee [N s/m].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub hs_rebound: Option<Damping>,
+    /// Knee velocity between low and high speed, bump (and rebound unless
+    /// `rebound_knee_velocity` is given) [m/s].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub knee_velocity: Option<Velocity>,
+    /// Knee velocity in rebound [m/s]; `knee_velocity` if absent.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rebound_knee_velocity: Option<Velocity>,
+    /// Constant gas force resisting bump [N]; none if absent.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gas_force: Option<Force>,
+    /// A measured curve instead of the slopes.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub table: Option<DamperTableSpec>,
+    /// Adjuster positions the curve was set at, adjuster name -> click.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub clicks: Option<BTreeMap<String, i64>>,
+}
+
+/// A measured damper curve: damper velocities (bump positive, strictly
+/// increasing) [m/s] and forces (non-decreasing) [N].
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DamperTableSpec {
+    pub velocity: Vec<Velocity>,
+    pub force: Vec<Force>,
 }
 
 /// The spring and damper layout of an axle.

@@ -2,7 +2,7 @@
 //! masses and rates, unsprung less than total, distributions within 0..1,
 //! bands with min < max, roll centres below the sprung CG.
 
-use super::model::{Axle, Band, Setup, Suspension};
+use super::model::{Axle, AxleDampers, Band, DamperSpec, Setup, Suspension};
 use crate::units::{Dim, format_display};
 
 /// A field that fails a physical check.
@@ -186,5 +186,104 @@ fn check_axle(c: &mut Checker, name: &str, axle: &Axle, cg_height: f64) {
     if let Some(stop) = &axle.bump_stop {
         c.non_negative(&f("bump_stop.gap"), stop.gap);
         c.positive(&f("bump_stop.rate"), stop.rate);
+    }
+    if let Some(dampers) = &axle.dampers {
+        check_dampers(c, name, axle, dampers);
+    }
+}
+
+/// Damper curves: the right dampers for the layout, and each curve complete
+/// and physical.
+fn check_dampers(c: &mut Checker, name: &str, axle: &Axle, dampers: &AxleDampers) {
+    let decoupled = matches!(axle.suspension, Suspension::Decoupled(_));
+    let entries = [
+        ("heave", &dampers.heave, decoupled),
+        ("roll", &dampers.roll, decoupled),
+        ("corner", &dampers.corner, !decoupled),
+    ];
+    for (key, spec, allowed) in entries {
+        let Some(spec) = spec else { continue };
+        let path = format!("{name}.dampers.{key}");
+        if !allowed {
+            let layout = if decoupled { "decoupled: use `heave` and `roll`" } else { "corner: use `corner`" };
+            c.fail(&path, String::new(), format!("this axle's layout is {layout}"));
+            continue;
+        }
+        check_damper(c, &path, spec);
+    }
+}
+
+fn check_damper(c: &mut Checker, path: &str, spec: &DamperSpec) {
+    let p = |key: &str| format!("{path}.{key}");
+    let slopes = [
+        ("ls_bump", spec.ls_bump),
+        ("hs_bump", spec.hs_bump),
+        ("ls_rebound", spec.ls_rebound),
+        ("hs_rebound", spec.hs_rebound),
+    ];
+    let any_slope = slopes.iter().any(|(_, s)| s.is_some()) || spec.knee_velocity.is_some();
+    match (&spec.table, any_slope) {
+        (Some(_), true) => {
+            c.fail(path, String::new(), "give either the slopes with knee_velocity, or a table, not both")
+        }
+        (None, false) => {
+            c.fail(path, String::new(), "give ls_bump, hs_bump, ls_rebound, hs_rebound and knee_velocity, or a table")
+        }
+        (None, true) => {
+            for (key, slope) in slopes {
+                match slope {
+                    Some(s) => c.non_negative(&p(key), s),
+                    None => c.fail(&p(key), "(missing)".into(), "required with the other slopes"),
+                }
+            }
+            match spec.knee_velocity {
+                Some(k) => c.positive(&p("knee_velocity"), k),
+                None => c.fail(&p("knee_velocity"), "(missing)".into(), "required with the slopes"),
+            }
+        }
+        (Some(t), false) => {
+            if spec.rebound_knee_velocity.is_some() {
+                c.fail(&p("rebound_knee_velocity"), String::new(), "only with the slopes, not with a table");
+            }
+            if t.velocity.len() != t.force.len() || t.velocity.len() < 2 {
+                c.fail(
+                    &p("table"),
+                    format!("{} velocities, {} forces", t.velocity.len(), t.force.len()),
+                    "needs at least two points and as many forces as velocities",
+                );
+            } else {
+                for i in 1..t.velocity.len() {
+                    if t.velocity[i].si() <= t.velocity[i - 1].si() {
+                        c.fail(
+                            &p("table.velocity"),
+                            t.velocity[i].to_string(),
+                            format!("entry {} must exceed the one before (velocities strictly increase)", i + 1),
+                        );
+                    }
+                    if t.force[i].si() < t.force[i - 1].si() {
+                        c.fail(
+                            &p("table.force"),
+                            t.force[i].to_string(),
+                            format!("entry {} is below the one before (a damper curve must not decrease)", i + 1),
+                        );
+                    }
+                }
+            }
+        }
+    }
+    if let Some(k) = spec.rebound_knee_velocity {
+        c.positive(&p("rebound_knee_velocity"), k);
+    }
+    if let Some(g) = spec.gas_force {
+        c.non_negative(&p("gas_force"), g);
+    }
+    for (adjuster, click) in spec.clicks.iter().flatten() {
+        if *click < 0 {
+            c.fail(
+                &p(&format!("clicks.{adjuster}")),
+                click.to_string(),
+                "clicks count from 0 (fully open or closed, as your damper's manual counts)",
+            );
+        }
     }
 }
