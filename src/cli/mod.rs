@@ -6,6 +6,7 @@ pub mod error;
 pub mod format;
 
 mod check;
+mod damper;
 mod ride;
 mod road;
 mod springs;
@@ -39,6 +40,8 @@ pub enum Command {
     Tire(tire::TireArgs),
     /// Generate or analyse ISO 8608 road profiles.
     Road(road::RoadArgs),
+    /// Damper curves from damping ratios, damping-ratio readouts, click fits to dyno data.
+    Damper(damper::DamperArgs),
 }
 
 /// Run one subcommand, writing its output to `out`.
@@ -49,5 +52,6 @@ pub fn run(command: &Command, out: &mut dyn Write) -> Result<(), CliError> {
         Command::Springs(args) => springs::run(args, out),
         Command::Tire(args) => tire::run(args, out),
         Command::Road(args) => road::run(args, out),
+        Command::Damper(args) => damper::run(args, out),
     }
 }
