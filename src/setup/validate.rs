@@ -245,6 +245,13 @@ fn check_damper(c: &mut Checker, path: &str, spec: &DamperSpec) {
             if spec.rebound_knee_velocity.is_some() {
                 c.fail(&p("rebound_knee_velocity"), String::new(), "only with the slopes, not with a table");
             }
+            if spec.gas_force.is_some() {
+                c.fail(
+                    &p("gas_force"),
+                    String::new(),
+                    "only with the slopes; a measured table already holds the gas force",
+                );
+            }
             if t.velocity.len() != t.force.len() || t.velocity.len() < 2 {
                 c.fail(
                     &p("table"),
