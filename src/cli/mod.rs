@@ -6,6 +6,7 @@ pub mod error;
 pub mod format;
 
 mod check;
+mod damper;
 mod modes;
 mod response;
 mod ride;
@@ -49,6 +50,8 @@ pub enum Command {
     Tire(tire::TireArgs),
     /// Generate or analyse ISO 8608 road profiles.
     Road(road::RoadArgs),
+    /// Damper curves from damping ratios, damping-ratio readouts, click fits to dyno data.
+    Damper(damper::DamperArgs),
 }
 
 /// Run one subcommand, writing its output to `out`.
@@ -62,5 +65,6 @@ pub fn run(command: &Command, out: &mut dyn Write) -> Result<(), CliError> {
         Command::Response(args) => response::run(args, out),
         Command::Tire(args) => tire::run(args, out),
         Command::Road(args) => road::run(args, out),
+        Command::Damper(args) => damper::run(args, out),
     }
 }

@@ -168,7 +168,7 @@ pub fn metrics_table(m: &RideMetrics) -> String {
     format!("{}{}", body.render(), corners.render())
 }
 
-fn write_time_series(path: &PathBuf, model: &RideModel, h: &TimeHistory) -> Result<(), CliError> {
+fn write_time_series(path: &std::path::Path, model: &RideModel, h: &TimeHistory) -> Result<(), CliError> {
     let mut text = String::from("t,body_accel,pitch_accel,roll_accel");
     for c in &model.corners {
         text.push_str(&format!(",travel_{0},tyre_load_{0}", c.name));

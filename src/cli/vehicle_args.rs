@@ -69,7 +69,7 @@ impl RoadChoice {
 /// Parse a speed flag (`60km/h`, `16.7m/s`; bare numbers m/s).
 pub fn speed(text: &str) -> Result<f64, CliError> {
     let v = units::parse(text, Dimension::Velocity).map_err(|e| CliError::bad(format!("--speed {text}: {e}")))?;
-    if !(v > 0.0) {
+    if v.is_nan() || v <= 0.0 {
         return Err(CliError::bad(format!("--speed {text}: must be positive")));
     }
     Ok(v)
