@@ -11,4 +11,5 @@ pub mod ride;
 pub mod road;
 pub mod setup;
 pub mod tire;
+pub mod tui;
 pub mod units;

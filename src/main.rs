@@ -16,14 +16,17 @@ fn main() -> ExitCode {
             return ExitCode::from(code);
         }
     };
-    let Some(command) = args.command else {
-        let _ = <Cli as clap::CommandFactory>::command().print_help();
-        return ExitCode::from(2);
+    let result = match args.command {
+        // No subcommand: the workbench on the embedded default setup.
+        None => cli::tui::run_default(),
+        Some(command) => {
+            let stdout = std::io::stdout();
+            let mut out = stdout.lock();
+            let result = cli::run(&command, &mut out);
+            let _ = out.flush();
+            result
+        }
     };
-    let stdout = std::io::stdout();
-    let mut out = stdout.lock();
-    let result = cli::run(&command, &mut out);
-    let _ = out.flush();
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {

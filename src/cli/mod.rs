@@ -6,10 +6,11 @@ pub mod error;
 pub mod format;
 
 mod check;
-mod ride;
+pub mod ride;
 mod road;
 mod springs;
 mod tire;
+pub mod tui;
 
 use std::io::Write;
 
@@ -39,6 +40,8 @@ pub enum Command {
     Tire(tire::TireArgs),
     /// Generate or analyse ISO 8608 road profiles.
     Road(road::RoadArgs),
+    /// The interactive workbench (or, with --script, its headless runner).
+    Tui(tui::TuiArgs),
 }
 
 /// Run one subcommand, writing its output to `out`.
@@ -49,5 +52,6 @@ pub fn run(command: &Command, out: &mut dyn Write) -> Result<(), CliError> {
         Command::Springs(args) => springs::run(args, out),
         Command::Tire(args) => tire::run(args, out),
         Command::Road(args) => road::run(args, out),
+        Command::Tui(args) => tui::run(args, out),
     }
 }

@@ -1,0 +1,91 @@
+//! The verbs of the workbench. Every key binding names one of these, the
+//! headless script can send them by name (`action next_tab`), and
+//! [`update`](super::app::update) is the only place that interprets them.
+//!
+//! Serialized in snake_case: `"next_tab"`, `"mark_baseline"`, `{"input": "5"}`.
+
+use serde::{Deserialize, Serialize};
+
+/// Something the user asked the workbench to do.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Action {
+    /// Quit; asks first when there are unsaved changes.
+    Quit,
+    /// Show the next tab.
+    NextTab,
+    /// Show the previous tab.
+    PrevTab,
+    /// Move the selection up one row.
+    Up,
+    /// Move the selection down one row.
+    Down,
+    /// Move the selection up one page.
+    PageUp,
+    /// Move the selection down one page.
+    PageDown,
+    /// Select the first row.
+    Home,
+    /// Select the last row.
+    End,
+    /// Open the value editor on the selected field.
+    StartEdit,
+    /// Apply the typed value (or the typed path when saving).
+    SubmitEdit,
+    /// Close the editor without applying.
+    CancelEdit,
+    /// Type one character into the open editor (opening it if closed).
+    Input(char),
+    /// Delete the last typed character.
+    Backspace,
+    /// Increase the selected value by one step (1-2-5 series, about 2 %).
+    NudgeUp,
+    /// Decrease the selected value by one step.
+    NudgeDown,
+    /// Undo the last edit.
+    Undo,
+    /// Redo the last undone edit.
+    Redo,
+    /// Mark the current setup as the baseline; values show their delta to it.
+    MarkBaseline,
+    /// Forget the baseline.
+    ClearBaseline,
+    /// Save the setup (asks for a path when it has none).
+    Save,
+    /// Show or hide the key help.
+    ToggleHelp,
+    /// Answer yes to the open question.
+    Confirm,
+    /// Answer no to the open question, or close it.
+    Cancel,
+}
+
+impl Action {
+    /// Parse a unit action by its snake_case name (`"next_tab"`).
+    pub fn from_name(name: &str) -> Option<Action> {
+        serde_json::from_value(serde_json::Value::String(name.to_string())).ok()
+    }
+
+    /// The snake_case name of the action.
+    pub fn name(&self) -> String {
+        match serde_json::to_value(self) {
+            Ok(serde_json::Value::String(s)) => s,
+            Ok(serde_json::Value::Object(map)) => map.keys().next().cloned().unwrap_or_default(),
+            _ => String::new(),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_round_trip() {
+        for a in [Action::NextTab, Action::MarkBaseline, Action::Save, Action::NudgeUp] {
+            assert_eq!(Action::from_name(&a.name()), Some(a));
+        }
+        assert_eq!(Action::from_name("no_such_action"), None);
+        assert_eq!(serde_json::to_string(&Action::Input('5')).unwrap(), r#"{"input":"5"}"#);
+    }
+}

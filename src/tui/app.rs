@@ -1,0 +1,392 @@
+//! The workbench's state and its one state-changing function.
+//!
+//! [`App`] holds the [`Model`] (the setup being edited, its undo history,
+//! the baseline, the derived ride report, the editor and messages) and the
+//! tabs (each with its own view state). [`update`] applies one [`Action`];
+//! [`handle_key`] turns a key into an action through the [`Keymap`]. Views
+//! only read the model.
+
+use std::path::{Path, PathBuf};
+
+use super::action::Action;
+use super::keymap::{Key, Keymap, Mode};
+use super::setup_rows::{self, SetupRow, parse_typed, setup_rows};
+use super::tabs::{Tab, registry};
+use super::worker::Worker;
+use crate::ride::{RideReport, ride_report};
+use crate::setup::{Setup, SetupDocument};
+
+/// What the open editor is typing.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum EditTarget {
+    /// A setup field, by row id (`front.suspension.decoupled.heave_spring`).
+    Field(String),
+    /// A file name to save to.
+    SavePath,
+}
+
+/// The one-line editor.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Editor {
+    pub target: EditTarget,
+    pub buffer: String,
+}
+
+/// A status message.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Message {
+    pub text: String,
+    /// True for a refusal or failure (drawn in red).
+    pub error: bool,
+    /// The row id it is about, shown inline on the Setup tab.
+    pub field: Option<String>,
+}
+
+/// A yes/no question.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Question {
+    /// Quit although there are unsaved changes.
+    QuitUnsaved,
+}
+
+/// The setup marked as baseline and its ride report.
+#[derive(Debug, Clone)]
+pub struct Baseline {
+    pub setup: Setup,
+    pub ride: Option<RideReport>,
+}
+
+/// Everything the views draw from, except per-tab view state.
+#[derive(Debug)]
+pub struct Model {
+    /// The setup being edited, with its TOML text.
+    pub doc: SetupDocument,
+    /// Where `ctrl-s` saves; `None` for the embedded default.
+    pub path: Option<PathBuf>,
+    saved_text: String,
+    undo: Vec<SetupDocument>,
+    redo: Vec<SetupDocument>,
+    /// Counts setup changes (edits, undo, redo); keys worker jobs.
+    pub revision: u64,
+    /// The ride report of the current setup, or why it cannot be computed.
+    pub ride: Result<RideReport, String>,
+    /// The setup rows of the current setup (Setup tab, edits).
+    pub rows: Vec<SetupRow>,
+    pub baseline: Option<Baseline>,
+    pub editor: Option<Editor>,
+    pub message: Option<Message>,
+    pub question: Option<Question>,
+    pub show_help: bool,
+    pub worker: Worker,
+}
+
+impl Model {
+    fn new(doc: SetupDocument, path: Option<PathBuf>) -> Model {
+        let saved_text = doc.text();
+        let mut model = Model {
+            doc,
+            path,
+            saved_text,
+            undo: Vec::new(),
+            redo: Vec::new(),
+            revision: 0,
+            ride: Err(String::new()),
+            rows: Vec::new(),
+            baseline: None,
+            editor: None,
+            message: None,
+            question: None,
+            show_help: false,
+            worker: Worker::new(),
+        };
+        model.recompute();
+        model
+    }
+
+    /// The validated setup.
+    pub fn setup(&self) -> &Setup {
+        self.doc.setup()
+    }
+
+    /// True when the setup differs from the file as last read or saved.
+    pub fn is_dirty(&self) -> bool {
+        self.doc.text() != self.saved_text
+    }
+
+    /// Number of edits that can be undone.
+    pub fn undo_depth(&self) -> usize {
+        self.undo.len()
+    }
+
+    fn recompute(&mut self) {
+        self.ride = ride_report(self.doc.setup()).map_err(|e| e.to_string());
+        self.rows = setup_rows(self.doc.setup());
+    }
+
+    /// The row with id `id`.
+    pub fn row(&self, id: &str) -> Option<&SetupRow> {
+        self.rows.iter().find(|r| r.id() == id)
+    }
+
+    fn info(&mut self, text: impl Into<String>) {
+        self.message = Some(Message { text: text.into(), error: false, field: None });
+    }
+
+    fn refuse(&mut self, text: impl Into<String>, field: Option<String>) {
+        self.message = Some(Message { text: text.into(), error: true, field });
+    }
+
+    /// Apply an edit of the document; on success it joins the undo history.
+    fn edit(&mut self, id: &str, change: impl FnOnce(&mut SetupDocument, &[SetupRow]) -> Result<(), String>) -> bool {
+        let before = self.doc.clone();
+        match change(&mut self.doc, &self.rows) {
+            Ok(()) => {
+                if self.doc.text() != before.text() {
+                    self.undo.push(before);
+                    self.redo.clear();
+                    self.changed();
+                }
+                let shown = self.row(id).map(setup_rows::value_text).unwrap_or_default();
+                self.info(format!("{id} = {shown}"));
+                true
+            }
+            Err(reason) => {
+                let old = self.row(id).map(setup_rows::value_text).unwrap_or_default();
+                self.refuse(format!("refused: {reason} (kept {old})"), Some(id.to_string()));
+                false
+            }
+        }
+    }
+
+    fn changed(&mut self) {
+        self.revision += 1;
+        self.recompute();
+    }
+
+    /// Set the field `id` from typed `text` (unit optional: without one it
+    /// is read in the field's display unit). Refused input leaves the setup
+    /// unchanged and sets an error message naming the reason.
+    pub fn set_field_text(&mut self, id: &str, text: &str) -> bool {
+        let Some(row) = self.row(id).cloned() else {
+            self.refuse(format!("{id}: no such field"), None);
+            return false;
+        };
+        match row.dimension() {
+            Some(dimension) => match parse_typed(text, dimension) {
+                Ok(si) => self.edit(id, |doc, rows| setup_rows::set_row(doc, rows, &row, si)),
+                Err(reason) => {
+                    let old = super::setup_rows::value_text(&row);
+                    self.refuse(format!("refused: {reason} (kept {old})"), Some(id.to_string()));
+                    false
+                }
+            },
+            None if row.value.is_some() => self.edit(id, |doc, _| setup_rows::set_text(doc, &row, text)),
+            None => {
+                self.refuse(format!("{id} is a section, not a value"), None);
+                false
+            }
+        }
+    }
+
+    /// Set the quantity field `id` to `si` [SI unit of the field].
+    pub fn set_field_si(&mut self, id: &str, si: f64) -> bool {
+        let Some(row) = self.row(id).cloned() else { return false };
+        self.edit(id, |doc, rows| setup_rows::set_row(doc, rows, &row, si))
+    }
+
+    fn undo(&mut self) {
+        match self.undo.pop() {
+            Some(doc) => {
+                self.redo.push(std::mem::replace(&mut self.doc, doc));
+                self.changed();
+                self.info("undone");
+            }
+            None => self.info("nothing to undo"),
+        }
+    }
+
+    fn redo(&mut self) {
+        match self.redo.pop() {
+            Some(doc) => {
+                self.undo.push(std::mem::replace(&mut self.doc, doc));
+                self.changed();
+                self.info("redone");
+            }
+            None => self.info("nothing to redo"),
+        }
+    }
+
+    fn save_to(&mut self, path: &Path, overwrite: bool) {
+        match self.doc.save(path, overwrite) {
+            Ok(()) => {
+                self.saved_text = self.doc.text();
+                self.path = Some(path.to_path_buf());
+                self.info(format!("saved {}", path.display()));
+            }
+            Err(e) => self.refuse(format!("not saved: {e}"), None),
+        }
+    }
+}
+
+/// The workbench: model, tabs and key bindings.
+pub struct App {
+    pub model: Model,
+    pub tabs: Vec<Box<dyn Tab>>,
+    /// Index of the shown tab.
+    pub active: usize,
+    pub keymap: Keymap,
+    /// Set when the user has quit.
+    pub should_quit: bool,
+}
+
+impl App {
+    /// A workbench on `doc`, saving to `path` (none for the embedded default).
+    pub fn new(doc: SetupDocument, path: Option<PathBuf>, keymap: Keymap) -> App {
+        let mut app = App { model: Model::new(doc, path), tabs: registry(), active: 0, keymap, should_quit: false };
+        for tab in &mut app.tabs {
+            tab.setup_changed(&mut app.model);
+        }
+        app
+    }
+
+    /// The input mode keys are looked up in.
+    pub fn mode(&self) -> Mode {
+        if self.model.question.is_some() {
+            Mode::Confirm
+        } else if self.model.editor.is_some() {
+            Mode::Edit
+        } else {
+            Mode::Normal
+        }
+    }
+
+    /// Title of the shown tab.
+    pub fn active_title(&self) -> &'static str {
+        self.tabs[self.active].title()
+    }
+
+    /// Show the tab that has the setup field `id` and select it there.
+    pub fn select_row(&mut self, id: &str) -> bool {
+        for (i, tab) in self.tabs.iter_mut().enumerate() {
+            if tab.select_field(&self.model, id) {
+                self.active = i;
+                return true;
+            }
+        }
+        false
+    }
+
+    /// Select the tab titled `title`; false if there is none.
+    pub fn select_tab(&mut self, title: &str) -> bool {
+        match self.tabs.iter().position(|t| t.title().eq_ignore_ascii_case(title)) {
+            Some(i) => {
+                self.active = i;
+                true
+            }
+            None => false,
+        }
+    }
+}
+
+/// Turn a key into an action through the keymap and apply it. In the
+/// editor, unbound characters are typed; while browsing, an unbound digit
+/// or `.` opens the editor with it.
+pub fn handle_key(app: &mut App, key: Key) {
+    if app.model.show_help {
+        app.model.show_help = false;
+        return;
+    }
+    let mode = app.mode();
+    let action = match app.keymap.lookup(mode, &key) {
+        Some(action) => Some(action.clone()),
+        None => match (mode, key.typed_char()) {
+            (Mode::Edit, Some(c)) => Some(Action::Input(c)),
+            (Mode::Normal, Some(c)) if c.is_ascii_digit() || c == '.' => Some(Action::Input(c)),
+            _ => None,
+        },
+    };
+    if let Some(action) = action {
+        update(app, action);
+    }
+}
+
+/// Apply one action to the app.
+pub fn update(app: &mut App, action: Action) {
+    let revision = app.model.revision;
+    apply(app, action);
+    app.model.worker.poll();
+    if app.model.revision != revision {
+        for tab in &mut app.tabs {
+            tab.setup_changed(&mut app.model);
+        }
+    }
+}
+
+fn apply(app: &mut App, action: Action) {
+    let model = &mut app.model;
+    if let Some(question) = model.question {
+        match (question, action) {
+            (Question::QuitUnsaved, Action::Confirm) => app.should_quit = true,
+            (_, Action::Cancel | Action::CancelEdit | Action::Quit) => model.question = None,
+            _ => {}
+        }
+        return;
+    }
+    if model.show_help {
+        model.show_help = false;
+        return;
+    }
+    if model.editor.is_some() {
+        edit_action(app, action);
+        return;
+    }
+    match action {
+        Action::Quit if model.is_dirty() => model.question = Some(Question::QuitUnsaved),
+        Action::Quit => app.should_quit = true,
+        Action::NextTab => app.active = (app.active + 1) % app.tabs.len(),
+        Action::PrevTab => app.active = (app.active + app.tabs.len() - 1) % app.tabs.len(),
+        Action::Undo => model.undo(),
+        Action::Redo => model.redo(),
+        Action::MarkBaseline => {
+            model.baseline = Some(Baseline { setup: model.setup().clone(), ride: model.ride.clone().ok() });
+            model.info("baseline marked: values show their delta to it");
+        }
+        Action::ClearBaseline => {
+            model.baseline = None;
+            model.info("baseline cleared");
+        }
+        Action::Save => match model.path.clone() {
+            Some(path) => model.save_to(&path, true),
+            None => model.editor = Some(Editor { target: EditTarget::SavePath, buffer: String::new() }),
+        },
+        Action::ToggleHelp => model.show_help = true,
+        other => {
+            let tab = &mut app.tabs[app.active];
+            tab.update(&mut app.model, &other);
+        }
+    }
+}
+
+fn edit_action(app: &mut App, action: Action) {
+    let model = &mut app.model;
+    let Some(editor) = model.editor.as_mut() else { return };
+    match action {
+        Action::Input(c) => editor.buffer.push(c),
+        Action::Backspace => {
+            editor.buffer.pop();
+        }
+        Action::CancelEdit | Action::Cancel => model.editor = None,
+        Action::SubmitEdit => {
+            let Some(editor) = model.editor.take() else { return };
+            let text = editor.buffer.trim();
+            match editor.target {
+                _ if text.is_empty() => model.info("nothing typed: value kept"),
+                EditTarget::Field(id) => {
+                    model.set_field_text(&id, text);
+                }
+                EditTarget::SavePath => model.save_to(Path::new(text), false),
+            }
+        }
+        _ => {}
+    }
+}
