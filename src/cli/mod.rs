@@ -14,6 +14,7 @@ mod road;
 mod simulate;
 mod springs;
 mod tire;
+pub mod tui;
 mod vehicle_args;
 
 use std::io::Write;
@@ -52,6 +53,8 @@ pub enum Command {
     Road(road::RoadArgs),
     /// Damper curves from damping ratios, damping-ratio readouts, click fits to dyno data.
     Damper(damper::DamperArgs),
+    /// The interactive workbench (or, with --script, its headless runner).
+    Tui(tui::TuiArgs),
 }
 
 /// Run one subcommand, writing its output to `out`.
@@ -66,5 +69,6 @@ pub fn run(command: &Command, out: &mut dyn Write) -> Result<(), CliError> {
         Command::Tire(args) => tire::run(args, out),
         Command::Road(args) => road::run(args, out),
         Command::Damper(args) => damper::run(args, out),
+        Command::Tui(args) => tui::run(args, out),
     }
 }

@@ -6,10 +6,10 @@ use std::path::PathBuf;
 
 use super::CliError;
 use super::format::{OutputFormat, Table, write_csv, write_json};
-use crate::ride::quantities::{BandStatus, axle_quantities, car_quantities};
+use crate::ride::quantities::{axle_quantities, car_quantities, display_value, label_with_unit};
 use crate::ride::{RideReport, ride_report};
 use crate::setup::{Setup, load_setup};
-use crate::units::{Dimension, round_significant};
+use crate::units::round_significant;
 
 /// Arguments of `setupbench ride`.
 #[derive(Debug, clap::Args)]
@@ -34,27 +34,6 @@ pub fn run(args: &RideArgs, out: &mut dyn Write) -> Result<(), CliError> {
             Ok(())
         }
     }
-}
-
-/// Header label with the display unit: `"wheel rate heave [N/mm]"`.
-pub fn label_with_unit(label: &str, dimension: Dimension) -> String {
-    let unit = dimension.display_unit();
-    if unit.is_empty() || label.contains('[') { label.to_string() } else { format!("{label} [{unit}]") }
-}
-
-/// A value in display units with a target mark: `!` outside the band.
-pub fn display_value(si: f64, dimension: Dimension, status: BandStatus) -> String {
-    let v = dimension.to_display(si);
-    let text = if !v.is_finite() {
-        "-".to_string()
-    } else if v.abs() >= 1000.0 {
-        format!("{v:.0}")
-    } else if v.abs() >= 10.0 {
-        format!("{v:.2}")
-    } else {
-        format!("{v:.3}")
-    };
-    if status == BandStatus::Outside { format!("{text} !") } else { text }
 }
 
 /// The per-axle and whole-car tables of a report.

@@ -138,3 +138,24 @@ pub fn car_quantities(r: &RideReport, targets: &Targets) -> Vec<CarQuantity> {
         row("longitudinal_transfer", "longitudinal transfer at 1 g", Force, lt.longitudinal_transfer, None),
     ]
 }
+
+/// Header label with the display unit: `"wheel rate heave [N/mm]"`.
+pub fn label_with_unit(label: &str, dimension: Dimension) -> String {
+    let unit = dimension.display_unit();
+    if unit.is_empty() || label.contains('[') { label.to_string() } else { format!("{label} [{unit}]") }
+}
+
+/// A value in display units with a target mark: `!` outside the band.
+pub fn display_value(si: f64, dimension: Dimension, status: BandStatus) -> String {
+    let v = dimension.to_display(si);
+    let text = if !v.is_finite() {
+        "-".to_string()
+    } else if v.abs() >= 1000.0 {
+        format!("{v:.0}")
+    } else if v.abs() >= 10.0 {
+        format!("{v:.2}")
+    } else {
+        format!("{v:.3}")
+    };
+    if status == BandStatus::Outside { format!("{text} !") } else { text }
+}
