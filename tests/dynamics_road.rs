@@ -50,6 +50,65 @@ fn quarter_car_time_domain_matches_lyapunov() {
         let body = rel(m.body_accel_rms, exact.body_accel_rms);
         let travel = rel(m.corners[0].travel_rms, exact.travel_rms[0]);
         let tyre = rel(m.corners[0].tyre_load_rms, exact.tyre_load_rms[0].unwrap());
-        assert!(body < 0.02 && travel < 0.02 && tyre < 0.02, "seed {seed}: body {body:.4}, travel {travel:.4}, tyre {tyre:.4}");
+        assert!(
+            body < 0.02 && travel < 0.02 && tyre < 0.02,
+            "seed {seed}: body {body:.4}, travel {travel:.4}, tyre {tyre:.4}"
+        );
     }
+}
+
+/// A single smooth bump, 20 mm high and 0.6 m long, then flat road.
+struct Bump {
+    speed: f64,
+}
+
+impl setupbench::dynamics::time_domain::RoadInputs for Bump {
+    fn at(&self, corner: &setupbench::dynamics::model::Corner, t: f64) -> (f64, f64) {
+        let (height, length, start) = (0.02, 0.6, 2.0);
+        let x = self.speed * t - corner.behind_front_axle - start;
+        if !(0.0..length).contains(&x) {
+            return (0.0, 0.0);
+        }
+        let k = 2.0 * std::f64::consts::PI / length;
+        (height / 2.0 * (1.0 - (k * x).cos()), height / 2.0 * k * self.speed * (k * x).sin())
+    }
+}
+
+/// A rebound-stiff damper (rebound slope twice the bump slope) with the same
+/// linearised coefficient as the linear one: the frequency-domain model is
+/// identical, but over a bump the time simulation, which uses the curve,
+/// extends the suspension more slowly (less rebound velocity), and compresses
+/// it faster (the softer bump side).
+#[test]
+fn rebound_stiff_damper_slows_rebound_in_the_time_domain() {
+    let linear = parse_setup(EMBEDDED_DEFAULT, "t").unwrap();
+    let mut asymmetric = linear.clone();
+    let c = 503.2; // the file's linear front heave damper [N s/m]
+    let d = |v: f64| Some(setupbench::units::Damping::new(v));
+    asymmetric.front.dampers = Some(setupbench::setup::AxleDampers {
+        heave: Some(setupbench::setup::DamperSpec {
+            ls_bump: d(2.0 / 3.0 * c),
+            hs_bump: d(2.0 / 3.0 * c),
+            ls_rebound: d(4.0 / 3.0 * c),
+            hs_rebound: d(4.0 / 3.0 * c),
+            knee_velocity: Some(setupbench::units::Velocity::new(0.05)),
+            ..Default::default()
+        }),
+        ..Default::default()
+    });
+    let rates = |setup: &setupbench::setup::Setup| {
+        let model = build_model(setup, ModelKind::Quarter, true).unwrap();
+        let options = TimeOptions { duration: 1.5, max_step: 2.5e-4, warmup: 0.0 };
+        let h = simulate(&model, &Bump { speed: 10.0 }, &options).unwrap();
+        let rate: Vec<f64> = h.travel[0].windows(2).map(|w| (w[1] - w[0]) / h.dt).collect();
+        let compression = rate.iter().cloned().fold(0.0, f64::max);
+        let rebound = -rate.iter().cloned().fold(0.0, f64::min);
+        (model, compression, rebound)
+    };
+    let (linear_model, linear_bump, linear_rebound) = rates(&linear);
+    let (asym_model, asym_bump, asym_rebound) = rates(&asymmetric);
+    // Same linearisation: identical damping matrices in the frequency domain.
+    assert!((&linear_model.damping - &asym_model.damping).amax() < 1e-9);
+    assert!(asym_rebound < 0.95 * linear_rebound, "rebound {asym_rebound} vs {linear_rebound}");
+    assert!(asym_bump > linear_bump, "bump {asym_bump} vs {linear_bump}");
 }

@@ -49,6 +49,11 @@ impl Branch {
         }
     }
 
+    /// Slope dF/dv at speed `speed` >= 0 [N s/m] (the low-speed slope at the knee itself).
+    pub fn slope(&self, speed: f64) -> f64 {
+        if speed <= self.knee_velocity { self.low_speed_slope } else { self.high_speed_slope }
+    }
+
     fn check(&self, direction: &'static str) -> Result<(), DamperError> {
         let bad = |what: &'static str, value: f64, allowed: &'static str| DamperError::InvalidCurve {
             what: format!("{direction} {what}"),
@@ -209,6 +214,21 @@ impl DamperCurve {
         match self {
             DamperCurve::Piecewise(c) => c.force(v),
             DamperCurve::Table(t) => t.force(v),
+        }
+    }
+
+    /// Slope dF/dv at damper velocity `v` [N s/m], the tangent the time
+    /// integrator's Newton iteration uses.
+    pub fn slope_at(&self, v: f64) -> f64 {
+        match self {
+            DamperCurve::Piecewise(c) => {
+                if v >= 0.0 {
+                    c.bump.slope(v)
+                } else {
+                    c.rebound.slope(-v)
+                }
+            }
+            DamperCurve::Table(t) => t.slope(t.segment(v)),
         }
     }
 

@@ -113,6 +113,7 @@ mod tests {
             dofs: vec!["heave", "wheel"],
             mass: DMatrix::from_row_slice(2, 2, &[m, 0.0, 0.0, mu]),
             damping: DMatrix::from_row_slice(2, 2, &[c, -c, -c, c]),
+            dampers: Vec::new(),
             stiffness: DMatrix::from_row_slice(2, 2, &[k, -k, -k, k + kt]),
             corners: vec![Corner {
                 name: "front",

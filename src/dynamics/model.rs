@@ -28,6 +28,7 @@
 
 use nalgebra::{DMatrix, Matrix2};
 
+use crate::damper::{DamperCurve, DamperError, DamperSite, damper_sites};
 use crate::ride::installation::{AxleInstallation, heave_rate};
 use crate::ride::{MassBreakdown, axle::tyre_damping, mass_breakdown};
 use crate::setup::{Axle, Setup};
@@ -74,6 +75,34 @@ pub struct Corner {
     pub bump_stop: Option<(f64, f64)>,
 }
 
+/// One damper of a model: its velocity is `direction . x'` and it acts on
+/// the DOFs along `direction` with `share` of its force (1/2 for a quarter
+/// car, which carries half of an axle's element).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModelDamper {
+    /// Setup name of the damper (`front_heave`, `fl`, ...).
+    pub name: String,
+    /// Damper velocity per unit DOF velocity [-].
+    pub direction: Vec<f64>,
+    /// Share of the damper's force this model carries [-].
+    pub share: f64,
+    /// Force-velocity curve at the damper; the linear models use its
+    /// linear coefficient (mean of the low-speed bump and rebound slopes).
+    pub curve: DamperCurve,
+}
+
+impl ModelDamper {
+    fn add_linear(&self, c: &mut DMatrix<f64>) {
+        let k = self.share * self.curve.linear_coefficient();
+        let n = self.direction.len();
+        for i in 0..n {
+            for j in 0..n {
+                c[(i, j)] += k * self.direction[i] * self.direction[j];
+            }
+        }
+    }
+}
+
 /// A linear ride model; matrices in SI, DOFs in `dofs` order.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RideModel {
@@ -82,8 +111,10 @@ pub struct RideModel {
     pub dofs: Vec<&'static str>,
     /// Mass matrix [kg, kg m^2].
     pub mass: DMatrix<f64>,
-    /// Damping matrix [N s/m, ...].
+    /// Damping matrix: dampers linearised, plus tyres [N s/m, ...].
     pub damping: DMatrix<f64>,
+    /// The dampers with their curves (the time domain uses the curves).
+    pub dampers: Vec<ModelDamper>,
     /// Stiffness matrix including tyres [N/m, ...].
     pub stiffness: DMatrix<f64>,
     /// Contacts, one per road input, in input order.
@@ -138,17 +169,66 @@ fn axle_of(setup: &Setup, front: bool) -> &Axle {
 pub enum ModelError {
     #[error("the setup's masses cannot be resolved (validate it first)")]
     UnresolvedMass,
+    #[error(transparent)]
+    Damper(#[from] DamperError),
+}
+
+/// The damper elements of one axle: each site with its installation vector
+/// (damper travel per unit (left, right) wheel travel).
+fn axle_dampers(
+    axle: &Axle,
+    sites: &[DamperSite],
+    front: bool,
+) -> Result<Vec<(String, nalgebra::Vector2<f64>, DamperCurve)>, ModelError> {
+    let inst = AxleInstallation::of(axle);
+    let axle_sites: Vec<&DamperSite> = sites.iter().filter(|s| s.front == front).collect();
+    axle_sites
+        .iter()
+        .zip(&inst.dampers)
+        .map(|(site, element)| Ok((site.name.clone(), element.installation, site.curve(0.05)?)))
+        .collect()
+}
+
+/// Lumped dampers of an axle whose wheels move together along `travel`
+/// (half and quarter cars); elements that do not move in heave (roll
+/// dampers) drop out.
+fn lumped_dampers(
+    axle: &Axle,
+    sites: &[DamperSite],
+    front: bool,
+    travel: &[f64],
+    share: f64,
+) -> Result<Vec<ModelDamper>, ModelError> {
+    Ok(axle_dampers(axle, sites, front)?
+        .into_iter()
+        .filter_map(|(name, g, curve)| {
+            let heave = g[0] + g[1];
+            (heave.abs() > 1e-12).then(|| ModelDamper {
+                name,
+                direction: travel.iter().map(|t| t * heave).collect(),
+                share,
+                curve,
+            })
+        })
+        .collect())
 }
 
 /// Build the ride model of `kind` from `setup`; `front_axle` picks the
 /// quarter car's axle.
 pub fn build_model(setup: &Setup, kind: ModelKind, front_axle: bool) -> Result<RideModel, ModelError> {
     let m = mass_breakdown(setup).ok_or(ModelError::UnresolvedMass)?;
-    Ok(match kind {
-        ModelKind::Quarter => quarter(setup, &m, front_axle),
-        ModelKind::Half => half(setup, &m),
-        ModelKind::Full => full(setup, &m),
-    })
+    let sites = damper_sites(setup)?;
+    let mut model = match kind {
+        ModelKind::Quarter => quarter(setup, &m, front_axle, &sites)?,
+        ModelKind::Half => half(setup, &m, &sites)?,
+        ModelKind::Full => full(setup, &m, &sites)?,
+    };
+    let dampers = std::mem::take(&mut model.dampers);
+    for d in &dampers {
+        d.add_linear(&mut model.damping);
+    }
+    model.dampers = dampers;
+    Ok(model)
 }
 
 fn static_corner_load(m: &MassBreakdown, front: bool) -> f64 {
@@ -159,34 +239,36 @@ fn bump_stop(axle: &Axle) -> Option<(f64, f64)> {
     axle.bump_stop.as_ref().map(|b| (b.gap.si(), b.rate.si()))
 }
 
-fn quarter(setup: &Setup, m: &MassBreakdown, front: bool) -> RideModel {
+fn quarter(setup: &Setup, m: &MassBreakdown, front: bool, sites: &[DamperSite]) -> Result<RideModel, ModelError> {
     let axle = axle_of(setup, front);
     let inst = AxleInstallation::of(axle);
-    let (k, c) = (heave_rate(&inst.stiffness_matrix()), heave_rate(&inst.damping_matrix()));
+    let k = heave_rate(&inst.stiffness_matrix());
     let (ms, mu) = (m.sprung_corner(front), m.unsprung_corner(front));
     let (kt, ct) = (axle.tyre_rate.si(), tyre_damping(axle, mu));
-    RideModel {
+    let travel = vec![-1.0, 1.0];
+    Ok(RideModel {
         kind: ModelKind::Quarter,
         dofs: vec!["heave", "wheel"],
         mass: DMatrix::from_row_slice(2, 2, &[ms, 0.0, 0.0, mu]),
-        damping: DMatrix::from_row_slice(2, 2, &[c, -c, -c, c + ct]),
+        damping: DMatrix::from_row_slice(2, 2, &[0.0, 0.0, 0.0, ct]),
+        dampers: lumped_dampers(axle, sites, front, &travel, 0.5)?,
         stiffness: DMatrix::from_row_slice(2, 2, &[k, -k, -k, k + kt]),
         corners: vec![Corner {
             name: if front { "front" } else { "rear" },
             behind_front_axle: 0.0,
             track: Track::Centre,
             wheel_dof: 1,
-            travel: vec![-1.0, 1.0],
+            travel,
             tyre_rate: kt,
             tyre_damping: ct,
             static_load: static_corner_load(m, front),
             bump_stop: bump_stop(axle),
         }],
         wheelbase: m.wheelbase,
-    }
+    })
 }
 
-fn half(setup: &Setup, m: &MassBreakdown) -> RideModel {
+fn half(setup: &Setup, m: &MassBreakdown, sites: &[DamperSite]) -> Result<RideModel, ModelError> {
     let n = 4;
     let mut mass = DMatrix::zeros(n, n);
     mass[(0, 0)] = m.sprung;
@@ -195,6 +277,7 @@ fn half(setup: &Setup, m: &MassBreakdown) -> RideModel {
     mass[(3, 3)] = m.unsprung_rear;
     let (mut k, mut c) = (DMatrix::zeros(n, n), DMatrix::zeros(n, n));
     let mut corners = Vec::new();
+    let mut dampers = Vec::new();
     for (front, wheel, name) in [(true, 2, "front"), (false, 3, "rear")] {
         let axle = axle_of(setup, front);
         let inst = AxleInstallation::of(axle);
@@ -204,9 +287,8 @@ fn half(setup: &Setup, m: &MassBreakdown) -> RideModel {
         travel[1] = x;
         travel[wheel] = 1.0;
         let ks = 2.0 * heave_rate(&inst.stiffness_matrix());
-        let cs = 2.0 * heave_rate(&inst.damping_matrix());
         add_quadratic(&mut k, std::slice::from_ref(&travel), &Matrix2::new(ks, 0.0, 0.0, 0.0));
-        add_quadratic(&mut c, std::slice::from_ref(&travel), &Matrix2::new(cs, 0.0, 0.0, 0.0));
+        dampers.extend(lumped_dampers(axle, sites, front, &travel, 1.0)?);
         let kt = 2.0 * axle.tyre_rate.si();
         let ct = 2.0 * tyre_damping(axle, m.unsprung_corner(front));
         k[(wheel, wheel)] += kt;
@@ -223,18 +305,19 @@ fn half(setup: &Setup, m: &MassBreakdown) -> RideModel {
             bump_stop: bump_stop(axle).map(|(gap, rate)| (gap, 2.0 * rate)),
         });
     }
-    RideModel {
+    Ok(RideModel {
         kind: ModelKind::Half,
         dofs: vec!["heave", "pitch", "wheel_front", "wheel_rear"],
         mass,
         damping: c,
+        dampers,
         stiffness: k,
         corners,
         wheelbase: m.wheelbase,
-    }
+    })
 }
 
-fn full(setup: &Setup, m: &MassBreakdown) -> RideModel {
+fn full(setup: &Setup, m: &MassBreakdown, sites: &[DamperSite]) -> Result<RideModel, ModelError> {
     let n = 7;
     let mut mass = DMatrix::zeros(n, n);
     mass[(0, 0)] = m.sprung;
@@ -245,6 +328,7 @@ fn full(setup: &Setup, m: &MassBreakdown) -> RideModel {
     }
     let (mut k, mut c) = (DMatrix::zeros(n, n), DMatrix::zeros(n, n));
     let mut corners = Vec::new();
+    let mut dampers = Vec::new();
     for (front, left_dof, names) in [(true, 3, ["fl", "fr"]), (false, 5, ["rl", "rr"])] {
         let axle = axle_of(setup, front);
         let inst = AxleInstallation::of(axle);
@@ -262,7 +346,10 @@ fn full(setup: &Setup, m: &MassBreakdown) -> RideModel {
             })
             .collect();
         add_quadratic(&mut k, &rows, &inst.stiffness_matrix());
-        add_quadratic(&mut c, &rows, &inst.damping_matrix());
+        for (name, g, curve) in axle_dampers(axle, sites, front)? {
+            let direction = (0..n).map(|i| g[0] * rows[0][i] + g[1] * rows[1][i]).collect();
+            dampers.push(ModelDamper { name, direction, share: 1.0, curve });
+        }
         let kt = axle.tyre_rate.si();
         let ct = tyre_damping(axle, m.unsprung_corner(front));
         for (side, (track, name)) in [(Track::Left, names[0]), (Track::Right, names[1])].into_iter().enumerate() {
@@ -282,15 +369,16 @@ fn full(setup: &Setup, m: &MassBreakdown) -> RideModel {
             });
         }
     }
-    RideModel {
+    Ok(RideModel {
         kind: ModelKind::Full,
         dofs: vec!["heave", "pitch", "roll", "wheel_fl", "wheel_fr", "wheel_rl", "wheel_rr"],
         mass,
         damping: c,
+        dampers,
         stiffness: k,
         corners,
         wheelbase: m.wheelbase,
-    }
+    })
 }
 
 #[cfg(test)]

@@ -4,6 +4,10 @@
 //! ([`super::newmark`]).
 //!
 //! Force elements, about static equilibrium:
+//! - damper: its own force-velocity curve F(v) at damper velocity
+//!   v = direction . x' (the setup's curve, or its linear coefficient), less
+//!   F(0) (a gas force is a preload, part of the static equilibrium), with
+//!   tangent F'(v) in the Newton iteration;
 //! - tyre: total load F = F0 + k_t (r - z_u) + c_t (r' - z_u'), which cannot
 //!   pull: F is clipped at zero (lift-off) and the wheel sees F - F0;
 //! - bump stop: when the suspension compression s = travel . x exceeds the
@@ -70,8 +74,8 @@ pub enum SimulationError {
 
 struct RideForces<'a> {
     model: &'a RideModel,
+    /// Springs and bars only (the tyres are force elements here) [N/m].
     suspension_k: DMatrix<f64>,
-    suspension_c: DMatrix<f64>,
     road: Vec<(f64, f64)>,
 }
 
@@ -85,9 +89,16 @@ impl RideForces<'_> {
 
 impl Forces for RideForces<'_> {
     fn evaluate(&self, x: &DVector<f64>, v: &DVector<f64>) -> (DVector<f64>, DMatrix<f64>, DMatrix<f64>) {
-        let mut f = &self.suspension_k * x + &self.suspension_c * v;
+        let n = x.len();
+        let mut f = &self.suspension_k * x;
         let mut kx = self.suspension_k.clone();
-        let mut cv = self.suspension_c.clone();
+        let mut cv = DMatrix::zeros(n, n);
+        for d in &self.model.dampers {
+            let dir = DVector::from_column_slice(&d.direction);
+            let velocity = dir.dot(v);
+            f += &dir * (d.share * (d.curve.force(velocity) - d.curve.force(0.0)));
+            cv += &dir * dir.transpose() * (d.share * d.curve.slope_at(velocity));
+        }
         for (i, c) in self.model.corners.iter().enumerate() {
             let load = self.tyre_load(i, x, v);
             f[c.wheel_dof] -= load - c.static_load;
@@ -121,13 +132,11 @@ pub fn simulate(
     let dt = options.max_step.min(1.0 / (20.0 * f_max.max(1e-9)));
     let n = model.n();
     let mut suspension_k = model.stiffness.clone();
-    let mut suspension_c = model.damping.clone();
     for c in &model.corners {
         suspension_k[(c.wheel_dof, c.wheel_dof)] -= c.tyre_rate;
-        suspension_c[(c.wheel_dof, c.wheel_dof)] -= c.tyre_damping;
     }
     let road_at = |t: f64| model.corners.iter().map(|c| road.at(c, t)).collect::<Vec<_>>();
-    let mut forces = RideForces { model, suspension_k, suspension_c, road: road_at(0.0) };
+    let mut forces = RideForces { model, suspension_k, road: road_at(0.0) };
     let zero = DVector::zeros(n);
     let steps = (options.duration / dt).ceil() as usize;
     let dof = |name: &str| model.dofs.iter().position(|d| *d == name);
