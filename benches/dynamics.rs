@@ -1,0 +1,36 @@
+//! Speed of the ride-dynamics paths the optimiser and the TUI call: a full
+//! spectral evaluation and a full-car time simulation of 1 km at 60 km/h.
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use setupbench::dynamics::ModelKind;
+use setupbench::dynamics::scenario::{RoadRun, spectral_run, time_run};
+use setupbench::road::{ClassLevel, FrequencyBand, RoadClass, RoadPsd};
+use setupbench::setup::{EMBEDDED_DEFAULT, parse_setup};
+use std::hint::black_box;
+
+fn dynamics(c: &mut Criterion) {
+    let setup = parse_setup(EMBEDDED_DEFAULT, "bench").unwrap();
+    let run = RoadRun {
+        psd: RoadPsd::from_class(RoadClass::B, ClassLevel::GeometricMean, 2.0).unwrap(),
+        band: FrequencyBand::ISO,
+        speed: 60.0 / 3.6,
+        length: 1000.0,
+        dx: 0.05,
+        seed: 1,
+    };
+    c.bench_function("full_car_spectral_1200_frequencies", |b| {
+        b.iter(|| spectral_run(black_box(&setup), ModelKind::Full, true, &run).unwrap())
+    });
+    let mut group = c.benchmark_group("time_domain");
+    group.sample_size(10);
+    group.bench_function("full_car_1km_60kmh", |b| {
+        b.iter(|| time_run(black_box(&setup), ModelKind::Full, true, &run).unwrap())
+    });
+    group.bench_function("quarter_car_1km_60kmh", |b| {
+        b.iter(|| time_run(black_box(&setup), ModelKind::Quarter, true, &run).unwrap())
+    });
+    group.finish();
+}
+
+criterion_group!(benches, dynamics);
+criterion_main!(benches);

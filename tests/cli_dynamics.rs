@@ -1,0 +1,114 @@
+//! The scripting contract of `simulate`, `response` and `modes`.
+
+use assert_cmd::Command;
+use serde_json::Value;
+
+fn bin() -> Command {
+    Command::cargo_bin("setupbench").unwrap()
+}
+
+fn json(args: &[&str]) -> Value {
+    let out = bin().args(args).assert().success().get_output().stdout.clone();
+    serde_json::from_slice(&out).unwrap()
+}
+
+#[test]
+fn simulate_json_has_the_contract_keys_for_every_model() {
+    for (model, corners) in
+        [("full", vec!["fl", "fr", "rl", "rr"]), ("half", vec!["front", "rear"]), ("quarter", vec!["front"])]
+    {
+        let j = json(&[
+            "simulate",
+            "setups/fsae_2022.toml",
+            "--road-class",
+            "B",
+            "--length",
+            "200m",
+            "--model",
+            model,
+            "--format",
+            "json",
+        ]);
+        for key in ["body_accel_rms", "body_accel_weighted_rms", "pitch_accel_rms", "roll_accel_rms"] {
+            assert!(j[key].is_number(), "{model}: {key}");
+        }
+        for c in corners {
+            for key in ["travel_rms", "travel_max", "tyre_load_rms_ratio", "lift_off_fraction"] {
+                assert!(j[c][key].is_number(), "{model}: {c}.{key}");
+            }
+        }
+        assert_eq!(j["quarter_car"].is_object(), model == "quarter");
+    }
+}
+
+/// The quarter car's parameters are those of the ride report: spring rate
+/// = front heave wheel rate, damping = front heave wheel damping.
+#[test]
+fn quarter_car_parameters_match_the_ride_report() {
+    let q = json(&["simulate", "setups/fsae_2022.toml", "--model", "quarter", "--length", "200m", "--format", "json"]);
+    let r = json(&["ride", "setups/fsae_2022.toml", "--format", "json"]);
+    let qc = &q["quarter_car"];
+    let close = |a: &Value, b: &Value| (a.as_f64().unwrap() - b.as_f64().unwrap()).abs() < 1e-9 * b.as_f64().unwrap();
+    assert!(close(&qc["spring_rate"], &r["front"]["wheel_rate_heave"]));
+    assert!(close(&qc["damping"], &r["front"]["wheel_damping_heave"]));
+    assert!(close(&qc["tyre_rate"], &r["front"]["tyre_rate"]));
+    assert!((qc["sprung_mass"].as_f64().unwrap() - r["front"]["sprung_mass"].as_f64().unwrap() / 2.0).abs() < 1e-9);
+}
+
+/// Time domain and spectral estimates agree on a linear run (smooth road,
+/// tyres in contact): 2 km is two minutes of driving, and the generated
+/// road's exact line amplitudes leave only the start-up window and the
+/// interpolation between samples to differ: 5 % bounds them.
+#[test]
+fn response_spectral_estimates_agree_with_simulate() {
+    let args = ["setups/fsae_2022.toml", "--road-class", "A", "--speed", "60km/h"];
+    let t = json(&[&["simulate"][..], &args[..], &["--length", "2km", "--format", "json"][..]].concat());
+    let s = json(&[&["response"][..], &args[..], &["--format", "json"][..]].concat());
+    let rel = |k: &str| (t[k].as_f64().unwrap() - s[k].as_f64().unwrap()).abs() / s[k].as_f64().unwrap();
+    assert!(rel("body_accel_rms") < 0.05, "{}", rel("body_accel_rms"));
+    assert!(s["frf"]["frequency"].as_array().unwrap().len() == 200);
+    assert!(s["frf"]["body_accel"].as_array().unwrap().iter().all(Value::is_number));
+}
+
+#[test]
+fn thesis_scenario_runs() {
+    let j = json(&[
+        "simulate",
+        "setups/fsae_2022.toml",
+        "--scenario",
+        "setups/scenarios/thesis_chapter3.toml",
+        "--format",
+        "json",
+    ]);
+    let runs = j["runs"].as_array().unwrap();
+    assert_eq!(runs.len(), 3);
+    assert!(runs.iter().all(|r| r["body_accel_rms"].as_f64().unwrap() > 0.0));
+}
+
+#[test]
+fn modes_json_lists_named_modes() {
+    let j = json(&["modes", "setups/fsae_2022.toml", "--format", "json"]);
+    let names: Vec<&str> = j["modes"].as_array().unwrap().iter().map(|m| m["name"].as_str().unwrap()).collect();
+    for n in ["heave", "pitch", "roll"] {
+        assert!(names.contains(&n), "{names:?}");
+    }
+    assert!(j["modes"][0]["frequency"].is_number() && j["modes"][0]["damping_ratio"].is_number());
+    assert!(j["modes"][0]["shape"]["heave"].is_number());
+}
+
+#[test]
+fn bad_dynamics_input_exits_2() {
+    for args in [
+        vec!["simulate", "setups/fsae_2022.toml", "--speed", "-3m/s"],
+        vec!["simulate", "setups/fsae_2022.toml", "--speed", "60 kg"],
+        vec!["simulate", "setups/fsae_2022.toml", "--length", "10m"],
+        vec!["simulate", "setups/fsae_2022.toml", "--road-class", "Q"],
+        vec!["simulate", "setups/fsae_2022.toml", "--gd0", "-1"],
+        vec!["response", "setups/fsae_2022.toml", "--frequencies", "5:1"],
+        vec!["simulate", "setups/fsae_2022.toml", "--scenario", "no/such.toml"],
+    ] {
+        let out = bin().args(&args).assert().code(2).get_output().clone();
+        let stderr = String::from_utf8(out.stderr).unwrap();
+        assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
+    }
+}
