@@ -1,7 +1,7 @@
 //! `setupbench damper FILE [--zeta 0.5:1.0:0.1] [--vmax 0.3m/s] [--knee
 //! 0.05m/s]`: designed damper curves for every damper of a setup and the
 //! effective damping ratios per mode; `--fit DYNO.csv [--damper NAME]`:
-//! clicks closest to the design curve. See `docs/cli-damper.md`.
+//! clicks closest to the design curve. See `docs/cli.md`.
 
 use std::io::Write;
 use std::path::PathBuf;

@@ -1,6 +1,6 @@
 //! `setupbench road`: generate an ISO 8608 road profile, or analyse one
 //! from CSV. Flags, JSON keys and CSV columns are documented in
-//! `docs/cli-road.md`.
+//! `docs/cli.md`.
 
 use std::io::Write;
 use std::path::PathBuf;

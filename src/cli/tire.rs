@@ -1,5 +1,5 @@
 //! `setupbench tire`: summarise a `.tir` file, sweep its Magic Formula, or
-//! evaluate the points of a CSV file (see `docs/cli-tire.md`).
+//! evaluate the points of a CSV file (see `docs/cli.md`).
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
