@@ -4,15 +4,13 @@
 use std::io::Write;
 use std::path::PathBuf;
 
-use nalgebra::Complex;
 use serde_json::{Value, json};
 
 use super::CliError;
 use super::format::{OutputFormat, write_csv, write_json};
 use super::simulate::metrics_table;
 use super::vehicle_args::{AxleArg, ModelArg, RoadChoice, metrics_json, speed};
-use crate::dynamics::frf::{Output, displacement_response, output_response};
-use crate::dynamics::model::RideModel;
+use crate::dynamics::frf::road_gain_curves;
 use crate::dynamics::scenario::{RoadRun, spectral_run};
 use crate::dynamics::spectral::log_grid;
 use crate::road::FrequencyBand;
@@ -45,44 +43,6 @@ pub struct ResponseArgs {
     pub format: OutputFormat,
 }
 
-/// One FRF curve: the gain from a single-profile road (both tracks equal,
-/// rear delayed by wheelbase / speed) to an output.
-pub struct FrfCurve {
-    pub name: String,
-    pub magnitude: Vec<f64>,
-}
-
-/// Road-to-output gains of `model` at `speed` [m/s] over `freqs` [Hz].
-pub fn frf_curves(model: &RideModel, speed: f64, freqs: &[f64]) -> Vec<FrfCurve> {
-    let mut outputs = vec![("body_accel".to_string(), Output::BodyAcceleration)];
-    if Output::PitchAcceleration.exists_in(model) {
-        outputs.push(("pitch_accel".to_string(), Output::PitchAcceleration));
-    }
-    for (i, c) in model.corners.iter().enumerate() {
-        outputs.push((format!("travel_{}", c.name), Output::Travel(i)));
-        outputs.push((format!("tyre_load_{}", c.name), Output::TyreLoad(i)));
-    }
-    let mut curves: Vec<FrfCurve> =
-        outputs.iter().map(|(n, _)| FrfCurve { name: n.clone(), magnitude: Vec::new() }).collect();
-    for &f in freqs {
-        let x = displacement_response(model, f);
-        for (curve, (_, o)) in curves.iter_mut().zip(&outputs) {
-            let gain = x.as_ref().map_or(f64::INFINITY, |x| {
-                let row = output_response(model, *o, f, x);
-                let w = 2.0 * std::f64::consts::PI * f;
-                let total: Complex<f64> = row
-                    .iter()
-                    .zip(&model.corners)
-                    .map(|(h, c)| h * Complex::from_polar(1.0, -w * c.behind_front_axle / speed))
-                    .sum();
-                total.norm()
-            });
-            curve.magnitude.push(gain);
-        }
-    }
-    curves
-}
-
 /// Run `setupbench response`.
 pub fn run(args: &ResponseArgs, out: &mut dyn Write) -> Result<(), CliError> {
     let setup = load_setup(&args.file)?;
@@ -98,7 +58,7 @@ pub fn run(args: &ResponseArgs, out: &mut dyn Write) -> Result<(), CliError> {
     let run = RoadRun { psd: args.road.psd()?, band: FrequencyBand::ISO, speed: v, length: 0.0, dx: 0.05, seed: 0 };
     let (model, metrics) = spectral_run(&setup, args.model.into(), args.axle == AxleArg::Front, &run)?;
     let freqs = log_grid(lo, hi, args.points.max(2));
-    let curves = frf_curves(&model, v, &freqs);
+    let curves = road_gain_curves(&model, v, &freqs);
     match args.format {
         OutputFormat::Json => {
             let mut frf = serde_json::Map::new();

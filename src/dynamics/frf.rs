@@ -90,6 +90,44 @@ pub fn output_response(
     }
 }
 
+/// One FRF curve: the gain from a single-profile road (both tracks equal,
+/// rear delayed by wheelbase / speed) to an output.
+pub struct FrfCurve {
+    pub name: String,
+    pub magnitude: Vec<f64>,
+}
+
+/// Road-to-output gains of `model` at `speed` [m/s] over `freqs` [Hz].
+pub fn road_gain_curves(model: &RideModel, speed: f64, freqs: &[f64]) -> Vec<FrfCurve> {
+    let mut outputs = vec![("body_accel".to_string(), Output::BodyAcceleration)];
+    if Output::PitchAcceleration.exists_in(model) {
+        outputs.push(("pitch_accel".to_string(), Output::PitchAcceleration));
+    }
+    for (i, c) in model.corners.iter().enumerate() {
+        outputs.push((format!("travel_{}", c.name), Output::Travel(i)));
+        outputs.push((format!("tyre_load_{}", c.name), Output::TyreLoad(i)));
+    }
+    let mut curves: Vec<FrfCurve> =
+        outputs.iter().map(|(n, _)| FrfCurve { name: n.clone(), magnitude: Vec::new() }).collect();
+    for &f in freqs {
+        let x = displacement_response(model, f);
+        for (curve, (_, o)) in curves.iter_mut().zip(&outputs) {
+            let gain = x.as_ref().map_or(f64::INFINITY, |x| {
+                let row = output_response(model, *o, f, x);
+                let w = 2.0 * std::f64::consts::PI * f;
+                let total: Complex<f64> = row
+                    .iter()
+                    .zip(&model.corners)
+                    .map(|(h, c)| h * Complex::from_polar(1.0, -w * c.behind_front_axle / speed))
+                    .sum();
+                total.norm()
+            });
+            curve.magnitude.push(gain);
+        }
+    }
+    curves
+}
+
 /// The thesis's transmissibility ratio X_R(eta, zeta) of a base-excited
 /// single-DOF oscillator (eq. 3.13): output over input displacement
 /// amplitude, eta = Omega / omega_0.

@@ -78,6 +78,9 @@ pub struct Model {
     pub question: Option<Question>,
     pub show_help: bool,
     pub worker: Worker,
+    /// Counts baseline marks and clears, so tabs that compare against the
+    /// baseline recompute when it changes.
+    pub baseline_generation: u64,
 }
 
 impl Model {
@@ -98,6 +101,7 @@ impl Model {
             question: None,
             show_help: false,
             worker: Worker::new(),
+            baseline_generation: 0,
         };
         model.recompute();
         model
@@ -312,10 +316,10 @@ pub fn handle_key(app: &mut App, key: Key) {
 
 /// Apply one action to the app.
 pub fn update(app: &mut App, action: Action) {
-    let revision = app.model.revision;
+    let (revision, generation) = (app.model.revision, app.model.baseline_generation);
     apply(app, action);
     app.model.worker.poll();
-    if app.model.revision != revision {
+    if app.model.revision != revision || app.model.baseline_generation != generation {
         for tab in &mut app.tabs {
             tab.setup_changed(&mut app.model);
         }
@@ -349,10 +353,12 @@ fn apply(app: &mut App, action: Action) {
         Action::Redo => model.redo(),
         Action::MarkBaseline => {
             model.baseline = Some(Baseline { setup: model.setup().clone(), ride: model.ride.clone().ok() });
+            model.baseline_generation += 1;
             model.info("baseline marked: values show their delta to it");
         }
         Action::ClearBaseline => {
             model.baseline = None;
+            model.baseline_generation += 1;
             model.info("baseline cleared");
         }
         Action::Save => match model.path.clone() {

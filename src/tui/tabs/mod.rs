@@ -8,7 +8,10 @@
 //! `model.worker.result::<T>(self.title())`; the tab bar shows the
 //! "computing" mark while a job of the tab is pending.
 
+pub mod response;
 pub mod ride;
+pub mod ride_sim;
+pub mod run_params;
 pub mod setup;
 
 use ratatui::Frame;
@@ -39,5 +42,10 @@ pub trait Tab {
 
 /// Every tab, in tab-bar order.
 pub fn registry() -> Vec<Box<dyn Tab>> {
-    vec![Box::new(setup::SetupTab::default()), Box::new(ride::RideTab)]
+    vec![
+        Box::new(setup::SetupTab::default()),
+        Box::new(ride::RideTab),
+        Box::new(response::ResponseTab::default()),
+        Box::new(ride_sim::RideSimTab::default()),
+    ]
 }

@@ -1,0 +1,220 @@
+//! The Response tab: the ride model's frequency response to a single-profile
+//! road at the chosen speed (body acceleration and front tyre load gains on
+//! log axes, against the baseline when one is marked), its modes, and the
+//! spectral RMS estimates on the chosen ISO road. Computed on the worker.
+
+use ratatui::Frame;
+use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::style::{Color, Style};
+use ratatui::symbols::Marker;
+use ratatui::text::Span;
+use ratatui::widgets::{Axis, Block, Borders, Cell, Chart, Dataset, GraphType, Paragraph, Row, Table};
+
+use super::Tab;
+use super::run_params::{ParamSet, RunParams};
+use crate::dynamics::ModelKind;
+use crate::dynamics::frf::road_gain_curves;
+use crate::dynamics::metrics::RideMetrics;
+use crate::dynamics::modal::{Mode, modes};
+use crate::dynamics::scenario::{RoadRun, spectral_run};
+use crate::dynamics::spectral::log_grid;
+use crate::setup::Setup;
+use crate::tui::action::Action;
+use crate::tui::app::Model;
+use crate::tui::worker::JobKey;
+
+const TITLE: &str = "Response";
+
+/// What one setup gives.
+#[derive(Debug, Clone)]
+pub struct ResponseResult {
+    /// Frequencies of the curves [Hz].
+    pub frequency: Vec<f64>,
+    /// Body acceleration per road elevation [m/s^2 per m].
+    pub body_gain: Vec<f64>,
+    /// Front-left (or front) tyre load per road elevation [N/m].
+    pub tyre_gain: Vec<f64>,
+    pub modes: Vec<Mode>,
+    pub metrics: RideMetrics,
+}
+
+/// The job's output: the setup's result and the baseline's, each or an error.
+pub type ResponsePair = (Result<ResponseResult, String>, Option<Result<ResponseResult, String>>);
+
+/// Compute the response of `setup` for `kind` on `run`.
+pub fn compute(setup: &Setup, kind: ModelKind, run: &RoadRun) -> Result<ResponseResult, String> {
+    let (model, metrics) = spectral_run(setup, kind, true, run).map_err(|e| e.to_string())?;
+    let frequency = log_grid(0.5, 30.0, 160);
+    let curves = road_gain_curves(&model, run.speed, &frequency);
+    let find = |prefix: &str| {
+        curves.iter().find(|c| c.name.starts_with(prefix)).map(|c| c.magnitude.clone()).unwrap_or_default()
+    };
+    Ok(ResponseResult {
+        body_gain: find("body_accel"),
+        tyre_gain: find("tyre_load_"),
+        frequency,
+        modes: modes(&model),
+        metrics,
+    })
+}
+
+/// The Response tab.
+#[derive(Debug)]
+pub struct ResponseTab {
+    params: RunParams,
+}
+
+impl Default for ResponseTab {
+    fn default() -> Self {
+        ResponseTab { params: RunParams::new(ParamSet::Spectral) }
+    }
+}
+
+impl ResponseTab {
+    fn submit(&self, model: &mut Model) {
+        let setup = model.setup().clone();
+        let baseline = model.baseline.as_ref().map(|b| b.setup.clone());
+        let (kind, run) = (self.params.model, self.params.road_run());
+        let key = JobKey { tab: TITLE, revision: model.revision };
+        model.worker.submit(
+            key,
+            Box::new(move || {
+                let pair: ResponsePair = (compute(&setup, kind, &run), baseline.map(|b| compute(&b, kind, &run)));
+                Box::new(pair)
+            }),
+        );
+    }
+}
+
+fn log_points(x: &[f64], y: &[f64]) -> Vec<(f64, f64)> {
+    x.iter().zip(y).filter(|(_, v)| **v > 0.0 && v.is_finite()).map(|(f, v)| (f.log10(), v.log10())).collect()
+}
+
+/// One plotted curve: points (log10 f, log10 gain), colour, legend name.
+type Curve<'a> = (Vec<(f64, f64)>, Color, &'a str);
+
+fn chart<'a>(title: &'a str, unit: &'a str, data: &'a [Curve<'a>]) -> Chart<'a> {
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for (points, _, _) in data {
+        for (_, y) in points {
+            lo = lo.min(*y);
+            hi = hi.max(*y);
+        }
+    }
+    if !lo.is_finite() {
+        (lo, hi) = (0.0, 1.0);
+    }
+    let (lo, hi) = (lo.floor(), hi.ceil().max(lo.floor() + 1.0));
+    let datasets = data
+        .iter()
+        .map(|(points, color, name)| {
+            Dataset::default()
+                .name(*name)
+                .marker(Marker::Braille)
+                .graph_type(GraphType::Line)
+                .style(Style::new().fg(*color))
+                .data(points)
+        })
+        .collect();
+    let ticks = |a: f64, b: f64| {
+        let mut v: Vec<Span> = Vec::new();
+        let mut e = a;
+        while e <= b + 1e-9 {
+            v.push(Span::raw(format!("1e{e:.0}")));
+            e += 1.0;
+        }
+        v
+    };
+    Chart::new(datasets)
+        .block(Block::new().borders(Borders::ALL).title(format!(" {title} [{unit}] vs frequency [Hz] ")))
+        .x_axis(Axis::default().bounds([0.5f64.log10(), 30f64.log10()]).labels(vec![
+            Span::raw("0.5"),
+            Span::raw("3"),
+            Span::raw("30"),
+        ]))
+        .y_axis(Axis::default().bounds([lo, hi]).labels(ticks(lo, hi)))
+}
+
+fn metrics_rows<'a>(now: &RideMetrics, base: Option<&RideMetrics>) -> Vec<Row<'a>> {
+    let mut rows = Vec::new();
+    let mut push = |name: String, v: f64, b: Option<f64>, digits: usize| {
+        let delta = b.map_or(String::new(), |b| format!("{:+.*}", digits, v - b));
+        rows.push(Row::new(vec![
+            Cell::from(name),
+            Cell::from(format!("{v:.digits$}")),
+            Cell::from(delta).style(Style::new().fg(Color::Yellow)),
+        ]));
+    };
+    push("body accel RMS [m/s^2]".into(), now.body_accel_rms, base.map(|b| b.body_accel_rms), 3);
+    push("body accel Wk RMS [m/s^2]".into(), now.body_accel_weighted_rms, base.map(|b| b.body_accel_weighted_rms), 3);
+    push("pitch accel RMS [rad/s^2]".into(), now.pitch_accel_rms, base.map(|b| b.pitch_accel_rms), 3);
+    push("roll accel RMS [rad/s^2]".into(), now.roll_accel_rms, base.map(|b| b.roll_accel_rms), 3);
+    for (i, c) in now.corners.iter().enumerate() {
+        let bc = base.and_then(|b| b.corners.get(i));
+        push(format!("{} travel RMS [mm]", c.name), c.travel_rms * 1e3, bc.map(|b| b.travel_rms * 1e3), 2);
+        push(format!("{} tyre load RMS / static", c.name), c.tyre_load_rms_ratio, bc.map(|b| b.tyre_load_rms_ratio), 3);
+    }
+    rows
+}
+
+impl Tab for ResponseTab {
+    fn title(&self) -> &'static str {
+        TITLE
+    }
+
+    fn update(&mut self, model: &mut Model, action: &Action) {
+        if self.params.update(action) {
+            self.submit(model);
+        }
+    }
+
+    fn setup_changed(&mut self, model: &mut Model) {
+        self.submit(model);
+    }
+
+    fn render(&self, model: &Model, frame: &mut Frame, area: Rect) {
+        let [left, right] = Layout::horizontal([Constraint::Percentage(58), Constraint::Percentage(42)]).areas(area);
+        let Some((_, (now, base))) = model.worker.result::<ResponsePair>(TITLE) else {
+            frame.render_widget(Paragraph::new("computing the response..."), area);
+            return;
+        };
+        let now = match now {
+            Ok(r) => r,
+            Err(e) => {
+                frame.render_widget(Paragraph::new(format!("The response cannot be computed: {e}")), area);
+                return;
+            }
+        };
+        let base = base.as_ref().and_then(|b| b.as_ref().ok());
+        let [top, bottom] = Layout::vertical([Constraint::Percentage(50), Constraint::Percentage(50)]).areas(left);
+        let mut body = vec![(log_points(&now.frequency, &now.body_gain), Color::Cyan, "setup")];
+        let mut tyre = vec![(log_points(&now.frequency, &now.tyre_gain), Color::Cyan, "setup")];
+        if let Some(b) = base {
+            body.push((log_points(&b.frequency, &b.body_gain), Color::DarkGray, "baseline"));
+            tyre.push((log_points(&b.frequency, &b.tyre_gain), Color::DarkGray, "baseline"));
+        }
+        frame.render_widget(chart("body acceleration / road", "1/s^2", &body), top);
+        frame.render_widget(chart("front tyre load / road", "N/m", &tyre), bottom);
+
+        let [params, modes_area, metrics_area] =
+            Layout::vertical([Constraint::Length(5), Constraint::Length(10), Constraint::Min(5)]).areas(right);
+        self.params.render(frame, params);
+        let mode_rows: Vec<Row> = now
+            .modes
+            .iter()
+            .map(|m| Row::new(vec![m.name.clone(), format!("{:.2}", m.frequency), format!("{:.3}", m.damping_ratio)]))
+            .collect();
+        let widths = [Constraint::Length(18), Constraint::Length(9), Constraint::Length(8)];
+        let modes_table = Table::new(mode_rows, widths)
+            .header(Row::new(vec!["mode", "f [Hz]", "zeta"]).style(Style::new().fg(Color::Cyan)))
+            .block(Block::new().borders(Borders::ALL).title(" modes "));
+        frame.render_widget(modes_table, modes_area);
+        let widths = [Constraint::Length(28), Constraint::Length(9), Constraint::Length(9)];
+        let title =
+            format!(" spectral RMS, class {} at {:.0} km/h ", self.params.class.letter(), self.params.speed_kmh);
+        let table = Table::new(metrics_rows(&now.metrics, base.map(|b| &b.metrics)), widths)
+            .header(Row::new(vec!["", "value", "Δ base"]).style(Style::new().fg(Color::Cyan)))
+            .block(Block::new().borders(Borders::ALL).title(title));
+        frame.render_widget(table, metrics_area);
+    }
+}

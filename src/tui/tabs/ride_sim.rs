@@ -1,0 +1,211 @@
+//! The Ride sim tab: a time-domain run of the chosen model on a generated
+//! ISO 8608 road at a speed (Newmark with tyre lift-off, bump stops and the
+//! setup's damper curves); traces of body acceleration, front suspension
+//! travel and front tyre load, and the metrics table against the baseline
+//! (same road and seed). Computed on the worker.
+
+use ratatui::Frame;
+use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::style::{Color, Style};
+use ratatui::symbols::Marker;
+use ratatui::text::Span;
+use ratatui::widgets::{Axis, Block, Borders, Cell, Chart, Dataset, GraphType, Paragraph, Row, Table};
+
+use super::Tab;
+use super::run_params::{ParamSet, RunParams};
+use crate::dynamics::ModelKind;
+use crate::dynamics::metrics::RideMetrics;
+use crate::dynamics::scenario::{RoadRun, time_run};
+use crate::setup::Setup;
+use crate::tui::action::Action;
+use crate::tui::app::Model;
+use crate::tui::worker::JobKey;
+
+const TITLE: &str = "Ride sim";
+/// Points kept per trace for drawing (a 500 m run has ~10^4 steps).
+const TRACE_POINTS: usize = 600;
+
+/// Traces and metrics of one run.
+#[derive(Debug, Clone)]
+pub struct SimResult {
+    /// (time [s], body acceleration [m/s^2]).
+    pub body_accel: Vec<(f64, f64)>,
+    /// (time [s], front suspension travel [mm]).
+    pub travel: Vec<(f64, f64)>,
+    /// (time [s], front dynamic tyre load [N]).
+    pub tyre_load: Vec<(f64, f64)>,
+    pub metrics: RideMetrics,
+    /// Newton steps that did not converge.
+    pub unconverged_steps: usize,
+}
+
+/// The job's output: the setup's run and the baseline's.
+pub type SimPair = (Result<SimResult, String>, Option<Result<SimResult, String>>);
+
+fn thin(time: &[f64], values: &[f64], scale: f64) -> Vec<(f64, f64)> {
+    let stride = (time.len() / TRACE_POINTS).max(1);
+    time.iter().zip(values).step_by(stride).map(|(t, v)| (*t, v * scale)).collect()
+}
+
+/// Run `setup` for `kind` on `run`.
+pub fn compute(setup: &Setup, kind: ModelKind, run: &RoadRun) -> Result<SimResult, String> {
+    let (_, h, metrics) = time_run(setup, kind, true, run).map_err(|e| e.to_string())?;
+    Ok(SimResult {
+        body_accel: thin(&h.time, &h.body_accel, 1.0),
+        travel: thin(&h.time, &h.travel[0], 1e3),
+        tyre_load: thin(&h.time, &h.tyre_load[0], 1.0),
+        metrics,
+        unconverged_steps: h.unconverged_steps,
+    })
+}
+
+/// The Ride sim tab.
+#[derive(Debug)]
+pub struct RideSimTab {
+    params: RunParams,
+}
+
+impl Default for RideSimTab {
+    fn default() -> Self {
+        RideSimTab { params: RunParams::new(ParamSet::TimeDomain) }
+    }
+}
+
+impl RideSimTab {
+    fn submit(&self, model: &mut Model) {
+        let setup = model.setup().clone();
+        let baseline = model.baseline.as_ref().map(|b| b.setup.clone());
+        let (kind, run) = (self.params.model, self.params.road_run());
+        model.worker.submit(
+            JobKey { tab: TITLE, revision: model.revision },
+            Box::new(move || {
+                let pair: SimPair = (compute(&setup, kind, &run), baseline.map(|b| compute(&b, kind, &run)));
+                Box::new(pair)
+            }),
+        );
+    }
+}
+
+fn trace<'a>(title: String, now: &'a [(f64, f64)], base: Option<&'a [(f64, f64)]>) -> Chart<'a> {
+    let all = now.iter().chain(base.unwrap_or(&[]));
+    let (lo, hi) = all.fold((0.0f64, 0.0f64), |(lo, hi), (_, y)| (lo.min(*y), hi.max(*y)));
+    let span = (hi - lo).max(1e-9);
+    let t_end = now.last().map_or(1.0, |p| p.0);
+    let mut datasets = Vec::new();
+    if let Some(b) = base {
+        datasets.push(
+            Dataset::default()
+                .name("baseline")
+                .marker(Marker::Braille)
+                .graph_type(GraphType::Line)
+                .style(Style::new().fg(Color::DarkGray))
+                .data(b),
+        );
+    }
+    datasets.push(
+        Dataset::default()
+            .name("setup")
+            .marker(Marker::Braille)
+            .graph_type(GraphType::Line)
+            .style(Style::new().fg(Color::Cyan))
+            .data(now),
+    );
+    Chart::new(datasets)
+        .block(Block::new().borders(Borders::ALL).title(title))
+        .x_axis(Axis::default().bounds([0.0, t_end]).labels(vec![Span::raw("0 s"), Span::raw(format!("{t_end:.1} s"))]))
+        .y_axis(
+            Axis::default()
+                .bounds([lo - 0.05 * span, hi + 0.05 * span])
+                .labels(vec![Span::raw(format!("{lo:.2}")), Span::raw(format!("{hi:.2}"))]),
+        )
+}
+
+fn metric_rows<'a>(now: &RideMetrics, base: Option<&RideMetrics>) -> Vec<Row<'a>> {
+    let mut rows = Vec::new();
+    let mut push = |name: String, v: f64, b: Option<f64>| {
+        let delta = b.map_or(String::new(), |b| format!("{:+.3}", v - b));
+        rows.push(Row::new(vec![
+            Cell::from(name),
+            Cell::from(format!("{v:.3}")),
+            Cell::from(delta).style(Style::new().fg(Color::Yellow)),
+        ]));
+    };
+    push("body accel RMS [m/s^2]".into(), now.body_accel_rms, base.map(|b| b.body_accel_rms));
+    push(
+        "body accel peak [m/s^2]".into(),
+        now.body_accel_peak.unwrap_or(f64::NAN),
+        base.and_then(|b| b.body_accel_peak),
+    );
+    push("body accel Wk RMS [m/s^2]".into(), now.body_accel_weighted_rms, base.map(|b| b.body_accel_weighted_rms));
+    push("pitch accel RMS [rad/s^2]".into(), now.pitch_accel_rms, base.map(|b| b.pitch_accel_rms));
+    push("roll accel RMS [rad/s^2]".into(), now.roll_accel_rms, base.map(|b| b.roll_accel_rms));
+    for (i, c) in now.corners.iter().enumerate() {
+        let bc = base.and_then(|b| b.corners.get(i));
+        push(format!("{} travel RMS [mm]", c.name), c.travel_rms * 1e3, bc.map(|b| b.travel_rms * 1e3));
+        push(
+            format!("{} travel max [mm]", c.name),
+            c.travel_max.unwrap_or(f64::NAN) * 1e3,
+            bc.and_then(|b| b.travel_max.map(|t| t * 1e3)),
+        );
+        push(format!("{} tyre load RMS / static", c.name), c.tyre_load_rms_ratio, bc.map(|b| b.tyre_load_rms_ratio));
+        push(
+            format!("{} below 10 % load [%]", c.name),
+            c.lift_off_fraction * 100.0,
+            bc.map(|b| b.lift_off_fraction * 100.0),
+        );
+    }
+    rows
+}
+
+impl Tab for RideSimTab {
+    fn title(&self) -> &'static str {
+        TITLE
+    }
+
+    fn update(&mut self, model: &mut Model, action: &Action) {
+        if self.params.update(action) {
+            self.submit(model);
+        }
+    }
+
+    fn setup_changed(&mut self, model: &mut Model) {
+        self.submit(model);
+    }
+
+    fn render(&self, model: &Model, frame: &mut Frame, area: Rect) {
+        let [left, right] = Layout::horizontal([Constraint::Percentage(58), Constraint::Percentage(42)]).areas(area);
+        let Some((_, (now, base))) = model.worker.result::<SimPair>(TITLE) else {
+            frame.render_widget(Paragraph::new("simulating..."), area);
+            return;
+        };
+        let now = match now {
+            Ok(r) => r,
+            Err(e) => {
+                frame.render_widget(Paragraph::new(format!("The simulation cannot run: {e}")), area);
+                return;
+            }
+        };
+        let base = base.as_ref().and_then(|b| b.as_ref().ok());
+        let [a, b, c] = Layout::vertical([Constraint::Ratio(1, 3); 3]).areas(left);
+        frame.render_widget(
+            trace(" body acceleration [m/s^2] ".into(), &now.body_accel, base.map(|b| b.body_accel.as_slice())),
+            a,
+        );
+        frame.render_widget(trace(" front travel [mm] ".into(), &now.travel, base.map(|b| b.travel.as_slice())), b);
+        frame.render_widget(
+            trace(" front dynamic tyre load [N] ".into(), &now.tyre_load, base.map(|b| b.tyre_load.as_slice())),
+            c,
+        );
+        let [params, table_area] = Layout::vertical([Constraint::Length(7), Constraint::Min(5)]).areas(right);
+        self.params.render(frame, params);
+        let widths = [Constraint::Length(28), Constraint::Length(9), Constraint::Length(9)];
+        let mut title = format!(" metrics, class {} at {:.0} km/h ", self.params.class.letter(), self.params.speed_kmh);
+        if now.unconverged_steps > 0 {
+            title.push_str(&format!("({} unconverged steps) ", now.unconverged_steps));
+        }
+        let table = Table::new(metric_rows(&now.metrics, base.map(|b| &b.metrics)), widths)
+            .header(Row::new(vec!["", "value", "Δ base"]).style(Style::new().fg(Color::Cyan)))
+            .block(Block::new().borders(Borders::ALL).title(title));
+        frame.render_widget(table, table_area);
+    }
+}
