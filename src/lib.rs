@@ -8,6 +8,7 @@
 pub mod atomic_write;
 pub mod cli;
 pub mod dynamics;
+pub mod handling;
 pub mod ride;
 pub mod road;
 pub mod setup;

@@ -6,6 +6,7 @@
 
 pub mod document;
 pub mod error;
+pub mod handling;
 pub mod load;
 pub mod model;
 pub mod source;

@@ -11,6 +11,7 @@
 
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
+pub use super::handling::{Aero, Alignment, AntiGeometry, Steering};
 use crate::units::{Damping, Dim, Fraction, Inertia, Length, Mass, Quantity, Ratio, Stiffness, dim};
 
 /// A whole setup: the car as data.
@@ -28,6 +29,15 @@ pub struct Setup {
     /// Design bands the derived values are checked and coloured against.
     #[serde(default)]
     pub targets: Targets,
+    /// Steering ratio and Ackermann (handling); absent means ratio 1, parallel steer.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub steering: Option<Steering>,
+    /// Aerodynamic downforce (handling); absent means none.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub aero: Option<Aero>,
+    /// Side-view anti-dive/anti-squat geometry (handling); absent means none.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub anti_geometry: Option<AntiGeometry>,
 }
 
 /// Which car this is.
@@ -141,6 +151,13 @@ pub struct Axle {
     /// Bump stop, if fitted.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub bump_stop: Option<BumpStop>,
+    /// Tyre property file (`.tir`) of the axle's tyres, relative to the
+    /// setup file's folder (handling). `tyre_rate` stays the ride's rate.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tyre_file: Option<String>,
+    /// Static camber, camber gains and toe (handling); absent means zero.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub alignment: Option<Alignment>,
 }
 
 /// The spring and damper layout of an axle.

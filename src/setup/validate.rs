@@ -1,6 +1,7 @@
 //! Physical checks a setup must pass beyond its units and keys: positive
 //! masses and rates, unsprung less than total, distributions within 0..1,
-//! bands with min < max, roll centres below the sprung CG.
+//! bands with min < max, roll centres below the sprung CG; ranges of the
+//! optional handling sections (alignment, steering, aero, anti-geometry).
 
 use super::model::{Axle, Band, Setup, Suspension};
 use crate::units::{Dim, format_display};
@@ -41,6 +42,12 @@ impl Checker {
     fn fraction<D: Dim>(&mut self, field: &str, q: crate::units::Quantity<D>) {
         if q.si() <= 0.0 || q.si() >= 1.0 {
             self.fail(field, q.to_string(), "must lie strictly between 0 % and 100 %");
+        }
+    }
+
+    fn within<D: Dim>(&mut self, field: &str, q: crate::units::Quantity<D>, min: f64, max: f64, allowed: &str) {
+        if !(q.si() >= min && q.si() <= max) {
+            self.fail(field, q.to_string(), format!("must lie between {allowed}"));
         }
     }
 
@@ -127,7 +134,47 @@ pub fn validate(setup: &Setup) -> Vec<Violation> {
     c.band("targets.damping_ratio", &t.damping_ratio);
     c.band("targets.roll_gradient", &t.roll_gradient);
     c.band("targets.lltd_front", &t.lltd_front);
+    check_handling(&mut c, setup);
     c.found
+}
+
+/// Checks of the optional handling sections: alignment, steering, aero,
+/// anti-geometry and tyre file names.
+fn check_handling(c: &mut Checker, setup: &Setup) {
+    let deg = std::f64::consts::PI / 180.0;
+    for (name, axle) in [("front", &setup.front), ("rear", &setup.rear)] {
+        if let Some(file) = &axle.tyre_file
+            && !file.to_ascii_lowercase().ends_with(".tir")
+        {
+            c.fail(&format!("{name}.tyre_file"), format!("{file:?}"), "must name a .tir property file");
+        }
+        if let Some(a) = &axle.alignment {
+            let f = |key: &str| format!("{name}.alignment.{key}");
+            c.within(&f("static_camber"), a.static_camber, -10.0 * deg, 10.0 * deg, "-10 deg to +10 deg");
+            c.within(&f("camber_gain_roll"), a.camber_gain_roll, -3.0, 3.0, "-3 to +3 deg/deg");
+            c.within(&f("camber_gain_steer"), a.camber_gain_steer, -1.0, 1.0, "-1 to +1 deg/deg");
+            c.within(&f("toe"), a.toe, -5.0 * deg, 5.0 * deg, "-5 deg to +5 deg");
+        }
+    }
+    if let Some(s) = &setup.steering {
+        c.within("steering.ratio", s.ratio, 1.0, 40.0, "1 to 40 (steering-wheel angle per road-wheel angle)");
+        c.within("steering.ackermann", s.ackermann, -1.0, 2.0, "-100 % (anti) to 200 %");
+    }
+    if let Some(a) = &setup.aero {
+        c.within("aero.cla", a.cla, 0.0, 20.0, "0 to 20 m^2 (lift coefficient times area, downforce positive)");
+        c.within("aero.front_balance", a.front_balance, 0.0, 1.0, "0 % to 100 %");
+        if let Some(rho) = a.air_density {
+            c.within("aero.air_density", rho, 0.5, 1.6, "0.5 to 1.6 kg/m^3");
+        }
+    }
+    if let Some(g) = &setup.anti_geometry {
+        c.non_negative("anti_geometry.front_ic_height", g.front_ic_height);
+        c.positive("anti_geometry.front_ic_length", g.front_ic_length);
+        c.non_negative("anti_geometry.rear_ic_height", g.rear_ic_height);
+        c.positive("anti_geometry.rear_ic_length", g.rear_ic_length);
+        c.within("anti_geometry.brake_front_share", g.brake_front_share, 0.0, 1.0, "0 % to 100 %");
+        c.within("anti_geometry.drive_front_share", g.drive_front_share, 0.0, 1.0, "0 % to 100 %");
+    }
 }
 
 fn check_axle(c: &mut Checker, name: &str, axle: &Axle, cg_height: f64) {

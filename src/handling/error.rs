@@ -1,0 +1,26 @@
+//! Errors of building a handling model: bad tyre files and setups whose
+//! masses cannot be resolved. A steady state that does not converge is not
+//! an error: it is a status of its point.
+
+/// Why a handling model could not be built or a request made of it.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum HandlingError {
+    /// The axle's tyre file could not be read or is not a valid `.tir` file.
+    #[error("{field} = {path:?}: {reason}")]
+    TyreFile { field: String, path: String, reason: String },
+    /// A model that needs a tyre was asked for on an axle without one.
+    #[error("{field}: (missing): {reason}")]
+    MissingTyre { field: String, reason: String },
+    /// The unsprung mass cannot be resolved (the setup was not validated).
+    #[error("mass.unsprung: the unsprung mass cannot be resolved (validate the setup first)")]
+    UnresolvedMass,
+    /// An argument outside what the model accepts.
+    #[error("{name} = {value}: {allowed}")]
+    BadArgument { name: String, value: f64, allowed: String },
+}
+
+impl From<crate::ride::RideError> for HandlingError {
+    fn from(_: crate::ride::RideError) -> Self {
+        HandlingError::UnresolvedMass
+    }
+}

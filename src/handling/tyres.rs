@@ -1,0 +1,258 @@
+//! The tyres of a handling model: each axle's `.tir` Magic Formula (read
+//! from the setup's `tyre_file`) or a linear tyre for checks, evaluated per
+//! wheel in the vehicle's handling convention.
+//!
+//! Conventions. The handling slip angle of a wheel is
+//! alpha = delta_i - atan((V_y + r x_i) / (V_x - r y_i)) (`seed-errata.md`,
+//! eqs. 3.45-3.48): positive alpha gives a force towards +y (left) in the
+//! wheel's frame. The evaluator works in ISO-W (`src/tire/axes.rs`), where
+//! the slip angle is the angle of the wheel's velocity from its heading,
+//! alpha_ISO = -alpha, and Fy, Mz are along the wheel's y (left) and z (up)
+//! axes, the vehicle's own directions. Camber (negative top-in, both sides)
+//! becomes the ISO-W inclination gamma = -camber on a left wheel and
+//! +camber on a right wheel (a rotation about the forward x axis tilts the
+//! top of the wheel towards -y).
+//!
+//! A property file describes a tyre of one side (`TYRESIDE`, LEFT when
+//! absent). The other side's tyre is its mirror image, as MF-Tyre/ADAMS
+//! mirror it: F_y(alpha, gamma) = -F_y,file(-alpha, -gamma), and likewise
+//! M_z and M_x, while F_x is unchanged. A car with one file on both sides is
+//! thus exactly left-right symmetric, conicity and ply-steer included.
+//!
+//! Longitudinal slip is zero (free rolling); the wheel's forward speed, the
+//! evaluator's V_x, is floored at 2 VXLOW: the low-speed reduction of the
+//! evaluator models a tyre at standstill, not a steady-state one, and a
+//! constant-radius point near zero lateral acceleration has a vanishing
+//! speed.
+//!
+//! The linear tyre: F_y = C alpha, F_x = 0, M_z = 0, whatever the load: the
+//! bicycle model's tyre, for checks.
+
+use std::path::{Component, Path, PathBuf};
+use std::sync::Arc;
+
+use super::HandlingError;
+use crate::setup::Axle;
+use crate::tire::{EvalOptions, TireInput, TireModel};
+
+/// Shipped property files compiled into the binary, by their path in the
+/// repository; the embedded default setup resolves its `tyre_file` here.
+pub const EMBEDDED_TIR_FILES: &[(&str, &str)] = &[
+    ("tire_files/FSAE_Defaults.tir", include_str!("../../tire_files/FSAE_Defaults.tir")),
+    ("tire_files/PacejkaBook_Defaults.tir", include_str!("../../tire_files/PacejkaBook_Defaults.tir")),
+    ("tire_files/Sedan_Pac02Tire.tir", include_str!("../../tire_files/Sedan_Pac02Tire.tir")),
+    ("tire_files/MagicFormula52_Parameters.tir", include_str!("../../tire_files/MagicFormula52_Parameters.tir")),
+    ("tire_files/MagicFormula61_Parameters.tir", include_str!("../../tire_files/MagicFormula61_Parameters.tir")),
+    ("tire_files/MagicFormula62_Parameters.tir", include_str!("../../tire_files/MagicFormula62_Parameters.tir")),
+];
+
+/// Where a setup came from, to resolve its relative `tyre_file` paths.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SetupOrigin {
+    /// Read from this file: tyre files are relative to its folder.
+    File(PathBuf),
+    /// The embedded default (`setups/fsae_2022.toml` compiled in): tyre
+    /// files are resolved as if the setup sat in the repository's `setups/`
+    /// folder and read from [`EMBEDDED_TIR_FILES`].
+    Embedded,
+}
+
+/// Forces and moment of one wheel in its own frame (x along its heading,
+/// y left, z up) [N, N, N m].
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
+pub struct WheelForces {
+    /// Longitudinal force along the wheel's heading [N].
+    pub fx: f64,
+    /// Lateral force, positive to the left [N].
+    pub fy: f64,
+    /// Aligning moment about the upward axis [N m].
+    pub mz: f64,
+}
+
+/// The tyre of one axle.
+#[derive(Debug, Clone)]
+pub enum AxleTyre {
+    /// A Magic Formula property file; `right_handed` when its TYRESIDE is RIGHT.
+    MagicFormula { model: Arc<TireModel>, right_handed: bool },
+    /// A linear tyre of cornering stiffness [N/rad], load independent.
+    Linear { cornering_stiffness: f64 },
+}
+
+impl AxleTyre {
+    /// A Magic Formula tyre from a model, its side from TYRESIDE.
+    pub fn magic_formula(model: TireModel) -> Self {
+        let right_handed = model.tyre_side.as_deref().is_some_and(|s| s.trim().eq_ignore_ascii_case("right"));
+        AxleTyre::MagicFormula { model: Arc::new(model), right_handed }
+    }
+
+    /// The linear tyre with this tyre's cornering stiffness at load `fz`
+    /// [N], zero camber, its pressure (a linear tyre stays linear).
+    pub fn linearised(&self, fz: f64) -> AxleTyre {
+        match self {
+            AxleTyre::Linear { .. } => self.clone(),
+            AxleTyre::MagicFormula { model, .. } => {
+                let input =
+                    TireInput { fz, kappa: 0.0, alpha: 0.0, gamma: 0.0, vx: model.coefficients.longvl, pressure: None };
+                // ISO-W Kya is dFy/dalpha_ISO < 0; in the handling convention the slope is -Kya.
+                AxleTyre::Linear { cornering_stiffness: -model.evaluate(&input, &EvalOptions::default()).kya }
+            }
+        }
+    }
+
+    /// Forces of a wheel on the `left` (else right) side at load `fz` [N],
+    /// handling slip angle `alpha` [rad], camber `camber` [rad] (negative
+    /// top-in) and forward speed `vx` [m/s].
+    pub fn forces(&self, left: bool, fz: f64, alpha: f64, camber: f64, vx: f64) -> WheelForces {
+        match self {
+            AxleTyre::Linear { cornering_stiffness } => {
+                WheelForces { fx: 0.0, fy: cornering_stiffness * alpha, mz: 0.0 }
+            }
+            AxleTyre::MagicFormula { model, right_handed } => {
+                let (alpha_iso, gamma_iso) = (-alpha, if left { -camber } else { camber });
+                let mirrored = left == *right_handed;
+                let sign = if mirrored { -1.0 } else { 1.0 };
+                let input = TireInput {
+                    fz: fz.max(0.0),
+                    kappa: 0.0,
+                    alpha: sign * alpha_iso,
+                    gamma: sign * gamma_iso,
+                    vx: vx.max(2.0 * model.coefficients.vxlow),
+                    pressure: None,
+                };
+                let out = model.evaluate(&input, &EvalOptions::default());
+                WheelForces { fx: out.fx, fy: sign * out.fy, mz: sign * out.mz }
+            }
+        }
+    }
+
+    /// VERTICAL_STIFFNESS of the file [N/m], if a Magic Formula tyre.
+    pub fn vertical_rate(&self) -> Option<f64> {
+        match self {
+            AxleTyre::MagicFormula { model, .. } => Some(model.coefficients.vertical_stiffness),
+            AxleTyre::Linear { .. } => None,
+        }
+    }
+}
+
+/// Resolve `relative` against the folder of a setup at `origin`.
+pub fn resolve_tyre_path(origin: &SetupOrigin, relative: &str) -> PathBuf {
+    match origin {
+        SetupOrigin::File(file) => file.parent().unwrap_or(Path::new("")).join(relative),
+        SetupOrigin::Embedded => normalise(&Path::new("setups").join(relative)),
+    }
+}
+
+/// Remove `.` and `name/..` pairs lexically.
+fn normalise(path: &Path) -> PathBuf {
+    let mut out: Vec<Component> = Vec::new();
+    for c in path.components() {
+        match c {
+            Component::CurDir => {}
+            Component::ParentDir if matches!(out.last(), Some(Component::Normal(_))) => {
+                out.pop();
+            }
+            other => out.push(other),
+        }
+    }
+    out.iter().collect()
+}
+
+/// The tyre of `axle` (named `field_prefix`, `front` or `rear`) of a setup
+/// from `origin`, or `None` when the axle names no tyre file.
+pub fn load_axle_tyre(
+    axle: &Axle,
+    field_prefix: &str,
+    origin: &SetupOrigin,
+) -> Result<Option<AxleTyre>, HandlingError> {
+    let Some(relative) = &axle.tyre_file else { return Ok(None) };
+    let path = resolve_tyre_path(origin, relative);
+    let field = format!("{field_prefix}.tyre_file");
+    let model = match origin {
+        SetupOrigin::File(_) => TireModel::from_file(&path),
+        SetupOrigin::Embedded => {
+            let key = path.to_string_lossy().replace('\\', "/");
+            let Some((_, text)) = EMBEDDED_TIR_FILES.iter().find(|(name, _)| *name == key) else {
+                return Err(HandlingError::TyreFile {
+                    field,
+                    path: relative.clone(),
+                    reason: format!("the embedded setup can only use the shipped tyre files ({key} is not one)"),
+                });
+            };
+            TireModel::from_text(text, &key)
+        }
+    };
+    model.map(|m| Some(AxleTyre::magic_formula(m))).map_err(|e| HandlingError::TyreFile {
+        field,
+        path: path.display().to_string(),
+        reason: e.to_string(),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn fsae_tyre() -> AxleTyre {
+        let text = EMBEDDED_TIR_FILES[0].1;
+        AxleTyre::magic_formula(TireModel::from_text(text, "fsae").unwrap())
+    }
+
+    /// Positive handling slip angle pushes the wheel left; the aligning
+    /// moment turns it back towards its velocity (negative, clockwise
+    /// seen from above, for a wheel sliding right relative to its heading).
+    #[test]
+    fn handling_convention_signs() {
+        let t = fsae_tyre();
+        for left in [true, false] {
+            let f = t.forces(left, 800.0, 0.05, 0.0, 15.0);
+            assert!(f.fy > 0.0, "{f:?}");
+            assert!(f.mz < 0.0, "{f:?}");
+        }
+    }
+
+    /// Left and right wheels are mirror images: exact equality, as the
+    /// mirror is one sign change of each input and output.
+    #[test]
+    fn right_wheel_mirrors_the_left() {
+        let t = fsae_tyre();
+        for (alpha, camber) in [(0.03, -0.02), (-0.08, 0.01), (0.0, -0.03)] {
+            let l = t.forces(true, 900.0, alpha, camber, 15.0);
+            let r = t.forces(false, 900.0, -alpha, camber, 15.0);
+            assert_eq!(l.fy, -r.fy);
+            assert_eq!(l.mz, -r.mz);
+            assert_eq!(l.fx, r.fx);
+        }
+    }
+
+    /// Negative camber on the left wheel is top towards -y: the camber
+    /// thrust pushes towards -y (right), i.e. towards the car's centre on
+    /// both sides.
+    #[test]
+    fn negative_camber_thrust_points_inboard() {
+        let t = fsae_tyre();
+        let left = t.forces(true, 900.0, 0.0, -0.04, 15.0).fy - t.forces(true, 900.0, 0.0, 0.0, 15.0).fy;
+        let right = t.forces(false, 900.0, 0.0, -0.04, 15.0).fy - t.forces(false, 900.0, 0.0, 0.0, 15.0).fy;
+        assert!(left < 0.0 && right > 0.0, "{left} {right}");
+    }
+
+    /// The linearised tyre's stiffness equals the slope of the MF curve at
+    /// zero slip (central difference, step 1e-5 rad: truncation error
+    /// (h^2/6) F''' / F' of order 1e-8).
+    #[test]
+    fn linearised_stiffness_is_the_slope() {
+        let t = fsae_tyre();
+        let AxleTyre::Linear { cornering_stiffness } = t.linearised(700.0) else { unreachable!() };
+        let h = 1e-5;
+        let vx = 11.1;
+        let slope = (t.forces(true, 700.0, h, 0.0, vx).fy - t.forces(true, 700.0, -h, 0.0, vx).fy) / (2.0 * h);
+        assert!((slope - cornering_stiffness).abs() < 1e-6 * cornering_stiffness, "{slope} {cornering_stiffness}");
+    }
+
+    #[test]
+    fn embedded_paths_resolve_from_setups_folder() {
+        let p = resolve_tyre_path(&SetupOrigin::Embedded, "../tire_files/FSAE_Defaults.tir");
+        assert_eq!(p, PathBuf::from("tire_files/FSAE_Defaults.tir"));
+        let p = resolve_tyre_path(&SetupOrigin::File("/a/b/car.toml".into()), "../t/x.tir");
+        assert_eq!(p, PathBuf::from("/a/b/../t/x.tir"));
+    }
+}
