@@ -6,10 +6,12 @@ pub mod error;
 pub mod format;
 
 mod check;
+mod loads;
 mod ride;
 mod road;
 mod springs;
 mod tire;
+mod ymd;
 
 use std::io::Write;
 
@@ -39,6 +41,10 @@ pub enum Command {
     Tire(tire::TireArgs),
     /// Generate or analyse ISO 8608 road profiles.
     Road(road::RoadArgs),
+    /// Yaw moment diagram over body slip and steer (constant speed or radius).
+    Ymd(ymd::YmdArgs),
+    /// Wheel loads, load transfer by path, roll and pitch at a steady acceleration.
+    Loads(loads::LoadsArgs),
 }
 
 /// Run one subcommand, writing its output to `out`.
@@ -49,5 +55,7 @@ pub fn run(command: &Command, out: &mut dyn Write) -> Result<(), CliError> {
         Command::Springs(args) => springs::run(args, out),
         Command::Tire(args) => tire::run(args, out),
         Command::Road(args) => road::run(args, out),
+        Command::Ymd(args) => ymd::run(args, out),
+        Command::Loads(args) => loads::run(args, out),
     }
 }

@@ -169,7 +169,11 @@ fn run_inputs(
 // ---------------------------------------------------------------- sweep
 
 /// Parse `start:stop:step` or one value; each part through `one`.
-fn parse_range(flag: &str, text: &str, one: impl Fn(&str) -> Result<f64, String>) -> Result<Vec<f64>, CliError> {
+pub(super) fn parse_range(
+    flag: &str,
+    text: &str,
+    one: impl Fn(&str) -> Result<f64, String>,
+) -> Result<Vec<f64>, CliError> {
     let parts: Vec<&str> = text.split(':').collect();
     let bad = |reason: String| CliError::bad(format!("--{flag} {text:?}: {reason}"));
     let values: Vec<f64> = parts.iter().map(|p| one(p.trim())).collect::<Result<_, _>>().map_err(bad)?;
@@ -190,7 +194,7 @@ fn parse_range(flag: &str, text: &str, one: impl Fn(&str) -> Result<f64, String>
     }
 }
 
-fn quantity(dimension: Dimension, default_unit: &'static str) -> impl Fn(&str) -> Result<f64, String> {
+pub(super) fn quantity(dimension: Dimension, default_unit: &'static str) -> impl Fn(&str) -> Result<f64, String> {
     move |t| units::parse_with_default_unit(t, dimension, default_unit).map_err(|e| e.to_string())
 }
 

@@ -26,9 +26,14 @@
 //!   s_df. Each is the share of that axle's sprung transfer carried by the
 //!   links instead of the springs.
 //!
+//! - wheel lift: an axle's transfer cannot exceed its inner wheel's load;
+//!   the roll moment it cannot carry moves to the other axle (rigid
+//!   chassis), so the transfers' moments still sum to m a_y h; when neither
+//!   axle can carry it the car rolls over (no steady state).
+//!
 //! Not modelled: the CG's lateral shift with roll, aero ride-height and
-//! pitch changes, wheel lift (a negative load is reported as such and taken
-//! as zero by the tyre).
+//! pitch changes; a wheel unloaded by longitudinal transfer alone is taken
+//! at zero load.
 
 use serde::Serialize;
 
@@ -56,9 +61,10 @@ pub struct LoadState {
     /// Speed [m/s].
     pub speed: f64,
     /// Vertical load of each wheel, front-left, front-right, rear-left,
-    /// rear-right [N]; negative means that wheel has lifted.
+    /// rear-right [N]; zero when that wheel has lifted.
     pub wheel_loads: [f64; 4],
-    /// Lateral transfer of the front axle at this a_y, by path [N].
+    /// Lateral transfer of the front axle at this a_y, by path, before
+    /// any wheel lift (the linear split) [N].
     pub front_lateral: AxleTransfer,
     /// Lateral transfer of the rear axle at this a_y, by path [N].
     pub rear_lateral: AxleTransfer,
@@ -76,8 +82,13 @@ pub struct LoadState {
     pub camber: [f64; 4],
     /// Anti shares in force, when the setup gives anti-geometry.
     pub anti: Option<AntiShares>,
-    /// Any wheel load below zero.
+    /// Lateral transfer each axle carries, with wheel lift, front and rear [N].
+    pub lateral_transfer: [f64; 2],
+    /// An inner wheel has lifted (its load is zero).
     pub wheel_lift: bool,
+    /// Both axles' inner wheels lifted with roll moment left over: no
+    /// steady state (the car rolls over).
+    pub rollover: bool,
 }
 
 impl LoadState {
@@ -101,16 +112,42 @@ impl HandlingCar {
     }
 
     /// Vertical loads of the four wheels [N] at lateral acceleration `ay`,
-    /// longitudinal `ax` [m/s^2] and `speed` [m/s] (the inner-loop form of
-    /// [`HandlingCar::load_state`]).
-    pub fn wheel_loads(&self, ay: f64, ax: f64, speed: f64) -> [f64; 4] {
+    /// longitudinal `ax` [m/s^2] and `speed` [m/s], and whether the car
+    /// would roll over (the inner wheels of both axles lifted with roll
+    /// moment left over); the inner-loop form of [`HandlingCar::load_state`].
+    pub fn wheel_loads(&self, ay: f64, ax: f64, speed: f64) -> ([f64; 4], bool) {
         let (df, dr) = self.downforce(speed);
-        let k = ay / STANDARD_GRAVITY;
-        let lat = [self.lateral_transfer_per_g[0].total * k, self.lateral_transfer_per_g[1].total * k];
         let lon = self.pitch.total_transfer_per_ax * ax / 2.0;
-        let front = self.static_wheel_load[0] + df / 2.0 - lon;
-        let rear = self.static_wheel_load[1] + dr / 2.0 + lon;
-        [front - lat[0], front + lat[0], rear - lat[1], rear + lat[1]]
+        let base = [self.static_wheel_load[0] + df / 2.0 - lon, self.static_wheel_load[1] + dr / 2.0 + lon];
+        let (lat, rollover) = self.lateral_transfer(ay, base);
+        ([base[0] - lat[0], base[0] + lat[0], base[1] - lat[1], base[1] + lat[1]], rollover)
+    }
+
+    /// Lateral transfer of each axle [N] (positive onto the right wheels)
+    /// with wheel lift: an axle cannot transfer more than its inner wheel's
+    /// load `base` [N]; the roll moment it cannot carry goes to the other
+    /// axle through the (rigid) chassis. `true` when neither axle can take
+    /// it: the car rolls over.
+    fn lateral_transfer(&self, ay: f64, base: [f64; 2]) -> ([f64; 2], bool) {
+        let k = ay / STANDARD_GRAVITY;
+        let sign = if ay < 0.0 { -1.0 } else { 1.0 };
+        let mut dw =
+            [(self.lateral_transfer_per_g[0].total * k).abs(), (self.lateral_transfer_per_g[1].total * k).abs()];
+        let cap = [base[0].max(0.0), base[1].max(0.0)];
+        let t = self.track;
+        let mut rollover = false;
+        for (i, j) in [(0, 1), (1, 0)] {
+            let excess = dw[i] - cap[i];
+            if excess > 0.0 {
+                dw[i] = cap[i];
+                dw[j] += excess * t[i] / t[j];
+                if dw[j] > cap[j] {
+                    dw[j] = cap[j];
+                    rollover = true;
+                }
+            }
+        }
+        ([sign * dw[0], sign * dw[1]], rollover)
     }
 
     /// Body roll [rad] at lateral acceleration `ay` [m/s^2].
@@ -150,7 +187,7 @@ impl HandlingCar {
     /// Wheel loads, transfers by part, roll, pitch and camber at `ay`, `ax`
     /// [m/s^2] and `speed` [m/s].
     pub fn load_state(&self, ay: f64, ax: f64, speed: f64) -> LoadState {
-        let wheel_loads = self.wheel_loads(ay, ax, speed);
+        let (wheel_loads, rollover) = self.wheel_loads(ay, ax, speed);
         let (downforce_front, downforce_rear) = self.downforce(speed);
         let roll = self.roll_angle(ay);
         let steer = super::wheel_angles::road_wheel_angles(self, 0.0);
@@ -169,7 +206,9 @@ impl HandlingCar {
             pitch: self.pitch_angle(ax),
             camber: cambers(self, roll, &steer),
             anti: self.anti_shares(ax),
-            wheel_lift: wheel_loads.iter().any(|&f| f < 0.0),
+            lateral_transfer: [(wheel_loads[1] - wheel_loads[0]) / 2.0, (wheel_loads[3] - wheel_loads[2]) / 2.0],
+            wheel_lift: wheel_loads.iter().any(|&f| f <= 0.0),
+            rollover,
         }
     }
 }
@@ -233,14 +272,14 @@ mod tests {
         let c = car(&setup);
         let weight = 208.0 * STANDARD_GRAVITY;
         for (ay, ax, v) in [(0.0, 0.0, 0.0), (14.0, -9.0, 20.0), (-7.0, 5.0, 35.0)] {
-            let sum: f64 = c.wheel_loads(ay, ax, v).iter().sum();
+            let sum: f64 = c.wheel_loads(ay, ax, v).0.iter().sum();
             let expected = weight + 0.5 * 1.225 * 3.0 * v * v;
             assert!((sum - expected).abs() < 1e-9 * expected, "{sum} vs {expected}");
         }
         let (f, r) = c.downforce(20.0);
         assert!((f - 0.4 * 735.0).abs() < 1e-9 && (r - 0.6 * 735.0).abs() < 1e-9);
         // Braking moves m a_x h / L from the rear axle to the front.
-        let l = c.wheel_loads(0.0, -9.0, 0.0);
+        let l = c.wheel_loads(0.0, -9.0, 0.0).0;
         let transfer = (l[0] + l[1]) - weight * c.b / c.wheelbase;
         assert!((transfer - 208.0 * 9.0 * 0.28 / 1.53).abs() < 1e-9);
     }
@@ -275,5 +314,29 @@ mod tests {
             Some(AntiSi { front_slope: h / 0.5, rear_slope: h / 0.5, brake_front_share: 0.5, drive_front_share: 0.0 });
         let tyres_only = 208.0 * 0.28 * 5.0 / (2.0 * 1.53) * (1.0 / c.pitch.tyre_rate[0] + 1.0 / c.pitch.tyre_rate[1]);
         assert!((c.pitch_angle(-5.0) - tyres_only / 1.53).abs() < 1e-15);
+    }
+
+    /// Past the front inner wheel's lift the front transfer stays at the
+    /// inner wheel's static load and the rest of m a_y h goes to the rear;
+    /// past t / (2 h) (about 2.1 g here, rigid body, no lift on either axle
+    /// before that except by the split) the car rolls over.
+    #[test]
+    fn wheel_lift_moves_the_roll_moment_to_the_other_axle() {
+        let mut setup = fsae();
+        if let Suspension::Decoupled(d) = &mut setup.front.suspension {
+            d.roll_spring = Stiffness::new(200_000.0);
+        }
+        let c = car(&setup);
+        let ay = 1.8 * STANDARD_GRAVITY;
+        let s = c.load_state(ay, 0.0, 0.0);
+        assert!(s.front_lateral.total > c.static_wheel_load[0], "the linear split would lift the front");
+        assert_eq!(s.wheel_loads[0], 0.0);
+        assert!(s.wheel_lift && !s.rollover);
+        let moment = s.lateral_transfer[0] * c.track[0] + s.lateral_transfer[1] * c.track[1];
+        let expected = 208.0 * ay * 0.28;
+        assert!((moment - expected).abs() < 1e-12 * expected, "{moment} vs {expected}");
+        let sum: f64 = s.wheel_loads.iter().sum();
+        assert!((sum - 208.0 * STANDARD_GRAVITY).abs() < 1e-9);
+        assert!(c.load_state(2.3 * STANDARD_GRAVITY, 0.0, 0.0).rollover);
     }
 }

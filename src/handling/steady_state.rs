@@ -26,8 +26,9 @@
 //! point steps, or not finite, is replaced by the fixed-point step; in
 //! constant-radius mode a_y stays >= 0 (a negative a_y has no speed on a
 //! left-hand circle, and a point whose forces point out of the turn has no
-//! steady state). Converged when |g| <= tolerance; otherwise the point is
-//! reported as not converged.
+//! steady state). Converged when |g| <= tolerance and the load transfer at
+//! that a_y does not roll the car over (`loads.rs`, wheel lift); otherwise
+//! the point is reported as not converged (with `rollover` saying which).
 //!
 //! Stability and control derivatives: N_beta = dN/dbeta and N_delta =
 //! dN/ddelta with the point's state (a_y, r, V, loads, roll) held, by
@@ -116,6 +117,8 @@ pub struct StateForces {
     pub fx: f64,
     /// Yaw moment about the CG [N m].
     pub n: f64,
+    /// The load transfer would roll the car over.
+    pub rollover: bool,
     pub wheels: [WheelState; 4],
 }
 
@@ -136,7 +139,10 @@ pub struct SteadyState {
     pub speed: f64,
     /// Net longitudinal force over mass (not fed back) [m/s^2].
     pub ax_free: f64,
+    /// The iteration converged to a state the car can hold (no rollover).
     pub converged: bool,
+    /// The converged a_y needs more roll moment than the wheels can carry.
+    pub rollover: bool,
     pub iterations: usize,
     /// Final |sum F_y / m - a_y| [m/s^2].
     pub residual: f64,
@@ -183,9 +189,9 @@ impl<'a> Solver<'a> {
         let (speed, r_per_v) = self.mode.kinematics(ay);
         let steer = road_wheel_angles(car, delta);
         let camber = cambers(car, car.roll_angle(ay), &steer);
-        let loads = car.wheel_loads(ay, 0.0, speed);
+        let (loads, rollover) = car.wheel_loads(ay, 0.0, speed);
         let (sb, cb) = beta.sin_cos();
-        let mut out = StateForces { fy: 0.0, fx: 0.0, n: 0.0, wheels: [WheelState::default(); 4] };
+        let mut out = StateForces { fy: 0.0, fx: 0.0, n: 0.0, rollover, wheels: [WheelState::default(); 4] };
         for (i, w) in car.wheels.iter().enumerate() {
             // Wheel-centre velocity per unit speed, body axes.
             let (ux, uy) = (cb - r_per_v * w.y, sb + r_per_v * w.x);
@@ -246,7 +252,8 @@ impl<'a> Solver<'a> {
             yaw_rate: r_per_v * speed,
             speed,
             ax_free: f.fx / self.car.mass,
-            converged,
+            converged: converged && !f.rollover,
+            rollover: f.rollover,
             iterations,
             residual,
             wheels: f.wheels,

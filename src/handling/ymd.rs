@@ -33,8 +33,12 @@ pub struct YmdPoint {
     pub ay: f64,
     /// Yaw moment about the CG [N m].
     pub n: f64,
-    /// Whether the steady state converged.
+    /// Whether the steady state converged (and the car can hold it).
     pub converged: bool,
+    /// The point needs more roll moment than the wheels can carry (not
+    /// converged; not in the JSON, whose points carry the CSV's fields).
+    #[serde(skip)]
+    pub rollover: bool,
 }
 
 /// A point of the diagram read off it.
@@ -222,7 +226,7 @@ pub fn yaw_moment_diagram(car: &HandlingCar, request: &YmdRequest) -> Result<Ymd
                     line_start_guess = s.ay;
                 }
             }
-            points.push(YmdPoint { beta, delta, ay: s.ay, n: s.n, converged: s.converged });
+            points.push(YmdPoint { beta, delta, ay: s.ay, n: s.n, converged: s.converged, rollover: s.rollover });
         }
     }
     let summary = summarise(&solver, &request.betas, &request.deltas, &points);
