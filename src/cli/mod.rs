@@ -9,6 +9,7 @@ mod check;
 mod damper;
 mod modes;
 mod response;
+mod loads;
 mod ride;
 mod road;
 mod simulate;
@@ -16,6 +17,7 @@ mod springs;
 mod tire;
 pub mod tui;
 mod vehicle_args;
+mod ymd;
 
 use std::io::Write;
 
@@ -55,6 +57,10 @@ pub enum Command {
     Damper(damper::DamperArgs),
     /// The interactive workbench (or, with --script, its headless runner).
     Tui(tui::TuiArgs),
+    /// Yaw moment diagram over body slip and steer (constant speed or radius).
+    Ymd(ymd::YmdArgs),
+    /// Wheel loads, load transfer by path, roll and pitch at a steady acceleration.
+    Loads(loads::LoadsArgs),
 }
 
 /// Run one subcommand, writing its output to `out`.
@@ -70,5 +76,7 @@ pub fn run(command: &Command, out: &mut dyn Write) -> Result<(), CliError> {
         Command::Road(args) => road::run(args, out),
         Command::Damper(args) => damper::run(args, out),
         Command::Tui(args) => tui::run(args, out),
+        Command::Ymd(args) => ymd::run(args, out),
+        Command::Loads(args) => loads::run(args, out),
     }
 }
