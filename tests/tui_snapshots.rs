@@ -10,7 +10,10 @@ fn app(name: &str) -> App {
     // A relative path so the title bar (which shows it) is the same everywhere.
     let path = std::path::PathBuf::from(format!("setups/{name}.toml"));
     let doc = SetupDocument::load(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(&path)).unwrap();
-    App::new(doc, Some(path), Keymap::defaults())
+    let mut app = App::new(doc, Some(path), Keymap::defaults());
+    // The Tyre and Road tabs compute on the worker: draw finished results.
+    app.model.worker.wait_idle();
+    app
 }
 
 #[test]

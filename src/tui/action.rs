@@ -58,6 +58,12 @@ pub enum Action {
     Confirm,
     /// Answer no to the open question, or close it.
     Cancel,
+    /// Tyre tab: show the next shipped `.tir` file.
+    NextTyreFile,
+    /// Road tab: a new random seed for the generated road.
+    NewRoadSeed,
+    /// Dampers tab: show the next damper of the setup.
+    NextDamper,
 }
 
 impl Action {

@@ -8,8 +8,12 @@
 //! `model.worker.result::<T>(self.title())`; the tab bar shows the
 //! "computing" mark while a job of the tab is pending.
 
+pub mod dampers;
+pub mod plot;
 pub mod ride;
+pub mod road;
 pub mod setup;
+pub mod tyre;
 
 use ratatui::Frame;
 use ratatui::layout::Rect;
@@ -39,5 +43,11 @@ pub trait Tab {
 
 /// Every tab, in tab-bar order.
 pub fn registry() -> Vec<Box<dyn Tab>> {
-    vec![Box::new(setup::SetupTab::default()), Box::new(ride::RideTab)]
+    vec![
+        Box::new(setup::SetupTab::default()),
+        Box::new(ride::RideTab),
+        Box::new(dampers::DampersTab::default()),
+        Box::new(tyre::TyreTab::default()),
+        Box::new(road::RoadTab::default()),
+    ]
 }
