@@ -38,5 +38,42 @@ fn edit_recompute_redraw(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, edit_recompute_redraw);
+/// Full redraw of each chart tab at 200x60 from finished worker results
+/// (the Tyre and Road curves are computed once on the worker; the Dampers
+/// tab computes its family and readouts while drawing), and one Tyre load
+/// step with the curve job run to completion.
+fn chart_tabs_redraw(c: &mut Criterion) {
+    let mut terminal = test_terminal(200, 60);
+    for tab in ["Dampers", "Tyre", "Road"] {
+        let mut app = self::app();
+        assert!(app.select_tab(tab));
+        app.model.worker.wait_idle();
+        c.bench_function(&format!("tui redraw {tab} tab 200x60"), |b| b.iter(|| redraw(&mut terminal, &app)));
+    }
+    let mut app = self::app();
+    assert!(app.select_tab("Tyre"));
+    update(&mut app, Action::Down);
+    let mut up = true;
+    c.bench_function("tui Tyre load step + curves on the worker + redraw 200x60", |b| {
+        b.iter(|| {
+            update(&mut app, if up { Action::NudgeUp } else { Action::NudgeDown });
+            up = !up;
+            app.model.worker.wait_idle();
+            redraw(&mut terminal, &app);
+        })
+    });
+    let mut app = self::app();
+    assert!(app.select_tab("Road"));
+    update(&mut app, Action::Down);
+    c.bench_function("tui Road class step + 2 km road and Welch on the worker + redraw 200x60", |b| {
+        b.iter(|| {
+            update(&mut app, if up { Action::NudgeUp } else { Action::NudgeDown });
+            up = !up;
+            app.model.worker.wait_idle();
+            redraw(&mut terminal, &app);
+        })
+    });
+}
+
+criterion_group!(benches, edit_recompute_redraw, chart_tabs_redraw);
 criterion_main!(benches);
