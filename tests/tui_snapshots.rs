@@ -11,7 +11,7 @@ fn app(name: &str) -> App {
     let path = std::path::PathBuf::from(format!("setups/{name}.toml"));
     let doc = SetupDocument::load(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(&path)).unwrap();
     let mut app = App::new(doc, Some(path), Keymap::defaults());
-    // The Response and Ride sim tabs compute on the worker: draw finished results.
+    // Several tabs compute on the worker: draw finished results.
     app.model.worker.wait_idle();
     app
 }

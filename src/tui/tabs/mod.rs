@@ -8,11 +8,15 @@
 //! `model.worker.result::<T>(self.title())`; the tab bar shows the
 //! "computing" mark while a job of the tab is pending.
 
+pub mod dampers;
+pub mod plot;
 pub mod response;
 pub mod ride;
 pub mod ride_sim;
+pub mod road;
 pub mod run_params;
 pub mod setup;
+pub mod tyre;
 
 use ratatui::Frame;
 use ratatui::layout::Rect;
@@ -45,7 +49,10 @@ pub fn registry() -> Vec<Box<dyn Tab>> {
     vec![
         Box::new(setup::SetupTab::default()),
         Box::new(ride::RideTab),
+        Box::new(dampers::DampersTab::default()),
         Box::new(response::ResponseTab::default()),
         Box::new(ride_sim::RideSimTab::default()),
+        Box::new(tyre::TyreTab::default()),
+        Box::new(road::RoadTab::default()),
     ]
 }
