@@ -6,6 +6,7 @@
 //! See `docs/architecture.md`.
 
 pub mod atomic_write;
+pub mod bridge;
 pub mod cli;
 pub mod dynamics;
 pub mod ride;

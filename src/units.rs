@@ -50,6 +50,10 @@ pub enum Dimension {
     RollGradient,
     /// Temperature [K]; `degC` accepted (offset conversion).
     Temperature,
+    /// Flexural rigidity EI of a beam [N m^2].
+    FlexuralRigidity,
+    /// Mass per unit length of a beam, rho A [kg/m].
+    MassPerLength,
 }
 
 /// One accepted unit: its spelling and the factor that takes it to SI.
@@ -89,6 +93,8 @@ impl Dimension {
             Dimension::AngularStiffness => "angular stiffness",
             Dimension::RollGradient => "roll gradient",
             Dimension::Temperature => "temperature",
+            Dimension::FlexuralRigidity => "flexural rigidity",
+            Dimension::MassPerLength => "mass per length",
         }
     }
 
@@ -117,6 +123,8 @@ impl Dimension {
             Dimension::AngularStiffness => "N m/deg",
             Dimension::RollGradient => "deg/g",
             Dimension::Temperature => "degC",
+            Dimension::FlexuralRigidity => "N m^2",
+            Dimension::MassPerLength => "kg/m",
         }
     }
 
@@ -176,6 +184,10 @@ impl Dimension {
                 &[u!("rad/(m/s2)", 1.0), u!("deg/g", DEG / STANDARD_GRAVITY), u!("rad/g", 1.0 / STANDARD_GRAVITY)]
             }
             Dimension::Temperature => &[u!("K", 1.0), u!("degC", 1.0)],
+            Dimension::FlexuralRigidity => {
+                &[u!("Nm2", 1.0), u!("kNm2", 1e3), u!("MNm2", 1e6), u!("GNm2", 1e9), u!("Nmm2", 1e-6)]
+            }
+            Dimension::MassPerLength => &[u!("kg/m", 1.0), u!("t/m", 1e3)],
         }
     }
 
@@ -214,7 +226,7 @@ impl Dimension {
     }
 
     /// Every dimension, for looking up which one a stray unit belongs to.
-    pub const ALL: [Dimension; 17] = [
+    pub const ALL: [Dimension; 19] = [
         Dimension::Ratio,
         Dimension::Fraction,
         Dimension::Mass,
@@ -232,6 +244,8 @@ impl Dimension {
         Dimension::AngularStiffness,
         Dimension::RollGradient,
         Dimension::Temperature,
+        Dimension::FlexuralRigidity,
+        Dimension::MassPerLength,
     ];
 }
 
@@ -476,7 +490,9 @@ pub mod dim {
         Time,
         AngularStiffness,
         RollGradient,
-        Temperature
+        Temperature,
+        FlexuralRigidity,
+        MassPerLength
     );
 }
 
@@ -514,6 +530,10 @@ pub type AngularStiffness = Quantity<dim::AngularStiffness>;
 pub type RollGradient = Quantity<dim::RollGradient>;
 /// Temperature [K].
 pub type Temperature = Quantity<dim::Temperature>;
+/// Flexural rigidity EI [N m^2].
+pub type FlexuralRigidity = Quantity<dim::FlexuralRigidity>;
+/// Mass per unit length rho A [kg/m].
+pub type MassPerLength = Quantity<dim::MassPerLength>;
 
 #[cfg(test)]
 mod tests {
@@ -539,6 +559,9 @@ mod tests {
         assert!(close(parse("50 kg m^2", Dimension::Inertia).unwrap(), 50.0));
         assert!(close(parse("0.6 deg/g", Dimension::RollGradient).unwrap(), 0.6 * DEG / STANDARD_GRAVITY));
         assert!(close(parse("25 degC", Dimension::Temperature).unwrap(), 298.15));
+        assert!(close(parse("2.5e12 N m^2", Dimension::FlexuralRigidity).unwrap(), 2.5e12));
+        assert!(close(parse("2.5e3 GN m^2", Dimension::FlexuralRigidity).unwrap(), 2.5e12));
+        assert!(close(parse("5 t/m", Dimension::MassPerLength).unwrap(), 5000.0));
     }
 
     #[test]

@@ -1,0 +1,55 @@
+//! Vehicle–bridge interaction (thesis chapter 2): a vehicle crossing a
+//! simply supported Euler–Bernoulli bridge over an ISO 8608 road.
+//!
+//! - [`beam`]: Hermite cubic elements, consistent mass, simple supports.
+//! - [`rayleigh`]: Rayleigh damping from two modes' damping ratios.
+//! - [`modal`]: the beam's modes and the exact frequencies.
+//! - [`vehicles`]: moving force, sprung mass, the Table 2.3 one- and
+//!   two-wheel vehicles, and the half car of any setup.
+//! - [`coupled`]: contact points, Hermite interpolation of the deck under
+//!   each wheel, and the monolithic coupled Newmark solution.
+//! - [`outputs`]: DAF, maxima, RMS, comparisons and sweeps.
+//! - [`config`]: the TOML run description (`setups/vbi_table_2_3.toml`).
+//!
+//! See `docs/bridge.md`. Depends on `dynamics` (ride models) and `road`;
+//! nothing depends on it but the CLI and TUI.
+
+pub mod beam;
+pub mod config;
+pub mod coupled;
+pub mod modal;
+pub mod outputs;
+pub mod rayleigh;
+pub mod road_path;
+pub mod structure;
+pub mod vehicles;
+
+/// What went wrong in `bridge`.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum BridgeError {
+    /// A parameter outside its allowed range.
+    #[error("{name} = {value}: {allowed}")]
+    InvalidParameter {
+        /// Parameter name as in the config file (dotted path).
+        name: &'static str,
+        /// The value given (SI).
+        value: f64,
+        /// What is allowed.
+        allowed: String,
+    },
+    /// A matrix that must be invertible is not.
+    #[error("{what} is singular")]
+    Singular {
+        /// Which matrix.
+        what: &'static str,
+    },
+    /// The road could not be generated.
+    #[error("road: {0}")]
+    Road(#[from] crate::road::RoadError),
+    /// The setup's ride model could not be built.
+    #[error("vehicle from setup: {0}")]
+    Model(#[from] crate::dynamics::model::ModelError),
+    /// A config file that cannot be read or used.
+    #[error("{0}")]
+    Config(String),
+}
