@@ -91,6 +91,8 @@ pub struct CrossingHistory {
     pub displacement: [Vec<f64>; 3],
     /// Bridge acceleration at L/4, L/2, 3L/4, upward positive [m/s^2].
     pub acceleration: [Vec<f64>; 3],
+    /// Vehicle body vertical displacement from static equilibrium, upward positive [m] (empty for a moving force).
+    pub body_displacement: Vec<f64>,
     /// Vehicle body vertical acceleration, upward positive [m/s^2] (empty for a moving force).
     pub body_accel: Vec<f64>,
     /// Vehicle pitch acceleration, nose down positive [rad/s^2] (empty without pitch).
@@ -383,6 +385,7 @@ pub fn simulate(
         front_position: Vec::with_capacity(steps + 1),
         displacement: Default::default(),
         acceleration: Default::default(),
+        body_displacement: Vec::new(),
         body_accel: Vec::new(),
         pitch_accel: Vec::new(),
         contact_force: vec![Vec::with_capacity(steps + 1); contact_list.len()],
@@ -403,6 +406,7 @@ pub fn simulate(
             history.acceleration[k].push(p.value(ab));
         }
         if let Some(h) = heave {
+            history.body_displacement.push(x[h]);
             history.body_accel.push(a[h]);
         }
         if let Some(p) = pitch {
