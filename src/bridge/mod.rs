@@ -49,7 +49,24 @@ pub enum BridgeError {
     /// The setup's ride model could not be built.
     #[error("vehicle from setup: {0}")]
     Model(#[from] crate::dynamics::model::ModelError),
-    /// A config file that cannot be read or used.
-    #[error("{0}")]
-    Config(String),
+    /// A config file that cannot be read.
+    #[error("{file}: cannot read the file: {reason}")]
+    ConfigRead { file: String, reason: String },
+    /// A bad field of a config file (or the flag that set it).
+    #[error("{file}:{line}: {field} = {value}: {reason}")]
+    ConfigField {
+        /// File name as given (`command line` for a flag).
+        file: String,
+        /// 1-based line (0 for a flag).
+        line: usize,
+        /// Dotted path of the field, or the flag.
+        field: String,
+        /// The value as written.
+        value: String,
+        /// What is wrong and what is allowed.
+        reason: String,
+    },
+    /// The setup file of a `setup` vehicle could not be used.
+    #[error("vehicle setup: {0}")]
+    Setup(String),
 }
