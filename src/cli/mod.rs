@@ -11,6 +11,7 @@ mod ride;
 mod road;
 mod springs;
 mod tire;
+mod vbi;
 
 use std::io::Write;
 
@@ -42,6 +43,8 @@ pub enum Command {
     Tire(tire::TireArgs),
     /// Generate or analyse ISO 8608 road profiles.
     Road(road::RoadArgs),
+    /// Vehicle–bridge interaction: a vehicle crossing a simply supported bridge.
+    Vbi(vbi::VbiArgs),
 }
 
 /// Run one subcommand, writing its output to `out`.
@@ -53,5 +56,6 @@ pub fn run(command: &Command, out: &mut dyn Write) -> Result<(), CliError> {
         Command::Modes(args) => modes::run(args, out),
         Command::Tire(args) => tire::run(args, out),
         Command::Road(args) => road::run(args, out),
+        Command::Vbi(args) => vbi::run_vbi(args, out),
     }
 }
