@@ -237,7 +237,7 @@ impl LoadedConfig {
     pub fn locate(&self, error: BridgeError) -> BridgeError {
         let BridgeError::InvalidParameter { name, value, allowed } = &error else { return error };
         if let Some((_, flag)) = self.overridden.iter().find(|(f, _)| f == name) {
-            return field_error("command line", 0, flag, &value.to_string(), allowed);
+            return BridgeError::Flag { flag: flag.clone(), value: value.to_string(), reason: allowed.clone() };
         }
         match self.source.line_of_path(name) {
             Some(line) => {
@@ -259,7 +259,7 @@ impl LoadedConfig {
         let raw = &self.config.road.class;
         parse_road_class(raw).map_err(|allowed| {
             if let Some((_, flag)) = self.overridden.iter().find(|(f, _)| f == "road.class") {
-                return field_error("command line", 0, flag, raw, &allowed);
+                return BridgeError::Flag { flag: flag.clone(), value: raw.clone(), reason: allowed };
             }
             field_error(&self.file, self.source.line_of_path("road.class").unwrap_or(1), "road.class", raw, &allowed)
         })

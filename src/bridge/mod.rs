@@ -55,15 +55,25 @@ pub enum BridgeError {
     /// A bad field of a config file (or the flag that set it).
     #[error("{file}:{line}: {field} = {value}: {reason}")]
     ConfigField {
-        /// File name as given (`command line` for a flag).
+        /// File name as given.
         file: String,
-        /// 1-based line (0 for a flag).
+        /// 1-based line.
         line: usize,
-        /// Dotted path of the field, or the flag.
+        /// Dotted path of the field.
         field: String,
         /// The value as written.
         value: String,
         /// What is wrong and what is allowed.
+        reason: String,
+    },
+    /// A bad value given by a command-line flag that overrides the config.
+    #[error("{flag} {value}: {reason}")]
+    Flag {
+        /// The flag, e.g. `--bridge-length`.
+        flag: String,
+        /// The value (SI).
+        value: String,
+        /// What is allowed.
         reason: String,
     },
     /// The setup file of a `setup` vehicle could not be used.
