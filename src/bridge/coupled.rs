@@ -369,8 +369,7 @@ pub fn simulate(
 
     let sw_midspan = {
         let f = system.self_weight.rows(n_v, n - n_v).into_owned();
-        let u = bridge.matrices.static_response(&f).ok_or(BridgeError::Singular { what: "bridge stiffness" })?;
-        u
+        bridge.matrices.static_response(&f).ok_or(BridgeError::Singular { what: "bridge stiffness" })?
     };
     let probes: Vec<PointShape> = PROBES.iter().filter_map(|p| bridge.beam().point(p * bridge.beam().length)).collect();
     let sw_at: Vec<f64> = probes.iter().map(|p| p.value(sw_midspan.as_slice())).collect();
