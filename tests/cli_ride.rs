@@ -17,6 +17,8 @@ fn shipped_setups() -> Vec<PathBuf> {
         .unwrap()
         .map(|e| e.unwrap().path())
         .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        // `vbi_*.toml` are vehicle–bridge run files (`setupbench vbi`), not car setups.
+        .filter(|p| !p.file_name().is_some_and(|n| n.to_string_lossy().starts_with("vbi_")))
         .collect();
     files.sort();
     assert!(files.len() >= 3, "at least three shipped setups");
