@@ -18,6 +18,7 @@ mod tire;
 pub mod tui;
 mod vehicle_args;
 mod ymd;
+mod vbi;
 
 use std::io::Write;
 
@@ -61,6 +62,8 @@ pub enum Command {
     Ymd(ymd::YmdArgs),
     /// Wheel loads, load transfer by path, roll and pitch at a steady acceleration.
     Loads(loads::LoadsArgs),
+    /// Vehicle–bridge interaction: a vehicle crossing a simply supported bridge.
+    Vbi(vbi::VbiArgs),
 }
 
 /// Run one subcommand, writing its output to `out`.
@@ -78,5 +81,6 @@ pub fn run(command: &Command, out: &mut dyn Write) -> Result<(), CliError> {
         Command::Tui(args) => tui::run(args, out),
         Command::Ymd(args) => ymd::run(args, out),
         Command::Loads(args) => loads::run(args, out),
+        Command::Vbi(args) => vbi::run_vbi(args, out),
     }
 }
