@@ -44,7 +44,8 @@ pub enum Vehicle {
     Model {
         /// `sprung_mass`, `one_wheel`, `two_wheel` or `setup:<car name>`.
         name: String,
-        model: RideModel,
+        /// Boxed: a ride model is much larger than a force.
+        model: Box<RideModel>,
     },
 }
 
@@ -165,7 +166,7 @@ impl Vehicle {
             corners: vec![contact("contact", 0.0, 0, 1, stiffness, damping, mass * STANDARD_GRAVITY)],
             wheelbase: 0.0,
         };
-        Ok(Vehicle::Model { name: "sprung_mass".into(), model })
+        Ok(Vehicle::Model { name: "sprung_mass".into(), model: Box::new(model) })
     }
 
     /// The one-wheel (2-DOF) vehicle (eq. 2.92).
@@ -190,7 +191,7 @@ impl Vehicle {
             corners: vec![wheel],
             wheelbase: 0.0,
         };
-        Ok(Vehicle::Model { name: "one_wheel".into(), model })
+        Ok(Vehicle::Model { name: "one_wheel".into(), model: Box::new(model) })
     }
 
     /// The two-wheel (4-DOF half car) vehicle (errata eqs. 2.95–2.101).
@@ -266,13 +267,13 @@ impl Vehicle {
             corners,
             wheelbase: p.wheelbase,
         };
-        Ok(Vehicle::Model { name: "two_wheel".into(), model })
+        Ok(Vehicle::Model { name: "two_wheel".into(), model: Box::new(model) })
     }
 
     /// The half car of a setup (`dynamics::build_model(setup, ModelKind::Half, ..)`).
     pub fn from_setup(setup: &Setup) -> Result<Vehicle, BridgeError> {
         let model = build_model(setup, ModelKind::Half, true)?;
-        Ok(Vehicle::Model { name: format!("setup:{}", setup.car.name), model })
+        Ok(Vehicle::Model { name: format!("setup:{}", setup.car.name), model: Box::new(model) })
     }
 
     /// Name for reports.
