@@ -2,7 +2,7 @@
 //! loads, lateral transfer by path, longitudinal transfer, downforce, roll,
 //! pitch, camber and anti shares at one steady acceleration (JSON SI, CSV
 //! `name,value,unit`, or a table in engineering units). See
-//! `docs/cli-handling.md`.
+//! `docs/cli.md`.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};

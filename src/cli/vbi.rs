@@ -1,6 +1,6 @@
 //! `setupbench vbi CONFIG`: a vehicle crossing a bridge (thesis chapter 2).
 //! Flags override the config; JSON keys and CSV columns are documented in
-//! `docs/cli-vbi.md`.
+//! `docs/cli.md`.
 
 use std::io::Write;
 use std::path::PathBuf;

@@ -2,7 +2,7 @@
 //! [--delta-deg -12:12:1] [--linear-tyres] [--compare OTHER]`: the yaw moment
 //! diagram. CSV rows `beta,delta,ay,n,converged` (rad, rad, m/s^2, N m,
 //! bool); JSON `points` plus the summary keys; a table of the summary in
-//! engineering units. See `docs/cli-handling.md`.
+//! engineering units. See `docs/cli.md`.
 
 use std::io::Write;
 use std::path::PathBuf;
