@@ -7,18 +7,18 @@ pub mod format;
 
 mod check;
 mod damper;
+mod loads;
 mod modes;
 mod response;
-mod loads;
 mod ride;
 mod road;
 mod simulate;
 mod springs;
 mod tire;
 pub mod tui;
+mod vbi;
 mod vehicle_args;
 mod ymd;
-mod vbi;
 
 use std::io::Write;
 

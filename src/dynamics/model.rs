@@ -95,7 +95,8 @@ impl ModelDamper {
     /// A linear damper of `coefficient` [N s/m] along `direction`, for
     /// models built by hand (e.g. the thesis's bridge vehicles).
     pub fn linear(name: &str, direction: Vec<f64>, coefficient: f64) -> Result<ModelDamper, ModelError> {
-        let branch = crate::damper::Branch { low_speed_slope: coefficient, high_speed_slope: coefficient, knee_velocity: 1.0 };
+        let branch =
+            crate::damper::Branch { low_speed_slope: coefficient, high_speed_slope: coefficient, knee_velocity: 1.0 };
         let curve = DamperCurve::Piecewise(crate::damper::PiecewiseCurve::new(branch, branch, 0.0)?);
         Ok(ModelDamper { name: name.to_string(), direction, share: 1.0, curve })
     }

@@ -8,10 +8,10 @@ use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::{Color, Style};
 use ratatui::symbols::Marker;
 use ratatui::text::Span;
-use ratatui::widgets::{Axis, Block, Borders, Cell, Chart, Dataset, GraphType, Paragraph, Row, Table};
+use ratatui::widgets::{Axis, Block, Borders, Chart, Dataset, GraphType, Row, Table};
 
 use super::Tab;
-use super::run_params::{ParamSet, RunParams};
+use super::run_params::{ParamSet, RunPair, RunParams, finished_run, metric_rows, submit_run};
 use crate::dynamics::ModelKind;
 use crate::dynamics::frf::road_gain_curves;
 use crate::dynamics::metrics::RideMetrics;
@@ -21,7 +21,6 @@ use crate::dynamics::spectral::log_grid;
 use crate::setup::Setup;
 use crate::tui::action::Action;
 use crate::tui::app::Model;
-use crate::tui::worker::JobKey;
 
 const TITLE: &str = "Response";
 
@@ -38,8 +37,8 @@ pub struct ResponseResult {
     pub metrics: RideMetrics,
 }
 
-/// The job's output: the setup's result and the baseline's, each or an error.
-pub type ResponsePair = (Result<ResponseResult, String>, Option<Result<ResponseResult, String>>);
+/// The job's output: the setup's result and the baseline's.
+pub type ResponsePair = RunPair<ResponseResult>;
 
 /// Compute the response of `setup` for `kind` on `run`.
 pub fn compute(setup: &Setup, kind: ModelKind, run: &RoadRun) -> Result<ResponseResult, String> {
@@ -67,22 +66,6 @@ pub struct ResponseTab {
 impl Default for ResponseTab {
     fn default() -> Self {
         ResponseTab { params: RunParams::new(ParamSet::Spectral) }
-    }
-}
-
-impl ResponseTab {
-    fn submit(&self, model: &mut Model) {
-        let setup = model.setup().clone();
-        let baseline = model.baseline.as_ref().map(|b| b.setup.clone());
-        let (kind, run) = (self.params.model, self.params.road_run());
-        let key = JobKey { tab: TITLE, revision: model.revision };
-        model.worker.submit(
-            key,
-            Box::new(move || {
-                let pair: ResponsePair = (compute(&setup, kind, &run), baseline.map(|b| compute(&b, kind, &run)));
-                Box::new(pair)
-            }),
-        );
     }
 }
 
@@ -135,28 +118,6 @@ fn chart<'a>(title: &'a str, unit: &'a str, data: &'a [Curve<'a>]) -> Chart<'a> 
         .y_axis(Axis::default().bounds([lo, hi]).labels(ticks(lo, hi)))
 }
 
-fn metrics_rows<'a>(now: &RideMetrics, base: Option<&RideMetrics>) -> Vec<Row<'a>> {
-    let mut rows = Vec::new();
-    let mut push = |name: String, v: f64, b: Option<f64>, digits: usize| {
-        let delta = b.map_or(String::new(), |b| format!("{:+.*}", digits, v - b));
-        rows.push(Row::new(vec![
-            Cell::from(name),
-            Cell::from(format!("{v:.digits$}")),
-            Cell::from(delta).style(Style::new().fg(Color::Yellow)),
-        ]));
-    };
-    push("body accel RMS [m/s^2]".into(), now.body_accel_rms, base.map(|b| b.body_accel_rms), 3);
-    push("body accel Wk RMS [m/s^2]".into(), now.body_accel_weighted_rms, base.map(|b| b.body_accel_weighted_rms), 3);
-    push("pitch accel RMS [rad/s^2]".into(), now.pitch_accel_rms, base.map(|b| b.pitch_accel_rms), 3);
-    push("roll accel RMS [rad/s^2]".into(), now.roll_accel_rms, base.map(|b| b.roll_accel_rms), 3);
-    for (i, c) in now.corners.iter().enumerate() {
-        let bc = base.and_then(|b| b.corners.get(i));
-        push(format!("{} travel RMS [mm]", c.name), c.travel_rms * 1e3, bc.map(|b| b.travel_rms * 1e3), 2);
-        push(format!("{} tyre load RMS / static", c.name), c.tyre_load_rms_ratio, bc.map(|b| b.tyre_load_rms_ratio), 3);
-    }
-    rows
-}
-
 impl Tab for ResponseTab {
     fn title(&self) -> &'static str {
         TITLE
@@ -164,28 +125,17 @@ impl Tab for ResponseTab {
 
     fn update(&mut self, model: &mut Model, action: &Action) {
         if self.params.update(action) {
-            self.submit(model);
+            submit_run(model, TITLE, &self.params, compute);
         }
     }
 
     fn setup_changed(&mut self, model: &mut Model) {
-        self.submit(model);
+        submit_run(model, TITLE, &self.params, compute);
     }
 
     fn render(&self, model: &Model, frame: &mut Frame, area: Rect) {
         let [left, right] = Layout::horizontal([Constraint::Percentage(58), Constraint::Percentage(42)]).areas(area);
-        let Some((_, (now, base))) = model.worker.result::<ResponsePair>(TITLE) else {
-            frame.render_widget(Paragraph::new("computing the response..."), area);
-            return;
-        };
-        let now = match now {
-            Ok(r) => r,
-            Err(e) => {
-                frame.render_widget(Paragraph::new(format!("The response cannot be computed: {e}")), area);
-                return;
-            }
-        };
-        let base = base.as_ref().and_then(|b| b.as_ref().ok());
+        let Some((now, base)) = finished_run::<ResponseResult>(model, TITLE, frame, area) else { return };
         let [top, bottom] = Layout::vertical([Constraint::Percentage(50), Constraint::Percentage(50)]).areas(left);
         let mut body = vec![(log_points(&now.frequency, &now.body_gain), Color::Cyan, "setup")];
         let mut tyre = vec![(log_points(&now.frequency, &now.tyre_gain), Color::Cyan, "setup")];
@@ -212,7 +162,7 @@ impl Tab for ResponseTab {
         let widths = [Constraint::Length(28), Constraint::Length(9), Constraint::Length(9)];
         let title =
             format!(" spectral RMS, class {} at {:.0} km/h ", self.params.class.letter(), self.params.speed_kmh);
-        let table = Table::new(metrics_rows(&now.metrics, base.map(|b| &b.metrics)), widths)
+        let table = Table::new(metric_rows(&now.metrics, base.map(|b| &b.metrics)), widths)
             .header(Row::new(vec!["", "value", "Δ base"]).style(Style::new().fg(Color::Cyan)))
             .block(Block::new().borders(Borders::ALL).title(title));
         frame.render_widget(table, metrics_area);

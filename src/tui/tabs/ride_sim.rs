@@ -9,17 +9,16 @@ use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::{Color, Style};
 use ratatui::symbols::Marker;
 use ratatui::text::Span;
-use ratatui::widgets::{Axis, Block, Borders, Cell, Chart, Dataset, GraphType, Paragraph, Row, Table};
+use ratatui::widgets::{Axis, Block, Borders, Chart, Dataset, GraphType, Row, Table};
 
 use super::Tab;
-use super::run_params::{ParamSet, RunParams};
+use super::run_params::{ParamSet, RunPair, RunParams, finished_run, metric_rows, submit_run};
 use crate::dynamics::ModelKind;
 use crate::dynamics::metrics::RideMetrics;
 use crate::dynamics::scenario::{RoadRun, time_run};
 use crate::setup::Setup;
 use crate::tui::action::Action;
 use crate::tui::app::Model;
-use crate::tui::worker::JobKey;
 
 const TITLE: &str = "Ride sim";
 /// Points kept per trace for drawing (a 500 m run has ~10^4 steps).
@@ -39,8 +38,8 @@ pub struct SimResult {
     pub unconverged_steps: usize,
 }
 
-/// The job's output: the setup's run and the baseline's.
-pub type SimPair = (Result<SimResult, String>, Option<Result<SimResult, String>>);
+/// The job's output: the setup's result and the baseline's.
+pub type SimPair = RunPair<SimResult>;
 
 fn thin(time: &[f64], values: &[f64], scale: f64) -> Vec<(f64, f64)> {
     let stride = (time.len() / TRACE_POINTS).max(1);
@@ -68,21 +67,6 @@ pub struct RideSimTab {
 impl Default for RideSimTab {
     fn default() -> Self {
         RideSimTab { params: RunParams::new(ParamSet::TimeDomain) }
-    }
-}
-
-impl RideSimTab {
-    fn submit(&self, model: &mut Model) {
-        let setup = model.setup().clone();
-        let baseline = model.baseline.as_ref().map(|b| b.setup.clone());
-        let (kind, run) = (self.params.model, self.params.road_run());
-        model.worker.submit(
-            JobKey { tab: TITLE, revision: model.revision },
-            Box::new(move || {
-                let pair: SimPair = (compute(&setup, kind, &run), baseline.map(|b| compute(&b, kind, &run)));
-                Box::new(pair)
-            }),
-        );
     }
 }
 
@@ -120,43 +104,6 @@ fn trace<'a>(title: String, now: &'a [(f64, f64)], base: Option<&'a [(f64, f64)]
         )
 }
 
-fn metric_rows<'a>(now: &RideMetrics, base: Option<&RideMetrics>) -> Vec<Row<'a>> {
-    let mut rows = Vec::new();
-    let mut push = |name: String, v: f64, b: Option<f64>| {
-        let delta = b.map_or(String::new(), |b| format!("{:+.3}", v - b));
-        rows.push(Row::new(vec![
-            Cell::from(name),
-            Cell::from(format!("{v:.3}")),
-            Cell::from(delta).style(Style::new().fg(Color::Yellow)),
-        ]));
-    };
-    push("body accel RMS [m/s^2]".into(), now.body_accel_rms, base.map(|b| b.body_accel_rms));
-    push(
-        "body accel peak [m/s^2]".into(),
-        now.body_accel_peak.unwrap_or(f64::NAN),
-        base.and_then(|b| b.body_accel_peak),
-    );
-    push("body accel Wk RMS [m/s^2]".into(), now.body_accel_weighted_rms, base.map(|b| b.body_accel_weighted_rms));
-    push("pitch accel RMS [rad/s^2]".into(), now.pitch_accel_rms, base.map(|b| b.pitch_accel_rms));
-    push("roll accel RMS [rad/s^2]".into(), now.roll_accel_rms, base.map(|b| b.roll_accel_rms));
-    for (i, c) in now.corners.iter().enumerate() {
-        let bc = base.and_then(|b| b.corners.get(i));
-        push(format!("{} travel RMS [mm]", c.name), c.travel_rms * 1e3, bc.map(|b| b.travel_rms * 1e3));
-        push(
-            format!("{} travel max [mm]", c.name),
-            c.travel_max.unwrap_or(f64::NAN) * 1e3,
-            bc.and_then(|b| b.travel_max.map(|t| t * 1e3)),
-        );
-        push(format!("{} tyre load RMS / static", c.name), c.tyre_load_rms_ratio, bc.map(|b| b.tyre_load_rms_ratio));
-        push(
-            format!("{} below 10 % load [%]", c.name),
-            c.lift_off_fraction * 100.0,
-            bc.map(|b| b.lift_off_fraction * 100.0),
-        );
-    }
-    rows
-}
-
 impl Tab for RideSimTab {
     fn title(&self) -> &'static str {
         TITLE
@@ -164,28 +111,17 @@ impl Tab for RideSimTab {
 
     fn update(&mut self, model: &mut Model, action: &Action) {
         if self.params.update(action) {
-            self.submit(model);
+            submit_run(model, TITLE, &self.params, compute);
         }
     }
 
     fn setup_changed(&mut self, model: &mut Model) {
-        self.submit(model);
+        submit_run(model, TITLE, &self.params, compute);
     }
 
     fn render(&self, model: &Model, frame: &mut Frame, area: Rect) {
         let [left, right] = Layout::horizontal([Constraint::Percentage(58), Constraint::Percentage(42)]).areas(area);
-        let Some((_, (now, base))) = model.worker.result::<SimPair>(TITLE) else {
-            frame.render_widget(Paragraph::new("simulating..."), area);
-            return;
-        };
-        let now = match now {
-            Ok(r) => r,
-            Err(e) => {
-                frame.render_widget(Paragraph::new(format!("The simulation cannot run: {e}")), area);
-                return;
-            }
-        };
-        let base = base.as_ref().and_then(|b| b.as_ref().ok());
+        let Some((now, base)) = finished_run::<SimResult>(model, TITLE, frame, area) else { return };
         let [a, b, c] = Layout::vertical([Constraint::Ratio(1, 3); 3]).areas(left);
         frame.render_widget(
             trace(" body acceleration [m/s^2] ".into(), &now.body_accel, base.map(|b| b.body_accel.as_slice())),

@@ -1,17 +1,23 @@
 //! The run parameters shared by the Response and Ride sim tabs: ride model,
 //! ISO 8608 road class, speed (and, for the time domain, road length and
-//! seed). Up/down select a parameter, +/- change it.
+//! seed). Up/down select a parameter, +/- change it. Also the plumbing both
+//! tabs share: submitting a run (and its baseline) to the worker, reading the
+//! finished pair, and the metrics table.
 
 use ratatui::Frame;
 use ratatui::layout::Rect;
 use ratatui::style::{Color, Modifier, Style};
 use ratatui::text::{Line, Span};
-use ratatui::widgets::{Block, Borders, Paragraph};
+use ratatui::widgets::{Block, Borders, Cell, Paragraph, Row};
 
 use crate::dynamics::ModelKind;
+use crate::dynamics::metrics::RideMetrics;
 use crate::dynamics::scenario::RoadRun;
 use crate::road::{ClassLevel, FrequencyBand, RoadClass, RoadPsd};
+use crate::setup::Setup;
 use crate::tui::action::Action;
+use crate::tui::app::Model;
+use crate::tui::worker::JobKey;
 
 /// Which parameters a tab shows.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -131,4 +137,86 @@ impl RunParams {
         let block = Block::new().borders(Borders::ALL).title(" run (up/down, +/-) ");
         frame.render_widget(Paragraph::new(lines).block(block), area);
     }
+}
+
+/// What a run tab's job delivers: the setup's result and, with a baseline
+/// marked, the baseline's (same run parameters).
+pub type RunPair<T> = (Result<T, String>, Option<Result<T, String>>);
+
+/// Submit the run of `params` for the current setup (and the baseline) to
+/// the worker under `tab`.
+pub fn submit_run<T: Send + 'static>(
+    model: &mut Model,
+    tab: &'static str,
+    params: &RunParams,
+    compute: fn(&Setup, ModelKind, &RoadRun) -> Result<T, String>,
+) {
+    let setup = model.setup().clone();
+    let baseline = model.baseline.as_ref().map(|b| b.setup.clone());
+    let (kind, run) = (params.model, params.road_run());
+    model.worker.submit(
+        JobKey { tab, revision: model.revision },
+        Box::new(move || {
+            let pair: RunPair<T> = (compute(&setup, kind, &run), baseline.map(|b| compute(&b, kind, &run)));
+            Box::new(pair)
+        }),
+    );
+}
+
+/// The finished run of `tab` and its baseline, or `None` after drawing why
+/// there is none (still computing, or the run failed).
+pub fn finished_run<'a, T: 'static>(
+    model: &'a Model,
+    tab: &str,
+    frame: &mut Frame,
+    area: Rect,
+) -> Option<(&'a T, Option<&'a T>)> {
+    let Some((_, (now, base))) = model.worker.result::<RunPair<T>>(tab) else {
+        frame.render_widget(Paragraph::new("computing..."), area);
+        return None;
+    };
+    match now {
+        Ok(now) => Some((now, base.as_ref().and_then(|b| b.as_ref().ok()))),
+        Err(e) => {
+            frame.render_widget(Paragraph::new(format!("This run cannot be computed: {e}")), area);
+            None
+        }
+    }
+}
+
+/// Rows of a metrics table with the change from the baseline; peaks and
+/// the low-load share only where the run has them (time domain).
+pub fn metric_rows<'a>(now: &RideMetrics, base: Option<&RideMetrics>) -> Vec<Row<'a>> {
+    let mut rows = Vec::new();
+    let mut push = |name: String, v: f64, b: Option<f64>| {
+        let delta = b.map_or(String::new(), |b| format!("{:+.3}", v - b));
+        rows.push(Row::new(vec![
+            Cell::from(name),
+            Cell::from(format!("{v:.3}")),
+            Cell::from(delta).style(Style::new().fg(Color::Yellow)),
+        ]));
+    };
+    push("body accel RMS [m/s^2]".into(), now.body_accel_rms, base.map(|b| b.body_accel_rms));
+    if let Some(peak) = now.body_accel_peak {
+        push("body accel peak [m/s^2]".into(), peak, base.and_then(|b| b.body_accel_peak));
+    }
+    push("body accel Wk RMS [m/s^2]".into(), now.body_accel_weighted_rms, base.map(|b| b.body_accel_weighted_rms));
+    push("pitch accel RMS [rad/s^2]".into(), now.pitch_accel_rms, base.map(|b| b.pitch_accel_rms));
+    push("roll accel RMS [rad/s^2]".into(), now.roll_accel_rms, base.map(|b| b.roll_accel_rms));
+    for (i, c) in now.corners.iter().enumerate() {
+        let bc = base.and_then(|b| b.corners.get(i));
+        push(format!("{} travel RMS [mm]", c.name), c.travel_rms * 1e3, bc.map(|b| b.travel_rms * 1e3));
+        if let Some(max) = c.travel_max {
+            push(format!("{} travel max [mm]", c.name), max * 1e3, bc.and_then(|b| b.travel_max.map(|t| t * 1e3)));
+        }
+        push(format!("{} tyre load RMS / static", c.name), c.tyre_load_rms_ratio, bc.map(|b| b.tyre_load_rms_ratio));
+        if c.travel_max.is_some() {
+            push(
+                format!("{} below 10 % load [%]", c.name),
+                c.lift_off_fraction * 100.0,
+                bc.map(|b| b.lift_off_fraction * 100.0),
+            );
+        }
+    }
+    rows
 }
