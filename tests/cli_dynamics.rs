@@ -112,3 +112,48 @@ fn bad_dynamics_input_exits_2() {
         assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
     }
 }
+
+/// A measured profile read from CSV drives the same simulation as the road
+/// generated in place: write the very road `simulate` would generate
+/// (class B, 500 m, 5 cm, seed 1, two tracks 1.2 m apart = the FSAE car's
+/// mean track) with `setupbench road`, then drive it with `--road-csv`. The
+/// CSV rounds heights to 10 significant digits, so the metrics agree to far
+/// better than the 1e-4 asserted.
+#[test]
+fn measured_road_csv_drives_the_same_run() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("road.csv");
+    let out = bin()
+        .args([
+            "road",
+            "--class",
+            "B",
+            "--length",
+            "500m",
+            "--dx",
+            "0.05m",
+            "--seed",
+            "1",
+            "--tracks",
+            "2",
+            "--track-width",
+            "1.2m",
+            "--format",
+            "csv",
+        ])
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    std::fs::write(&csv, out).unwrap();
+    let generated =
+        json(&["simulate", "setups/fsae_2022.toml", "--road-class", "B", "--length", "500m", "--format", "json"]);
+    let measured =
+        json(&["simulate", "setups/fsae_2022.toml", "--road-csv", csv.to_str().unwrap(), "--format", "json"]);
+    for key in ["body_accel_rms", "pitch_accel_rms", "roll_accel_rms"] {
+        let (a, b) = (generated[key].as_f64().unwrap(), measured[key].as_f64().unwrap());
+        assert!((a - b).abs() < 1e-4 * a, "{key}: {a} vs {b}");
+    }
+    bin().args(["simulate", "setups/fsae_2022.toml", "--road-csv", "no/such.csv"]).assert().code(2);
+}

@@ -12,7 +12,7 @@ use super::vehicle_args::{AxleArg, ModelArg, RoadChoice, metrics_json, quarter_c
 use crate::dynamics::ModelKind;
 use crate::dynamics::metrics::RideMetrics;
 use crate::dynamics::model::RideModel;
-use crate::dynamics::scenario::{RoadRun, RunError, time_run};
+use crate::dynamics::scenario::{RoadRun, RunError, time_run, time_run_on_profile};
 use crate::dynamics::scenario_file::{NamedRun, parse_scenario};
 use crate::dynamics::time_domain::TimeHistory;
 use crate::road::FrequencyBand;
@@ -47,6 +47,9 @@ pub struct SimulateArgs {
     /// Run every road of a scenario file instead of one road.
     #[arg(long, conflicts_with_all = ["road_class", "gd0", "gd0_omega"])]
     pub scenario: Option<PathBuf>,
+    /// Drive a measured profile from CSV (`x,z` or `x,z_left,z_right`, metres) instead of a generated road.
+    #[arg(long = "road-csv", value_name = "FILE.csv", conflicts_with_all = ["road_class", "gd0", "gd0_omega", "scenario"])]
+    pub road_csv: Option<PathBuf>,
     /// Write the time histories as CSV.
     #[arg(long = "time-series", value_name = "OUT.csv")]
     pub time_series: Option<PathBuf>,
@@ -87,6 +90,31 @@ pub fn runs(
 pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<(), CliError> {
     let setup = load_setup(&args.file)?;
     let kind: ModelKind = args.model.into();
+    if let Some(csv) = &args.road_csv {
+        let profile = crate::road::csv_import::read_profile_csv(csv)?;
+        let v = speed(&args.speed)?;
+        let (model, history, m) = time_run_on_profile(&setup, kind, args.axle == AxleArg::Front, &profile, v)?;
+        if let Some(path) = &args.time_series {
+            write_time_series(path, &model, &history)?;
+        }
+        let run = RoadRun {
+            psd: crate::road::RoadPsd { gd_n0: f64::NAN, w: f64::NAN },
+            band: FrequencyBand::ISO,
+            speed: v,
+            length: profile.length(),
+            dx: profile.dx(),
+            seed: 0,
+        };
+        let named = NamedRun { name: csv.display().to_string(), weight: 1.0, run };
+        return match args.format {
+            OutputFormat::Json => write_json(out, &run_json(&named, &model, &history, &m, kind)),
+            _ => {
+                writeln!(out, "{}: {:?} car on {} at {:.1} km/h\n", setup.car.name, kind, named.name, v * 3.6)?;
+                out.write_all(metrics_table(&m).as_bytes())?;
+                Ok(())
+            }
+        };
+    }
     let list = runs(
         &args.road,
         args.scenario.as_ref(),

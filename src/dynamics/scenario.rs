@@ -82,11 +82,25 @@ pub fn time_run(
     front_axle: bool,
     run: &RoadRun,
 ) -> Result<(RideModel, TimeHistory, RideMetrics), RunError> {
-    let model = build_model(setup, kind, front_axle)?;
     let profile = road_profile(setup, kind, run)?;
-    let road = ProfileRoad::new(&profile, run.speed, model.wheelbase);
+    time_run_on_profile(setup, kind, front_axle, &profile, run.speed)
+}
+
+/// Time-domain run on any profile (generated, or measured and read from
+/// CSV) at `speed` [m/s]; a one-track profile feeds both sides of a full
+/// car. The first second (at most a fifth of the run) is start-up and left
+/// out of the metrics.
+pub fn time_run_on_profile(
+    setup: &Setup,
+    kind: ModelKind,
+    front_axle: bool,
+    profile: &Profile,
+    speed: f64,
+) -> Result<(RideModel, TimeHistory, RideMetrics), RunError> {
+    let model = build_model(setup, kind, front_axle)?;
+    let road = ProfileRoad::new(profile, speed, model.wheelbase);
     let warmup = 1.0_f64.min(0.2 * road.duration());
-    let options = TimeOptions { duration: road.duration(), max_step: run.dx / run.speed, warmup };
+    let options = TimeOptions { duration: road.duration(), max_step: profile.dx() / speed, warmup };
     let history = simulate(&model, &road, &options)?;
     let m = metrics(&model, &history, warmup);
     Ok((model, history, m))
