@@ -61,8 +61,12 @@ fn draw_tab_bar(app: &App, frame: &mut Frame, area: Rect) {
         model.setup().car.name,
         if marks.is_empty() { String::new() } else { format!(" [{}]", marks.join(", ")) }
     );
+    // The tabs take the width they need (title plus padding each, and the
+    // dividers); the car and file name get what is left and are cut first.
+    let tabs_width: usize =
+        titles.iter().map(|t| t.chars().count() + 2).sum::<usize>() + titles.len().saturating_sub(1);
     let [left_area, right_area] =
-        Layout::horizontal([Constraint::Min(20), Constraint::Length(right.chars().count() as u16)]).areas(area);
+        Layout::horizontal([Constraint::Length(tabs_width as u16), Constraint::Min(0)]).areas(area);
     let tabs = Tabs::new(titles)
         .select(app.active)
         .highlight_style(Style::new().add_modifier(Modifier::REVERSED | Modifier::BOLD))

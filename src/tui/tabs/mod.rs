@@ -9,6 +9,7 @@
 //! "computing" mark while a job of the tab is pending.
 
 pub mod dampers;
+pub mod handling;
 pub mod plot;
 pub mod response;
 pub mod ride;
@@ -52,6 +53,7 @@ pub fn registry() -> Vec<Box<dyn Tab>> {
         Box::new(dampers::DampersTab::default()),
         Box::new(response::ResponseTab::default()),
         Box::new(ride_sim::RideSimTab::default()),
+        Box::new(handling::HandlingTab::default()),
         Box::new(tyre::TyreTab::default()),
         Box::new(road::RoadTab::default()),
     ]
