@@ -50,3 +50,25 @@ fn handling_tab_shows_the_ymd_commands_values() {
     assert!(screen.contains("20 m/s"), "{screen}");
     assert!(screen.contains(&format!("{:.3}", ymd_max_ay_g("20m/s"))), "{screen}");
 }
+
+/// The Bridge tab shows the `vbi` command's DAF for the same run (Table 2.3
+/// two-wheel vehicle, class A, 100 km/h).
+#[test]
+fn bridge_tab_shows_the_vbi_commands_daf() {
+    let path = std::path::PathBuf::from("setups/fsae_2022.toml");
+    let doc = SetupDocument::load(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(&path)).unwrap();
+    let mut app = App::new(doc, Some(path), Keymap::defaults());
+    assert!(app.select_tab("Bridge"));
+    app.model.worker.wait_idle();
+    let out = Command::cargo_bin("setupbench")
+        .unwrap()
+        .args(["vbi", "setups/vbi_table_2_3.toml", "--vehicle", "two-wheel", "--road-class", "A", "--speed", "100km/h", "--format", "json"])
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    let json: serde_json::Value = serde_json::from_slice(&out).unwrap();
+    let screen = render_text(&app, 120, 40);
+    assert!(screen.contains(&format!("{:.4}", json["daf"].as_f64().unwrap())), "{screen}");
+}

@@ -8,6 +8,7 @@
 //! `model.worker.result::<T>(self.title())`; the tab bar shows the
 //! "computing" mark while a job of the tab is pending.
 
+pub mod bridge;
 pub mod dampers;
 pub mod handling;
 pub mod plot;
@@ -56,5 +57,6 @@ pub fn registry() -> Vec<Box<dyn Tab>> {
         Box::new(handling::HandlingTab::default()),
         Box::new(tyre::TyreTab::default()),
         Box::new(road::RoadTab::default()),
+        Box::new(bridge::BridgeTab::default()),
     ]
 }
