@@ -62,7 +62,18 @@ fn bridge_tab_shows_the_vbi_commands_daf() {
     app.model.worker.wait_idle();
     let out = Command::cargo_bin("setupbench")
         .unwrap()
-        .args(["vbi", "setups/vbi_table_2_3.toml", "--vehicle", "two-wheel", "--road-class", "A", "--speed", "100km/h", "--format", "json"])
+        .args([
+            "vbi",
+            "setups/vbi_table_2_3.toml",
+            "--vehicle",
+            "two-wheel",
+            "--road-class",
+            "A",
+            "--speed",
+            "100km/h",
+            "--format",
+            "json",
+        ])
         .assert()
         .success()
         .get_output()

@@ -10,12 +10,13 @@ use std::path::Path;
 
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
-use ratatui::style::{Color, Modifier, Style};
+use ratatui::style::{Color, Style};
 use ratatui::symbols::Marker;
-use ratatui::text::{Line, Span};
+use ratatui::text::Span;
 use ratatui::widgets::{Axis, Block, Borders, Chart, Dataset, GraphType, Paragraph, Row, Table};
 
 use super::Tab;
+use super::plot::{ParamRow, render_params};
 use crate::bridge::config::parse_config;
 use crate::bridge::outputs::{VbiSummary, run, speed_sweep};
 use crate::bridge::vehicles::Vehicle;
@@ -206,25 +207,8 @@ impl Tab for BridgeTab {
             ("road", class),
             ("speed", format!("{:.0} km/h", self.params.speed_kmh)),
         ];
-        let lines: Vec<Line> = rows
-            .iter()
-            .enumerate()
-            .map(|(i, (n, v))| {
-                let style = if i == self.params.selected {
-                    Style::new().add_modifier(Modifier::REVERSED)
-                } else {
-                    Style::new()
-                };
-                Line::from(vec![
-                    Span::styled(format!("{n:<8}"), Style::new().fg(Color::Cyan)),
-                    Span::styled(v.clone(), style),
-                ])
-            })
-            .collect();
-        frame.render_widget(
-            Paragraph::new(lines).block(Block::new().borders(Borders::ALL).title(" crossing (up/down, +/-) ")),
-            params_area,
-        );
+        let rows: Vec<ParamRow> = rows.iter().map(|(n, v)| ParamRow::new(*n, v.clone())).collect();
+        render_params(frame, params_area, "crossing", &rows, self.params.selected);
         let s = &r.summary;
         let freqs: Vec<String> = s.bridge_frequencies.iter().take(3).map(|f| format!("{f:.2}")).collect();
         let opt = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.4}"));

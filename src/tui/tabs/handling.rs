@@ -7,12 +7,13 @@
 
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
-use ratatui::style::{Color, Modifier, Style};
+use ratatui::style::{Color, Style};
 use ratatui::symbols::Marker;
-use ratatui::text::{Line, Span};
+use ratatui::text::Span;
 use ratatui::widgets::{Axis, Block, Borders, Chart, Dataset, GraphType, Paragraph, Row, Table};
 
 use super::Tab;
+use super::plot::{ParamRow, render_params};
 use crate::handling::{HandlingCar, LoadState, SetupOrigin, YmdMode, YmdRequest, YmdSummary, yaw_moment_diagram};
 use crate::setup::Setup;
 use crate::tui::action::Action;
@@ -218,25 +219,8 @@ impl Tab for HandlingTab {
             ("speed", format!("{:.0} m/s ({:.0} km/h)", self.params.speed, self.params.speed * 3.6)),
             ("loads at", format!("{:.2} g", self.params.ay_g)),
         ];
-        let lines: Vec<Line> = rows
-            .iter()
-            .enumerate()
-            .map(|(i, (n, v))| {
-                let style = if i == self.params.selected {
-                    Style::new().add_modifier(Modifier::REVERSED)
-                } else {
-                    Style::new()
-                };
-                Line::from(vec![
-                    Span::styled(format!("{n:<9}"), Style::new().fg(Color::Cyan)),
-                    Span::styled(v.clone(), style),
-                ])
-            })
-            .collect();
-        frame.render_widget(
-            Paragraph::new(lines).block(Block::new().borders(Borders::ALL).title(" YMD (up/down, +/-) ")),
-            params_area,
-        );
+        let rows: Vec<ParamRow> = rows.iter().map(|(n, v)| ParamRow::new(*n, v.clone())).collect();
+        render_params(frame, params_area, "YMD", &rows, self.params.selected);
 
         let s = &now.summary;
         let b = base.map(|b| &b.summary);

@@ -6,9 +6,10 @@
 
 use ratatui::Frame;
 use ratatui::layout::Rect;
-use ratatui::style::{Color, Modifier, Style};
-use ratatui::text::{Line, Span};
-use ratatui::widgets::{Block, Borders, Cell, Paragraph, Row};
+use ratatui::style::{Color, Style};
+use ratatui::widgets::{Cell, Paragraph, Row};
+
+use super::plot::{ParamRow, render_params};
 
 use crate::dynamics::ModelKind;
 use crate::dynamics::metrics::RideMetrics;
@@ -122,20 +123,8 @@ impl RunParams {
             rows.push(("length", format!("{:.0} m", self.length)));
             rows.push(("seed", self.seed.to_string()));
         }
-        let lines: Vec<Line> = rows
-            .into_iter()
-            .enumerate()
-            .map(|(i, (name, value))| {
-                let style =
-                    if i == self.selected { Style::new().add_modifier(Modifier::REVERSED) } else { Style::new() };
-                Line::from(vec![
-                    Span::styled(format!("{name:<7}"), Style::new().fg(Color::Cyan)),
-                    Span::styled(value, style),
-                ])
-            })
-            .collect();
-        let block = Block::new().borders(Borders::ALL).title(" run (up/down, +/-) ");
-        frame.render_widget(Paragraph::new(lines).block(block), area);
+        let rows: Vec<ParamRow> = rows.into_iter().map(|(name, value)| ParamRow::new(name, value)).collect();
+        render_params(frame, area, "run", &rows, self.selected);
     }
 }
 
