@@ -63,7 +63,10 @@ fn workbench_runs_in_a_real_terminal_under_tmux() {
 
     tmux.wait_for("heave_spring");
     tmux.run(&["send-keys", "-t", "smoke", "Tab"]);
-    let screen = tmux.wait_for("ride: per axle");
+    // Wait for the row itself, not just the table title: under load tmux can
+    // capture the pane between the two writes of one frame.
+    tmux.wait_for("ride: per axle");
+    let screen = tmux.wait_for("sprung frequency [Hz]");
     // Front sprung frequency by hand: WR = 20 N/mm / (2 * 0.5^2) = 40 N/mm,
     // in series with the 100 N/mm tyre, on (208 - 43.15) kg * 43 % / 2.
     let rr: f64 = 40_000.0 * 100_000.0 / 140_000.0;
