@@ -447,8 +447,29 @@ impl Tab for TyreTab {
     }
 
     fn setup_changed(&mut self, model: &mut Model) {
-        // The tyre does not depend on the setup (yet): compute once.
+        // The first time, open the setup's own front tyre file when it names
+        // one (relative to the setup's folder; the embedded default sits in
+        // the crate's `setups/`); later the tab keeps what the user chose.
         if self.jobs == 0 {
+            if let Some(file) = model.setup().front.tyre_file.clone() {
+                let folder = model
+                    .path
+                    .as_ref()
+                    .and_then(|p| p.parent().map(Path::to_path_buf))
+                    .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("setups"));
+                let path = folder.join(file);
+                // A shipped file opens under its shipped name, so cycling
+                // with the next-file key continues from it.
+                let shipped = self.files.iter().find(|f| {
+                    f.file_name() == path.file_name()
+                        && path.canonicalize().ok() == Path::new(env!("CARGO_MANIFEST_DIR")).join(f).canonicalize().ok()
+                });
+                match shipped.cloned() {
+                    Some(f) => self.open(&f),
+                    None if path.exists() => self.open(&path),
+                    None => {}
+                }
+            }
             self.submit(model);
         }
     }
