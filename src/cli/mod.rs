@@ -7,18 +7,19 @@ pub mod format;
 
 mod check;
 mod damper;
-mod modes;
-mod response;
 mod loads;
+mod modes;
+mod optimize;
+mod response;
 mod ride;
 mod road;
 mod simulate;
 mod springs;
 mod tire;
 pub mod tui;
+mod vbi;
 mod vehicle_args;
 mod ymd;
-mod vbi;
 
 use std::io::Write;
 
@@ -62,6 +63,8 @@ pub enum Command {
     Ymd(ymd::YmdArgs),
     /// Wheel loads, load transfer by path, roll and pitch at a steady acceleration.
     Loads(loads::LoadsArgs),
+    /// Choose springs and dampers against a w = 2 road (quarter-car conic program on Clarabel).
+    Optimize(optimize::OptimizeArgs),
     /// Vehicle–bridge interaction: a vehicle crossing a simply supported bridge.
     Vbi(vbi::VbiArgs),
 }
@@ -81,6 +84,7 @@ pub fn run(command: &Command, out: &mut dyn Write) -> Result<(), CliError> {
         Command::Tui(args) => tui::run(args, out),
         Command::Ymd(args) => ymd::run(args, out),
         Command::Loads(args) => loads::run(args, out),
+        Command::Optimize(args) => optimize::run(args, out),
         Command::Vbi(args) => vbi::run_vbi(args, out),
     }
 }

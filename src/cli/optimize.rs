@@ -1,0 +1,253 @@
+//! `setupbench optimize FILE`: choose an axle's spring and/or damper for a
+//! w = 2 road scenario as one conic program (the quarter car, see
+//! `optimize::quarter_car_conic`), and optionally write the tuned setup.
+
+use std::io::Write;
+use std::path::PathBuf;
+
+use serde_json::{Map, Value, json};
+
+use super::CliError;
+use super::format::{OutputFormat, Table, write_csv, write_json};
+use super::road::parse_class;
+use super::vehicle_args::speed;
+use crate::dynamics::lyapunov::road_velocity_psd;
+use crate::optimize::quarter_car_conic::{ConicOutcome, QuarterCarPoint};
+use crate::optimize::{DesignVariable, OptimizeError, QuarterCarStudy, SetupRun, Weights, quarter_car_study};
+use crate::road::{ClassLevel, RoadClass, RoadPsd, iso8608::N0};
+use crate::setup::SetupDocument;
+use crate::units::{self, Dimension};
+
+/// Arguments of `setupbench optimize`.
+#[derive(Debug, clap::Args)]
+pub struct OptimizeArgs {
+    /// Setup file (TOML).
+    pub file: PathBuf,
+    /// Design variables, comma separated, each `NAME` or `NAME=LOW..HIGH` (with units, e.g.
+    /// `front_heave_spring=10N/mm..60N/mm`); one axle's spring and/or damper:
+    /// front_/rear_ heave_spring, heave_damper (decoupled) or spring, damper (corner).
+    #[arg(long, required = true)]
+    pub vars: String,
+    /// The road scenario: `class=C,speed=60km/h` (ISO 8608 class at its geometric mean, w = 2).
+    #[arg(long, default_value = "class=C,speed=60km/h")]
+    pub scenario: String,
+    /// Objective weights on the mean squares of (body accel / g), (tyre load / static), (travel / available).
+    #[arg(long, default_value = "comfort=1,grip=1,travel=0.2")]
+    pub weights: String,
+    /// Available suspension travel (static to bump); the bump-stop gap when absent.
+    #[arg(long)]
+    pub travel: Option<String>,
+    /// Standard deviations of travel that must fit the available travel.
+    #[arg(long, default_value_t = 3.0)]
+    pub travel_sigmas: f64,
+    /// Write the optimised setup here (comments and layout of FILE kept).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Replace --out if it exists.
+    #[arg(long)]
+    pub overwrite: bool,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = OutputFormat::Table)]
+    pub format: OutputFormat,
+}
+
+impl From<OptimizeError> for CliError {
+    fn from(e: OptimizeError) -> Self {
+        match e {
+            OptimizeError::Solver { .. } => CliError::Internal(e.to_string()),
+            _ => CliError::BadInput(e.to_string()),
+        }
+    }
+}
+
+/// `key=value` pairs of a comma list.
+fn pairs<'a>(flag: &str, text: &'a str) -> Result<Vec<(&'a str, &'a str)>, CliError> {
+    text.split(',')
+        .map(|p| {
+            p.split_once('=')
+                .map(|(k, v)| (k.trim(), v.trim()))
+                .ok_or_else(|| CliError::bad(format!("{flag} {text}: `{p}` is not KEY=VALUE")))
+        })
+        .collect()
+}
+
+fn parse_vars(text: &str) -> Result<Vec<DesignVariable>, CliError> {
+    text.split(',')
+        .map(|item| {
+            let (name, bounds) = match item.split_once('=') {
+                None => (item.trim(), None),
+                Some((name, range)) => {
+                    let (lo, hi) = range.split_once("..").ok_or_else(|| {
+                        CliError::bad(format!(
+                            "--vars {item}: give NAME=LOW..HIGH, e.g. front_heave_spring=10N/mm..60N/mm"
+                        ))
+                    })?;
+                    (name.trim(), Some((lo, hi)))
+                }
+            };
+            let dim = if name.ends_with("spring") { Dimension::Stiffness } else { Dimension::Damping };
+            let bounds = bounds
+                .map(|(lo, hi)| -> Result<(f64, f64), CliError> {
+                    let parse =
+                        |t: &str| units::parse(t.trim(), dim).map_err(|e| CliError::bad(format!("--vars {item}: {e}")));
+                    Ok((parse(lo)?, parse(hi)?))
+                })
+                .transpose()?;
+            Ok(DesignVariable::new(name, bounds)?)
+        })
+        .collect()
+}
+
+fn parse_scenario(text: &str) -> Result<(RoadClass, f64), CliError> {
+    let (mut class, mut v) = (RoadClass::C, 60.0 / 3.6);
+    for (key, value) in pairs("--scenario", text)? {
+        match key {
+            "class" => class = parse_class(value).map_err(|e| CliError::bad(format!("--scenario {text}: {e}")))?,
+            "speed" => v = speed(value)?,
+            _ => return Err(CliError::bad(format!("--scenario {text}: unknown key `{key}`; allowed: class, speed"))),
+        }
+    }
+    Ok((class, v))
+}
+
+fn parse_weights(text: &str) -> Result<Weights, CliError> {
+    let mut w = Weights { comfort: 0.0, road_holding: 0.0, travel: 0.0 };
+    for (key, value) in pairs("--weights", text)? {
+        let x: f64 =
+            value.parse().map_err(|_| CliError::bad(format!("--weights {text}: `{value}` is not a number")))?;
+        match key {
+            "comfort" => w.comfort = x,
+            "grip" => w.road_holding = x,
+            "travel" => w.travel = x,
+            _ => {
+                return Err(CliError::bad(format!(
+                    "--weights {text}: unknown key `{key}`; allowed: comfort, grip, travel"
+                )));
+            }
+        }
+    }
+    Ok(w)
+}
+
+fn metrics(p: &QuarterCarPoint) -> Value {
+    json!({
+        "objective": p.objective,
+        "body_accel_rms": p.variances.body_accel.sqrt(),
+        "tyre_load_rms": p.variances.tyre_load.sqrt(),
+        "travel_rms": p.variances.travel.sqrt(),
+        "wheel_rate": p.rate,
+        "wheel_damping": p.damping,
+    })
+}
+
+fn report_json(study: &QuarterCarStudy, outcome: &ConicOutcome, class: RoadClass, v: f64, g_v: f64) -> Value {
+    let mut variables = Map::new();
+    for var in &study.variables {
+        let after = outcome.optimum.map(|p| study.element_at(var, &p));
+        variables.insert(
+            var.name.clone(),
+            json!({"before": study.element_at(var, &outcome.baseline), "after": after, "setup_path": var.setup_path()}),
+        );
+    }
+    let mut constraints = Map::new();
+    for c in &outcome.constraints {
+        constraints
+            .insert(c.name.clone(), json!({"value": c.value, "bound": c.bound, "kind": c.kind, "active": c.active}));
+    }
+    json!({
+        "status": outcome.status,
+        "solver_status": outcome.solver_status,
+        "iterations": outcome.iterations,
+        "passes": outcome.passes,
+        "method": "quarter_car_conic",
+        "axle": if study.front { "front" } else { "rear" },
+        "objective_before": outcome.baseline.objective,
+        "objective_after": outcome.optimum.map(|p| p.objective),
+        "variables": variables,
+        "constraints": constraints,
+        "conflicting_constraints": outcome.conflicting,
+        "scenarios": [{
+            "road_class": class.letter().to_string(),
+            "speed": v,
+            "w": 2.0,
+            "road_velocity_psd": g_v,
+            "before": metrics(&outcome.baseline),
+            "after": outcome.optimum.as_ref().map(metrics),
+        }],
+    })
+}
+
+/// Run `setupbench optimize`.
+pub fn run(args: &OptimizeArgs, out: &mut dyn Write) -> Result<(), CliError> {
+    let doc = SetupDocument::load(&args.file)?;
+    let setup = doc.setup().clone();
+    let vars = parse_vars(&args.vars)?;
+    let (class, v) = parse_scenario(&args.scenario)?;
+    let psd = RoadPsd::from_class(class, ClassLevel::GeometricMean, 2.0)?;
+    let g_v = road_velocity_psd(psd.gd_n0, N0, v);
+    let available_travel = args
+        .travel
+        .as_deref()
+        .map(|t| units::parse(t, Dimension::Length).map_err(|e| CliError::bad(format!("--travel {t}: {e}"))))
+        .transpose()?;
+    let run = SetupRun {
+        velocity_psd: g_v,
+        weights: parse_weights(&args.weights)?,
+        available_travel,
+        travel_sigmas: args.travel_sigmas,
+    };
+    let study = quarter_car_study(&setup, &vars, &run)?;
+    let outcome = study.problem.solve()?;
+    if let (Some(path), Some(opt)) = (&args.out, outcome.optimum) {
+        let mut tuned = doc.clone();
+        for var in &study.variables {
+            let dim = if var.name.ends_with("spring") { Dimension::Stiffness } else { Dimension::Damping };
+            tuned.set_quantity(&var.setup_path(), study.element_at(var, &opt), dim)?;
+        }
+        tuned.save(path, args.overwrite)?;
+    }
+    let report = report_json(&study, &outcome, class, v, g_v);
+    match args.format {
+        OutputFormat::Json => write_json(out, &report),
+        OutputFormat::Csv => write_csv(
+            out,
+            &["variable", "before", "after"],
+            study.variables.iter().map(|var| {
+                let after = outcome.optimum.map(|p| study.element_at(var, &p).to_string()).unwrap_or_default();
+                vec![var.name.clone(), study.element_at(var, &outcome.baseline).to_string(), after]
+            }),
+        ),
+        OutputFormat::Table => {
+            writeln!(
+                out,
+                "status: {} (Clarabel {}, {} iterations)",
+                report["status"], outcome.solver_status, outcome.iterations
+            )?;
+            if !outcome.conflicting.is_empty() {
+                writeln!(out, "conflicting constraints: {}", outcome.conflicting.join(", "))?;
+            }
+            let mut table = Table::new(["variable", "before", "after"]);
+            for var in &study.variables {
+                let dim = if var.name.ends_with("spring") { Dimension::Stiffness } else { Dimension::Damping };
+                let after = outcome.optimum.map(|p| units::format_display(study.element_at(var, &p), dim));
+                table.row([
+                    var.name.clone(),
+                    units::format_display(study.element_at(var, &outcome.baseline), dim),
+                    after.unwrap_or_else(|| "-".to_string()),
+                ]);
+            }
+            table.row([
+                "objective".to_string(),
+                format!("{:.6}", outcome.baseline.objective),
+                outcome.optimum.map(|p| format!("{:.6}", p.objective)).unwrap_or_else(|| "-".to_string()),
+            ]);
+            write!(out, "{}", table.render())?;
+            let mut t = Table::new(["constraint", "value", "bound", "active"]);
+            for c in &outcome.constraints {
+                t.row([c.name.clone(), format!("{:.6}", c.value), format!("{:.6}", c.bound), c.active.to_string()]);
+            }
+            write!(out, "{}", t.render())?;
+            Ok(())
+        }
+    }
+}
