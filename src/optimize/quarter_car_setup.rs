@@ -6,9 +6,10 @@
 //! damping, tyre) with the tyre damping removed, since the tyre-load
 //! variance is unbounded with it (see `dynamics::lyapunov`). The wheel rate
 //! and damping are affine in the chosen element (energy balance of
-//! `ride::installation`: decoupled heave element k_w = MR^2 k_el / 2 per
-//! corner with MR the heave mode ratio; corner spring k_w = MR^2 k_el, the
-//! bar not acting in heave; dampers likewise), so the map is read off the
+//! `ride::installation`, MR = wheel travel per element travel: decoupled
+//! heave element k_el = 2 MR^2 k_w with MR the heave mode ratio, since one
+//! element serves two corners; corner spring k_el = MR^2 k_w, the bar not
+//! acting in heave; dampers likewise), so the map is read off the
 //! model itself at two element values rather than re-derived here:
 //! k_w = offset + gain k_el, and back k_el = (k_w - offset) / gain.
 

@@ -242,3 +242,20 @@ fn a_soft_band_with_a_damping_ceiling_and_a_tight_travel_is_infeasible_and_named
     p.damping_ratio_max = None;
     assert_eq!(p.solve().unwrap().status, SolveStatus::Solved);
 }
+
+/// The element maps against the installation formulas written out by hand:
+/// decoupled k_el = 2 MR^2 k_w (FSAE heave MR 0.5: gain 2), corner
+/// k_el = MR^2 k_w (club single seater, spring MR 1.20: gain 1 / 1.44).
+#[test]
+fn element_maps_are_the_installation_ratios() {
+    let run = fsae_run();
+    let vars = [DesignVariable::new("front_heave_spring", None).unwrap()];
+    let study = quarter_car_study(&fsae(), &vars, &run).unwrap();
+    // Affine map read off two model builds: exact but for round-off.
+    assert!(close(study.spring_map.1, 1.0 / (2.0 * 0.5 * 0.5), 1e-12));
+    assert!(study.spring_map.0.abs() < 1e-6);
+    let club = parse_setup(include_str!("../../setups/club_single_seater.toml"), "club.toml").unwrap();
+    let vars = [DesignVariable::new("front_spring", None).unwrap()];
+    let study = quarter_car_study(&club, &vars, &SetupRun { available_travel: None, ..run }).unwrap();
+    assert!(close(study.spring_map.1, 1.0 / (1.2 * 1.2), 1e-12), "{:?}", study.spring_map);
+}
