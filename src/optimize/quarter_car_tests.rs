@@ -122,12 +122,10 @@ fn independent(setup: &Setup, run: &SetupRun) -> Option<f64> {
     let r = white_noise_response(&model, run.velocity_psd).unwrap();
     let ride = ride_report(&s).unwrap().front;
     let t = &s.targets;
-    let (f, z) = (t.ride_frequency_front.unwrap(), t.damping_ratio.unwrap());
+    let within = |x: f64, band: Option<(f64, f64)>| band.is_none_or(|(lo, hi)| x >= lo && x <= hi);
     let travel = run.available_travel.unwrap();
-    let feasible = ride.sprung_frequency >= f.min.si()
-        && ride.sprung_frequency <= f.max.si()
-        && ride.damping_ratio >= z.min.si()
-        && ride.damping_ratio <= z.max.si()
+    let feasible = within(ride.sprung_frequency, t.ride_frequency_front.map(|b| (b.min.si(), b.max.si())))
+        && within(ride.damping_ratio, t.damping_ratio.map(|b| (b.min.si(), b.max.si())))
         && run.travel_sigmas * r.travel_rms[0] <= travel;
     let w = run.weights;
     let load = model.corners[0].static_load;
@@ -258,4 +256,32 @@ fn element_maps_are_the_installation_ratios() {
     let vars = [DesignVariable::new("front_spring", None).unwrap()];
     let study = quarter_car_study(&club, &vars, &SetupRun { available_travel: None, ..run }).unwrap();
     assert!(close(study.spring_map.1, 1.0 / (1.2 * 1.2), 1e-12), "{:?}", study.spring_map);
+}
+
+/// An interior optimum: grip only, no targets, a loose travel budget. The
+/// conic optimum, the grid search and the closed form (k_0, c) all agree.
+#[test]
+fn fsae_grip_only_interior_optimum_equals_grid_search_and_closed_form() {
+    let mut setup = fsae();
+    setup.targets = Default::default();
+    let run = SetupRun { weights: Weights { comfort: 0.0, road_holding: 1.0, travel: 0.0 }, ..fsae_run() };
+    let bounds = [(5e3, 8e4), (100.0, 3000.0)];
+    let vars = [
+        DesignVariable::new("front_heave_spring", Some(bounds[0])).unwrap(),
+        DesignVariable::new("front_heave_damper", Some(bounds[1])).unwrap(),
+    ];
+    let study = quarter_car_study(&setup, &vars, &run).unwrap();
+    let out = study.problem.solve().unwrap();
+    let opt = out.optimum.unwrap();
+    assert!(out.constraints.iter().all(|c| !c.active), "{:?}", out.constraints);
+    let m = study.problem.masses;
+    let (big_m, mu, kt) = (m.sprung_mass, m.unsprung_mass, m.tyre_rate);
+    assert!(close(opt.rate, big_m * mu * kt / (big_m + mu).powi(2), ARGMIN_TOLERANCE));
+    assert!(close(opt.damping, (big_m.powi(3) * mu * kt / (big_m + mu).powi(3)).sqrt(), ARGMIN_TOLERANCE));
+    let (j_grid, k_grid, c_grid) = grid_search(&setup, &run, bounds);
+    let (k_el, c_el) = (study.element_at(&vars[0], &opt), study.element_at(&vars[1], &opt));
+    assert!(j_grid >= opt.objective * (1.0 - 1e-6), "grid {j_grid} beat conic {}", opt.objective);
+    assert!(close(j_grid, opt.objective, 5e-3));
+    assert!(close(k_grid, k_el, 5e-3), "spring grid {k_grid} conic {k_el}");
+    assert!(close(c_grid, c_el, 5e-3), "damper grid {c_grid} conic {c_el}");
 }
