@@ -6,8 +6,8 @@ use std::hint::black_box;
 use std::path::Path;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use setupbench::handling::{HandlingCar, SetupOrigin, Solver, SolverSettings, YmdMode, YmdRequest, yaw_moment_diagram};
-use setupbench::setup::load_setup;
+use setupbench::handling::{HandlingCar, Solver, SolverSettings, YmdMode, YmdRequest, yaw_moment_diagram};
+use setupbench::setup::{SetupOrigin, load_setup};
 
 fn car() -> HandlingCar {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("setups/club_single_seater.toml");

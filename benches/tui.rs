@@ -2,14 +2,14 @@
 //! ratatui's TestBackend (the frame budget at 60 Hz is 16.7 ms).
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use setupbench::setup::{EMBEDDED_DEFAULT, EMBEDDED_DEFAULT_NAME, SetupDocument};
+use setupbench::setup::SetupDocument;
 use setupbench::tui::script::{redraw, test_terminal};
 use setupbench::tui::{Action, App, Keymap, update};
 
 const HEAVE: &str = "front.suspension.decoupled.heave_spring";
 
 fn app() -> App {
-    let doc = SetupDocument::parse(EMBEDDED_DEFAULT, EMBEDDED_DEFAULT_NAME).unwrap();
+    let doc = SetupDocument::embedded_default().unwrap();
     let mut app = App::new(doc, None, Keymap::defaults());
     assert!(app.select_row(HEAVE));
     app

@@ -225,3 +225,40 @@ fn impossible_spring_targets_exit_2() {
         .code(2)
         .stderr(predicates::str::contains("front,rear"));
 }
+
+/// A setup that leaves `tyre_rate` out takes the tyre file's
+/// VERTICAL_STIFFNESS (read here from the file's text), and the ride rate is
+/// then the wheel rate in series with it (thesis eq. 3.4).
+#[test]
+fn tyre_rate_comes_from_the_tyre_file_when_absent() {
+    let tir = fs::canonicalize("tire_files/FSAE_Defaults.tir").unwrap();
+    let stiffness: f64 = fs::read_to_string(&tir)
+        .unwrap()
+        .lines()
+        .find(|l| l.starts_with("VERTICAL_STIFFNESS"))
+        .and_then(|l| l.split('=').nth(1))
+        .and_then(|v| v.split('$').next())
+        .map(|v| v.trim().parse().unwrap())
+        .unwrap();
+    let text: String = fs::read_to_string("setups/fsae_2022.toml")
+        .unwrap()
+        .lines()
+        .filter(|l| !l.starts_with("tyre_rate"))
+        .map(|l| l.replace("../tire_files/FSAE_Defaults.tir", &tir.display().to_string().replace('\\', "/")))
+        .collect::<Vec<_>>()
+        .join("\n");
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("from_file.toml");
+    fs::write(&path, text).unwrap();
+    let output = bin().args(["ride", "--format", "json"]).arg(&path).assert().success().get_output().stdout.clone();
+    let json: serde_json::Value = serde_json::from_slice(&output).unwrap();
+    for axle in ["front", "rear"] {
+        let a = &json[axle];
+        assert_eq!(a["tyre_rate"].as_f64().unwrap(), stiffness);
+        let kw = a["wheel_rate_heave"].as_f64().unwrap();
+        let series = kw * stiffness / (kw + stiffness);
+        assert!((a["ride_rate"].as_f64().unwrap() - series).abs() < 1e-9 * series, "{axle}");
+    }
+    let table = bin().arg("ride").arg(&path).assert().success().get_output().stdout.clone();
+    assert!(String::from_utf8(table).unwrap().contains("front tyre rate: VERTICAL_STIFFNESS of"));
+}

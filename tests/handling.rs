@@ -5,10 +5,8 @@
 
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
-use setupbench::handling::{
-    AxleTyre, HandlingCar, SetupOrigin, Solver, SolverSettings, YmdMode, YmdRequest, yaw_moment_diagram,
-};
-use setupbench::setup::{EMBEDDED_DEFAULT, Setup, Suspension, load_setup, parse_setup};
+use setupbench::handling::{AxleTyre, HandlingCar, Solver, SolverSettings, YmdMode, YmdRequest, yaw_moment_diagram};
+use setupbench::setup::{EMBEDDED_DEFAULT, Setup, SetupOrigin, Suspension, load_setup, parse_setup};
 use setupbench::units::Stiffness;
 
 /// Cornering stiffness of one tyre, front and rear [N/rad].

@@ -2,14 +2,14 @@
 //! edit changes the derived ride values by the amount energy balance
 //! predicts, undo restores them, a refused entry changes nothing.
 
-use setupbench::setup::{EMBEDDED_DEFAULT, EMBEDDED_DEFAULT_NAME, SetupDocument, Suspension};
+use setupbench::setup::{EMBEDDED_DEFAULT, SetupDocument, Suspension};
 use setupbench::tui::app::{EditTarget, Question};
 use setupbench::tui::{Action, App, Key, Keymap, handle_key, render_text, update};
 
 const HEAVE: &str = "front.suspension.decoupled.heave_spring";
 
 fn app() -> App {
-    let doc = SetupDocument::parse(EMBEDDED_DEFAULT, EMBEDDED_DEFAULT_NAME).unwrap();
+    let doc = SetupDocument::embedded_default().unwrap();
     App::new(doc, None, Keymap::defaults())
 }
 

@@ -11,9 +11,9 @@ use serde::Serialize;
 
 use super::CliError;
 use super::format::{OutputFormat, Table, write_csv, write_json};
-use crate::handling::{HandlingCar, HandlingError, LoadState, SetupOrigin, WHEEL_NAMES};
-use crate::setup::load_setup;
+use crate::handling::{HandlingCar, HandlingError, LoadState, WHEEL_NAMES};
 use crate::setup::source::SourceMap;
+use crate::setup::{SetupOrigin, load_setup};
 use crate::units::{self, DEG_PER_RAD, Dimension, STANDARD_GRAVITY, round_significant};
 
 /// Arguments of `setupbench loads`.

@@ -8,7 +8,7 @@ use super::CliError;
 use super::format::{OutputFormat, Table, write_csv, write_json};
 use crate::ride::quantities::{axle_quantities, car_quantities, display_value, label_with_unit};
 use crate::ride::{RideReport, ride_report};
-use crate::setup::{Setup, load_setup};
+use crate::setup::{Setup, TyreRateSource, load_setup};
 use crate::units::round_significant;
 
 /// Arguments of `setupbench ride`.
@@ -50,7 +50,13 @@ pub fn ride_tables(setup: &Setup, report: &RideReport) -> String {
     for q in car_quantities(report, &setup.targets) {
         car.row([label_with_unit(q.label, q.dimension), display_value(q.value, q.dimension, q.status)]);
     }
-    format!("{}\n{}\n(! = outside the setup's target band)\n", axle.render(), car.render())
+    let mut notes = String::from("(! = outside the setup's target band)\n");
+    for (name, a) in [("front", &setup.front), ("rear", &setup.rear)] {
+        if let (TyreRateSource::TyreFile, Some(file)) = (a.tyre_rate_source, &a.tyre_file) {
+            notes.push_str(&format!("({name} tyre rate: VERTICAL_STIFFNESS of {file})\n"));
+        }
+    }
+    format!("{}\n{}\n{notes}", axle.render(), car.render())
 }
 
 fn write_ride_csv(out: &mut dyn Write, setup: &Setup, report: &RideReport) -> Result<(), CliError> {

@@ -6,7 +6,7 @@ use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};
 
 use super::CliError;
-use crate::setup::{EMBEDDED_DEFAULT, EMBEDDED_DEFAULT_NAME, SetupDocument};
+use crate::setup::SetupDocument;
 use crate::tui::{App, Keymap, Script, TuiError, run_interactive, run_script};
 
 /// Arguments of `setupbench tui`.
@@ -53,7 +53,7 @@ impl From<TuiError> for CliError {
 pub fn run(args: &TuiArgs, out: &mut dyn Write) -> Result<(), CliError> {
     let (doc, path) = match &args.file {
         Some(path) => (SetupDocument::load(path)?, Some(path.clone())),
-        None => (SetupDocument::parse(EMBEDDED_DEFAULT, EMBEDDED_DEFAULT_NAME)?, None),
+        None => (SetupDocument::embedded_default()?, None),
     };
     match &args.script {
         Some(script) => {
@@ -78,7 +78,7 @@ pub fn run(args: &TuiArgs, out: &mut dyn Write) -> Result<(), CliError> {
 
 /// `setupbench` with no subcommand: the workbench on the embedded default.
 pub fn run_default() -> Result<(), CliError> {
-    let doc = SetupDocument::parse(EMBEDDED_DEFAULT, EMBEDDED_DEFAULT_NAME)?;
+    let doc = SetupDocument::embedded_default()?;
     interactive(App::new(doc, None, Keymap::load_user()?))
 }
 

@@ -10,9 +10,10 @@
 //! and b = L - a (the rear arm l_r of `seed-errata.md`, Appendix A).
 
 use super::HandlingError;
-use super::tyres::{AxleTyre, SetupOrigin, load_axle_tyre};
+use super::tyres::{AxleTyre, load_axle_tyre};
 use crate::ride::{AxleTransfer, mass_breakdown, ride_report};
 use crate::setup::Setup;
+use crate::setup::SetupOrigin;
 
 /// Front-left, front-right, rear-left, rear-right: the order of every
 /// per-wheel array.

@@ -24,7 +24,7 @@ pub use car::{HandlingCar, WHEEL_NAMES};
 pub use error::HandlingError;
 pub use loads::{AntiShares, LoadState};
 pub use steady_state::{Derivatives, Solver, SolverSettings, SteadyState, YmdMode};
-pub use tyres::{AxleTyre, SetupOrigin, WheelForces};
+pub use tyres::{AxleTyre, WheelForces};
 pub use ymd::{
     DiagramLine, KeyPoint, Ymd, YmdComparison, YmdPoint, YmdRequest, YmdSummary, compare, yaw_moment_diagram,
 };

@@ -28,34 +28,11 @@
 //! The linear tyre: F_y = C alpha, F_x = 0, M_z = 0, whatever the load: the
 //! bicycle model's tyre, for checks.
 
-use std::path::{Component, Path, PathBuf};
 use std::sync::Arc;
 
 use super::HandlingError;
-use crate::setup::Axle;
+use crate::setup::{Axle, SetupOrigin, read_tyre_file};
 use crate::tire::{EvalOptions, TireInput, TireModel};
-
-/// Shipped property files compiled into the binary, by their path in the
-/// repository; the embedded default setup resolves its `tyre_file` here.
-pub const EMBEDDED_TIR_FILES: &[(&str, &str)] = &[
-    ("tire_files/FSAE_Defaults.tir", include_str!("../../tire_files/FSAE_Defaults.tir")),
-    ("tire_files/PacejkaBook_Defaults.tir", include_str!("../../tire_files/PacejkaBook_Defaults.tir")),
-    ("tire_files/Sedan_Pac02Tire.tir", include_str!("../../tire_files/Sedan_Pac02Tire.tir")),
-    ("tire_files/MagicFormula52_Parameters.tir", include_str!("../../tire_files/MagicFormula52_Parameters.tir")),
-    ("tire_files/MagicFormula61_Parameters.tir", include_str!("../../tire_files/MagicFormula61_Parameters.tir")),
-    ("tire_files/MagicFormula62_Parameters.tir", include_str!("../../tire_files/MagicFormula62_Parameters.tir")),
-];
-
-/// Where a setup came from, to resolve its relative `tyre_file` paths.
-#[derive(Debug, Clone, PartialEq)]
-pub enum SetupOrigin {
-    /// Read from this file: tyre files are relative to its folder.
-    File(PathBuf),
-    /// The embedded default (`setups/fsae_2022.toml` compiled in): tyre
-    /// files are resolved as if the setup sat in the repository's `setups/`
-    /// folder and read from [`EMBEDDED_TIR_FILES`].
-    Embedded,
-}
 
 /// Forces and moment of one wheel in its own frame (x along its heading,
 /// y left, z up) [N, N, N m].
@@ -134,29 +111,6 @@ impl AxleTyre {
     }
 }
 
-/// Resolve `relative` against the folder of a setup at `origin`.
-pub fn resolve_tyre_path(origin: &SetupOrigin, relative: &str) -> PathBuf {
-    match origin {
-        SetupOrigin::File(file) => file.parent().unwrap_or(Path::new("")).join(relative),
-        SetupOrigin::Embedded => normalise(&Path::new("setups").join(relative)),
-    }
-}
-
-/// Remove `.` and `name/..` pairs lexically.
-fn normalise(path: &Path) -> PathBuf {
-    let mut out: Vec<Component> = Vec::new();
-    for c in path.components() {
-        match c {
-            Component::CurDir => {}
-            Component::ParentDir if matches!(out.last(), Some(Component::Normal(_))) => {
-                out.pop();
-            }
-            other => out.push(other),
-        }
-    }
-    out.iter().collect()
-}
-
 /// The tyre of `axle` (named `field_prefix`, `front` or `rear`) of a setup
 /// from `origin`, or `None` when the axle names no tyre file.
 pub fn load_axle_tyre(
@@ -165,27 +119,12 @@ pub fn load_axle_tyre(
     origin: &SetupOrigin,
 ) -> Result<Option<AxleTyre>, HandlingError> {
     let Some(relative) = &axle.tyre_file else { return Ok(None) };
-    let path = resolve_tyre_path(origin, relative);
-    let field = format!("{field_prefix}.tyre_file");
-    let model = match origin {
-        SetupOrigin::File(_) => TireModel::from_file(&path),
-        SetupOrigin::Embedded => {
-            let key = path.to_string_lossy().replace('\\', "/");
-            let Some((_, text)) = EMBEDDED_TIR_FILES.iter().find(|(name, _)| *name == key) else {
-                return Err(HandlingError::TyreFile {
-                    field,
-                    path: relative.clone(),
-                    reason: format!("the embedded setup can only use the shipped tyre files ({key} is not one)"),
-                });
-            };
-            TireModel::from_text(text, &key)
-        }
-    };
-    model.map(|m| Some(AxleTyre::magic_formula(m))).map_err(|e| HandlingError::TyreFile {
-        field,
-        path: path.display().to_string(),
-        reason: e.to_string(),
-    })
+    let model = read_tyre_file(origin, relative).map_err(|e| HandlingError::TyreFile {
+        field: format!("{field_prefix}.tyre_file"),
+        path: e.path,
+        reason: e.reason,
+    })?;
+    Ok(Some(AxleTyre::magic_formula(model)))
 }
 
 #[cfg(test)]
@@ -193,7 +132,7 @@ mod tests {
     use super::*;
 
     fn fsae_tyre() -> AxleTyre {
-        let text = EMBEDDED_TIR_FILES[0].1;
+        let text = crate::setup::EMBEDDED_TIR_FILES[0].1;
         AxleTyre::magic_formula(TireModel::from_text(text, "fsae").unwrap())
     }
 
@@ -246,13 +185,5 @@ mod tests {
         let vx = 11.1;
         let slope = (t.forces(true, 700.0, h, 0.0, vx).fy - t.forces(true, 700.0, -h, 0.0, vx).fy) / (2.0 * h);
         assert!((slope - cornering_stiffness).abs() < 1e-6 * cornering_stiffness, "{slope} {cornering_stiffness}");
-    }
-
-    #[test]
-    fn embedded_paths_resolve_from_setups_folder() {
-        let p = resolve_tyre_path(&SetupOrigin::Embedded, "../tire_files/FSAE_Defaults.tir");
-        assert_eq!(p, PathBuf::from("tire_files/FSAE_Defaults.tir"));
-        let p = resolve_tyre_path(&SetupOrigin::File("/a/b/car.toml".into()), "../t/x.tir");
-        assert_eq!(p, PathBuf::from("/a/b/../t/x.tir"));
     }
 }

@@ -8,28 +8,42 @@ use std::path::Path;
 use toml_edit::{DocumentMut, Item, Value};
 
 use super::error::SetupError;
-use super::load::parse_setup;
+use super::load::{EMBEDDED_DEFAULT, EMBEDDED_DEFAULT_NAME, parse_setup_at};
 use super::model::Setup;
+use super::tyre_file::SetupOrigin;
 use crate::units::{Dimension, format_display};
 
 /// A setup file being edited.
 #[derive(Debug, Clone)]
 pub struct SetupDocument {
     file: String,
+    origin: SetupOrigin,
     doc: DocumentMut,
     setup: Setup,
 }
 
 impl SetupDocument {
-    /// Parse and validate `text`; `file` names it in errors and saves.
+    /// Parse and validate `text` as if it were the file at path `file`
+    /// (which names it in errors and anchors its relative tyre files).
     pub fn parse(text: &str, file: &str) -> Result<Self, SetupError> {
-        let setup = parse_setup(text, file)?;
+        Self::parse_at(text, file, SetupOrigin::File(file.into()))
+    }
+
+    /// Parse and validate `text`; `file` names it in errors, `origin` says
+    /// where its relative tyre files are.
+    pub fn parse_at(text: &str, file: &str, origin: SetupOrigin) -> Result<Self, SetupError> {
+        let setup = parse_setup_at(text, file, &origin)?;
         let doc = text.parse::<DocumentMut>().map_err(|e| SetupError::Syntax {
             file: file.to_string(),
             line: 1,
             reason: e.message().to_string(),
         })?;
-        Ok(SetupDocument { file: file.to_string(), doc, setup })
+        Ok(SetupDocument { file: file.to_string(), origin, doc, setup })
+    }
+
+    /// The embedded default setup.
+    pub fn embedded_default() -> Result<Self, SetupError> {
+        Self::parse_at(EMBEDDED_DEFAULT, EMBEDDED_DEFAULT_NAME, SetupOrigin::Embedded)
     }
 
     /// Read and validate the file at `path`.
@@ -37,7 +51,7 @@ impl SetupDocument {
         let file = path.display().to_string();
         let text = std::fs::read_to_string(path)
             .map_err(|e| SetupError::Read { file: file.clone(), reason: e.to_string() })?;
-        Self::parse(&text, &file)
+        Self::parse_at(&text, &file, SetupOrigin::File(path.to_path_buf()))
     }
 
     /// The validated setup.
@@ -75,7 +89,7 @@ impl SetupDocument {
             *value.decor_mut() = old.decor().clone();
         }
         table.insert(key, Item::Value(value));
-        let setup = parse_setup(&doc.to_string(), &self.file)?;
+        let setup = parse_setup_at(&doc.to_string(), &self.file, &self.origin)?;
         self.doc = doc;
         self.setup = setup;
         Ok(())
@@ -101,13 +115,28 @@ impl SetupDocument {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::setup::load::{EMBEDDED_DEFAULT, EMBEDDED_DEFAULT_NAME};
+    use crate::setup::load::EMBEDDED_DEFAULT;
 
     const HEAVE: &str = "front.suspension.decoupled.heave_spring";
 
+    /// A tyre rate taken from the tyre file can be overridden: the edit adds
+    /// the key to the axle's table and the given value then wins.
+    #[test]
+    fn editing_a_file_derived_tyre_rate_writes_the_key() {
+        let text: String =
+            EMBEDDED_DEFAULT.lines().filter(|l| !l.starts_with("tyre_rate")).map(|l| format!("{l}\n")).collect();
+        let mut doc = SetupDocument::parse_at(&text, "t", SetupOrigin::Embedded).unwrap();
+        assert_eq!(doc.setup().front.tyre_rate.si(), 200_000.0, "FSAE_Defaults.tir VERTICAL_STIFFNESS");
+        doc.set_quantity("front.tyre_rate", 150_000.0, Dimension::Stiffness).unwrap();
+        assert_eq!(doc.setup().front.tyre_rate.si(), 150_000.0);
+        assert_eq!(doc.setup().front.tyre_rate_source, crate::setup::TyreRateSource::Setup);
+        assert_eq!(doc.setup().rear.tyre_rate_source, crate::setup::TyreRateSource::TyreFile);
+        assert!(doc.text().contains("tyre_rate = \"150 N/mm\""), "{}", doc.text());
+    }
+
     #[test]
     fn edits_keep_comments_and_revalidate() {
-        let mut doc = SetupDocument::parse(EMBEDDED_DEFAULT, EMBEDDED_DEFAULT_NAME).unwrap();
+        let mut doc = SetupDocument::embedded_default().unwrap();
         doc.set_quantity(HEAVE, 25_000.0, Dimension::Stiffness).unwrap();
         let text = doc.text();
         assert!(text.contains("heave_spring = \"25 N/mm\""), "{text}");
@@ -121,7 +150,7 @@ mod tests {
 
     #[test]
     fn refused_edit_changes_nothing() {
-        let mut doc = SetupDocument::parse(EMBEDDED_DEFAULT, EMBEDDED_DEFAULT_NAME).unwrap();
+        let mut doc = SetupDocument::embedded_default().unwrap();
         let before = doc.text();
         let err = doc.set(HEAVE, Value::from("-5 N/mm")).unwrap_err();
         assert!(err.to_string().contains("greater than zero"), "{err}");

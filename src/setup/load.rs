@@ -5,8 +5,11 @@ use std::path::Path;
 
 use super::error::{FieldError, SetupError};
 use super::model::Setup;
+use super::model::TyreRateSource;
 use super::source::SourceMap;
+use super::tyre_file::{SetupOrigin, read_tyre_file};
 use super::validate::{Violation, validate};
+use crate::units::Stiffness;
 
 /// The default setup compiled into the binary: the thesis's Table 3.1 car.
 pub const EMBEDDED_DEFAULT: &str = include_str!("../../setups/fsae_2022.toml");
@@ -18,24 +21,92 @@ pub fn load_setup(path: &Path) -> Result<Setup, SetupError> {
     let file = path.display().to_string();
     let text =
         std::fs::read_to_string(path).map_err(|e| SetupError::Read { file: file.clone(), reason: e.to_string() })?;
-    parse_setup(&text, &file)
+    parse_setup_at(&text, &file, &SetupOrigin::File(path.to_path_buf()))
 }
 
-/// Parse and validate setup `text`; `file` names it in errors.
+/// Parse and validate setup `text` as if it were the file at path `file`
+/// (which names it in errors and anchors its relative `tyre_file`s).
 pub fn parse_setup(text: &str, file: &str) -> Result<Setup, SetupError> {
+    parse_setup_at(text, file, &SetupOrigin::File(file.into()))
+}
+
+/// The embedded default setup, parsed.
+pub fn parse_embedded_default() -> Result<Setup, SetupError> {
+    parse_setup_at(EMBEDDED_DEFAULT, EMBEDDED_DEFAULT_NAME, &SetupOrigin::Embedded)
+}
+
+/// Parse and validate setup `text`; `file` names it in errors and `origin`
+/// says where its relative `tyre_file`s are.
+///
+/// Steps: TOML syntax; the serde model (keys, units); resolution of what
+/// the file leaves to other files (a missing `tyre_rate` from the tyre
+/// file); the physical checks.
+pub fn parse_setup_at(text: &str, file: &str, origin: &SetupOrigin) -> Result<Setup, SetupError> {
     if let Err(e) = toml_edit::Document::parse(text.to_string()) {
         let map = SourceMap::new(text);
         let line = e.span().map_or(1, |s| map.line_of(s.start));
         return Err(SetupError::Syntax { file: file.to_string(), line, reason: first_line(e.message()) });
     }
     let map = SourceMap::new(text);
-    let setup: Setup = toml::from_str(text).map_err(|e| SetupError::Invalid(vec![serde_error(&e, &map, file)]))?;
+    let mut setup: Setup = toml::from_str(text).map_err(|e| SetupError::Invalid(vec![serde_error(&e, &map, file)]))?;
+    let unresolved = resolve_tyre_rates(&mut setup, &map, origin);
+    if !unresolved.is_empty() {
+        return Err(SetupError::Invalid(unresolved.into_iter().map(|v| locate(v, &map, file)).collect()));
+    }
     let violations = validate(&setup);
     if violations.is_empty() {
         Ok(setup)
     } else {
         Err(SetupError::Invalid(violations.into_iter().map(|v| locate(v, &map, file)).collect()))
     }
+}
+
+/// Fill each axle's absent `tyre_rate` with its tyre file's
+/// `VERTICAL_STIFFNESS` (the MF-Tyre vertical stiffness at FNOMIN and
+/// NOMPRES). A rate given in the file is kept as it is; an axle with neither
+/// is a violation, as is a tyre file that cannot be read or has no positive
+/// stiffness.
+fn resolve_tyre_rates(setup: &mut Setup, map: &SourceMap, origin: &SetupOrigin) -> Vec<Violation> {
+    let mut violations = Vec::new();
+    for (name, axle) in [("front", &mut setup.front), ("rear", &mut setup.rear)] {
+        if map.raw_value(&format!("{name}.tyre_rate")).is_some() {
+            axle.tyre_rate_source = TyreRateSource::Setup;
+            continue;
+        }
+        let Some(relative) = axle.tyre_file.clone() else {
+            violations.push(Violation {
+                field: format!("{name}.tyre_rate"),
+                value: "(missing)".into(),
+                reason: "required unless the axle names a tyre_file (whose VERTICAL_STIFFNESS is then used)".into(),
+            });
+            continue;
+        };
+        let field = format!("{name}.tyre_file");
+        match read_tyre_file(origin, &relative) {
+            Err(e) => violations.push(Violation {
+                field,
+                value: relative,
+                reason: format!("tyre_rate is not given, so it is read from {}, which failed: {}", e.path, e.reason),
+            }),
+            Ok(model) => {
+                let rate = model.vertical_stiffness().nominal_rate;
+                if rate.is_finite() && rate > 0.0 {
+                    axle.tyre_rate = Stiffness::new(rate);
+                    axle.tyre_rate_source = TyreRateSource::TyreFile;
+                } else {
+                    violations.push(Violation {
+                        field,
+                        value: relative,
+                        reason: format!(
+                            "tyre_rate is not given and the file's VERTICAL_STIFFNESS is {rate} N/m; \
+                             give tyre_rate or a file with a positive VERTICAL_STIFFNESS"
+                        ),
+                    });
+                }
+            }
+        }
+    }
+    violations
 }
 
 fn first_line(message: &str) -> String {
@@ -97,7 +168,7 @@ mod tests {
 
     #[test]
     fn embedded_default_parses() {
-        let setup = parse_setup(EMBEDDED_DEFAULT, EMBEDDED_DEFAULT_NAME).unwrap();
+        let setup = parse_embedded_default().unwrap();
         assert!((setup.mass.total.si() - 208.0).abs() < 1e-12);
     }
 
@@ -118,6 +189,47 @@ mod tests {
         assert!(e.reason.contains("stiffness") && e.reason.contains("N/mm"), "{}", e.reason);
         let line = EMBEDDED_DEFAULT.lines().position(|l| l.starts_with("heave_spring")).unwrap() + 1;
         assert_eq!(e.line, line);
+    }
+
+    /// VERTICAL_STIFFNESS of a shipped file read straight from its text
+    /// (SI units in these files), independent of the `.tir` reader.
+    fn file_vertical_stiffness(name: &str) -> f64 {
+        let (_, text) = super::super::tyre_file::EMBEDDED_TIR_FILES.iter().find(|(n, _)| n.ends_with(name)).unwrap();
+        let line = text.lines().find(|l| l.trim_start().starts_with("VERTICAL_STIFFNESS")).unwrap();
+        line.split('=').nth(1).unwrap().split('$').next().unwrap().trim().parse().unwrap()
+    }
+
+    fn without_tyre_rates(text: &str) -> String {
+        text.lines().filter(|l| !l.starts_with("tyre_rate")).collect::<Vec<_>>().join("\n")
+    }
+
+    #[test]
+    fn absent_tyre_rate_is_the_tyre_files_vertical_stiffness() {
+        let text = without_tyre_rates(EMBEDDED_DEFAULT);
+        let setup = parse_setup_at(&text, "t", &SetupOrigin::Embedded).unwrap();
+        let expected = file_vertical_stiffness("FSAE_Defaults.tir");
+        assert_eq!(expected, 200_000.0);
+        for axle in [&setup.front, &setup.rear] {
+            assert_eq!(axle.tyre_rate.si(), expected);
+            assert_eq!(axle.tyre_rate_source, TyreRateSource::TyreFile);
+        }
+    }
+
+    #[test]
+    fn a_given_tyre_rate_wins_over_the_file() {
+        let setup = parse_embedded_default().unwrap();
+        assert_eq!(setup.front.tyre_rate.si(), 100_000.0, "Table 3.1");
+        assert_eq!(setup.front.tyre_rate_source, TyreRateSource::Setup);
+    }
+
+    #[test]
+    fn neither_rate_nor_file_is_a_located_error() {
+        let text = without_tyre_rates(EMBEDDED_DEFAULT).replace("tyre_file = ", "# tyre_file = ");
+        let Err(SetupError::Invalid(errors)) = parse_setup(&text, "t") else { panic!("expected an error") };
+        assert_eq!(errors.len(), 2, "{errors:?}");
+        assert_eq!(errors[0].field, "front.tyre_rate");
+        assert_eq!(errors[0].value, "(missing)");
+        assert_eq!(text.lines().nth(errors[0].line - 1), Some("[front]"));
     }
 
     #[test]

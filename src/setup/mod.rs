@@ -10,9 +10,13 @@ pub mod handling;
 pub mod load;
 pub mod model;
 pub mod source;
+pub mod tyre_file;
 pub mod validate;
 
 pub use document::SetupDocument;
 pub use error::{FieldError, SetupError};
-pub use load::{EMBEDDED_DEFAULT, EMBEDDED_DEFAULT_NAME, load_setup, parse_setup};
+pub use load::{
+    EMBEDDED_DEFAULT, EMBEDDED_DEFAULT_NAME, load_setup, parse_embedded_default, parse_setup, parse_setup_at,
+};
 pub use model::*;
+pub use tyre_file::{EMBEDDED_TIR_FILES, SetupOrigin, TyreFileError, read_tyre_file, resolve_tyre_path};

@@ -139,8 +139,14 @@ pub struct Axle {
     pub roll_centre_height: Length,
     /// Height of the unsprung mass CG above ground, about the wheel centre [m].
     pub unsprung_cg_height: Length,
-    /// Vertical stiffness of one tyre [N/m].
+    /// Vertical stiffness of one tyre [N/m]. When the file leaves it out,
+    /// the loader fills it from `tyre_file`'s `VERTICAL_STIFFNESS` (the rate
+    /// at the file's nominal load and pressure) and `tyre_rate_source` says so.
+    #[serde(default = "unresolved_tyre_rate")]
     pub tyre_rate: Stiffness,
+    /// Where `tyre_rate` came from (not a file key).
+    #[serde(skip)]
+    pub tyre_rate_source: TyreRateSource,
     /// Tyre damping as a ratio of `2 sqrt(k_t m_u)` for one corner's
     /// unsprung mass; give this or `tyre_damping`, or neither for none.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -154,7 +160,8 @@ pub struct Axle {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub bump_stop: Option<BumpStop>,
     /// Tyre property file (`.tir`) of the axle's tyres, relative to the
-    /// setup file's folder (handling). `tyre_rate` stays the ride's rate.
+    /// setup file's folder: the handling tyre, and the ride's tyre rate when
+    /// `tyre_rate` is not given (a given `tyre_rate` wins).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub tyre_file: Option<String>,
     /// Static camber, camber gains and toe (handling); absent means zero.
@@ -165,6 +172,22 @@ pub struct Axle {
     /// curves are what the damper module and time-domain models use.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub dampers: Option<AxleDampers>,
+}
+
+/// Where an axle's tyre rate came from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+pub enum TyreRateSource {
+    /// Written in the setup as `tyre_rate`.
+    #[default]
+    Setup,
+    /// `VERTICAL_STIFFNESS` of the axle's `tyre_file`.
+    TyreFile,
+}
+
+/// Placeholder until the loader resolves an absent `tyre_rate` (see
+/// `setup::load`); a loaded setup never keeps it.
+fn unresolved_tyre_rate() -> Stiffness {
+    Stiffness::new(0.0)
 }
 
 /// The damper curves of an axle: `heave` and `roll` for the decoupled

@@ -224,11 +224,11 @@ pub fn nudged(si: f64, dimension: Dimension, direction: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::setup::{EMBEDDED_DEFAULT, EMBEDDED_DEFAULT_NAME, parse_setup};
+    use crate::setup::{EMBEDDED_DEFAULT, parse_embedded_default};
 
     #[test]
     fn rows_cover_every_serialized_leaf_with_its_dimension() {
-        let setup = parse_setup(EMBEDDED_DEFAULT, EMBEDDED_DEFAULT_NAME).unwrap();
+        let setup = parse_embedded_default().unwrap();
         let rows = setup_rows(&setup);
         let find = |id: &str| rows.iter().find(|r| r.id() == id).unwrap_or_else(|| panic!("no row {id}"));
         let heave = find("front.suspension.decoupled.heave_spring");

@@ -14,8 +14,8 @@ use ratatui::widgets::{Axis, Block, Borders, Chart, Dataset, GraphType, Paragrap
 
 use super::Tab;
 use super::plot::{ParamRow, render_params};
-use crate::handling::{HandlingCar, LoadState, SetupOrigin, YmdMode, YmdRequest, YmdSummary, yaw_moment_diagram};
-use crate::setup::Setup;
+use crate::handling::{HandlingCar, LoadState, YmdMode, YmdRequest, YmdSummary, yaw_moment_diagram};
+use crate::setup::{Setup, SetupOrigin};
 use crate::tui::action::Action;
 use crate::tui::app::Model;
 use crate::tui::worker::JobKey;
