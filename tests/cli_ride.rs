@@ -12,6 +12,11 @@ fn bin() -> Command {
     Command::cargo_bin("setupbench").unwrap()
 }
 
+/// Standard output of `setupbench ARGS FILE`, which must succeed.
+fn stdout_of(args: &[&str], file: &Path) -> String {
+    String::from_utf8(bin().args(args).arg(file).assert().success().get_output().stdout.clone()).unwrap()
+}
+
 fn shipped_setups() -> Vec<PathBuf> {
     let mut files: Vec<PathBuf> = fs::read_dir("setups")
         .unwrap()
@@ -29,11 +34,9 @@ fn shipped_setups() -> Vec<PathBuf> {
 fn every_shipped_setup_checks_and_reports_in_all_formats() {
     for file in shipped_setups() {
         bin().arg("check").arg(&file).assert().success();
-        let table = bin().args(["ride"]).arg(&file).assert().success().get_output().stdout.clone();
-        let table = String::from_utf8(table).unwrap();
+        let table = stdout_of(&["ride"], &file);
         assert!(table.contains("sprung frequency [Hz]"), "{table}");
-        let out = bin().args(["ride", "--format", "json"]).arg(&file).assert().success().get_output().stdout.clone();
-        let json: Value = serde_json::from_slice(&out).unwrap();
+        let json: Value = serde_json::from_str(&stdout_of(&["ride", "--format", "json"], &file)).unwrap();
         for key in ["sprung_mass", "heave_frequency", "pitch_frequency", "roll_gradient_deg_per_g", "lltd_front"] {
             assert!(json[key].is_number(), "{}: {key}", file.display());
         }
@@ -56,8 +59,7 @@ fn every_shipped_setup_checks_and_reports_in_all_formats() {
                 assert!(json[axle][key].is_number(), "{}: {axle}.{key}", file.display());
             }
         }
-        let csv = bin().args(["ride", "--format", "csv"]).arg(&file).assert().success().get_output().stdout.clone();
-        let csv = String::from_utf8(csv).unwrap();
+        let csv = stdout_of(&["ride", "--format", "csv"], &file);
         assert!(csv.starts_with("section,name,value,unit\n"));
         assert!(csv.contains("front,sprung_frequency,"));
     }
@@ -68,14 +70,8 @@ fn every_shipped_setup_checks_and_reports_in_all_formats() {
 /// frequency 4.518793 Hz.
 #[test]
 fn ride_json_carries_the_hand_values() {
-    let out = bin()
-        .args(["ride", "setups/fsae_2022.toml", "--format", "json"])
-        .assert()
-        .success()
-        .get_output()
-        .stdout
-        .clone();
-    let json: Value = serde_json::from_slice(&out).unwrap();
+    let json: Value =
+        serde_json::from_str(&stdout_of(&["ride", "--format", "json"], Path::new("setups/fsae_2022.toml"))).unwrap();
     let ride_rate = json["front"]["ride_rate"].as_f64().unwrap();
     assert!((ride_rate - 4.0e6 / 140.0).abs() < 1e-6);
     let f = json["front"]["sprung_frequency"].as_f64().unwrap();
@@ -155,8 +151,7 @@ fn springs_write_round_trip() {
         .success();
     let text = fs::read_to_string(&out).unwrap();
     assert!(text.contains("# Formula Student car of the thesis"), "comments kept");
-    let json = bin().args(["ride", "--format", "json"]).arg(&out).assert().success().get_output().stdout.clone();
-    let json: Value = serde_json::from_slice(&json).unwrap();
+    let json: Value = serde_json::from_str(&stdout_of(&["ride", "--format", "json"], &out)).unwrap();
     // A 1 N/mm step moves a 14-28 N/mm spring by at most 0.5 N/mm, under 4 %
     // in rate and so under 2 % in frequency (f ~ sqrt(k)).
     assert!((json["front"]["sprung_frequency"].as_f64().unwrap() - 4.0).abs() < 0.02 * 4.0);
@@ -250,8 +245,7 @@ fn tyre_rate_comes_from_the_tyre_file_when_absent() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("from_file.toml");
     fs::write(&path, text).unwrap();
-    let output = bin().args(["ride", "--format", "json"]).arg(&path).assert().success().get_output().stdout.clone();
-    let json: serde_json::Value = serde_json::from_slice(&output).unwrap();
+    let json: Value = serde_json::from_str(&stdout_of(&["ride", "--format", "json"], &path)).unwrap();
     for axle in ["front", "rear"] {
         let a = &json[axle];
         assert_eq!(a["tyre_rate"].as_f64().unwrap(), stiffness);
@@ -259,6 +253,5 @@ fn tyre_rate_comes_from_the_tyre_file_when_absent() {
         let series = kw * stiffness / (kw + stiffness);
         assert!((a["ride_rate"].as_f64().unwrap() - series).abs() < 1e-9 * series, "{axle}");
     }
-    let table = bin().arg("ride").arg(&path).assert().success().get_output().stdout.clone();
-    assert!(String::from_utf8(table).unwrap().contains("front tyre rate: VERTICAL_STIFFNESS of"));
+    assert!(stdout_of(&["ride"], &path).contains("front tyre rate: VERTICAL_STIFFNESS of"));
 }

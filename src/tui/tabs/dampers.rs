@@ -18,6 +18,7 @@ use ratatui::style::{Color, Modifier, Style};
 use ratatui::widgets::{Block, Borders, Chart, LegendPosition, Paragraph, Row, Table, Wrap};
 
 use super::Tab;
+use super::cursor::move_cursor;
 use super::plot::{PALETTE, ParamRow, line, linear_x_axis, linear_y_axis, range, render_params};
 use crate::damper::design::DesignedCurve;
 use crate::damper::{
@@ -271,11 +272,10 @@ impl Tab for DampersTab {
     }
 
     fn update(&mut self, model: &mut Model, action: &Action) {
+        if move_cursor(&mut self.selected, ROWS.len(), action) {
+            return;
+        }
         match action {
-            Action::Up => self.selected = self.selected.saturating_sub(1),
-            Action::Down => self.selected = (self.selected + 1).min(ROWS.len() - 1),
-            Action::Home => self.selected = 0,
-            Action::End => self.selected = ROWS.len() - 1,
             Action::NudgeUp => self.step(model, true),
             Action::NudgeDown => self.step(model, false),
             Action::NextDamper => {

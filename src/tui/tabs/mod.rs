@@ -9,6 +9,7 @@
 //! "computing" mark while a job of the tab is pending.
 
 pub mod bridge;
+pub mod cursor;
 pub mod dampers;
 pub mod handling;
 pub mod plot;

@@ -18,6 +18,7 @@ use ratatui::symbols::Marker;
 use ratatui::widgets::{Block, Borders, Cell, Chart, Dataset, GraphType, LegendPosition, Paragraph, Row, Table};
 
 use super::Tab;
+use super::cursor::move_cursor;
 use super::plot::{ParamRow, decades, line, linear_x_axis, linear_y_axis, log_axis, log_points, range, render_params};
 use crate::road::analysis::{AnalysisOptions, RoadAnalysis, analyze, target_line};
 use crate::road::iso8608::{N0, class_bands};
@@ -310,11 +311,10 @@ impl Tab for RoadTab {
     }
 
     fn update(&mut self, model: &mut Model, action: &Action) {
+        if move_cursor(&mut self.selected, ROWS.len(), action) {
+            return;
+        }
         match action {
-            Action::Up => self.selected = self.selected.saturating_sub(1),
-            Action::Down => self.selected = (self.selected + 1).min(ROWS.len() - 1),
-            Action::Home => self.selected = 0,
-            Action::End => self.selected = ROWS.len() - 1,
             Action::NudgeUp => self.step(model, true),
             Action::NudgeDown => self.step(model, false),
             Action::NewRoadSeed => {

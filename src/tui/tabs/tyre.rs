@@ -23,6 +23,7 @@ use ratatui::style::{Color, Style};
 use ratatui::widgets::{Block, Borders, Chart, LegendPosition, Paragraph, Wrap};
 
 use super::Tab;
+use super::cursor::move_cursor;
 use super::plot::{PALETTE, ParamRow, line, linear_x_axis, linear_y_axis, range, render_params};
 use crate::tire::TireModel;
 use crate::tire::curves::{CurveConditions, TireInfo, friction_ellipse, fx_kappa, fy_alpha, linspace, mz_alpha};
@@ -431,11 +432,10 @@ impl Tab for TyreTab {
     }
 
     fn update(&mut self, model: &mut Model, action: &Action) {
+        if move_cursor(&mut self.selected, ROWS.len(), action) {
+            return;
+        }
         match action {
-            Action::Up => self.selected = self.selected.saturating_sub(1),
-            Action::Down => self.selected = (self.selected + 1).min(ROWS.len() - 1),
-            Action::Home => self.selected = 0,
-            Action::End => self.selected = ROWS.len() - 1,
             Action::NudgeUp => self.step(model, true),
             Action::NudgeDown => self.step(model, false),
             Action::NextTyreFile => {
