@@ -72,6 +72,17 @@ impl DamperSite {
         }
     }
 
+    /// The setup's `dampers` entry for this damper, if any (curve, clicks).
+    pub fn spec<'a>(&self, setup: &'a Setup) -> Option<&'a DamperSpec> {
+        let axle = if self.front { &setup.front } else { &setup.rear };
+        let d = axle.dampers.as_ref()?;
+        match self.mode {
+            DamperMode::Heave => d.heave.as_ref(),
+            DamperMode::Roll => d.roll.as_ref(),
+            DamperMode::Corner => d.corner.as_ref(),
+        }
+    }
+
     /// Wheel velocity in the design mode per unit damper velocity [-] (= MR).
     pub fn wheel_velocity_per_damper_velocity(&self) -> f64 {
         self.motion_ratio

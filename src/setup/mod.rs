@@ -9,6 +9,7 @@ pub mod error;
 pub mod handling;
 pub mod load;
 pub mod model;
+pub mod sheet_info;
 pub mod source;
 pub mod validate;
 

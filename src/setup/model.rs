@@ -14,6 +14,7 @@ use serde::{Deserialize, Deserializer, Serialize, Serializer};
 use std::collections::BTreeMap;
 
 pub use super::handling::{Aero, Alignment, AntiGeometry, Steering};
+pub use super::sheet_info::{AxleSheet, PerSide, SheetInfo};
 use crate::units::{Damping, Dim, Force, Fraction, Inertia, Length, Mass, Quantity, Ratio, Stiffness, Velocity, dim};
 
 /// A whole setup: the car as data.
@@ -40,6 +41,10 @@ pub struct Setup {
     /// Side-view anti-dive/anti-squat geometry (handling); absent means none.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub anti_geometry: Option<AntiGeometry>,
+    /// Setup-sheet header and whole-car settings (event, driver, brake
+    /// bias...); printed on the sheet, used by no computation.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sheet: Option<SheetInfo>,
 }
 
 /// Which car this is.
@@ -165,6 +170,10 @@ pub struct Axle {
     /// curves are what the damper module and time-domain models use.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub dampers: Option<AxleDampers>,
+    /// Setup-sheet settings of the axle (tyre compound, pressures, ride
+    /// heights, corner weights...); printed on the sheet, used by no computation.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sheet: Option<AxleSheet>,
 }
 
 /// The damper curves of an axle: `heave` and `roll` for the decoupled

@@ -135,6 +135,7 @@ pub fn validate(setup: &Setup) -> Vec<Violation> {
     c.band("targets.roll_gradient", &t.roll_gradient);
     c.band("targets.lltd_front", &t.lltd_front);
     check_handling(&mut c, setup);
+    check_sheet(&mut c, setup);
     c.found
 }
 
@@ -174,6 +175,46 @@ fn check_handling(c: &mut Checker, setup: &Setup) {
         c.positive("anti_geometry.rear_ic_length", g.rear_ic_length);
         c.within("anti_geometry.brake_front_share", g.brake_front_share, 0.0, 1.0, "0 % to 100 %");
         c.within("anti_geometry.drive_front_share", g.drive_front_share, 0.0, 1.0, "0 % to 100 %");
+    }
+}
+
+/// Ranges of the optional setup-sheet fields.
+fn check_sheet(c: &mut Checker, setup: &Setup) {
+    let deg = std::f64::consts::PI / 180.0;
+    if let Some(s) = &setup.sheet {
+        if let Some(t) = s.track_temperature {
+            c.within("sheet.track_temperature", t, 233.15, 363.15, "-40 degC and 90 degC");
+        }
+        if let Some(b) = s.brake_bias {
+            c.within("sheet.brake_bias", b, 0.0, 1.0, "0 % and 100 % (front share of the brake force)");
+        }
+    }
+    for (name, axle) in [("front", &setup.front), ("rear", &setup.rear)] {
+        let Some(s) = &axle.sheet else { continue };
+        let f = |key: &str| format!("{name}.sheet.{key}");
+        if let Some(p) = s.cold_pressure {
+            for q in [p.left, p.right] {
+                c.within(&f("cold_pressure"), q, 0.0, 1.0e6, "0 and 1000 kPa (gauge)");
+            }
+        }
+        if let Some(h) = s.ride_height {
+            for q in [h.left, h.right] {
+                c.within(&f("ride_height"), q, 0.0, 0.5, "0 and 500 mm");
+            }
+        }
+        if let Some(w) = s.corner_weight {
+            for q in [w.left, w.right] {
+                c.positive(&f("corner_weight"), q);
+            }
+        }
+        if let Some(p) = s.spring_preload {
+            for q in [p.left, p.right] {
+                c.within(&f("spring_preload"), q, -0.1, 0.1, "-100 mm and +100 mm");
+            }
+        }
+        if let Some(a) = s.caster {
+            c.within(&f("caster"), a, -10.0 * deg, 20.0 * deg, "-10 deg and +20 deg");
+        }
     }
 }
 

@@ -24,7 +24,7 @@ use crate::damper::{
     DamperCurve, DamperError, DamperMode, DamperSite, DesignOptions, ModeRatios, damper_sites, damping_readouts,
     design_family,
 };
-use crate::setup::{DamperSpec, Setup};
+use crate::setup::Setup;
 use crate::tui::action::Action;
 use crate::tui::app::{Message, Model};
 
@@ -60,17 +60,6 @@ pub fn zetas(from: f64, to: f64) -> Vec<f64> {
     (0..=n).map(|i| ((from + ZETA_STEP * i as f64) * 100.0).round() / 100.0).collect()
 }
 
-/// The setup's `dampers` entry of `site`, if any.
-fn spec_of<'a>(setup: &'a Setup, site: &DamperSite) -> Option<&'a DamperSpec> {
-    let axle = if site.front { &setup.front } else { &setup.rear };
-    let d = axle.dampers.as_ref()?;
-    match site.mode {
-        DamperMode::Heave => d.heave.as_ref(),
-        DamperMode::Roll => d.roll.as_ref(),
-        DamperMode::Corner => d.corner.as_ref(),
-    }
-}
-
 /// The view of damper `index` (wrapped) of `setup` with the family over
 /// `zetas` [-]; table curves are read for their high-speed slope at `vmax` [m/s].
 pub fn damper_view(setup: &Setup, index: usize, zetas: &[f64], vmax: f64) -> Result<DamperView, DamperError> {
@@ -84,7 +73,8 @@ pub fn damper_view(setup: &Setup, index: usize, zetas: &[f64], vmax: f64) -> Res
     let readouts = damping_readouts(setup, &sites, &curves, vmax)?;
     let site = &sites[index];
     let family = design_family(site, zetas, &options)?;
-    let clicks = spec_of(setup, site)
+    let clicks = site
+        .spec(setup)
         .and_then(|s| s.clicks.as_ref())
         .map(|c| c.iter().map(|(k, v)| (k.clone(), *v)).collect())
         .unwrap_or_default();
