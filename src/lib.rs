@@ -15,6 +15,7 @@ pub mod optimize;
 pub mod ride;
 pub mod road;
 pub mod setup;
+pub mod sheet;
 pub mod tire;
 pub mod tui;
 pub mod units;

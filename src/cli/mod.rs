@@ -13,6 +13,7 @@ mod optimize;
 mod response;
 mod ride;
 mod road;
+pub mod sheet;
 mod simulate;
 mod springs;
 mod tire;
@@ -67,6 +68,8 @@ pub enum Command {
     Optimize(optimize::OptimizeArgs),
     /// Vehicle–bridge interaction: a vehicle crossing a simply supported bridge.
     Vbi(vbi::VbiArgs),
+    /// Setup sheet (Markdown, HTML with plots, CSV, JSON); --compare for two setups side by side.
+    Sheet(sheet::SheetArgs),
 }
 
 /// Run one subcommand, writing its output to `out`.
@@ -86,5 +89,6 @@ pub fn run(command: &Command, out: &mut dyn Write) -> Result<(), CliError> {
         Command::Loads(args) => loads::run(args, out),
         Command::Optimize(args) => optimize::run(args, out),
         Command::Vbi(args) => vbi::run_vbi(args, out),
+        Command::Sheet(args) => sheet::run(args, out),
     }
 }

@@ -193,8 +193,9 @@ impl Sheet {
                     let value = match cell {
                         Cell::Absent => None,
                         Cell::Text(t) => Some(serde_json::Value::String(t.clone())),
-                        Cell::Number { si, .. } => serde_json::Number::from_f64(round_significant(*si, 12))
-                            .map(serde_json::Value::Number),
+                        Cell::Number { si, .. } => {
+                            serde_json::Number::from_f64(round_significant(*si, 12)).map(serde_json::Value::Number)
+                        }
                     };
                     out.push(FlatRow {
                         section: section.column_section(i),

@@ -1,0 +1,158 @@
+//! The analyses a sheet reports, each computed once by the module that owns
+//! it, so the sheet never re-derives a number:
+//!
+//! - static ride: [`crate::ride::ride_report`];
+//! - dampers: [`crate::damper::damper_sites`], their curves and the
+//!   effective damping ratios of [`crate::damper::damping_readouts`];
+//! - ride on roads: [`crate::dynamics::scenario::spectral_run`] (half car,
+//!   spectral RMS) on the thesis's chapter 3 roads
+//!   (`setups/scenarios/thesis_chapter3.toml`, 60 km/h);
+//! - transmissibility: the quarter car's body-over-road displacement gain,
+//!   |z_s / z_r| = |a_s / z_r| / (2 pi f)^2 from [`crate::dynamics::frf::road_gain_curves`];
+//! - handling: [`crate::handling::yaw_moment_diagram`] at 15 m/s over
+//!   beta -8..8 deg, delta -12..12 deg (the `ymd` command's default grid),
+//!   when both axles name a tyre file.
+
+use crate::damper::{DamperCurve, DamperSite, ModeRatios, damper_sites, damping_readouts};
+use crate::dynamics::ModelKind;
+use crate::dynamics::frf::road_gain_curves;
+use crate::dynamics::metrics::RideMetrics;
+use crate::dynamics::model::build_model;
+use crate::dynamics::scenario::spectral_run;
+use crate::dynamics::scenario_file::{NamedRun, parse_scenario};
+use crate::handling::tyres::AxleTyre;
+use crate::handling::{HandlingCar, HandlingError, SetupOrigin, Ymd, YmdMode, YmdRequest, yaw_moment_diagram};
+use crate::ride::{RideReport, ride_report};
+use crate::setup::Setup;
+
+use super::SheetError;
+
+/// The thesis's chapter 3 roads (three Table 3.2 roads at 60 km/h).
+pub const THESIS_SCENARIO: &str = include_str!("../../setups/scenarios/thesis_chapter3.toml");
+/// Name of [`THESIS_SCENARIO`] in notes and errors.
+pub const THESIS_SCENARIO_NAME: &str = "setups/scenarios/thesis_chapter3.toml";
+/// Speed of the sheet's yaw moment diagram [m/s].
+pub const YMD_SPEED: f64 = 15.0;
+/// Velocity range of the damper curves and where table curves are read
+/// for their high-speed slope [m/s] (the `damper` command's default).
+pub const DAMPER_VMAX: f64 = 0.3;
+/// Knee velocity of a linear damper drawn as a curve [m/s] (it has no knee;
+/// any value gives the same straight line).
+pub const LINEAR_KNEE: f64 = 0.05;
+
+/// One road of the scenario with its spectral ride metrics.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RoadResult {
+    pub run: NamedRun,
+    pub metrics: RideMetrics,
+}
+
+/// A quarter car's transmissibility over frequency.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Transmissibility {
+    /// `front` or `rear`.
+    pub axle: &'static str,
+    /// Frequencies [Hz].
+    pub frequency: Vec<f64>,
+    /// Body displacement over road displacement amplitude [-].
+    pub gain: Vec<f64>,
+}
+
+/// The yaw moment diagram, or why the sheet has none.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Handling {
+    Diagram(Box<Ymd>),
+    /// The setup names no tyre file on an axle (the reason, for the note).
+    NotAvailable(String),
+}
+
+/// Figures of an axle's `.tir` file.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TyreFigures {
+    /// VERTICAL_STIFFNESS [N/m].
+    pub vertical_stiffness: f64,
+    /// FNOMIN [N].
+    pub nominal_load: f64,
+}
+
+/// Every analysis of one setup.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Analyses {
+    pub ride: RideReport,
+    pub sites: Vec<DamperSite>,
+    /// The setup's own curve of each site, same order.
+    pub curves: Vec<DamperCurve>,
+    pub readouts: Vec<ModeRatios>,
+    pub roads: Vec<RoadResult>,
+    pub transmissibility: Vec<Transmissibility>,
+    pub handling: Handling,
+    /// The `.tir` figures of the front and rear tyre files, where given.
+    pub tyre_files: [Option<TyreFigures>; 2],
+}
+
+/// Log-spaced frequencies from 0.5 to 30 Hz [Hz].
+fn frequencies() -> Vec<f64> {
+    let (lo, hi, n) = (0.5_f64, 30.0_f64, 120);
+    (0..n).map(|i| lo * (hi / lo).powf(i as f64 / (n - 1) as f64)).collect()
+}
+
+/// Compute every analysis of a validated `setup` read from `origin`.
+pub fn analyse(setup: &Setup, origin: &SetupOrigin) -> Result<Analyses, SheetError> {
+    let ride = ride_report(setup)?;
+    let sites = damper_sites(setup)?;
+    let curves = sites.iter().map(|s| s.curve(LINEAR_KNEE)).collect::<Result<Vec<_>, _>>()?;
+    let readouts = damping_readouts(setup, &sites, &curves, DAMPER_VMAX)?;
+    let runs =
+        parse_scenario(THESIS_SCENARIO, THESIS_SCENARIO_NAME).map_err(|e| SheetError::Internal(e.to_string()))?;
+    let mut roads = Vec::new();
+    for run in runs {
+        let (_, metrics) = spectral_run(setup, ModelKind::Half, true, &run.run)?;
+        roads.push(RoadResult { run, metrics });
+    }
+    let freqs = frequencies();
+    let mut transmissibility = Vec::new();
+    for (axle, front) in [("front", true), ("rear", false)] {
+        let model = build_model(setup, ModelKind::Quarter, front).map_err(crate::dynamics::scenario::RunError::from)?;
+        // Speed only delays the road between corners; a quarter car has one.
+        let curves = road_gain_curves(&model, 1.0, &freqs);
+        let accel = curves.iter().find(|c| c.name == "body_accel").map(|c| c.magnitude.clone()).unwrap_or_default();
+        let gain = accel.iter().zip(&freqs).map(|(a, f)| a / (2.0 * std::f64::consts::PI * f).powi(2)).collect();
+        transmissibility.push(Transmissibility { axle, frequency: freqs.clone(), gain });
+    }
+    let (handling, tyre_files) = handling(setup, origin)?;
+    Ok(Analyses { ride, sites, curves, readouts, roads, transmissibility, handling, tyre_files })
+}
+
+fn figures(tyre: &Option<AxleTyre>) -> Option<TyreFigures> {
+    match tyre {
+        Some(AxleTyre::MagicFormula { model, .. }) => Some(TyreFigures {
+            vertical_stiffness: model.coefficients.vertical_stiffness,
+            nominal_load: model.coefficients.fnomin,
+        }),
+        _ => None,
+    }
+}
+
+fn handling(setup: &Setup, origin: &SetupOrigin) -> Result<(Handling, [Option<TyreFigures>; 2]), SheetError> {
+    if setup.front.tyre_file.is_none() && setup.rear.tyre_file.is_none() {
+        return Ok((Handling::NotAvailable("no tyre_file given: no yaw moment diagram".into()), [None, None]));
+    }
+    let car = HandlingCar::from_setup(setup, origin)?;
+    let tyre_files = [figures(&car.tyres[0]), figures(&car.tyres[1])];
+    for (name, axle) in [("front", &setup.front), ("rear", &setup.rear)] {
+        if axle.tyre_file.is_none() {
+            let why = format!("{name}.tyre_file is not given: no yaw moment diagram");
+            return Ok((Handling::NotAvailable(why), tyre_files));
+        }
+    }
+    let deg = std::f64::consts::PI / 180.0;
+    let betas = (-8..=8).map(|b| b as f64 * deg).collect();
+    let deltas = (-12..=12).map(|d| d as f64 * deg).collect();
+    let request = YmdRequest::new(YmdMode::ConstantSpeed { speed: YMD_SPEED }, betas, deltas);
+    let handling = match yaw_moment_diagram(&car, &request) {
+        Ok(ymd) => Handling::Diagram(Box::new(ymd)),
+        Err(e @ HandlingError::MissingTyre { .. }) => Handling::NotAvailable(e.to_string()),
+        Err(e) => return Err(e.into()),
+    };
+    Ok((handling, tyre_files))
+}

@@ -1,0 +1,56 @@
+//! Setup sheets: the sheet an engineer prints for every run and keeps with
+//! the car, generated from the setup and its analyses so that no derived
+//! number is copied by hand.
+//!
+//! - [`model`]: the content, sections of rows `section,name,value,unit`
+//! - [`analyses`]: each analysis computed once by its own module
+//! - [`sections`]: one builder per analysis or group of setup fields
+//! - [`plots`]: damper curves, transmissibility and the YMD as SVG (plotters)
+//! - [`md`], [`html`]: the printed forms; CSV and JSON are written by
+//!   `cli/sheet.rs` from [`model::Sheet::flat_rows`] with the CLI's helpers
+//! - [`compare`]: two sheets side by side with their deltas
+//!
+//! See `docs/sheet.md`.
+
+pub mod analyses;
+pub mod compare;
+pub mod html;
+pub mod md;
+pub mod model;
+pub mod plots;
+pub mod sections;
+
+pub use analyses::{Analyses, analyse};
+pub use compare::{Comparison, compare};
+pub use model::{Cell, FlatRow, Plot, Row, RowUnit, Section, Sheet};
+
+use crate::handling::SetupOrigin;
+use crate::setup::Setup;
+
+/// Why a sheet could not be made.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SheetError {
+    #[error(transparent)]
+    Ride(#[from] crate::ride::RideError),
+    #[error(transparent)]
+    Damper(#[from] crate::damper::DamperError),
+    #[error(transparent)]
+    Run(#[from] crate::dynamics::scenario::RunError),
+    #[error(transparent)]
+    Handling(#[from] crate::handling::HandlingError),
+    /// A plot could not be drawn, or shipped data did not parse.
+    #[error("{0}")]
+    Internal(String),
+}
+
+/// The sheet of a validated `setup` read from `origin`; `source` names the
+/// file on the sheet.
+pub fn build_sheet(setup: &Setup, origin: &SetupOrigin, source: &str) -> Result<Sheet, SheetError> {
+    let analyses = analyse(setup, origin)?;
+    Ok(Sheet {
+        car: setup.car.name.clone(),
+        source: source.to_string(),
+        sections: sections::sections(setup, source, &analyses),
+        plots: plots::plots(&analyses)?,
+    })
+}
