@@ -1,0 +1,290 @@
+//! `setupbench sheet` on the real binary: golden Markdown and CSV sheets of
+//! the shipped setups, every derived CSV value checked against the output of
+//! the module that computes it (never typed in), JSON/CSV agreement, HTML
+//! validity, comparison deltas, overwrite refusal and bad input.
+
+use std::fs;
+use std::path::{Path, PathBuf};
+
+use assert_cmd::Command;
+use serde_json::Value;
+use setupbench::damper::damper_sites;
+use setupbench::dynamics::ModelKind;
+use setupbench::dynamics::scenario::spectral_run;
+use setupbench::dynamics::scenario_file::parse_scenario;
+use setupbench::handling::{HandlingCar, SetupOrigin, YmdMode, YmdRequest, yaw_moment_diagram};
+use setupbench::ride::ride_report;
+use setupbench::setup::{Suspension, load_setup};
+
+const SETUPS: [&str; 3] = ["fsae_2022", "road_car_hatchback", "club_single_seater"];
+
+fn bin() -> Command {
+    Command::cargo_bin("setupbench").unwrap()
+}
+
+fn path(name: &str) -> PathBuf {
+    PathBuf::from(format!("setups/{name}.toml"))
+}
+
+fn sheet(args: &[&str]) -> String {
+    let out = bin().arg("sheet").args(args).assert().success().get_output().stdout.clone();
+    String::from_utf8(out).unwrap()
+}
+
+/// CSV rows as (section, name) -> (value, unit).
+fn csv_rows(text: &str) -> Vec<(String, String, String, String)> {
+    let mut reader = csv::Reader::from_reader(text.as_bytes());
+    assert_eq!(reader.headers().unwrap().iter().collect::<Vec<_>>(), ["section", "name", "value", "unit"]);
+    reader.records().map(|r| r.unwrap()).map(|r| (r[0].into(), r[1].into(), r[2].into(), r[3].into())).collect()
+}
+
+fn value(rows: &[(String, String, String, String)], section: &str, name: &str) -> f64 {
+    let row = rows.iter().find(|r| r.0 == section && r.1 == name).unwrap_or_else(|| panic!("{section},{name}"));
+    row.2.parse().unwrap_or_else(|_| panic!("{section},{name} = {:?} is not a number", row.2))
+}
+
+/// Equal to the 12 significant digits the CSV keeps.
+fn close(a: f64, b: f64, what: &str) {
+    assert!((a - b).abs() <= 1e-11 * b.abs().max(1e-300), "{what}: sheet {a} vs computed {b}");
+}
+
+#[test]
+fn golden_markdown_and_csv_sheets_of_the_shipped_setups() {
+    for name in SETUPS {
+        let file = path(name);
+        let f = file.to_str().unwrap();
+        insta::assert_snapshot!(format!("sheet_md_{name}"), sheet(&[f, "--format", "md"]));
+        insta::assert_snapshot!(format!("sheet_csv_{name}"), sheet(&[f, "--format", "csv"]));
+    }
+}
+
+/// Every ride row of the CSV is the ride report's own field (the report
+/// serialised by serde, so the key names are the struct's), every damper,
+/// road and YMD row the owning module's output for the same setup.
+#[test]
+fn csv_values_are_the_analyses_own_outputs() {
+    for name in SETUPS {
+        let file = path(name);
+        let rows = csv_rows(&sheet(&[file.to_str().unwrap(), "--format", "csv"]));
+        let setup = load_setup(&file).unwrap();
+        let report = serde_json::to_value(ride_report(&setup).unwrap()).unwrap();
+        let mut checked = 0;
+        for (section, key, _, _) in rows.iter().filter(|r| r.0.starts_with("ride_axle") || r.0 == "ride_car") {
+            let expected = match section.as_str() {
+                "ride_axle.front" | "ride_axle.rear" => {
+                    let axle = &section["ride_axle.".len()..];
+                    match key.strip_prefix("transfer_") {
+                        Some(path) => &report["load_transfer"][axle][path],
+                        None => &report[axle][key.as_str()],
+                    }
+                }
+                "ride_car" => match key.as_str() {
+                    "roll_stiffness" | "roll_arm" | "longitudinal_transfer" => &report["load_transfer"][key.as_str()],
+                    _ => &report[key.as_str()],
+                },
+                other => panic!("unexpected ride section {other}"),
+            };
+            let expected = expected.as_f64().unwrap_or_else(|| panic!("{name}: {section},{key} not in the report"));
+            close(value(&rows, section, key), expected, &format!("{name}: {section},{key}"));
+            checked += 1;
+        }
+        assert!(checked >= 23 * 2 + 12, "{name}: {checked} ride rows");
+
+        let sites = damper_sites(&setup).unwrap();
+        for s in &sites {
+            let section = format!("dampers.{}", s.name);
+            close(value(&rows, &section, "linear_coefficient"), s.linear_damper, &section);
+            close(value(&rows, &section, "critical_damping"), s.critical_damping, &section);
+            close(value(&rows, &section, "motion_ratio"), s.motion_ratio, &section);
+        }
+
+        let scenario = fs::read_to_string("setups/scenarios/thesis_chapter3.toml").unwrap();
+        for run in parse_scenario(&scenario, "s").unwrap() {
+            let (_, m) = spectral_run(&setup, ModelKind::Half, true, &run.run).unwrap();
+            let section = format!("ride_roads.{}", run.name.to_lowercase().replace([' ', '.'], "_"));
+            close(value(&rows, &section, "body_accel_weighted_rms"), m.body_accel_weighted_rms, &section);
+            close(value(&rows, &section, "travel_rms_front"), m.corners[0].travel_rms, &section);
+        }
+
+        if setup.front.tyre_file.is_some() {
+            let car = HandlingCar::from_setup(&setup, &SetupOrigin::File(file.clone())).unwrap();
+            let deg = std::f64::consts::PI / 180.0;
+            let request = YmdRequest::new(
+                YmdMode::ConstantSpeed { speed: 15.0 },
+                (-8..=8).map(|b| b as f64 * deg).collect(),
+                (-12..=12).map(|d| d as f64 * deg).collect(),
+            );
+            let s = yaw_moment_diagram(&car, &request).unwrap().summary;
+            close(value(&rows, "handling", "max_ay"), s.max_ay.unwrap(), "max_ay");
+            close(value(&rows, "handling", "stability_origin"), s.stability.origin.unwrap(), "stability");
+        }
+
+        // Setup fields come through in SI.
+        if let Suspension::Corner(c) = &setup.front.suspension {
+            close(value(&rows, "corners.fl", "spring"), c.spring.si(), "spring");
+        }
+    }
+}
+
+/// The club single-seater's sheet fields, against the file's own numbers.
+#[test]
+fn sheet_fields_and_cross_weight_of_the_club_car() {
+    let rows = csv_rows(&sheet(&["setups/club_single_seater.toml", "--format", "csv"]));
+    // corner weights 122.0, 124.5 (front) and 162.5, 160.0 kg (rear): (FR + RL) / total
+    close(value(&rows, "car_settings", "cross_weight"), (124.5 + 162.5) / (122.0 + 124.5 + 162.5 + 160.0), "cross");
+    close(value(&rows, "corners.rr", "cold_pressure"), 126_000.0, "pressure"); // "126 kPa"
+    close(value(&rows, "corners.fr", "cold_pressure"), 130_000.0, "pressure"); // one value, both sides
+    close(value(&rows, "header", "track_temperature"), 26.0 + 273.15, "temperature"); // "26 degC"
+    close(value(&rows, "axles.front", "caster"), 8.0_f64.to_radians(), "caster");
+    let text = |s: &str, n: &str| rows.iter().find(|r| r.0 == s && r.1 == n).unwrap().2.clone();
+    assert_eq!(text("header", "driver"), "A. Driver");
+    assert_eq!(text("corners.rl", "tyre_set"), "set 2");
+    // Absent values are empty in the CSV and a dash on paper.
+    let fsae = csv_rows(&sheet(&["setups/fsae_2022.toml", "--format", "csv"]));
+    let row = fsae.iter().find(|r| r.0 == "car_settings" && r.1 == "cross_weight").unwrap();
+    assert_eq!((row.2.as_str(), row.3.as_str()), ("", ""));
+    let md = sheet(&["setups/fsae_2022.toml"]);
+    assert!(md.contains("| cross weight (FR + RL) [%] | - |"), "{md}");
+}
+
+#[test]
+fn json_holds_the_csv_rows() {
+    for name in SETUPS {
+        let f = path(name);
+        let f = f.to_str().unwrap();
+        let rows = csv_rows(&sheet(&[f, "--format", "csv"]));
+        let json: Value = serde_json::from_str(&sheet(&[f, "--format", "json"])).unwrap();
+        let items = json.as_array().unwrap();
+        assert_eq!(items.len(), rows.len(), "{name}");
+        for (item, (section, key, value, unit)) in items.iter().zip(&rows) {
+            assert_eq!(item["section"], section.as_str());
+            assert_eq!(item["name"], key.as_str());
+            assert_eq!(item["unit"], unit.as_str());
+            match &item["value"] {
+                Value::Null => assert_eq!(value, "", "{section},{key}"),
+                Value::String(s) => assert_eq!(s, value),
+                Value::Number(n) => assert_eq!(n.as_f64().unwrap(), value.parse::<f64>().unwrap(), "{section},{key}"),
+                other => panic!("{section},{key}: {other}"),
+            }
+        }
+    }
+}
+
+/// The HTML is one file with nothing to fetch, every plot inline, and
+/// well-formed enough for an XML parser (every tag closed and nested).
+#[test]
+fn html_is_self_contained_and_well_formed() {
+    for (name, plots) in [("fsae_2022", 3), ("club_single_seater", 3), ("road_car_hatchback", 3)] {
+        let file = path(name);
+        let html = sheet(&[file.to_str().unwrap(), "--format", "html"]);
+        check_html(&html, plots, name);
+    }
+    let html = sheet(&["setups/fsae_2022.toml", "--compare", "setups/club_single_seater.toml", "--format", "html"]);
+    check_html(&html, 6, "comparison");
+}
+
+fn check_html(html: &str, plots: usize, what: &str) {
+    for external in ["http://", "https://", "src=", "href=", "url(", "@import", "<script", "<link", "<img"] {
+        assert!(!html.contains(external), "{what}: holds {external:?}");
+    }
+    assert_eq!(html.matches("<svg").count(), plots, "{what}: plots");
+    assert!(html.contains("@media print") && html.contains("@page"), "{what}: print stylesheet");
+    let body = html.strip_prefix("<!DOCTYPE html>\n").expect("doctype");
+    let doc = roxmltree::Document::parse(body).unwrap_or_else(|e| panic!("{what}: not well-formed: {e}"));
+    let figures = doc.descendants().filter(|n| n.has_tag_name("figure")).count();
+    assert_eq!(figures, plots, "{what}: figures");
+    for svg in doc.descendants().filter(|n| n.has_tag_name("svg")) {
+        // a real plot: axes, lines and labels, not an empty frame
+        assert!(svg.descendants().filter(|n| n.has_tag_name("polyline")).count() >= 2, "{what}: empty plot");
+        assert!(svg.descendants().any(|n| n.has_tag_name("text")), "{what}: plot without labels");
+    }
+}
+
+/// Comparing a setup with itself changes nothing; against an edited copy
+/// the delta is the edit, and the derived deltas are the ride report's.
+#[test]
+fn comparison_shows_the_edit_and_its_consequences() {
+    let dir = tempfile::tempdir().unwrap();
+    let base = fs::read_to_string("setups/fsae_2022.toml").unwrap();
+    let edited = base.replace("heave_spring = \"20 N/mm\"", "heave_spring = \"25 N/mm\"");
+    assert_ne!(base, edited);
+    // beside the original so the relative tyre paths resolve
+    let other = dir.path().join("edited.toml");
+    fs::write(&other, edited.replace("../tire_files/", &format!("{}/tire_files/", env!("CARGO_MANIFEST_DIR"))))
+        .unwrap();
+    let same = sheet(&["setups/fsae_2022.toml", "--compare", "setups/fsae_2022.toml", "--format", "csv"]);
+    let mut reader = csv::Reader::from_reader(same.as_bytes());
+    assert_eq!(reader.headers().unwrap().iter().collect::<Vec<_>>(), ["section", "name", "base", "compare", "delta", "unit"]);
+    for r in reader.records().map(|r| r.unwrap()) {
+        assert!(r[4].is_empty() || r[4].parse::<f64>().unwrap() == 0.0, "{r:?}");
+    }
+
+    let out = sheet(&["setups/fsae_2022.toml", "--compare", other.to_str().unwrap(), "--format", "csv"]);
+    let mut reader = csv::Reader::from_reader(out.as_bytes());
+    let rows: Vec<csv::StringRecord> = reader.records().map(|r| r.unwrap()).collect();
+    let delta = |section: &str, name: &str| -> f64 {
+        let r = rows.iter().find(|r| &r[0] == section && &r[1] == name).unwrap();
+        r[4].parse().unwrap()
+    };
+    close(delta("axles.front", "heave_spring"), 5_000.0, "edit");
+    let mut setup = load_setup(Path::new("setups/fsae_2022.toml")).unwrap();
+    let f0 = ride_report(&setup).unwrap().front.sprung_frequency;
+    if let Suspension::Decoupled(d) = &mut setup.front.suspension {
+        d.heave_spring = setupbench::units::Stiffness::new(25_000.0);
+    }
+    let f1 = ride_report(&setup).unwrap().front.sprung_frequency;
+    assert!((delta("ride_axle.front", "sprung_frequency") - (f1 - f0)).abs() < 1e-10);
+    // unchanged rows carry a zero delta
+    assert_eq!(delta("ride_axle.rear", "sprung_frequency"), 0.0);
+
+    let md = sheet(&["setups/fsae_2022.toml", "--compare", other.to_str().unwrap()]);
+    assert!(md.contains("| heave spring [N/mm] | front | **20.00** | **25.00** | **+5.000** |"), "{md}");
+    assert!(md.contains("| heave spring [N/mm] | rear | 35.00 | 35.00 |  |"), "{md}");
+    let html = sheet(&["setups/fsae_2022.toml", "--compare", other.to_str().unwrap(), "--format", "html"]);
+    assert!(html.contains("<td class=\"changed\">+5.000</td>"), "highlighted delta");
+}
+
+#[test]
+fn refuses_to_overwrite_without_force() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("sheet.md");
+    fs::write(&out, "keep me").unwrap();
+    let assert = bin().args(["sheet", "setups/fsae_2022.toml", "-o"]).arg(&out).assert().code(2);
+    let err = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
+    assert!(err.contains("sheet.md: the file exists; give --force to replace it"), "{err}");
+    assert_eq!(fs::read_to_string(&out).unwrap(), "keep me");
+    bin().args(["sheet", "setups/fsae_2022.toml", "--force", "-o"]).arg(&out).assert().success();
+    let written = fs::read_to_string(&out).unwrap();
+    assert_eq!(written, sheet(&["setups/fsae_2022.toml"]), "the file holds what stdout would");
+    // a new file needs no --force, and nothing but the two files is left behind
+    let html = dir.path().join("sheet.html");
+    bin().args(["sheet", "setups/fsae_2022.toml", "--format", "html", "-o"]).arg(&html).assert().success();
+    assert_eq!(fs::read_dir(dir.path()).unwrap().count(), 2);
+}
+
+#[test]
+fn bad_input_exits_2_with_a_located_message() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = fs::read_to_string("setups/club_single_seater.toml").unwrap();
+    let bad = dir.path().join("bad.toml");
+    fs::write(&bad, text.replace("cold_pressure = \"130 kPa\"", "cold_pressure = \"130 kg\"")).unwrap();
+    let line = text.lines().position(|l| l.starts_with("cold_pressure = \"130 kPa\"")).unwrap() + 1;
+    let assert = bin().arg("sheet").arg(&bad).assert().code(2);
+    let err = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
+    assert!(err.contains(&format!("bad.toml:{line}: front.sheet.cold_pressure")), "{err}");
+    assert!(err.contains("pressure"), "{err}");
+
+    fs::write(&bad, text.replace("brake_bias = \"58 %\"", "brake_bias = \"158 %\"")).unwrap();
+    let err = bin().arg("sheet").arg(&bad).assert().code(2).get_output().stderr.clone();
+    let err = String::from_utf8(err).unwrap();
+    assert!(err.contains("sheet.brake_bias = \"158 %\": must lie between 0 % and 100 %"), "{err}");
+
+    fs::write(&bad, text.replace("[front.sheet]", "[front.sheet]\npressure_hot = 1")).unwrap();
+    let err = String::from_utf8(bin().arg("sheet").arg(&bad).assert().code(2).get_output().stderr.clone()).unwrap();
+    assert!(err.contains("pressure_hot"), "{err}");
+
+    bin().args(["sheet", "setups/fsae_2022.toml", "--compare", "no/such.toml"]).assert().code(2);
+    bin().args(["sheet", "setups/fsae_2022.toml", "--format", "pdf"]).assert().code(2);
+    let missing_dir = dir.path().join("no_such_dir/sheet.md");
+    bin().args(["sheet", "setups/fsae_2022.toml", "-o"]).arg(&missing_dir).assert().code(2);
+}
