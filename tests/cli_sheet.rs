@@ -214,7 +214,10 @@ fn comparison_shows_the_edit_and_its_consequences() {
         .unwrap();
     let same = sheet(&["setups/fsae_2022.toml", "--compare", "setups/fsae_2022.toml", "--format", "csv"]);
     let mut reader = csv::Reader::from_reader(same.as_bytes());
-    assert_eq!(reader.headers().unwrap().iter().collect::<Vec<_>>(), ["section", "name", "base", "compare", "delta", "unit"]);
+    assert_eq!(
+        reader.headers().unwrap().iter().collect::<Vec<_>>(),
+        ["section", "name", "base", "compare", "delta", "unit"]
+    );
     for r in reader.records().map(|r| r.unwrap()) {
         assert!(r[4].is_empty() || r[4].parse::<f64>().unwrap() == 0.0, "{r:?}");
     }

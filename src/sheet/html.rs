@@ -2,8 +2,8 @@
 //! inline SVG plots, no scripts, fonts, images or links to fetch. The print
 //! stylesheet fits both A4 (210 x 297 mm) and US Letter (216 x 279 mm): the
 //! page size is left to the printer (`@page { margin: 12mm }`), the content
-//! is laid out for the narrower A4 width, and tables and plots do not break
-//! across pages. The markup is well-formed XML (every element closed,
+//! is laid out for the narrower A4 width, table rows and plots do not break
+//! across pages, and plots print two abreast. The markup is well-formed XML (every element closed,
 //! attributes quoted, text escaped), so an XML parser accepts it.
 
 use super::md::{heading, label};
@@ -12,14 +12,16 @@ use crate::ride::quantities::BandStatus;
 
 /// The stylesheet (screen and print).
 const STYLE: &str = "
+html, body { margin: 0; }
 body { font-family: 'DejaVu Sans', Arial, Helvetica, sans-serif; font-size: 10pt; color: #111; margin: 0 auto; max-width: 186mm; padding: 8mm; }
 h1 { font-size: 16pt; margin: 0 0 2mm 0; }
-h2 { font-size: 11pt; margin: 5mm 0 1mm 0; border-bottom: 1px solid #888; }
+h2 { font-size: 11pt; margin: 5mm 0 1mm 0; border-bottom: 1px solid #888; break-after: avoid; page-break-after: avoid; }
 p.source { color: #555; margin: 0 0 3mm 0; }
-table { border-collapse: collapse; width: 100%; break-inside: avoid; page-break-inside: avoid; }
-th, td { border: 1px solid #bbb; padding: 0.6mm 1.5mm; }
+table { border-collapse: collapse; width: 100%; box-sizing: border-box; }
+tr { break-inside: avoid; page-break-inside: avoid; }
+th, td { border: 1px solid #bbb; padding: 0.4mm 1.5mm; }
 th { background: #eee; text-align: right; }
-th.label, td.label { text-align: left; }
+th.label, td.label { text-align: left; width: 40%; }
 td { text-align: right; font-variant-numeric: tabular-nums; }
 td.outside { color: #b00; font-weight: bold; }
 td.changed { background: #ffe9a8; font-weight: bold; }
@@ -28,7 +30,13 @@ figure { margin: 3mm 0; break-inside: avoid; page-break-inside: avoid; }
 figure svg { width: 100%; height: auto; }
 figcaption { font-size: 9pt; color: #333; }
 @page { margin: 12mm; }
-@media print { body { padding: 0; max-width: none; } h2 { break-after: avoid; page-break-after: avoid; } }
+@media print {
+  body { padding: 0; max-width: none; font-size: 8pt; }
+  h1 { font-size: 13pt; }
+  h2 { font-size: 9.5pt; margin-top: 3mm; }
+  figure { display: inline-block; width: 49%; margin: 1mm 0; vertical-align: top; }
+  figcaption { font-size: 7.5pt; }
+}
 ";
 
 /// Escape text for HTML element content and attribute values.

@@ -79,7 +79,15 @@ pub fn damper_curves(sites: &[DamperSite], curves: &[DamperCurve]) -> Result<Str
             .y_label_area_size(56)
             .build_cartesian_2d(-DAMPER_VMAX..DAMPER_VMAX, lo..hi)
             .map_err(failed)?;
-        chart.configure_mesh().x_desc("damper velocity [m/s]").y_desc("force [N]").draw().map_err(failed)?;
+        chart
+            .configure_mesh()
+            .label_style(("sans-serif", 15))
+            .axis_desc_style(("sans-serif", 16))
+            .light_line_style(RGBColor(235, 235, 235))
+            .x_desc("damper velocity [m/s]")
+            .y_desc("force [N]")
+            .draw()
+            .map_err(failed)?;
         for (i, ((v, f), site)) in samples.iter().zip(sites).enumerate() {
             let colour = COLOURS[i % COLOURS.len()];
             chart
@@ -88,7 +96,13 @@ pub fn damper_curves(sites: &[DamperSite], curves: &[DamperCurve]) -> Result<Str
                 .label(site.name.clone())
                 .legend(move |(x, y)| PathElement::new([(x, y), (x + 16, y)], colour.stroke_width(2)));
         }
-        chart.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).draw().map_err(failed)?;
+        chart
+            .configure_series_labels()
+            .label_font(("sans-serif", 15))
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()
+            .map_err(failed)?;
         root.present().map_err(failed)?;
     }
     Ok(svg)
@@ -109,7 +123,15 @@ pub fn transmissibility(curves: &[Transmissibility]) -> Result<String, SheetErro
             .y_label_area_size(56)
             .build_cartesian_2d((f_lo..f_hi).log_scale(), 0.0..hi)
             .map_err(failed)?;
-        chart.configure_mesh().x_desc("frequency [Hz]").y_desc("|z_body / z_road|").draw().map_err(failed)?;
+        chart
+            .configure_mesh()
+            .label_style(("sans-serif", 15))
+            .axis_desc_style(("sans-serif", 16))
+            .light_line_style(RGBColor(235, 235, 235))
+            .x_desc("frequency [Hz]")
+            .y_desc("|z_body / z_road|")
+            .draw()
+            .map_err(failed)?;
         for (i, c) in curves.iter().enumerate() {
             let colour = COLOURS[i % COLOURS.len()];
             let points = c.frequency.iter().copied().zip(c.gain.iter().copied()).filter(|(_, g)| g.is_finite());
@@ -119,7 +141,13 @@ pub fn transmissibility(curves: &[Transmissibility]) -> Result<String, SheetErro
                 .label(c.axle)
                 .legend(move |(x, y)| PathElement::new([(x, y), (x + 16, y)], colour.stroke_width(2)));
         }
-        chart.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).draw().map_err(failed)?;
+        chart
+            .configure_series_labels()
+            .label_font(("sans-serif", 15))
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()
+            .map_err(failed)?;
         root.present().map_err(failed)?;
     }
     Ok(svg)
@@ -145,7 +173,15 @@ pub fn yaw_moment_diagram(ymd: &Ymd) -> Result<String, SheetError> {
             .y_label_area_size(64)
             .build_cartesian_2d(x_lo..x_hi, y_lo..y_hi)
             .map_err(failed)?;
-        chart.configure_mesh().x_desc("lateral acceleration [g]").y_desc("yaw moment [N m]").draw().map_err(failed)?;
+        chart
+            .configure_mesh()
+            .label_style(("sans-serif", 15))
+            .axis_desc_style(("sans-serif", 16))
+            .light_line_style(RGBColor(235, 235, 235))
+            .x_desc("lateral acceleration [g]")
+            .y_desc("yaw moment [N m]")
+            .draw()
+            .map_err(failed)?;
         for (lines, colour) in [(&delta, COLOURS[0]), (&beta, COLOURS[1])] {
             for segment in lines.iter() {
                 chart.draw_series(LineSeries::new(segment.iter().copied(), colour.stroke_width(1))).map_err(failed)?;
