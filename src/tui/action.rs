@@ -52,6 +52,8 @@ pub enum Action {
     ClearBaseline,
     /// Save the setup (asks for a path when it has none).
     Save,
+    /// Export the current setup's sheet (asks for the format and the path).
+    ExportSheet,
     /// Show or hide the key help.
     ToggleHelp,
     /// Answer yes to the open question.

@@ -13,8 +13,10 @@ use super::keymap::{Key, Keymap, Mode};
 use super::setup_rows::{self, SetupRow, parse_typed, setup_rows};
 use super::tabs::{Tab, registry};
 use super::worker::Worker;
+use crate::cli::sheet::{SheetFormat, render, sheet_of, write_output};
+use crate::handling::SetupOrigin;
 use crate::ride::{RideReport, ride_report};
-use crate::setup::{Setup, SetupDocument};
+use crate::setup::{EMBEDDED_DEFAULT_NAME, Setup, SetupDocument};
 
 /// What the open editor is typing.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -23,6 +25,10 @@ pub enum EditTarget {
     Field(String),
     /// A file name to save to.
     SavePath,
+    /// The format of the setup sheet to export (`md`, `html`, `csv`, `json`).
+    ExportFormat,
+    /// The file to export the setup sheet to, in this format.
+    ExportPath(SheetFormat),
 }
 
 /// The one-line editor.
@@ -47,6 +53,8 @@ pub struct Message {
 pub enum Question {
     /// Quit although there are unsaved changes.
     QuitUnsaved,
+    /// Replace the existing file the sheet export names (`Model::pending_export`).
+    OverwriteExport,
 }
 
 /// The setup marked as baseline and its ride report.
@@ -81,6 +89,8 @@ pub struct Model {
     /// Counts baseline marks and clears, so tabs that compare against the
     /// baseline recompute when it changes.
     pub baseline_generation: u64,
+    /// A sheet export waiting for the answer to [`Question::OverwriteExport`].
+    pub pending_export: Option<(PathBuf, SheetFormat)>,
 }
 
 impl Model {
@@ -102,6 +112,7 @@ impl Model {
             show_help: false,
             worker: Worker::new(),
             baseline_generation: 0,
+            pending_export: None,
         };
         model.recompute();
         model
@@ -110,6 +121,35 @@ impl Model {
     /// The validated setup.
     pub fn setup(&self) -> &Setup {
         self.doc.setup()
+    }
+
+    /// Where the setup came from, to resolve its relative tyre files.
+    pub fn origin(&self) -> SetupOrigin {
+        self.path.clone().map_or(SetupOrigin::Embedded, SetupOrigin::File)
+    }
+
+    /// Where an export goes unless the user types another path: beside the
+    /// setup file as `STEM_sheet.EXT`, or `setup_sheet.EXT` for the embedded default.
+    pub fn default_export_path(&self, format: SheetFormat) -> PathBuf {
+        let name = |stem: &str| format!("{stem}_sheet.{}", format.extension());
+        match &self.path {
+            Some(p) => p.with_file_name(name(&p.file_stem().map_or("setup".into(), |s| s.to_string_lossy()))),
+            None => PathBuf::from(name("setup")),
+        }
+    }
+
+    /// Export the current setup's sheet (the same bytes as `setupbench
+    /// sheet`) to `path`; an existing file only with `overwrite`. The
+    /// outcome goes to the status line.
+    fn export_sheet(&mut self, path: &Path, format: SheetFormat, overwrite: bool) {
+        let source = self.path.as_ref().map_or(EMBEDDED_DEFAULT_NAME.to_string(), |p| p.display().to_string());
+        let written = sheet_of(self.setup(), &self.origin(), &source)
+            .and_then(|sheet| render(sheet, None, format))
+            .and_then(|bytes| write_output(path, &bytes, overwrite));
+        match written {
+            Ok(()) => self.info(format!("sheet exported to {} ({})", path.display(), format.extension())),
+            Err(e) => self.refuse(format!("sheet not exported: {e}"), None),
+        }
     }
 
     /// True when the setup differs from the file as last read or saved.
@@ -331,6 +371,18 @@ fn apply(app: &mut App, action: Action) {
     if let Some(question) = model.question {
         match (question, action) {
             (Question::QuitUnsaved, Action::Confirm) => app.should_quit = true,
+            (Question::OverwriteExport, Action::Confirm) => {
+                model.question = None;
+                if let Some((path, format)) = model.pending_export.take() {
+                    model.export_sheet(&path, format, true);
+                }
+            }
+            (Question::OverwriteExport, Action::Cancel | Action::CancelEdit | Action::Quit) => {
+                model.question = None;
+                if let Some((path, _)) = model.pending_export.take() {
+                    model.info(format!("sheet not exported: {} kept as it was", path.display()));
+                }
+            }
             (_, Action::Cancel | Action::CancelEdit | Action::Quit) => model.question = None,
             _ => {}
         }
@@ -366,6 +418,10 @@ fn apply(app: &mut App, action: Action) {
             None => model.editor = Some(Editor { target: EditTarget::SavePath, buffer: String::new() }),
         },
         Action::ToggleHelp => model.show_help = true,
+        Action::ExportSheet => {
+            model.editor =
+                Some(Editor { target: EditTarget::ExportFormat, buffer: SheetFormat::Html.extension().into() })
+        }
         other => {
             let tab = &mut app.tabs[app.active];
             tab.update(&mut app.model, &other);
@@ -386,7 +442,28 @@ fn edit_action(app: &mut App, action: Action) {
             let Some(editor) = model.editor.take() else { return };
             let text = editor.buffer.trim();
             match editor.target {
+                EditTarget::ExportFormat | EditTarget::ExportPath(_) if text.is_empty() => {
+                    model.info("nothing typed: sheet not exported")
+                }
                 _ if text.is_empty() => model.info("nothing typed: value kept"),
+                EditTarget::ExportFormat => match SheetFormat::from_name(text) {
+                    Some(format) => {
+                        let buffer = model.default_export_path(format).display().to_string();
+                        model.editor = Some(Editor { target: EditTarget::ExportPath(format), buffer });
+                    }
+                    None => {
+                        model.refuse(format!("sheet not exported: format {text:?} is not md, html, csv or json"), None)
+                    }
+                },
+                EditTarget::ExportPath(format) => {
+                    let path = PathBuf::from(text);
+                    if path.exists() {
+                        model.pending_export = Some((path, format));
+                        model.question = Some(Question::OverwriteExport);
+                    } else {
+                        model.export_sheet(&path, format, false);
+                    }
+                }
                 EditTarget::Field(id) => {
                     model.set_field_text(&id, text);
                 }

@@ -328,6 +328,7 @@ fn action_names() -> Vec<String> {
         MarkBaseline,
         ClearBaseline,
         Save,
+        ExportSheet,
         ToggleHelp,
         Confirm,
         Cancel,

@@ -102,9 +102,14 @@ fn walk(table: &dyn TableLike, prefix: &str, depth: usize, rows: &mut Vec<SetupR
         } else if let Some(array) = item.as_array() {
             header(rows);
             for (i, element) in array.iter().enumerate() {
-                let label = match (array.len(), i) {
-                    (2, 0) => "min".to_string(),
-                    (2, 1) => "max".to_string(),
+                // Two-element arrays are bands `[min, max]`, except the
+                // setup-sheet's per-side values `[left, right]` (`*.sheet.*`).
+                let sides = prefix.ends_with(".sheet");
+                let label = match (array.len(), i, sides) {
+                    (2, 0, false) => "min".to_string(),
+                    (2, 1, false) => "max".to_string(),
+                    (2, 0, true) => "left".to_string(),
+                    (2, 1, true) => "right".to_string(),
                     _ => format!("[{i}]"),
                 };
                 rows.push(SetupRow {
@@ -238,6 +243,11 @@ mod tests {
         assert!((find("mass.front_distribution").si().unwrap() - 0.45).abs() < 1e-12);
         assert_eq!(find("mass.pitch_inertia").dimension(), Some(Dimension::Inertia));
         assert_eq!(find("targets.lltd_front[1]").label, "max");
+        let club = parse_setup(&std::fs::read_to_string("setups/club_single_seater.toml").unwrap(), "club").unwrap();
+        let club_rows = setup_rows(&club);
+        let side = |id: &str| club_rows.iter().find(|r| r.id() == id).map(|r| r.label.clone());
+        assert_eq!(side("rear.sheet.corner_weight[1]").as_deref(), Some("right"));
+        assert_eq!(side("rear.sheet.cold_pressure[0]").as_deref(), Some("left"));
         assert_eq!(find("car.name").value, Some(RowValue::Text("FSAE 2022 (thesis Table 3.1)".into())));
         // Model field order, not alphabetical: car before mass before geometry.
         let pos = |id: &str| rows.iter().position(|r| r.id() == id).unwrap();

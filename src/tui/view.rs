@@ -86,6 +86,8 @@ fn draw_status(app: &App, frame: &mut Frame, area: Rect) {
                 format!("{id} (now {now}{unit}): ")
             }
             EditTarget::SavePath => "save as (file path): ".to_string(),
+            EditTarget::ExportFormat => "export sheet, format (md, html, csv, json): ".to_string(),
+            EditTarget::ExportPath(format) => format!("export {} sheet to (file path): ", format.extension()),
         };
         Line::from(vec![
             Span::styled(prompt, Style::new().fg(Color::Yellow)),
@@ -127,11 +129,12 @@ fn draw_help(app: &App, frame: &mut Frame, area: Rect) {
 }
 
 fn draw_question(question: Question, frame: &mut Frame, area: Rect) {
-    let text = match question {
-        Question::QuitUnsaved => "There are unsaved changes.\nQuit without saving?  y: quit   n: stay",
+    let (title, text) = match question {
+        Question::QuitUnsaved => (" quit ", "There are unsaved changes.\nQuit without saving?  y: quit   n: stay"),
+        Question::OverwriteExport => (" export sheet ", "The file exists.\nReplace it?  y: replace   n: keep it"),
     };
     let rect = centered(area, 46, 4);
     frame.render_widget(Clear, rect);
-    let block = Block::new().borders(Borders::ALL).title(" quit ").style(Style::new().fg(Color::Yellow));
+    let block = Block::new().borders(Borders::ALL).title(title).style(Style::new().fg(Color::Yellow));
     frame.render_widget(Paragraph::new(text).block(block), rect);
 }

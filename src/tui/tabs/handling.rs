@@ -48,10 +48,6 @@ struct Params {
     selected: usize,
 }
 
-fn origin(model: &Model) -> SetupOrigin {
-    model.path.clone().map_or(SetupOrigin::Embedded, SetupOrigin::File)
-}
-
 /// The diagram of `setup` at `speed` [m/s] over beta -8..8 deg and delta
 /// -12..12 deg (17 x 25, the benchmarked grid), and loads at `ay` [m/s^2].
 pub fn compute(setup: &Setup, origin: &SetupOrigin, speed: f64, ay: f64) -> Result<Diagram, String> {
@@ -91,7 +87,7 @@ impl Default for HandlingTab {
 
 impl HandlingTab {
     fn submit(&self, model: &mut Model) {
-        let (setup, origin) = (model.setup().clone(), origin(model));
+        let (setup, origin) = (model.setup().clone(), model.origin());
         let baseline = model.baseline.as_ref().map(|b| b.setup.clone());
         let (speed, ay) = (self.params.speed, self.params.ay_g * STANDARD_GRAVITY);
         model.worker.submit(

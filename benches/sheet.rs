@@ -1,0 +1,23 @@
+//! Building and rendering the setup sheet of the embedded default setup:
+//! every analysis (ride report, dampers, three spectral road runs, the
+//! 17 x 25 yaw moment diagram), the three SVG plots, and the HTML.
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use setupbench::handling::SetupOrigin;
+use setupbench::setup::{EMBEDDED_DEFAULT, EMBEDDED_DEFAULT_NAME, parse_setup};
+use setupbench::sheet::{build_sheet, html};
+
+fn bench(c: &mut Criterion) {
+    let setup = parse_setup(EMBEDDED_DEFAULT, EMBEDDED_DEFAULT_NAME).unwrap();
+    c.bench_function("sheet_html_default_setup", |b| {
+        b.iter(|| {
+            let sheet = build_sheet(&setup, &SetupOrigin::Embedded, EMBEDDED_DEFAULT_NAME).unwrap();
+            std::hint::black_box(html::render(&sheet))
+        })
+    });
+    let sheet = build_sheet(&setup, &SetupOrigin::Embedded, EMBEDDED_DEFAULT_NAME).unwrap();
+    c.bench_function("sheet_html_render_only", |b| b.iter(|| std::hint::black_box(html::render(&sheet))));
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
