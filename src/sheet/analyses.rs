@@ -156,3 +156,38 @@ fn handling(setup: &Setup, origin: &SetupOrigin) -> Result<(Handling, [Option<Ty
     };
     Ok((handling, tyre_files))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::setup::{EMBEDDED_DEFAULT, EMBEDDED_DEFAULT_NAME, parse_setup};
+    use nalgebra::Complex;
+
+    /// The two-mass quarter car solved by hand from the ride report's
+    /// corner values: body m_s = sprung/2, wheel m_u = unsprung/2, wheel rate
+    /// k_s and wheel damping c_s = zeta c_crit, tyre k_t and c_t = zeta_t 2
+    /// sqrt(k_t m_u) (Table 3.1: zeta_t = 0.027). With D_s = k_s + i w c_s
+    /// and D_t = k_t + i w c_t,
+    /// z_s / z_r = D_s D_t / ((D_s - w^2 m_s)(D_s + D_t - w^2 m_u) - D_s^2);
+    /// its magnitude is the sheet's transmissibility, and it tends to 1 as f -> 0.
+    #[test]
+    fn transmissibility_is_the_hand_solved_quarter_car() {
+        let setup = parse_setup(EMBEDDED_DEFAULT, EMBEDDED_DEFAULT_NAME).unwrap();
+        let a = analyse(&setup, &SetupOrigin::Embedded).unwrap();
+        for (t, axle) in a.transmissibility.iter().zip([&a.ride.front, &a.ride.rear]) {
+            let (ms, mu) = (axle.sprung_mass / 2.0, axle.unsprung_mass / 2.0);
+            let (ks, cs) = (axle.wheel_rate_heave, axle.damping_ratio * axle.critical_damping);
+            let (kt, ct) = (axle.tyre_rate, 0.027 * 2.0 * (axle.tyre_rate * mu).sqrt());
+            for (f, g) in t.frequency.iter().zip(&t.gain) {
+                let w = 2.0 * std::f64::consts::PI * f;
+                let ds = Complex::new(ks, w * cs);
+                let dt = Complex::new(kt, w * ct);
+                let h = ds * dt / ((ds - w * w * ms) * (ds + dt - w * w * mu) - ds * ds);
+                assert!((g / h.norm() - 1.0).abs() < 1e-6, "{} at {f} Hz: {g} vs {}", t.axle, h.norm());
+            }
+            assert!((t.gain[0] - 1.0).abs() < 0.03, "{}: {} at {} Hz", t.axle, t.gain[0], t.frequency[0]);
+        }
+        assert!(matches!(a.handling, Handling::Diagram(_)), "the embedded setup's tyres resolve");
+        assert_eq!(a.roads.len(), 3);
+    }
+}

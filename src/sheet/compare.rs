@@ -271,3 +271,36 @@ impl Comparison {
         out
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sheet::model::Section;
+
+    fn sheet(temperature_c: f64, name: &str) -> Sheet {
+        let mut s = Section::new("header", "Header", &["value"]);
+        s.push(Row::new(
+            "track_temperature",
+            "track temperature",
+            RowUnit::Dimension(Dimension::Temperature),
+            vec![Cell::number(temperature_c + 273.15)],
+        ));
+        s.push(Row::new("driver", "driver", RowUnit::Text, vec![Cell::Text(name.into())]));
+        Sheet { car: "car".into(), source: name.into(), sections: vec![s], plots: vec![] }
+    }
+
+    /// 26 degC against 30 degC is a +4 (degC or K) difference, not the
+    /// offset-converted 4 K - 273.15; text differences show a dash delta.
+    #[test]
+    fn deltas_in_printed_units() {
+        let c = compare(sheet(26.0, "a"), sheet(30.0, "b"));
+        assert_eq!(c.rows.len(), 2);
+        assert!((c.rows[0].delta_display().unwrap() - 4.0).abs() < 1e-9);
+        assert!((c.rows[0].delta_si().unwrap() - 4.0).abs() < 1e-9);
+        assert_eq!(c.rows[0].delta_text(), "+4.000");
+        assert!(c.rows[1].changed());
+        assert_eq!(c.rows[1].delta_text(), "-");
+        let same = compare(sheet(26.0, "a"), sheet(26.0, "a"));
+        assert!(same.rows.iter().all(|r| !r.changed() && r.delta_text().is_empty()));
+    }
+}

@@ -118,3 +118,27 @@ pub fn render(sheet: &Sheet) -> String {
     out.push_str("</body>\n</html>\n");
     out
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sheet::model::{Row, RowUnit};
+
+    /// Text from the setup cannot break the markup: a car named with `<`,
+    /// `&` and quotes still parses, and reads back as written.
+    #[test]
+    fn text_is_escaped() {
+        let name = "A<B> & \"C\" 'D'";
+        let mut s = Section::new("header", "Header", &["value"]);
+        s.push(Row::new("car", "car", RowUnit::Text, vec![Cell::Text(name.into())]));
+        s.push(Row::new("event", "event", RowUnit::Text, vec![Cell::Absent]));
+        let html = render(&Sheet { car: name.into(), source: "x".into(), sections: vec![s], plots: vec![] });
+        let doc = roxmltree::Document::parse(html.strip_prefix("<!DOCTYPE html>\n").unwrap()).unwrap();
+        let cells: Vec<&str> = doc.descendants().filter(|n| n.has_tag_name("td")).filter_map(|n| n.text()).collect();
+        assert_eq!(cells, ["car", name, "event", "-"]);
+        assert_eq!(
+            doc.descendants().find(|n| n.has_tag_name("h1")).unwrap().text(),
+            Some(&*format!("Setup sheet: {name}"))
+        );
+    }
+}
