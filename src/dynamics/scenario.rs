@@ -57,9 +57,24 @@ pub fn spectral_run(
     front_axle: bool,
     run: &RoadRun,
 ) -> Result<(RideModel, RideMetrics), RunError> {
+    spectral_run_with_points(setup, kind, front_axle, run, SPECTRAL_POINTS)
+}
+
+/// Frequencies of [`spectral_run`]'s logarithmic grid.
+pub const SPECTRAL_POINTS: usize = 1200;
+
+/// [`spectral_run`] on a grid of `points` frequencies (the optimiser's
+/// inner loop uses fewer; see `docs/optimize.md` for the accuracy).
+pub fn spectral_run_with_points(
+    setup: &Setup,
+    kind: ModelKind,
+    front_axle: bool,
+    run: &RoadRun,
+    points: usize,
+) -> Result<(RideModel, RideMetrics), RunError> {
     let model = build_model(setup, kind, front_axle)?;
     let road = spectrum(setup, kind, run.psd)?;
-    let options = SpectralOptions { speed: run.speed, band: (run.band.n_min, run.band.n_max), points: 1200 };
+    let options = SpectralOptions { speed: run.speed, band: (run.band.n_min, run.band.n_max), points };
     let metrics = spectral_response(&model, &road, &options);
     Ok((model, metrics))
 }

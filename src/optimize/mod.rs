@@ -5,11 +5,19 @@
 //! rate/damping and a setup's elements ([`quarter_car_setup`]). See
 //! `docs/optimize.md`.
 
+pub mod catalogue;
+pub mod full_car;
+pub mod gradient;
+pub mod objective;
+pub mod problem;
 pub mod quarter_car_conic;
 pub mod quarter_car_setup;
 pub mod quarter_car_variance;
+pub mod sqp;
 
 pub use quarter_car_conic::{ConicOutcome, QuarterCarProblem, SolveStatus, VariableRange, Weights};
+pub use full_car::{FullCarOutcome, optimise};
+pub use problem::{FullCarProblem, Limits, ObjectiveWeights, Scenario, Variable};
 pub use quarter_car_setup::{DesignVariable, QuarterCarStudy, SetupRun, quarter_car_study};
 
 /// Why an optimisation could not be posed.
@@ -37,3 +45,5 @@ pub enum OptimizeError {
 
 #[cfg(test)]
 mod quarter_car_tests;
+#[cfg(test)]
+mod full_car_tests;
