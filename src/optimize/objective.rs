@@ -22,7 +22,7 @@
 //! LLTD, n-sigma travel per axle and scenario, static spring sag (max).
 
 use super::OptimizeError;
-use super::problem::{FullCarProblem, Limits};
+use super::problem::{FullCarProblem, Limits, Scenario};
 use super::quarter_car_conic::BoundKind;
 use crate::dynamics::ModelKind;
 use crate::dynamics::metrics::RideMetrics;
@@ -96,40 +96,54 @@ fn band_si<D: Dim>(b: &Option<Band<D>>) -> Option<(f64, f64)> {
     b.as_ref().map(|b| (b.min.si(), b.max.si()))
 }
 
+/// The objective terms of one scenario from its ride metrics (spectral, or
+/// a time-domain run's: the same formula serves the check in the time domain).
+pub fn scenario_metrics(problem: &FullCarProblem, scenario: &Scenario, m: &RideMetrics) -> ScenarioMetrics {
+    let w = problem.weights;
+    let available = problem.limits.available_travel;
+    let grip = [true, false].map(|front| axle_mean_square(m, front, |c| c.tyre_load_rms_ratio));
+    let travel = [true, false].map(|front| axle_mean_square(m, front, |c| c.travel_rms));
+    let comfort = (m.body_accel_weighted_rms / STANDARD_GRAVITY).powi(2);
+    let travel_use = 0.5 * (travel[0] / available.0.powi(2) + travel[1] / available.1.powi(2));
+    let objective = w.comfort * comfort + w.grip * 0.5 * (grip[0] + grip[1]) + w.travel * travel_use;
+    ScenarioMetrics {
+        name: scenario.name.clone(),
+        weight: scenario.weight,
+        body_accel_weighted_rms: m.body_accel_weighted_rms,
+        tyre_load_ratio: (grip[0].sqrt(), grip[1].sqrt()),
+        travel_rms: (travel[0].sqrt(), travel[1].sqrt()),
+        objective,
+    }
+}
+
+/// The weighted objective J of scenario metrics [-].
+pub fn weighted_objective(scenarios: &[ScenarioMetrics]) -> f64 {
+    let total_weight: f64 = scenarios.iter().map(|s| s.weight).sum();
+    scenarios.iter().map(|s| s.weight * s.objective).sum::<f64>() / total_weight
+}
+
 /// Evaluate `setup` (the problem's baseline with the variables set) on the problem's scenarios.
 pub fn evaluate_setup(problem: &FullCarProblem, setup: &Setup, points: usize) -> Result<Evaluation, OptimizeError> {
-    let w = problem.weights;
     let Limits { available_travel, travel_sigmas, max_static_sag } = problem.limits;
     let mut scenarios = Vec::new();
     let mut travel_constraints = Vec::new();
     for s in &problem.scenarios {
         let (_, m) = spectral_run_with_points(setup, ModelKind::Full, true, &s.run, points)
             .map_err(|e| OptimizeError::Road { reason: e.to_string() })?;
-        let grip = [true, false].map(|front| axle_mean_square(&m, front, |c| c.tyre_load_rms_ratio));
-        let travel = [true, false].map(|front| axle_mean_square(&m, front, |c| c.travel_rms));
-        let comfort = (m.body_accel_weighted_rms / STANDARD_GRAVITY).powi(2);
-        let travel_use = 0.5 * (travel[0] / available_travel.0.powi(2) + travel[1] / available_travel.1.powi(2));
-        let objective = w.comfort * comfort + w.grip * 0.5 * (grip[0] + grip[1]) + w.travel * travel_use;
-        for (axle, ms, available) in [("front", travel[0], available_travel.0), ("rear", travel[1], available_travel.1)]
+        let metrics = scenario_metrics(problem, s, &m);
+        for (axle, rms, available) in
+            [("front", metrics.travel_rms.0, available_travel.0), ("rear", metrics.travel_rms.1, available_travel.1)]
         {
             travel_constraints.push(ConstraintValue {
                 name: format!("travel_{axle}[{}]", s.name),
-                value: travel_sigmas * ms.sqrt(),
+                value: travel_sigmas * rms,
                 bound: available,
                 kind: BoundKind::Max,
             });
         }
-        scenarios.push(ScenarioMetrics {
-            name: s.name.clone(),
-            weight: s.weight,
-            body_accel_weighted_rms: m.body_accel_weighted_rms,
-            tyre_load_ratio: (grip[0].sqrt(), grip[1].sqrt()),
-            travel_rms: (travel[0].sqrt(), travel[1].sqrt()),
-            objective,
-        });
+        scenarios.push(metrics);
     }
-    let total_weight: f64 = scenarios.iter().map(|s| s.weight).sum();
-    let objective = scenarios.iter().map(|s| s.weight * s.objective).sum::<f64>() / total_weight;
+    let objective = weighted_objective(&scenarios);
 
     let report = ride_report(setup).map_err(|_| OptimizeError::Model(crate::dynamics::model::ModelError::UnresolvedMass))?;
     let t = &setup.targets;
