@@ -48,6 +48,10 @@ pub struct ScenarioMetrics {
     pub tyre_load_ratio: (f64, f64),
     /// RMS suspension travel, front and rear axle [m].
     pub travel_rms: (f64, f64),
+    /// Largest share of time a tyre carries less than 10 % of its static
+    /// load (spectral: Gaussian estimate; the linear model is only valid
+    /// while this is small) [-].
+    pub lift_off_fraction: f64,
     /// J_s of this scenario [-].
     pub objective: f64,
 }
@@ -112,6 +116,7 @@ pub fn scenario_metrics(problem: &FullCarProblem, scenario: &Scenario, m: &RideM
         body_accel_weighted_rms: m.body_accel_weighted_rms,
         tyre_load_ratio: (grip[0].sqrt(), grip[1].sqrt()),
         travel_rms: (travel[0].sqrt(), travel[1].sqrt()),
+        lift_off_fraction: m.corners.iter().fold(0.0, |a, c| a.max(c.lift_off_fraction)),
         objective,
     }
 }
