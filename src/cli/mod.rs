@@ -10,6 +10,7 @@ mod damper;
 mod loads;
 mod modes;
 mod optimize;
+mod optimize_full_car;
 mod response;
 mod ride;
 mod road;

@@ -1,6 +1,9 @@
-//! `setupbench optimize FILE`: choose an axle's spring and/or damper for a
-//! w = 2 road scenario as one conic program (the quarter car, see
-//! `optimize::quarter_car_conic`), and optionally write the tuned setup.
+//! `setupbench optimize FILE`: choose springs and dampers against the roads
+//! of one or more scenarios, and optionally write the tuned setup. Two
+//! methods: `sqp` (default; the full car, any scenarios, see
+//! `optimize::full_car` and `cli::optimize_full_car`) and `conic` (one
+//! axle's spring and damper on the quarter car under a w = 2 road, one
+//! conic program, see `optimize::quarter_car_conic`).
 
 use std::io::Write;
 use std::path::PathBuf;
@@ -23,14 +26,23 @@ use crate::units::{self, Dimension};
 pub struct OptimizeArgs {
     /// Setup file (TOML).
     pub file: PathBuf,
-    /// Design variables, comma separated, each `NAME` or `NAME=LOW..HIGH` (with units, e.g.
-    /// `front_heave_spring=10N/mm..60N/mm`); one axle's spring and/or damper:
-    /// front_/rear_ heave_spring, heave_damper (decoupled) or spring, damper (corner).
+    /// Design variables, comma separated, each `NAME`, `NAME=LOW..HIGH` or `NAME=LOW..HIGH@STEP`
+    /// (with units, e.g. `front_heave_spring=10N/mm..60N/mm@2.5N/mm`; STEP: catalogue step).
+    /// NAME: front_/rear_ + heave_spring, roll_spring, heave_damper, roll_damper (decoupled) or
+    /// spring, bar, damper (corner). Method conic: one axle's heave spring and/or damper.
     #[arg(long, required = true)]
     pub vars: String,
-    /// The road scenario: `class=C,speed=60km/h` (ISO 8608 class at its geometric mean, w = 2).
+    /// A road at a speed with a weight: `class=C,speed=60km/h,weight=1` (ISO 8608 class at its
+    /// geometric mean) or `gd=32e-6,w=2.5,speed=60km/h` (Gd(n0) [m^3], waviness w, default 2),
+    /// or a scenario file (`setups/scenarios/*.toml`). Repeat for several; conic: one, w = 2.
     #[arg(long, default_value = "class=C,speed=60km/h")]
-    pub scenario: String,
+    pub scenario: Vec<String>,
+    /// Method: `sqp` (full car, trust-region SQP on Clarabel QPs) or `conic` (quarter car, one SOCP).
+    #[arg(long, value_enum, default_value_t = Method::Sqp)]
+    pub method: Method,
+    /// Largest static wheel sag of the springs (sqp), e.g. `20mm`; not constrained when absent.
+    #[arg(long)]
+    pub max_sag: Option<String>,
     /// Objective weights on the mean squares of (body accel / g), (tyre load / static), (travel / available).
     #[arg(long, default_value = "comfort=1,grip=1,travel=0.2")]
     pub weights: String,
@@ -51,6 +63,13 @@ pub struct OptimizeArgs {
     pub format: OutputFormat,
 }
 
+/// Which optimiser.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Method {
+    Sqp,
+    Conic,
+}
+
 impl From<OptimizeError> for CliError {
     fn from(e: OptimizeError) -> Self {
         match e {
@@ -61,7 +80,7 @@ impl From<OptimizeError> for CliError {
 }
 
 /// `key=value` pairs of a comma list.
-fn pairs<'a>(flag: &str, text: &'a str) -> Result<Vec<(&'a str, &'a str)>, CliError> {
+pub(super) fn pairs<'a>(flag: &str, text: &'a str) -> Result<Vec<(&'a str, &'a str)>, CliError> {
     text.split(',')
         .map(|p| {
             p.split_once('=')
@@ -110,7 +129,7 @@ fn parse_scenario(text: &str) -> Result<(RoadClass, f64), CliError> {
     Ok((class, v))
 }
 
-fn parse_weights(text: &str) -> Result<Weights, CliError> {
+pub(super) fn parse_weights(text: &str) -> Result<Weights, CliError> {
     let mut w = Weights { comfort: 0.0, road_holding: 0.0, travel: 0.0 };
     for (key, value) in pairs("--weights", text)? {
         let x: f64 =
@@ -177,19 +196,36 @@ fn report_json(study: &QuarterCarStudy, outcome: &ConicOutcome, class: RoadClass
     })
 }
 
+/// Available travel of `--travel` [m], if given.
+pub(super) fn travel_arg(args: &OptimizeArgs) -> Result<Option<f64>, CliError> {
+    args.travel
+        .as_deref()
+        .map(|t| units::parse(t, Dimension::Length).map_err(|e| CliError::bad(format!("--travel {t}: {e}"))))
+        .transpose()
+}
+
 /// Run `setupbench optimize`.
 pub fn run(args: &OptimizeArgs, out: &mut dyn Write) -> Result<(), CliError> {
+    match args.method {
+        Method::Sqp => super::optimize_full_car::run(args, out),
+        Method::Conic => run_conic(args, out),
+    }
+}
+
+fn run_conic(args: &OptimizeArgs, out: &mut dyn Write) -> Result<(), CliError> {
     let doc = SetupDocument::load(&args.file)?;
     let setup = doc.setup().clone();
     let vars = parse_vars(&args.vars)?;
-    let (class, v) = parse_scenario(&args.scenario)?;
+    let [scenario] = args.scenario.as_slice() else {
+        return Err(CliError::bad(format!(
+            "--scenario: the conic method takes exactly one scenario; got {}",
+            args.scenario.len()
+        )));
+    };
+    let (class, v) = parse_scenario(scenario)?;
     let psd = RoadPsd::from_class(class, ClassLevel::GeometricMean, 2.0)?;
     let g_v = road_velocity_psd(psd.gd_n0, N0, v);
-    let available_travel = args
-        .travel
-        .as_deref()
-        .map(|t| units::parse(t, Dimension::Length).map_err(|e| CliError::bad(format!("--travel {t}: {e}"))))
-        .transpose()?;
+    let available_travel = travel_arg(args)?;
     let run = SetupRun {
         velocity_psd: g_v,
         weights: parse_weights(&args.weights)?,

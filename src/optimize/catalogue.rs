@@ -3,10 +3,16 @@
 //! value of each stepped variable; if that point violates a constraint (or a
 //! bound), every combination of the neighbouring values below and above
 //! (2^k points for k stepped variables) is evaluated and the feasible one of
-//! least objective kept. Variables without a step keep their continuous
-//! value.
+//! least objective kept; if none is feasible the box widens by a step each
+//! side ((2r)^k points at reach r, up to r = 3 and 1000 points in all).
+//! Variables without a step keep their continuous value.
 
 use super::OptimizeError;
+
+/// Widest search: catalogue values up to this many steps beyond floor/ceil [-].
+const MAX_REACH: i64 = 3;
+/// Most points the neighbour search evaluates [-].
+const MAX_POINTS: usize = 1000;
 
 /// The outcome of rounding to the catalogue.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
@@ -52,19 +58,32 @@ pub fn round_to_catalogue(
     let stepped: Vec<usize> = (0..optimum.len()).filter(|&i| steps[i].is_some()).collect();
     let mut best: Option<(Vec<f64>, f64)> = None;
     let mut checked = 0;
-    for mask in 0..(1usize << stepped.len()) {
-        let mut point = optimum.to_vec();
-        for (bit, &i) in stepped.iter().enumerate() {
-            let s = steps[i].unwrap_or(1.0);
-            point[i] = if mask >> bit & 1 == 1 { (optimum[i] / s).ceil() * s } else { (optimum[i] / s).floor() * s };
+    let mut seen = vec![nearest.clone()];
+    for reach in 1..=MAX_REACH {
+        let width = 2 * reach as usize;
+        let points = width.checked_pow(stepped.len() as u32).filter(|p| checked + p <= MAX_POINTS);
+        let Some(points) = points else { break };
+        for index in 0..points {
+            let mut point = optimum.to_vec();
+            let mut rest = index;
+            for &i in &stepped {
+                let s = steps[i].unwrap_or(1.0);
+                let offset = (rest % width) as i64 - reach + 1;
+                rest /= width;
+                point[i] = ((optimum[i] / s).floor() + offset as f64) * s;
+            }
+            if !in_bounds(&point) || seen.contains(&point) {
+                continue;
+            }
+            seen.push(point.clone());
+            checked += 1;
+            let (objective, feasible) = evaluate(&point)?;
+            if feasible && best.as_ref().is_none_or(|(_, b)| objective < *b) {
+                best = Some((point, objective));
+            }
         }
-        if !in_bounds(&point) || point == nearest {
-            continue;
-        }
-        checked += 1;
-        let (objective, feasible) = evaluate(&point)?;
-        if feasible && best.as_ref().is_none_or(|(_, b)| objective < *b) {
-            best = Some((point, objective));
+        if best.is_some() {
+            break;
         }
     }
     Ok(match best {

@@ -56,7 +56,7 @@ impl Default for SqpOptions {
             max_iterations: 200,
             initial_radius: 0.25,
             fd_step: 1e-5,
-            elastic_penalty: 1e4,
+            elastic_penalty: 1e3,
         }
     }
 }
@@ -175,8 +175,13 @@ fn solve_qp(
     }
     let a = CscMatrix::new_from_triplets(row, dim, ar, ac, av);
     let cones = [NonnegativeConeT(row)];
+    // The QP's objective is O(|step|^2) near a solution, far below 1: the
+    // default absolute gap (1e-8) would stop before the step is resolved.
     let settings = DefaultSettingsBuilder::default()
         .verbose(false)
+        .tol_gap_abs(1e-12)
+        .tol_gap_rel(1e-10)
+        .max_iter(500)
         .build()
         .map_err(|e| OptimizeError::Solver { reason: format!("{e:?}") })?;
     let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings)
@@ -191,6 +196,25 @@ fn solve_qp(
         bound_multipliers: (0..n).map(|i| (z[2 * m + i], z[2 * m + n + i])).collect(),
         status: s.status,
     })
+}
+
+/// Relative size of merit changes lost in round-off [-].
+const ROUND_OFF: f64 = 1e-12;
+
+/// Steps shorter than this leave B alone: their gradient change is
+/// finite-difference noise rather than curvature [scaled].
+const MIN_UPDATE_STEP: f64 = 1e-8;
+
+/// Trust radius standing for "none" (the variables are O(1) and bounded) [scaled].
+const UNBOUNDED_RADIUS: f64 = 1e6;
+
+/// Lagrangian-gradient residual |grad f + J^T lambda - nu_lo + nu_hi|_inf and
+/// complementarity max |lambda_i g_i| with a QP's multipliers.
+fn kkt_residuals(lin: &Linearisation, qp: &QpSolution) -> (f64, f64) {
+    let grad_l = lagrangian_gradient(lin, &qp.lambda);
+    let kkt = grad_l.iter().zip(&qp.bound_multipliers).map(|(g, (lo, hi))| (g - lo + hi).abs()).fold(0.0, f64::max);
+    let complementarity = qp.lambda.iter().zip(&lin.values[1..]).map(|(l, g)| (l * g).abs()).fold(0.0, f64::max);
+    (kkt, complementarity)
 }
 
 fn violation(values: &[f64]) -> f64 {
@@ -270,30 +294,29 @@ pub fn solve(
             return Ok(finish(SqpStatus::SolverFailed, &x, &lin, Some(&qp), iteration, f64::NAN));
         }
         progress(iteration, lin.values[0], violation(&lin.values));
-        // KKT residuals at x with the QP's multipliers.
-        let grad_l = lagrangian_gradient(&lin, &qp.lambda);
-        let kkt = grad_l
-            .iter()
-            .zip(&qp.bound_multipliers)
-            .map(|(g, (lo, hi))| (g - lo + hi).abs())
-            .fold(0.0, f64::max);
-        let complementarity =
-            qp.lambda.iter().zip(&lin.values[1..]).map(|(l, g)| (l * g).abs()).fold(0.0, f64::max);
-        let slack = qp.slack.iter().fold(0.0_f64, |a, t| a.max(*t));
         let step_norm = qp.step.iter().fold(0.0_f64, |a, p| a.max(p.abs()));
+        // KKT residuals at x with the multipliers of the QP without the trust
+        // region (its multipliers would otherwise absorb the residual).
+        let free = solve_qp(&lin, &hessian, &x, bounds, UNBOUNDED_RADIUS, options.elastic_penalty)?;
+        if free.status != SolverStatus::Solved {
+            return Ok(finish(SqpStatus::SolverFailed, &x, &lin, Some(&free), iteration, f64::NAN));
+        }
+        let measured = &free;
+        let (kkt, complementarity) = kkt_residuals(&lin, measured);
+        let slack = measured.slack.iter().fold(0.0_f64, |a, t| a.max(*t));
         let viol = violation(&lin.values);
         if kkt <= options.kkt_tolerance
             && complementarity <= options.kkt_tolerance
             && viol <= options.feasibility_tolerance
         {
-            return Ok(finish(SqpStatus::Solved, &x, &lin, Some(&qp), iteration, kkt));
+            return Ok(finish(SqpStatus::Solved, &x, &lin, Some(measured), iteration, kkt));
         }
-        let largest_multiplier = qp.lambda.iter().fold(0.0, |a: f64, l| a.max(*l));
+        let largest_multiplier = measured.lambda.iter().fold(0.0, |a: f64, l| a.max(*l));
         if viol > options.feasibility_tolerance
             && slack > options.feasibility_tolerance
             && kkt <= options.kkt_tolerance * (1.0 + largest_multiplier)
         {
-            return Ok(finish(SqpStatus::Infeasible, &x, &lin, Some(&qp), iteration, kkt));
+            return Ok(finish(SqpStatus::Infeasible, &x, &lin, Some(measured), iteration, kkt));
         }
         mu = mu.max(2.0 * largest_multiplier);
         let p = &qp.step;
@@ -309,14 +332,25 @@ pub fn solve(
             x.iter().zip(p).zip(bounds).map(|((xi, pi), (lo, hi))| (xi + pi).clamp(*lo, *hi)).collect();
         let trial_values = counted(&trial)?;
         let actual = merit(&lin.values, mu) - merit(&trial_values, mu);
-        let ratio = if predicted > 0.0 { actual / predicted } else { -1.0 };
+        // Below ~1e-12 of the merit the reductions are round-off: their ratio
+        // says nothing, and the step (as small) is taken.
+        let resolution = ROUND_OFF * merit(&lin.values, mu).abs().max(1.0);
+        let ratio = if predicted > 0.0 && predicted <= resolution && actual >= -resolution {
+            1.0
+        } else if predicted > 0.0 {
+            actual / predicted
+        } else {
+            -1.0
+        };
         if ratio >= 0.1 {
             let old_grad = lagrangian_gradient(&lin, &qp.lambda);
             let new_lin = central_jacobian(&counted, &trial, trial_values, options.fd_step)?;
             let new_grad = lagrangian_gradient(&new_lin, &qp.lambda);
             let s: Vec<f64> = trial.iter().zip(&x).map(|(a, b)| a - b).collect();
             let y: Vec<f64> = new_grad.iter().zip(&old_grad).map(|(a, b)| a - b).collect();
-            bfgs_update(&mut hessian, &s, &y);
+            if s.iter().fold(0.0_f64, |a, v| a.max(v.abs())) > MIN_UPDATE_STEP {
+                bfgs_update(&mut hessian, &s, &y);
+            }
             x = trial;
             lin = new_lin;
             if ratio > 0.75 && step_norm >= 0.99 * radius {
