@@ -152,10 +152,9 @@ fn catalogue_steps_give_values_on_the_catalogue() {
 
 #[test]
 fn an_infeasible_full_car_set_names_its_constraints() {
-    // Front heave spring held at 40 N/mm or more with a 2 % travel budget the
-    // soft-damping ceiling cannot meet.
-    let (json, output) =
-        sqp(&["--vars", "front_heave_damper=100Ns/m..600Ns/m", "--travel", "3mm"]);
+    // 3 sigma of front travel within 3 mm needs more front heave damping than
+    // the 600 N s/m cap allows.
+    let (json, output) = sqp(&["--vars", "front_heave_damper=100Ns/m..600Ns/m", "--travel", "3mm"]);
     assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
     assert_eq!(json["status"], "infeasible");
     assert!(json["objective_after"].is_null());

@@ -63,7 +63,11 @@ fn the_optimised_fsae_setup_improves_in_the_time_domain_by_the_predicted_amount(
     let n = gains.len() as f64;
     let mean = gains.iter().sum::<f64>() / n;
     let std_error = (gains.iter().map(|g| (g - mean).powi(2)).sum::<f64>() / (n - 1.0) / n).sqrt();
-    eprintln!("predicted {predicted}, time {mean} +- {std_error} ({gains:?}); J before {} time {}", out.evaluation_before.objective, time_objective(&problem.baseline, 101));
+    eprintln!(
+        "predicted {predicted}, time {mean} +- {std_error} ({gains:?}); J before {} time {}",
+        out.evaluation_before.objective,
+        time_objective(&problem.baseline, 101)
+    );
     assert!(std_error < 0.015 * predicted, "too noisy to judge: {std_error} vs {predicted}");
     assert!((mean - predicted).abs() <= 0.05 * predicted, "time {mean} vs predicted {predicted}");
 }

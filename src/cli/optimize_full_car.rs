@@ -64,15 +64,15 @@ fn parse_scenarios(text: &str, index: usize) -> Result<Vec<Scenario>, CliError> 
     }
     let (mut class, mut gd, mut w, mut v, mut weight, mut name) = (None, None, 2.0, 60.0 / 3.6, 1.0, None);
     let number = |key: &str, value: &str| -> Result<f64, CliError> {
-        value.parse::<f64>().ok().filter(|x| x.is_finite()).ok_or_else(|| {
-            CliError::bad(format!("--scenario {text}: {key} = `{value}` is not a number"))
-        })
+        value
+            .parse::<f64>()
+            .ok()
+            .filter(|x| x.is_finite())
+            .ok_or_else(|| CliError::bad(format!("--scenario {text}: {key} = `{value}` is not a number")))
     };
     for (key, value) in pairs("--scenario", text)? {
         match key {
-            "class" => {
-                class = Some(parse_class(value).map_err(|e| CliError::bad(format!("--scenario {text}: {e}")))?)
-            }
+            "class" => class = Some(parse_class(value).map_err(|e| CliError::bad(format!("--scenario {text}: {e}")))?),
             "gd" => gd = Some(number(key, value)?),
             "w" => w = number(key, value)?,
             "speed" => v = speed(value).map_err(|e| CliError::bad(format!("--scenario {text}: {e}")))?,
@@ -290,7 +290,9 @@ pub fn run(args: &OptimizeArgs, out: &mut dyn Write) -> Result<(), CliError> {
     let quiet = args.format == OutputFormat::Json;
     let mut progress = |iteration: usize, objective: f64, violation: f64| {
         if !quiet && start.elapsed().as_secs_f64() > 1.0 {
-            eprintln!("optimize: iteration {iteration}, objective {objective:.6} of baseline, violation {violation:.2e}");
+            eprintln!(
+                "optimize: iteration {iteration}, objective {objective:.6} of baseline, violation {violation:.2e}"
+            );
         }
     };
     let outcome = optimise(&problem, &options, &mut progress)?;

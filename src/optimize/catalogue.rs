@@ -46,9 +46,9 @@ pub fn round_to_catalogue(
     bounds: &[(f64, f64)],
     evaluate: &dyn Fn(&[f64]) -> Result<(f64, bool), OptimizeError>,
 ) -> Result<CatalogueOutcome, OptimizeError> {
-    let in_bounds = |v: &[f64]| v.iter().zip(bounds).all(|(x, (lo, hi))| *x >= lo * (1.0 - 1e-12) && *x <= hi * (1.0 + 1e-12));
-    let nearest: Vec<f64> =
-        optimum.iter().zip(steps).map(|(x, s)| s.map_or(*x, |s| (x / s).round() * s)).collect();
+    let in_bounds =
+        |v: &[f64]| v.iter().zip(bounds).all(|(x, (lo, hi))| *x >= lo * (1.0 - 1e-12) && *x <= hi * (1.0 + 1e-12));
+    let nearest: Vec<f64> = optimum.iter().zip(steps).map(|(x, s)| s.map_or(*x, |s| (x / s).round() * s)).collect();
     if in_bounds(&nearest) {
         let (objective, feasible) = evaluate(&nearest)?;
         if feasible {
@@ -106,8 +106,8 @@ mod tests {
             let f = (v[0] - 1.26).powi(2) + (v[1] - 2.74).powi(2);
             Ok((f, v[0] + v[1] >= 4.1 - 1e-12))
         };
-        let out = round_to_catalogue(&[1.26, 2.74], &[Some(0.1), Some(0.1)], &[(0.0, 10.0), (0.0, 10.0)], &eval)
-            .unwrap();
+        let out =
+            round_to_catalogue(&[1.26, 2.74], &[Some(0.1), Some(0.1)], &[(0.0, 10.0), (0.0, 10.0)], &eval).unwrap();
         let CatalogueOutcome::Neighbour { values, checked, .. } = out else { panic!("{out:?}") };
         assert!((values[0] - 1.3).abs() < 1e-12 && (values[1] - 2.8).abs() < 1e-12, "{values:?}");
         assert_eq!(checked, 3);

@@ -98,8 +98,7 @@ pub fn optimise(
         if e.objective == j0 {
             return Err(OptimizeError::UnsupportedVariable {
                 name: problem.variables[i].name.clone(),
-                reason: "it does not change the objective (a [dampers] curve overrides the linear coefficient?)"
-                    .into(),
+                reason: "it does not change the objective (a [dampers] curve overrides the linear coefficient?)".into(),
             });
         }
     }

@@ -30,7 +30,11 @@ pub(super) fn fsae_problem(names: &[&str], weights: ObjectiveWeights) -> FullCar
     FullCarProblem {
         baseline: parse_setup(EMBEDDED_DEFAULT, "fsae").unwrap(),
         variables: names.iter().map(|n| Variable::new(n, None, None).unwrap()).collect(),
-        scenarios: vec![Scenario { name: "C 60 km/h".into(), weight: 1.0, run: class_run(RoadClass::C, 60.0 / 3.6, 1) }],
+        scenarios: vec![Scenario {
+            name: "C 60 km/h".into(),
+            weight: 1.0,
+            run: class_run(RoadClass::C, 60.0 / 3.6, 1),
+        }],
         weights,
         limits: Limits { available_travel: (0.025, 0.025), travel_sigmas: 3.0, max_static_sag: None },
     }
@@ -107,7 +111,13 @@ fn sqp_reaches_the_conic_optimum_on_the_quarter_car() {
 
 /// Nelder-Mead (Lagarias et al. 1998 coefficients 1, 2, 1/2, 1/2) on the
 /// exact-penalty function f + P sum max(0, g), box by projection.
-fn nelder_mead(f: &dyn Fn(&[f64]) -> f64, x0: &[f64], bounds: &[(f64, f64)], size: f64, evals: usize) -> (Vec<f64>, f64) {
+fn nelder_mead(
+    f: &dyn Fn(&[f64]) -> f64,
+    x0: &[f64],
+    bounds: &[(f64, f64)],
+    size: f64,
+    evals: usize,
+) -> (Vec<f64>, f64) {
     let n = x0.len();
     let clamp = |x: Vec<f64>| -> Vec<f64> { x.iter().zip(bounds).map(|(v, (lo, hi))| v.clamp(*lo, *hi)).collect() };
     let mut simplex: Vec<(Vec<f64>, f64)> = (0..=n)

@@ -15,9 +15,9 @@ pub mod quarter_car_setup;
 pub mod quarter_car_variance;
 pub mod sqp;
 
-pub use quarter_car_conic::{ConicOutcome, QuarterCarProblem, SolveStatus, VariableRange, Weights};
 pub use full_car::{FullCarOutcome, optimise};
 pub use problem::{FullCarProblem, Limits, ObjectiveWeights, Scenario, Variable};
+pub use quarter_car_conic::{ConicOutcome, QuarterCarProblem, SolveStatus, VariableRange, Weights};
 pub use quarter_car_setup::{DesignVariable, QuarterCarStudy, SetupRun, quarter_car_study};
 
 /// Why an optimisation could not be posed.
@@ -44,6 +44,6 @@ pub enum OptimizeError {
 }
 
 #[cfg(test)]
-mod quarter_car_tests;
-#[cfg(test)]
 mod full_car_tests;
+#[cfg(test)]
+mod quarter_car_tests;

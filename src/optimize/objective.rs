@@ -150,7 +150,8 @@ pub fn evaluate_setup(problem: &FullCarProblem, setup: &Setup, points: usize) ->
     }
     let objective = weighted_objective(&scenarios);
 
-    let report = ride_report(setup).map_err(|_| OptimizeError::Model(crate::dynamics::model::ModelError::UnresolvedMass))?;
+    let report =
+        ride_report(setup).map_err(|_| OptimizeError::Model(crate::dynamics::model::ModelError::UnresolvedMass))?;
     let t = &setup.targets;
     let mut constraints = Vec::new();
     let mut band = |name: &str, value: f64, b: Option<(f64, f64)>| {

@@ -86,7 +86,8 @@ pub const DEFAULT_RANGE: (f64, f64) = (0.25, 4.0);
 impl Variable {
     /// A variable by name (see [`variable_names`]) with optional bounds and step [SI].
     pub fn new(name: &str, bounds: Option<(f64, f64)>, step: Option<f64>) -> Result<Variable, OptimizeError> {
-        let unknown = || OptimizeError::UnknownVariable { name: name.to_string(), allowed: variable_names().join(", ") };
+        let unknown =
+            || OptimizeError::UnknownVariable { name: name.to_string(), allowed: variable_names().join(", ") };
         let (front, key) = if let Some(k) = name.strip_prefix("front_") {
             (true, k)
         } else if let Some(k) = name.strip_prefix("rear_") {

@@ -228,7 +228,9 @@ fn merit(values: &[f64], mu: f64) -> f64 {
 /// Gradient of the Lagrangian f + lambda.g at a linearisation.
 fn lagrangian_gradient(lin: &Linearisation, lambda: &[f64]) -> Vec<f64> {
     let n = lin.jacobian[0].len();
-    (0..n).map(|i| lin.jacobian[0][i] + lambda.iter().enumerate().map(|(k, l)| l * lin.jacobian[k + 1][i]).sum::<f64>()).collect()
+    (0..n)
+        .map(|i| lin.jacobian[0][i] + lambda.iter().enumerate().map(|(k, l)| l * lin.jacobian[k + 1][i]).sum::<f64>())
+        .collect()
 }
 
 /// Damped BFGS update of `b` with step `s` and gradient change `y` (Powell).
