@@ -38,13 +38,16 @@ impl CatalogueOutcome {
     }
 }
 
+/// Objective and feasibility of a candidate point.
+pub type CheckPoint<'a> = dyn Fn(&[f64]) -> Result<(f64, bool), OptimizeError> + 'a;
+
 /// Round `optimum` [SI] to multiples of `steps` (None: continuous) within
 /// `bounds`; `evaluate` gives (objective, feasible) at a point.
 pub fn round_to_catalogue(
     optimum: &[f64],
     steps: &[Option<f64>],
     bounds: &[(f64, f64)],
-    evaluate: &dyn Fn(&[f64]) -> Result<(f64, bool), OptimizeError>,
+    evaluate: &CheckPoint,
 ) -> Result<CatalogueOutcome, OptimizeError> {
     let in_bounds =
         |v: &[f64]| v.iter().zip(bounds).all(|(x, (lo, hi))| *x >= lo * (1.0 - 1e-12) && *x <= hi * (1.0 + 1e-12));

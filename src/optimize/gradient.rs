@@ -9,6 +9,9 @@
 
 use super::OptimizeError;
 
+/// A vector function of the variables (objective and constraints together).
+pub type VectorFunction<'a> = dyn Fn(&[f64]) -> Result<Vec<f64>, OptimizeError> + 'a;
+
 /// Values at x and the Jacobian: `jacobian[k][i]` = d f_k / d x_i.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Linearisation {
@@ -19,7 +22,7 @@ pub struct Linearisation {
 /// Central-difference Jacobian of `f` at `x` with step `h` (in x's units);
 /// `values` are f(x) (given, to save an evaluation).
 pub fn central_jacobian(
-    f: &dyn Fn(&[f64]) -> Result<Vec<f64>, OptimizeError>,
+    f: &VectorFunction,
     x: &[f64],
     values: Vec<f64>,
     h: f64,

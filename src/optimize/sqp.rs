@@ -27,10 +27,10 @@ use clarabel::algebra::CscMatrix;
 use clarabel::solver::{DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus};
 
 use super::OptimizeError;
-use super::gradient::{Linearisation, central_jacobian};
+use super::gradient::{Linearisation, VectorFunction, central_jacobian};
 
 /// Objective and constraints (g <= 0) at x, in one vector: `[f, g_1, ..]`.
-pub type Evaluate<'a> = dyn Fn(&[f64]) -> Result<Vec<f64>, OptimizeError> + 'a;
+pub type Evaluate<'a> = VectorFunction<'a>;
 
 /// Tolerances and limits of the SQP.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -361,8 +361,8 @@ pub fn solve(
         } else {
             radius = 0.25 * step_norm.max(1e-12);
         }
-        if ratio < 0.25 && ratio >= 0.1 {
-            radius = 0.5 * radius;
+        if (0.1..0.25).contains(&ratio) {
+            radius *= 0.5;
         }
         if radius < 1e-12 {
             return Ok(finish(SqpStatus::Stalled, &x, &lin, Some(&qp), iteration, kkt));
