@@ -11,6 +11,7 @@ pub mod cli;
 pub mod damper;
 pub mod dynamics;
 pub mod handling;
+pub mod kinematics;
 pub mod optimize;
 pub mod ride;
 pub mod road;

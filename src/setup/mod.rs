@@ -7,6 +7,7 @@
 pub mod document;
 pub mod error;
 pub mod handling;
+pub mod hardpoints;
 pub mod load;
 pub mod model;
 pub mod source;

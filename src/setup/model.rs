@@ -14,6 +14,7 @@ use serde::{Deserialize, Deserializer, Serialize, Serializer};
 use std::collections::BTreeMap;
 
 pub use super::handling::{Aero, Alignment, AntiGeometry, Steering};
+pub use super::hardpoints::{Hardpoints, Point};
 use crate::units::{Damping, Dim, Force, Fraction, Inertia, Length, Mass, Quantity, Ratio, Stiffness, Velocity, dim};
 
 /// A whole setup: the car as data.
@@ -165,6 +166,11 @@ pub struct Axle {
     /// curves are what the damper module and time-domain models use.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub dampers: Option<AxleDampers>,
+    /// Suspension hardpoints of the left corner (the right mirrors them);
+    /// when given, motion ratios, roll centre and camber gains come from the
+    /// kinematics (`src/kinematics/`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub hardpoints: Option<Hardpoints>,
 }
 
 /// The damper curves of an axle: `heave` and `roll` for the decoupled

@@ -3,7 +3,7 @@
 //! bands with min < max, roll centres below the sprung CG; ranges of the
 //! optional handling sections (alignment, steering, aero, anti-geometry).
 
-use super::model::{Axle, AxleDampers, Band, DamperSpec, Setup, Suspension};
+use super::model::{Axle, AxleDampers, Band, DamperSpec, Hardpoints, Point, Setup, Suspension};
 use crate::units::{Dim, format_display};
 
 /// A field that fails a physical check.
@@ -236,6 +236,71 @@ fn check_axle(c: &mut Checker, name: &str, axle: &Axle, cg_height: f64) {
     }
     if let Some(dampers) = &axle.dampers {
         check_dampers(c, name, axle, dampers);
+    }
+    if let Some(h) = &axle.hardpoints {
+        check_hardpoints(c, name, axle, h);
+    }
+}
+
+/// Hardpoints: the points the layout needs, the left corner on the left,
+/// and no link of zero length. (Whether the linkage assembles and moves is
+/// the kinematics' report, not a field error.)
+fn check_hardpoints(c: &mut Checker, name: &str, axle: &Axle, h: &Hardpoints) {
+    let f = |key: &str| format!("{name}.hardpoints.{key}");
+    let shown = |p: &Point| format!("[{}, {}, {}]", p[0], p[1], p[2]);
+    c.positive(&f("loaded_radius"), h.loaded_radius);
+    let lever = [h.drop_link_rocker.is_some(), h.lever_arm.is_some(), h.lever_axis.is_some()];
+    let (needs_lever, needs_spring_chassis, layout) = match &axle.suspension {
+        Suspension::Decoupled(_) => (true, false, "the decoupled layout's roll element"),
+        Suspension::Corner(s) => (s.bar_rate.is_some(), true, "the anti-roll bar"),
+    };
+    if needs_spring_chassis && h.spring_chassis.is_none() {
+        c.fail(&f("spring_chassis"), "(missing)".into(), "required for the corner layout (the spring's chassis end)");
+    }
+    if !needs_spring_chassis && h.spring_chassis.is_some() {
+        c.fail(&f("spring_chassis"), String::new(), "only for the corner layout; the heave element joins the rockers");
+    }
+    if needs_lever || lever.iter().any(|&g| g) {
+        for (key, given) in ["drop_link_rocker", "lever_arm", "lever_axis"].into_iter().zip(lever) {
+            if !given {
+                let why = if needs_lever {
+                    format!("required for {layout} (drop link, lever and its lateral axis)")
+                } else {
+                    "give drop_link_rocker, lever_arm and lever_axis together".to_string()
+                };
+                c.fail(&f(key), "(missing)".into(), why);
+            }
+        }
+    }
+    let y = |p: &Point| p[1].si();
+    if y(&h.wheel_centre) <= 0.0 {
+        c.fail(&f("wheel_centre"), shown(&h.wheel_centre), "give the left corner: y must be positive (y left)");
+    } else if y(&h.spindle_point) <= y(&h.wheel_centre) {
+        c.fail(&f("spindle_point"), shown(&h.spindle_point), "must lie outboard of the wheel centre (larger y)");
+    }
+    let dist = |a: &Point, b: &Point| (0..3).map(|i| (a[i].si() - b[i].si()).powi(2)).sum::<f64>().sqrt();
+    let mut links = vec![
+        ("upper_outer", &h.upper_outer, &h.upper_front),
+        ("upper_outer", &h.upper_outer, &h.upper_rear),
+        ("upper_rear", &h.upper_rear, &h.upper_front),
+        ("lower_outer", &h.lower_outer, &h.lower_front),
+        ("lower_outer", &h.lower_outer, &h.lower_rear),
+        ("lower_rear", &h.lower_rear, &h.lower_front),
+        ("upper_outer", &h.upper_outer, &h.lower_outer),
+        ("tie_rod_outer", &h.tie_rod_outer, &h.tie_rod_inner),
+        ("pushrod_inner", &h.pushrod_inner, &h.pushrod_outer),
+        ("rocker_axis", &h.rocker_axis, &h.rocker_pivot),
+    ];
+    if let (Some(a), Some(b)) = (&h.drop_link_rocker, &h.lever_arm) {
+        links.push(("lever_arm", b, a));
+    }
+    if let Some(s) = &h.spring_chassis {
+        links.push(("spring_chassis", s, &h.spring_rocker));
+    }
+    for (key, a, b) in links {
+        if dist(a, b) < 1e-4 {
+            c.fail(&f(key), shown(a), "coincides with the point it links to (a link needs a length above 0.1 mm)");
+        }
     }
 }
 
