@@ -105,6 +105,7 @@ fn walk(table: &dyn TableLike, prefix: &str, depth: usize, rows: &mut Vec<SetupR
                 let label = match (array.len(), i) {
                     (2, 0) => "min".to_string(),
                     (2, 1) => "max".to_string(),
+                    (3, i) => ["x", "y", "z"][i].to_string(),
                     _ => format!("[{i}]"),
                 };
                 rows.push(SetupRow {
@@ -245,7 +246,7 @@ mod tests {
         // Every value line of the file has a row (the file sets no optional
         // field the model would drop): count the `key = value` lines of the
         // file against value rows, counting a band as its two elements and
-        // an inline table as its entries.
+        // a point as its three coordinates and an inline table as its entries.
         let value_rows = rows.iter().filter(|r| r.value.is_some()).count();
         let file_values: usize = EMBEDDED_DEFAULT
             .lines()
@@ -254,7 +255,7 @@ mod tests {
                 if l.contains('{') {
                     l.matches(" = ").count() - 1
                 } else if l.contains('[') {
-                    2
+                    l.split('#').next().unwrap_or("").matches(',').count() + 1
                 } else {
                     1
                 }
