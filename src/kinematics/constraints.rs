@@ -111,7 +111,7 @@ impl Constraints {
         let n = self.unknowns;
         let mut j = DMatrix::zeros(self.links.len(), n);
         for (i, (link, e)) in self.links.iter().zip(self.directions(q, u)).enumerate() {
-            let d = point_jacobian(g, q, u, link.a, n) - point_jacobian(g, q, u, link.b, n);
+            let d = point_jacobian(g, q, link.a, n) - point_jacobian(g, q, link.b, n);
             let row = e.transpose() * d;
             j.row_mut(i).copy_from(&row);
         }
@@ -156,7 +156,7 @@ fn lever_axis(g: &CornerGeometry) -> V3 {
 }
 
 /// d(end position)/dq [3 x n].
-pub fn point_jacobian(g: &CornerGeometry, q: &CornerState, u: Inputs, end: End, n: usize) -> Matrix3xX<f64> {
+pub fn point_jacobian(g: &CornerGeometry, q: &CornerState, end: End, n: usize) -> Matrix3xX<f64> {
     let mut j = Matrix3xX::zeros(n);
     match end {
         End::Chassis(_) | End::Rack(_) => {}
@@ -175,6 +175,5 @@ pub fn point_jacobian(g: &CornerGeometry, q: &CornerState, u: Inputs, end: End, 
             j.column_mut(7).copy_from(&V3::y().cross(&(y - axis)));
         }
     }
-    let _ = u;
     j
 }

@@ -18,8 +18,8 @@ use super::constraints::Inputs;
 use super::outputs::{AxleContext, AxleOutputs, axle_outputs};
 use super::solver::Unreachable;
 use super::sweep::{SweepKind, inputs_at};
-use crate::setup::{Alignment, Axle, Setup, Suspension};
-use crate::units::{DEG_PER_RAD, Length, Ratio};
+use crate::setup::{Axle, Setup, Suspension};
+use crate::units::{Length, Ratio};
 
 /// Relative difference of a motion ratio that is reported [-].
 const RATIO_WARNING: f64 = 1e-3;
@@ -138,7 +138,7 @@ fn apply(axle: &mut Axle, name: &str, k: &AxleKinematics, v: &KinematicAxle, war
         ));
     }
     axle.roll_centre_height = Length::new(rc);
-    let mut alignment = axle.alignment.unwrap_or_else(Alignment::default);
+    let mut alignment = axle.alignment.unwrap_or_default();
     if axle.alignment.is_some() && (alignment.camber_gain_roll.si() - v.camber_gain_roll).abs() > GAIN_WARNING {
         warnings.push(format!(
             "{name}.alignment.camber_gain_roll = {:.3} deg/deg differs from the hardpoints' {:.3} deg/deg: \
@@ -149,5 +149,4 @@ fn apply(axle: &mut Axle, name: &str, k: &AxleKinematics, v: &KinematicAxle, war
     }
     alignment.camber_gain_roll = Ratio::new(v.camber_gain_roll);
     axle.alignment = Some(alignment);
-    let _ = DEG_PER_RAD;
 }
