@@ -25,6 +25,9 @@ pub struct RideArgs {
 pub fn run(args: &RideArgs, out: &mut dyn Write) -> Result<(), CliError> {
     let setup = load_setup(&args.file)?;
     let report = ride_report(&setup)?;
+    for w in crate::kinematics::resolve(&setup).map_err(CliError::bad)?.warnings {
+        eprintln!("setupbench: warning: {}: {w}", args.file.display());
+    }
     match args.format {
         OutputFormat::Json => write_json(out, &report),
         OutputFormat::Csv => write_ride_csv(out, &setup, &report),

@@ -36,6 +36,8 @@ pub enum DamperError {
     InvalidTable { index: usize, reason: String },
     #[error("mass.unsprung: the unsprung mass cannot be resolved (validate the setup first)")]
     UnresolvedMass,
+    #[error("{0}")]
+    Kinematics(#[from] crate::kinematics::resolve::KinematicsError),
     #[error("{file}:{line}: column `{column}` = {value:?}: {reason}")]
     DynoParse { file: String, line: usize, column: String, value: String, reason: String },
     #[error("{file}: {reason}")]

@@ -67,6 +67,8 @@ pub fn damping_readouts(
     curves: &[DamperCurve],
     high_speed_velocity: f64,
 ) -> Result<Vec<ModeRatios>, DamperError> {
+    let resolved = crate::kinematics::resolve(setup)?;
+    let setup = &resolved.setup;
     let m = mass_breakdown(setup).ok_or(DamperError::UnresolvedMass)?;
     let mut out = Vec::new();
     let mut wheel = [None, None]; // heave-carrying damper slopes at the wheel, per axle

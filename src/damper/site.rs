@@ -166,6 +166,9 @@ fn axle_sites(axle: &Axle, front: bool, ride: &AxleRide) -> Result<Vec<DamperSit
 
 /// Every damper of a validated setup, front first.
 pub fn damper_sites(setup: &Setup) -> Result<Vec<DamperSite>, DamperError> {
+    // Axles with hardpoints take their kinematic motion ratios, as the ride does.
+    let resolved = crate::kinematics::resolve(setup)?;
+    let setup = &resolved.setup;
     let m = mass_breakdown(setup).ok_or(DamperError::UnresolvedMass)?;
     let mut sites = axle_sites(&setup.front, true, &axle_ride(&setup.front, true, &m))?;
     sites.extend(axle_sites(&setup.rear, false, &axle_ride(&setup.rear, false, &m))?);
@@ -191,7 +194,10 @@ mod tests {
     /// per wheel share (two wheels in heave for a decoupled element).
     #[test]
     fn installation_factors_by_hand() {
-        let setup = parse_setup(EMBEDDED_DEFAULT, "t").unwrap();
+        // The typed motion ratios (exactly 0.5): without the hardpoints,
+        // whose kinematic ratios equal them only to the printed digits.
+        let mut setup = parse_setup(EMBEDDED_DEFAULT, "t").unwrap();
+        (setup.front.hardpoints, setup.rear.hardpoints) = (None, None);
         let sites = damper_sites(&setup).unwrap();
         let names: Vec<&str> = sites.iter().map(|s| s.name.as_str()).collect();
         assert_eq!(names, ["front_heave", "front_roll", "rear_heave", "rear_roll"]);

@@ -136,7 +136,11 @@ impl HandlingCar {
     }
 
     /// Build from a validated setup with the given tyres.
+    /// Axles with hardpoints use their kinematic roll centres and camber
+    /// gains (`kinematics::resolve`); typed values that differ are warned.
     pub fn with_tyres(setup: &Setup, tyres: [Option<AxleTyre>; 2]) -> Result<Self, HandlingError> {
+        let resolved = crate::kinematics::resolve(setup).map_err(crate::ride::RideError::from)?;
+        let setup = &resolved.setup;
         let m = mass_breakdown(setup).ok_or(HandlingError::UnresolvedMass)?;
         let ride = ride_report(setup)?;
         let l = m.wheelbase;
@@ -157,7 +161,7 @@ impl HandlingCar {
                 toe: al.toe.si(),
             })
         });
-        let mut warnings = Vec::new();
+        let mut warnings = resolved.warnings.clone();
         for (i, (name, axle)) in [("front", &setup.front), ("rear", &setup.rear)].into_iter().enumerate() {
             if let Some(file_rate) = tyres[i].as_ref().and_then(AxleTyre::vertical_rate) {
                 let rate = axle.tyre_rate.si();

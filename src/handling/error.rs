@@ -14,13 +14,19 @@ pub enum HandlingError {
     /// The unsprung mass cannot be resolved (the setup was not validated).
     #[error("mass.unsprung: the unsprung mass cannot be resolved (validate the setup first)")]
     UnresolvedMass,
+    /// The hardpoints do not assemble (see `kinematics::resolve`).
+    #[error("{0}")]
+    Kinematics(String),
     /// An argument outside what the model accepts.
     #[error("{name} = {value}: {allowed}")]
     BadArgument { name: String, value: f64, allowed: String },
 }
 
 impl From<crate::ride::RideError> for HandlingError {
-    fn from(_: crate::ride::RideError) -> Self {
-        HandlingError::UnresolvedMass
+    fn from(e: crate::ride::RideError) -> Self {
+        match e {
+            crate::ride::RideError::UnresolvedMass => HandlingError::UnresolvedMass,
+            crate::ride::RideError::Kinematics(k) => HandlingError::Kinematics(k.to_string()),
+        }
     }
 }

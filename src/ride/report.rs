@@ -15,6 +15,8 @@ use crate::setup::Setup;
 pub enum RideError {
     #[error("mass.unsprung: the unsprung mass cannot be resolved (validate the setup first)")]
     UnresolvedMass,
+    #[error("{0}")]
+    Kinematics(#[from] crate::kinematics::resolve::KinematicsError),
 }
 
 /// The ride report; SI units, per wheel unless said otherwise.
@@ -63,8 +65,12 @@ pub struct MassSummary {
     pub roll_inertia: f64,
 }
 
-/// Compute the ride report of a validated setup.
+/// Compute the ride report of a validated setup. An axle with hardpoints
+/// uses its kinematic motion ratios and roll centre at the static position
+/// (`kinematics::resolve`).
 pub fn ride_report(setup: &Setup) -> Result<RideReport, RideError> {
+    let resolved = crate::kinematics::resolve(setup)?;
+    let setup = &resolved.setup;
     let m: MassBreakdown = mass_breakdown(setup).ok_or(RideError::UnresolvedMass)?;
     let front = axle_ride(&setup.front, true, &m);
     let rear = axle_ride(&setup.rear, false, &m);
