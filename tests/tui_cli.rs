@@ -74,7 +74,15 @@ fn script_edits_checks_ride_tab_saves_and_the_file_reloads() {
     assert!((wr - 50_000.0).abs() < 1e-9, "{wr}");
     // Same formula, different operation order: a few ulps.
     assert!((f - f_new).abs() < 1e-12 * f_new, "{f} vs {f_new}");
-    assert_eq!(json["rear"]["wheel_rate_heave"].as_f64().unwrap(), 70_000.0, "rear untouched: 35/(2*0.25)");
+    // Rear untouched: bit for bit what the shipped file gives, and by hand
+    // 35 / (2 x 0.25) N/mm; the file's motion ratio is its hardpoints'
+    // kinematic 0.5, exact to the last printed digit of the points
+    // (relative 1e-14 covers it; docs/kinematics.md).
+    let out = setupbench().arg("ride").arg(shipped("fsae_2022.toml")).args(["--format", "json"]).assert().success();
+    let shipped_json: serde_json::Value = serde_json::from_slice(&out.get_output().stdout).unwrap();
+    let rear = json["rear"]["wheel_rate_heave"].as_f64().unwrap();
+    assert_eq!(rear, shipped_json["rear"]["wheel_rate_heave"].as_f64().unwrap(), "rear untouched");
+    assert!((rear - 70_000.0).abs() < 1e-14 * 70_000.0, "35/(2*0.25): {rear}");
 }
 
 #[test]
