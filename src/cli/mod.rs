@@ -7,6 +7,7 @@ pub mod format;
 
 mod check;
 mod damper;
+mod kinematics;
 mod loads;
 mod modes;
 mod optimize;
@@ -67,6 +68,8 @@ pub enum Command {
     Optimize(optimize::OptimizeArgs),
     /// Vehicle–bridge interaction: a vehicle crossing a simply supported bridge.
     Vbi(vbi::VbiArgs),
+    /// Suspension kinematics from hardpoints: sweeps (camber, toe, motion ratio, roll centre, anti) and member loads.
+    Kinematics(kinematics::KinematicsArgs),
 }
 
 /// Run one subcommand, writing its output to `out`.
@@ -86,5 +89,6 @@ pub fn run(command: &Command, out: &mut dyn Write) -> Result<(), CliError> {
         Command::Loads(args) => loads::run(args, out),
         Command::Optimize(args) => optimize::run(args, out),
         Command::Vbi(args) => vbi::run_vbi(args, out),
+        Command::Kinematics(args) => kinematics::run(args, out),
     }
 }

@@ -1,0 +1,149 @@
+//! The scripting contract of `setupbench kinematics` on the real binary:
+//! the CSV columns the issue names, JSON, member loads, unreachable travel,
+//! bad input (exit 2 naming file, line, field), and the ride's use of the
+//! kinematic motion ratios with a warning for a typed value that differs.
+
+use std::fs;
+
+use assert_cmd::Command;
+use serde_json::Value;
+
+fn bin() -> Command {
+    Command::cargo_bin("setupbench").unwrap()
+}
+
+const FSAE: &str = "setups/fsae_2022.toml";
+const COLUMNS: &str = "travel,camber,toe,caster,kpi,scrub,trail,track_change,spring_length,motion_ratio,rc_height,rc_lateral,anti_dive,anti_squat";
+
+fn stdout(args: &[&str]) -> String {
+    let out = bin().args(args).assert().success().get_output().stdout.clone();
+    String::from_utf8(out).unwrap()
+}
+
+fn csv_rows(text: &str) -> Vec<Vec<f64>> {
+    text.lines().skip(1).map(|l| l.split(',').map(|v| v.parse().unwrap()).collect()).collect()
+}
+
+#[test]
+fn csv_has_the_issue_columns_and_the_static_values_of_the_file() {
+    let text = stdout(&["kinematics", FSAE, "--sweep", "heave", "--format", "csv"]);
+    assert_eq!(text.lines().next().unwrap(), COLUMNS);
+    let rows = csv_rows(&text);
+    assert_eq!(rows.len(), 61, "default range -30mm:30mm:1mm");
+    assert!((rows[0][0] + 0.03).abs() < 1e-12 && (rows[60][0] - 0.03).abs() < 1e-12);
+    let stat = &rows[30];
+    assert_eq!(stat[0], 0.0);
+    // The file states heave motion ratio 0.5, roll centre 30 mm, camber -1.5 deg.
+    assert!((stat[9] - 0.5).abs() < 1e-9, "motion ratio {}", stat[9]);
+    assert!((stat[10] - 0.03).abs() < 1e-9, "rc height {}", stat[10]);
+    assert!((stat[1] + 1.5f64.to_radians()).abs() < 1e-9, "camber {}", stat[1]);
+    // Track change is zero at static and the heave element shortens in bump.
+    assert_eq!(stat[7], 0.0);
+    assert!(rows[40][8] < stat[8] && rows[20][8] > stat[8]);
+}
+
+#[test]
+fn roll_sweep_json_is_in_radians_and_mirrors_about_static() {
+    let text = stdout(&["kinematics", FSAE, "--sweep", "roll", "--range=-1deg:1deg:0.5deg", "--format", "json"]);
+    let json: Value = serde_json::from_str(&text).unwrap();
+    assert_eq!(json["axle"], "front");
+    assert_eq!(json["kind"], "roll");
+    let points = json["points"].as_array().unwrap();
+    assert_eq!(points.len(), 5);
+    assert!((points[4]["travel"].as_f64().unwrap() - 1f64.to_radians()).abs() < 1e-12);
+    // Symmetric car: the roll-centre height is even and its lateral offset odd in roll.
+    let f = |i: usize, k: &str| points[i][k].as_f64().unwrap();
+    assert!((f(0, "rc_height") - f(4, "rc_height")).abs() < 1e-9);
+    assert!((f(0, "rc_lateral") + f(4, "rc_lateral")).abs() < 1e-9);
+    assert!(json["upper_limit"].is_null() && json["lower_limit"].is_null());
+}
+
+#[test]
+fn loads_report_every_member_and_the_jacking_force() {
+    let text = stdout(&["kinematics", FSAE, "--loads", "0,0,1000", "--format", "json"]);
+    let json: Value = serde_json::from_str(&text).unwrap();
+    let members: Vec<&str> =
+        json["members"].as_array().unwrap().iter().map(|m| m["member"].as_str().unwrap()).collect();
+    for m in
+        ["lower_front_leg", "lower_rear_leg", "upper_front_leg", "upper_rear_leg", "tie_rod", "pushrod", "drop_link"]
+    {
+        assert!(members.contains(&m), "{members:?}");
+    }
+    let pushrod = json["members"].as_array().unwrap().iter().find(|m| m["member"] == "pushrod").unwrap();
+    assert!(pushrod["force"].as_f64().unwrap() < -500.0, "a pushrod is in compression under vertical load");
+    assert!(json["jacking_force"].is_number());
+    let csv = stdout(&["kinematics", "setups/club_single_seater.toml", "--loads", "0,-2000,1500N", "--format", "csv"]);
+    assert!(csv.starts_with("member,force,unit"));
+    assert!(csv.contains("spring_force,") && csv.contains("jacking_force,"));
+}
+
+#[test]
+fn unreachable_travel_ends_the_sweep_and_says_where() {
+    let out = bin()
+        .args(["kinematics", FSAE, "--range", "0mm:400mm:10mm", "--format", "json"])
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    let json: Value = serde_json::from_slice(&out).unwrap();
+    let limit = &json["upper_limit"];
+    assert!(limit["at"].as_f64().unwrap() > 0.03 && limit["at"].as_f64().unwrap() < 0.4, "{limit}");
+    assert!(["toggle", "lock_up", "interference"].contains(&limit["reason"].as_str().unwrap()));
+    let last = json["points"].as_array().unwrap().last().unwrap()["travel"].as_f64().unwrap();
+    assert!(last <= limit["at"].as_f64().unwrap());
+    let err =
+        bin().args(["kinematics", FSAE, "--range", "0mm:400mm:10mm"]).assert().success().get_output().stderr.clone();
+    assert!(String::from_utf8(err).unwrap().contains("unreachable above"));
+}
+
+fn temp_with(from: &str, edit: (&str, &str)) -> (tempfile::TempDir, std::path::PathBuf) {
+    let text = fs::read_to_string(from).unwrap();
+    let edited = text.replacen(edit.0, edit.1, 1);
+    assert_ne!(text, edited, "edit {edit:?} did not apply");
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("car.toml");
+    fs::write(&path, edited).unwrap();
+    (dir, path)
+}
+
+#[test]
+fn bad_input_exits_2_naming_file_line_and_field() {
+    // No hardpoints on the axle.
+    let hatch = "setups/road_car_hatchback.toml";
+    let err = bin().args(["kinematics", hatch]).assert().code(2).get_output().stderr.clone();
+    assert!(String::from_utf8(err).unwrap().contains("front.hardpoints = (missing)"));
+    // A point with a unit of the wrong dimension.
+    let text = fs::read_to_string(FSAE).unwrap();
+    let wheel = text.lines().find(|l| l.starts_with("wheel_centre")).unwrap().to_string();
+    let (_d, path) = temp_with(FSAE, (&wheel, &wheel.replacen(" mm\"", " kg\"", 1)));
+    let err = bin().arg("kinematics").arg(&path).assert().code(2).get_output().stderr.clone();
+    let err = String::from_utf8(err).unwrap();
+    let line = fs::read_to_string(&path).unwrap().lines().position(|l| l.starts_with("wheel_centre")).unwrap() + 1;
+    assert!(err.contains(&format!(":{line}:")) && err.contains("front.hardpoints.wheel_centre"), "{err}");
+    // The corner layout needs the spring's chassis end.
+    let club = "setups/club_single_seater.toml";
+    let text = fs::read_to_string(club).unwrap();
+    let spring_line = text.lines().find(|l| l.starts_with("spring_chassis")).unwrap().to_string();
+    let (_d2, path) = temp_with(club, (&format!("{spring_line}\n"), ""));
+    let err = bin().arg("kinematics").arg(&path).assert().code(2).get_output().stderr.clone();
+    assert!(String::from_utf8(err).unwrap().contains("front.hardpoints.spring_chassis"));
+    // Bad ranges and loads.
+    for args in [["--range", "30mm:-30mm:1mm"], ["--range", "0:1:0"], ["--range", "1kg:2kg:1kg"], ["--loads", "1,2"]] {
+        let err = bin().arg("kinematics").arg(FSAE).args(args).assert().code(2).get_output().stderr.clone();
+        assert!(String::from_utf8(err).unwrap().contains(args[0]), "{args:?}");
+    }
+}
+
+#[test]
+fn ride_uses_the_kinematic_motion_ratio_and_warns_about_a_typed_one() {
+    let (_d, path) = temp_with(FSAE, ("heave_motion_ratio = 0.5 ", "heave_motion_ratio = 0.6 "));
+    let out = bin().args(["ride", "--format", "json"]).arg(&path).assert().success().get_output().clone();
+    let json: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!((json["front"]["motion_ratio_heave"].as_f64().unwrap() - 0.5).abs() < 1e-9);
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(err.contains("front.suspension.decoupled.heave_motion_ratio = 0.6000"), "{err}");
+    // The shipped file types exactly what its hardpoints give: no warning.
+    let out = bin().args(["ride", FSAE]).assert().success().get_output().stderr.clone();
+    assert!(!String::from_utf8(out).unwrap().contains("hardpoints"));
+}
