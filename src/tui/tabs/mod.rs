@@ -11,6 +11,7 @@
 pub mod bridge;
 pub mod dampers;
 pub mod handling;
+pub mod kinematics;
 pub mod plot;
 pub mod response;
 pub mod ride;
@@ -55,6 +56,7 @@ pub fn registry() -> Vec<Box<dyn Tab>> {
         Box::new(response::ResponseTab::default()),
         Box::new(ride_sim::RideSimTab::default()),
         Box::new(handling::HandlingTab::default()),
+        Box::new(kinematics::KinematicsTab::default()),
         Box::new(tyre::TyreTab::default()),
         Box::new(road::RoadTab::default()),
         Box::new(bridge::BridgeTab::default()),
