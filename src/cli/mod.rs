@@ -7,6 +7,7 @@ pub mod format;
 
 mod check;
 mod damper;
+mod kinematics;
 mod loads;
 mod modes;
 mod optimize;
@@ -71,6 +72,8 @@ pub enum Command {
     Vbi(vbi::VbiArgs),
     /// Setup sheet (Markdown, HTML with plots, CSV, JSON); --compare for two setups side by side.
     Sheet(sheet::SheetArgs),
+    /// Suspension kinematics from hardpoints: sweeps (camber, toe, motion ratio, roll centre, anti) and member loads.
+    Kinematics(kinematics::KinematicsArgs),
 }
 
 /// Run one subcommand, writing its output to `out`.
@@ -91,5 +94,6 @@ pub fn run(command: &Command, out: &mut dyn Write) -> Result<(), CliError> {
         Command::Optimize(args) => optimize::run(args, out),
         Command::Vbi(args) => vbi::run_vbi(args, out),
         Command::Sheet(args) => sheet::run(args, out),
+        Command::Kinematics(args) => kinematics::run(args, out),
     }
 }

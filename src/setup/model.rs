@@ -14,6 +14,7 @@ use serde::{Deserialize, Deserializer, Serialize, Serializer};
 use std::collections::BTreeMap;
 
 pub use super::handling::{Aero, Alignment, AntiGeometry, Steering};
+pub use super::hardpoints::{Hardpoints, Point};
 pub use super::sheet_info::{AxleSheet, PerSide, SheetInfo};
 use crate::units::{Damping, Dim, Force, Fraction, Inertia, Length, Mass, Quantity, Ratio, Stiffness, Velocity, dim};
 
@@ -177,6 +178,11 @@ pub struct Axle {
     /// curves are what the damper module and time-domain models use.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub dampers: Option<AxleDampers>,
+    /// Suspension hardpoints of the left corner (the right mirrors them);
+    /// when given, motion ratios, roll centre and camber gains come from the
+    /// kinematics (`src/kinematics/`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub hardpoints: Option<Hardpoints>,
     /// Setup-sheet settings of the axle (tyre compound, pressures, ride
     /// heights, corner weights...); printed on the sheet, used by no computation.
     #[serde(default, skip_serializing_if = "Option::is_none")]

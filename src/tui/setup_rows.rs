@@ -110,6 +110,7 @@ fn walk(table: &dyn TableLike, prefix: &str, depth: usize, rows: &mut Vec<SetupR
                     (2, 1, false) => "max".to_string(),
                     (2, 0, true) => "left".to_string(),
                     (2, 1, true) => "right".to_string(),
+                    (3, i, _) => ["x", "y", "z"][i].to_string(),
                     _ => format!("[{i}]"),
                 };
                 rows.push(SetupRow {
@@ -255,7 +256,7 @@ mod tests {
         // Every value line of the file has a row (the file sets no optional
         // field the model would drop): count the `key = value` lines of the
         // file against value rows, counting a band as its two elements and
-        // an inline table as its entries.
+        // a point as its three coordinates and an inline table as its entries.
         let value_rows = rows.iter().filter(|r| r.value.is_some()).count();
         let file_values: usize = EMBEDDED_DEFAULT
             .lines()
@@ -264,7 +265,7 @@ mod tests {
                 if l.contains('{') {
                     l.matches(" = ").count() - 1
                 } else if l.contains('[') {
-                    2
+                    l.split('#').next().unwrap_or("").matches(',').count() + 1
                 } else {
                     1
                 }
