@@ -147,3 +147,48 @@ fn ride_uses_the_kinematic_motion_ratio_and_warns_about_a_typed_one() {
     let out = bin().args(["ride", FSAE]).assert().success().get_output().stderr.clone();
     assert!(!String::from_utf8(out).unwrap().contains("hardpoints"));
 }
+
+/// Wheel rate against travel (heave sweep, JSON `wheel_rates`): at the static
+/// position it is the ride calculation's heave wheel rate, and along the
+/// sweep it is the energy-balance rate k (ds/dz)^2 / 2 of the heave element,
+/// with ds/dz taken by central differences of the sweep's own
+/// `spring_length` column (independent of the motion-ratio derivatives).
+/// With 1 mm steps the difference quotient's truncation error is of order
+/// h^2 s''' / (6 s'), about 1e-5 here, hence the 2e-4 relative tolerance.
+#[test]
+fn wheel_rate_against_travel_follows_the_spring_length() {
+    let json: Value = serde_json::from_str(&stdout(&[
+        "kinematics",
+        FSAE,
+        "--sweep",
+        "heave",
+        "--range",
+        "-20mm:20mm:1mm",
+        "--format",
+        "json",
+    ]))
+    .unwrap();
+    let ride: Value = serde_json::from_str(&stdout(&["ride", FSAE, "--format", "json"])).unwrap();
+    let setup = setupbench::setup::load_setup(std::path::Path::new(FSAE)).unwrap();
+    let setupbench::setup::Suspension::Decoupled(d) = &setup.front.suspension else { panic!("decoupled front") };
+    let k = d.heave_spring.si();
+    let points = json["points"].as_array().unwrap();
+    let rates = json["wheel_rates"].as_array().unwrap();
+    assert_eq!(points.len(), rates.len());
+    let at = |i: usize, key: &str| points[i][key].as_f64().unwrap();
+    let static_index = (0..points.len()).find(|&i| at(i, "travel").abs() < 1e-12).unwrap();
+    let static_rate = rates[static_index]["heave"].as_f64().unwrap();
+    let ride_rate = ride["front"]["wheel_rate_heave"].as_f64().unwrap();
+    assert!((static_rate - ride_rate).abs() < 1e-9 * ride_rate, "{static_rate} {ride_rate}");
+    let mut spread = (f64::MAX, f64::MIN);
+    for (i, point_rates) in rates.iter().enumerate().take(points.len() - 1).skip(1) {
+        let ds_dz =
+            (at(i + 1, "spring_length") - at(i - 1, "spring_length")) / (at(i + 1, "travel") - at(i - 1, "travel"));
+        let expected = k * ds_dz * ds_dz / 2.0;
+        let rate = point_rates["heave"].as_f64().unwrap();
+        assert!((rate - expected).abs() < 2e-4 * expected, "travel {}: {rate} vs {expected}", at(i, "travel"));
+        spread = (spread.0.min(rate), spread.1.max(rate));
+    }
+    // The shipped linkage is progressive enough to see: the rate changes along the sweep.
+    assert!(spread.1 - spread.0 > 0.02 * ride_rate, "{spread:?}");
+}

@@ -21,6 +21,7 @@ use crate::kinematics::geometry::V3;
 use crate::kinematics::loads::{CornerLoads, corner_loads};
 use crate::kinematics::resolve::context;
 use crate::kinematics::{AxleKinematics, AxleOutputs, Limit, Sweep, SweepKind, sweep};
+use crate::ride::rate_curve::{WheelRatePoint, wheel_rates_along};
 use crate::setup::load_setup;
 use crate::units::{self, DEG_PER_RAD, Dimension, round_significant};
 
@@ -129,6 +130,8 @@ struct SweepJson<'a> {
     axle: &'static str,
     #[serde(flatten)]
     sweep: &'a Sweep,
+    /// Wheel rates with each position's motion ratios (`ride::rate_curve`).
+    wheel_rates: Vec<WheelRatePoint>,
 }
 
 #[derive(Serialize)]
@@ -188,7 +191,10 @@ pub fn run(args: &KinematicsArgs, out: &mut dyn Write) -> Result<(), CliError> {
         }
     }
     match args.format {
-        OutputFormat::Json => write_json(out, &SweepJson { car: &setup.car.name, axle: name, sweep: &s }),
+        OutputFormat::Json => {
+            let wheel_rates = wheel_rates_along(axle, name, &k, &s.points);
+            write_json(out, &SweepJson { car: &setup.car.name, axle: name, sweep: &s, wheel_rates })
+        }
         OutputFormat::Csv => write_csv(out, &CSV_COLUMNS, s.points.iter().map(csv_row)),
         OutputFormat::Table => {
             writeln!(out, "{}  ({}), {name} axle, left corner, {kind:?} sweep\n", setup.car.name, args.file.display())?;

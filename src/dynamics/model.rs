@@ -180,6 +180,8 @@ pub enum ModelError {
     UnresolvedMass,
     #[error(transparent)]
     Damper(#[from] DamperError),
+    #[error(transparent)]
+    Kinematics(#[from] crate::kinematics::resolve::KinematicsError),
 }
 
 /// The damper elements of one axle: each site with its installation vector
@@ -225,6 +227,10 @@ fn lumped_dampers(
 /// Build the ride model of `kind` from `setup`; `front_axle` picks the
 /// quarter car's axle.
 pub fn build_model(setup: &Setup, kind: ModelKind, front_axle: bool) -> Result<RideModel, ModelError> {
+    // Springs, like the dampers (`damper_sites`) and the static ride, act
+    // through the kinematic motion ratios when the setup has hardpoints.
+    let resolved = crate::kinematics::resolve(setup)?;
+    let setup = &resolved.setup;
     let m = mass_breakdown(setup).ok_or(ModelError::UnresolvedMass)?;
     let sites = damper_sites(setup)?;
     let mut model = match kind {
@@ -402,6 +408,18 @@ mod tests {
 
     fn symmetric(a: &DMatrix<f64>) -> bool {
         (a - a.transpose()).amax() <= 1e-9 * a.amax()
+    }
+
+    /// With hardpoints the springs act through the kinematic motion ratios:
+    /// a typed heave ratio that disagrees with the linkage (0.6 against its
+    /// 0.5) leaves the full-car stiffness matrix that of the consistent file.
+    #[test]
+    fn springs_use_the_kinematic_motion_ratios() {
+        let wrong = EMBEDDED_DEFAULT.replace("heave_motion_ratio = 0.5", "heave_motion_ratio = 0.6");
+        assert_ne!(wrong, EMBEDDED_DEFAULT);
+        let a = build_model(&fsae(), ModelKind::Full, true).unwrap();
+        let b = build_model(&parse_setup(&wrong, "t").unwrap(), ModelKind::Full, true).unwrap();
+        assert!((&a.stiffness - &b.stiffness).amax() <= 1e-9 * a.stiffness.amax());
     }
 
     #[test]

@@ -113,22 +113,34 @@ fn ratio(warnings: &mut Vec<String>, field: String, typed: &mut Ratio, kinematic
 }
 
 fn apply(axle: &mut Axle, name: &str, k: &AxleKinematics, v: &KinematicAxle, warnings: &mut Vec<String>) {
+    set_motion_ratios(axle, name, k, &v.heave, warnings);
+    apply_roll_geometry(axle, name, v, warnings);
+}
+
+/// Replace the typed motion ratios of `axle` (named `name`) by those of the
+/// kinematic position `o`, noting in `warnings` each typed value that differs.
+pub fn set_motion_ratios(axle: &mut Axle, name: &str, k: &AxleKinematics, o: &AxleOutputs, warnings: &mut Vec<String>) {
     match (&mut axle.suspension, k.layout) {
         (Suspension::Decoupled(d), _) => {
             let f = |key: &str| format!("{name}.suspension.decoupled.{key}");
-            ratio(warnings, f("heave_motion_ratio"), &mut d.heave_motion_ratio, v.heave.heave_motion_ratio);
-            ratio(warnings, f("roll_motion_ratio"), &mut d.roll_motion_ratio, v.heave.roll_motion_ratio);
+            ratio(warnings, f("heave_motion_ratio"), &mut d.heave_motion_ratio, o.heave_motion_ratio);
+            ratio(warnings, f("roll_motion_ratio"), &mut d.roll_motion_ratio, o.roll_motion_ratio);
         }
         (Suspension::Corner(c), layout) => {
             let f = |key: &str| format!("{name}.suspension.corner.{key}");
-            ratio(warnings, f("motion_ratio"), &mut c.motion_ratio, v.heave.heave_motion_ratio);
+            ratio(warnings, f("motion_ratio"), &mut c.motion_ratio, o.heave_motion_ratio);
             if let (Layout::Corner { bar: true }, Some(bar), Some(typed)) =
-                (layout, v.heave.bar_motion_ratio, c.bar_motion_ratio.as_mut())
+                (layout, o.bar_motion_ratio, c.bar_motion_ratio.as_mut())
             {
                 ratio(warnings, f("bar_motion_ratio"), typed, bar);
             }
         }
     }
+}
+
+/// Replace the typed roll-centre height and camber gain with roll of `axle`
+/// by the kinematic static values `v`, noting differences in `warnings`.
+fn apply_roll_geometry(axle: &mut Axle, name: &str, v: &KinematicAxle, warnings: &mut Vec<String>) {
     let rc = v.heave.rc_height;
     if (axle.roll_centre_height.si() - rc).abs() > RC_WARNING {
         warnings.push(format!(

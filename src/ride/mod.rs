@@ -12,6 +12,7 @@ pub mod load_transfer;
 pub mod mass;
 pub mod oscillator;
 pub mod quantities;
+pub mod rate_curve;
 pub mod report;
 pub mod selection;
 

@@ -55,6 +55,8 @@ pub enum SelectionError {
     BadTarget { field: &'static str, value: f64, reason: &'static str },
     #[error("the setup's masses cannot be resolved")]
     UnresolvedMass,
+    #[error(transparent)]
+    Kinematics(#[from] crate::kinematics::resolve::KinematicsError),
 }
 
 fn show(stiffness: f64) -> String {
@@ -98,9 +100,13 @@ fn round_to(value: f64, step: Option<f64>) -> f64 {
 }
 
 /// Select springs (and bars) for `targets` on the masses and geometry of
-/// `setup`, keeping its layouts and motion ratios.
+/// `setup`, keeping its layouts and motion ratios. A setup with hardpoints is
+/// resolved through its kinematics first (`kinematics::resolve`), so the
+/// motion ratios and roll centres are those `ride_report` will use.
 pub fn select_springs(setup: &Setup, targets: &SpringTargets) -> Result<SpringSelection, SelectionError> {
     check_targets(targets)?;
+    let resolved = crate::kinematics::resolve(setup)?;
+    let setup = &resolved.setup;
     let m = mass_breakdown(setup).ok_or(SelectionError::UnresolvedMass)?;
     let mut new = setup.clone();
     let mut rates = Vec::new();
@@ -278,6 +284,24 @@ mod tests {
         assert!((r.roll_gradient_deg_per_g - 0.6).abs() < 0.06);
         // The achieved values are recomputed from the rounded setup, not the targets.
         assert_eq!(ride_report(&s.setup).unwrap(), s.achieved);
+    }
+
+    /// With hardpoints, the selection works on the kinematic motion ratios:
+    /// a typed heave motion ratio that disagrees with the linkage (0.6 against
+    /// the hardpoints' 0.5) does not stop the targets being met exactly as
+    /// the ride calculation (which uses the kinematics) sees them.
+    #[test]
+    fn selection_uses_the_kinematic_motion_ratios() {
+        let text = EMBEDDED_DEFAULT.replace("heave_motion_ratio = 0.5", "heave_motion_ratio = 0.6");
+        assert_ne!(text, EMBEDDED_DEFAULT);
+        let setup = parse_setup(&text, "t").unwrap();
+        assert!(setup.front.hardpoints.is_some());
+        let s = select_springs(&setup, &targets(None)).unwrap();
+        let r = &s.achieved;
+        assert!((r.front.motion_ratio_heave - 0.5).abs() < 1e-9, "{}", r.front.motion_ratio_heave);
+        assert!((r.front.sprung_frequency - 4.0).abs() < 1e-9, "{}", r.front.sprung_frequency);
+        assert!((r.rear.sprung_frequency - 4.4).abs() < 1e-9);
+        assert!((r.roll_gradient_deg_per_g - 0.6).abs() < 1e-9);
     }
 
     #[test]
