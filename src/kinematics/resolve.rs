@@ -101,6 +101,18 @@ pub fn resolve(setup: &Setup) -> Result<Resolved, KinematicsError> {
     Ok(Resolved { setup: out, axles, warnings })
 }
 
+/// `setup` with its kinematics written in: the static kinematic motion
+/// ratios, roll centres and camber gains of [`resolve`], and no hardpoints
+/// left to resolve again. For repeated evaluations that change only rates
+/// (springs, bars, dampers: the optimiser's variables), which do not move the
+/// linkage, it gives the numbers of `setup` without re-solving the linkage.
+pub fn frozen(setup: &Setup) -> Result<Setup, KinematicsError> {
+    let mut s = resolve(setup)?.setup;
+    s.front.hardpoints = None;
+    s.rear.hardpoints = None;
+    Ok(s)
+}
+
 fn ratio(warnings: &mut Vec<String>, field: String, typed: &mut Ratio, kinematic: f64) {
     if ((typed.si() - kinematic) / kinematic).abs() > RATIO_WARNING {
         warnings.push(format!(

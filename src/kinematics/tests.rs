@@ -348,3 +348,16 @@ fn unreachable_travel_is_reported_where_it_happens() {
     assert!((limit.at - 0.3).abs() < 2e-3, "{limit:?}");
     assert!(s.points.iter().all(|o| o.travel < 0.3));
 }
+
+/// A frozen setup (kinematics written in, hardpoints dropped) gives the ride
+/// report of the setup itself, for both shipped setups with hardpoints.
+#[test]
+fn frozen_setup_has_the_ride_of_the_original() {
+    for file in ["setups/fsae_2022.toml", "setups/club_single_seater.toml"] {
+        let setup = crate::setup::load_setup(std::path::Path::new(file)).unwrap();
+        assert!(setup.front.hardpoints.is_some(), "{file}");
+        let frozen = super::resolve::frozen(&setup).unwrap();
+        assert!(frozen.front.hardpoints.is_none() && frozen.rear.hardpoints.is_none());
+        assert_eq!(crate::ride::ride_report(&frozen).unwrap(), crate::ride::ride_report(&setup).unwrap(), "{file}");
+    }
+}
