@@ -2,7 +2,8 @@
 //!
 //! The library is pure: it takes typed inputs and returns results; only
 //! [`cli`] (and the TUI) print. Dependencies point one way:
-//! setup -> ride/tire/road -> dynamics/handling -> optimize/report -> cli/tui.
+//! units -> tire -> setup -> kinematics -> ride, road -> damper -> dynamics,
+//! handling -> optimize, bridge, sheet -> cli, tui.
 //! See `docs/architecture.md`.
 
 pub mod atomic_write;
@@ -17,6 +18,7 @@ pub mod ride;
 pub mod road;
 pub mod setup;
 pub mod sheet;
+pub mod text_output;
 pub mod tire;
 pub mod tui;
 pub mod units;

@@ -68,35 +68,18 @@ impl Table {
     }
 }
 
-/// Write `value` as pretty JSON followed by a newline.
+/// Write `value` as pretty JSON followed by a newline (`text_output`).
 pub fn write_json<T: Serialize>(out: &mut dyn Write, value: &T) -> Result<(), CliError> {
-    serde_json::to_writer_pretty(&mut *out, value)?;
-    writeln!(out)?;
-    Ok(())
+    Ok(crate::text_output::write_json(out, value)?)
 }
 
-/// Write CSV rows (first row the header).
+/// Write CSV rows (first row the header) (`text_output`).
 pub fn write_csv(
     out: &mut dyn Write,
     header: &[&str],
     rows: impl IntoIterator<Item = Vec<String>>,
 ) -> Result<(), CliError> {
-    let mut writer = csv::Writer::from_writer(out);
-    writer.write_record(header).map_err(csv_error)?;
-    for row in rows {
-        writer.write_record(&row).map_err(csv_error)?;
-    }
-    writer.flush()?;
-    Ok(())
-}
-
-/// A CSV writer's error: its I/O errors as such (so a closed pipe ends
-/// quietly), anything else internal.
-pub fn csv_error(e: csv::Error) -> CliError {
-    match e.into_kind() {
-        csv::ErrorKind::Io(io) => CliError::from(io),
-        other => CliError::Internal(format!("{other:?}")),
-    }
+    Ok(crate::text_output::write_csv(out, header, rows)?)
 }
 
 /// Format a number for a table with `decimals` places.

@@ -3,53 +3,27 @@
 //! and HTML in engineering units; CSV `section,name,value,unit` and JSON in
 //! SI (comparison: `section,name,base,compare,delta,unit`). Writes to stdout,
 //! or atomically to OUT, refusing to replace an existing file without
-//! `--force`. The TUI's `e` export calls [`render`] and [`write_output`]
-//! so both write the same bytes. See `docs/sheet.md`.
+//! `--force`. Rendering and writing are `sheet::export`'s, which the TUI's
+//! `e` export calls too, so both write the same bytes. See `docs/sheet.md`.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use super::CliError;
-use super::format::{write_csv, write_json};
 use super::loads::locate;
 use crate::setup::SetupOrigin;
 use crate::setup::{Setup, load_setup};
-use crate::sheet::{Sheet, SheetError, build_sheet, compare, html, md};
+use crate::sheet::export::{SheetFormat, render, write_output};
+use crate::sheet::{Sheet, SheetError, build_sheet};
 
-/// Format of a sheet.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, clap::ValueEnum)]
-pub enum SheetFormat {
-    /// Markdown, engineering units (the default).
-    #[default]
-    Md,
-    /// One self-contained HTML file with inline SVG plots, for printing.
-    Html,
-    /// `section,name,value,unit`, SI.
-    Csv,
-    /// The CSV's rows as a JSON array of objects, SI.
-    Json,
-}
-
-impl SheetFormat {
-    /// Parse a format name (`md`, `html`, `csv`, `json`), as the TUI prompt takes it.
-    pub fn from_name(name: &str) -> Option<SheetFormat> {
-        match name.trim().to_ascii_lowercase().as_str() {
-            "md" | "markdown" => Some(SheetFormat::Md),
-            "html" | "htm" => Some(SheetFormat::Html),
-            "csv" => Some(SheetFormat::Csv),
-            "json" => Some(SheetFormat::Json),
-            _ => None,
-        }
+/// The sheet's formats as `--format` values.
+impl clap::ValueEnum for SheetFormat {
+    fn value_variants<'a>() -> &'a [Self] {
+        &SheetFormat::ALL
     }
 
-    /// File extension.
-    pub fn extension(self) -> &'static str {
-        match self {
-            SheetFormat::Md => "md",
-            SheetFormat::Html => "html",
-            SheetFormat::Csv => "csv",
-            SheetFormat::Json => "json",
-        }
+    fn to_possible_value(&self) -> Option<clap::builder::PossibleValue> {
+        Some(clap::builder::PossibleValue::new(self.extension()))
     }
 }
 
@@ -92,42 +66,6 @@ pub fn sheet_of(setup: &Setup, origin: &SetupOrigin, source: &str) -> Result<She
     build_sheet(setup, origin, source).map_err(|e| sheet_error(Path::new(source), e))
 }
 
-/// `sheet` (or the comparison of `sheet` with `other`) in `format`.
-pub fn render(sheet: Sheet, other: Option<Sheet>, format: SheetFormat) -> Result<Vec<u8>, CliError> {
-    let mut out = Vec::new();
-    match other {
-        None => match format {
-            SheetFormat::Md => out.extend(md::render(&sheet).into_bytes()),
-            SheetFormat::Html => out.extend(html::render(&sheet).into_bytes()),
-            SheetFormat::Csv => write_csv(&mut out, &["section", "name", "value", "unit"], sheet.csv_rows())?,
-            SheetFormat::Json => write_json(&mut out, &sheet.flat_rows())?,
-        },
-        Some(other) => {
-            let c = compare(sheet, other);
-            match format {
-                SheetFormat::Md => out.extend(c.markdown().into_bytes()),
-                SheetFormat::Html => out.extend(c.html().into_bytes()),
-                SheetFormat::Csv => {
-                    write_csv(&mut out, &["section", "name", "base", "compare", "delta", "unit"], c.csv_rows())?
-                }
-                SheetFormat::Json => write_json(&mut out, &c.flat_rows())?,
-            }
-        }
-    }
-    Ok(out)
-}
-
-/// Write `bytes` to `path` atomically; an existing file is refused unless
-/// `force`, and left as it was.
-pub fn write_output(path: &Path, bytes: &[u8], force: bool) -> Result<(), CliError> {
-    crate::atomic_write::write_atomic(path, bytes, force).map_err(|e| match e.kind() {
-        std::io::ErrorKind::AlreadyExists => {
-            CliError::bad(format!("{}: the file exists; give --force to replace it", path.display()))
-        }
-        _ => CliError::bad(format!("{}: cannot write the sheet: {e}", path.display())),
-    })
-}
-
 /// Run `setupbench sheet`.
 pub fn run(args: &SheetArgs, out: &mut dyn Write) -> Result<(), CliError> {
     if let Some(path) = &args.output
@@ -135,14 +73,14 @@ pub fn run(args: &SheetArgs, out: &mut dyn Write) -> Result<(), CliError> {
         && !args.force
     {
         // Refuse before computing anything.
-        return Err(CliError::bad(format!("{}: the file exists; give --force to replace it", path.display())));
+        return Err(CliError::bad(SheetError::Exists { path: path.display().to_string() }.to_string()));
     }
     let sheet = sheet_of_file(&args.file)?;
     let other = args.compare.as_deref().map(sheet_of_file).transpose()?;
-    let bytes = render(sheet, other, args.format)?;
+    let bytes = render(sheet, other, args.format).map_err(|e| sheet_error(&args.file, e))?;
     match &args.output {
         Some(path) => {
-            write_output(path, &bytes, args.force)?;
+            write_output(path, &bytes, args.force).map_err(|e| CliError::bad(e.to_string()))?;
             writeln!(out, "wrote {}", path.display())?;
             Ok(())
         }

@@ -6,14 +6,17 @@
 //! - [`analyses`]: each analysis computed once by its own module
 //! - [`sections`]: one builder per analysis or group of setup fields
 //! - [`plots`]: damper curves, transmissibility and the YMD as SVG (plotters)
-//! - [`md`], [`html`]: the printed forms; CSV and JSON are written by
-//!   `cli/sheet.rs` from [`model::Sheet::flat_rows`] with the CLI's helpers
+//! - [`md`], [`html`]: the printed forms
+//! - [`export`]: the four formats as bytes (CSV and JSON from
+//!   [`model::Sheet::flat_rows`] through `text_output`) and the atomic write,
+//!   shared by `setupbench sheet` and the TUI's `e`
 //! - [`compare`]: two sheets side by side with their deltas
 //!
 //! See `docs/sheet.md`.
 
 pub mod analyses;
 pub mod compare;
+pub mod export;
 pub mod html;
 pub mod md;
 pub mod model;
@@ -41,6 +44,12 @@ pub enum SheetError {
     /// A plot could not be drawn, or shipped data did not parse.
     #[error("{0}")]
     Internal(String),
+    /// The output file exists and replacing it was not asked for.
+    #[error("{path}: the file exists; give --force to replace it")]
+    Exists { path: String },
+    /// The output file could not be written.
+    #[error("{path}: cannot write the sheet: {reason}")]
+    Write { path: String, reason: String },
 }
 
 /// The sheet of a validated `setup` read from `origin`; `source` names the

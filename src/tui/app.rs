@@ -13,10 +13,11 @@ use super::keymap::{Key, Keymap, Mode};
 use super::setup_rows::{self, SetupRow, parse_typed, setup_rows};
 use super::tabs::{Tab, registry};
 use super::worker::Worker;
-use crate::cli::sheet::{SheetFormat, render, sheet_of, write_output};
 use crate::ride::{RideReport, ride_report};
 use crate::setup::SetupOrigin;
 use crate::setup::{EMBEDDED_DEFAULT_NAME, Setup, SetupDocument};
+use crate::sheet::build_sheet;
+use crate::sheet::export::{SheetFormat, render, write_output};
 
 /// What the open editor is typing.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -143,7 +144,7 @@ impl Model {
     /// outcome goes to the status line.
     fn export_sheet(&mut self, path: &Path, format: SheetFormat, overwrite: bool) {
         let source = self.path.as_ref().map_or(EMBEDDED_DEFAULT_NAME.to_string(), |p| p.display().to_string());
-        let written = sheet_of(self.setup(), &self.origin(), &source)
+        let written = build_sheet(self.setup(), &self.origin(), &source)
             .and_then(|sheet| render(sheet, None, format))
             .and_then(|bytes| write_output(path, &bytes, overwrite));
         match written {
