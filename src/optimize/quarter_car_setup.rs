@@ -207,7 +207,10 @@ pub fn quarter_car_study(
     if variables.iter().any(|v| v.front != front) || repeated {
         return Err(OptimizeError::MixedAxles { names: names() });
     }
-    let setup = without_tyre_damping(setup);
+    // The variables are rates, which do not move the linkage: solve the
+    // hardpoints once (`kinematics::resolve::frozen`).
+    let frozen = crate::kinematics::resolve::frozen(setup).map_err(crate::dynamics::model::ModelError::from)?;
+    let setup = without_tyre_damping(&frozen);
     let model = build_model(&setup, ModelKind::Quarter, front)?;
     let (k0, c0) = quarter_car_rates(&model);
     let corner = &model.corners[0];
