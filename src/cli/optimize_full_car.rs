@@ -12,14 +12,13 @@ use super::format::{OutputFormat, Table, write_csv, write_json};
 use super::optimize::{OptimizeArgs, pairs, parse_weights, travel_arg};
 use super::road::parse_class;
 use super::vehicle_args::speed;
-use crate::dynamics::scenario::RoadRun;
-use crate::dynamics::scenario_file::parse_scenario;
 use crate::optimize::catalogue::CatalogueOutcome;
 use crate::optimize::objective::ScenarioMetrics;
+use crate::optimize::posing::{bump_stop_travel, file_scenarios, road_scenario};
 use crate::optimize::quarter_car_conic::SolveStatus;
 use crate::optimize::sqp::SqpOptions;
 use crate::optimize::{FullCarOutcome, FullCarProblem, Limits, ObjectiveWeights, Scenario, Variable, optimise};
-use crate::road::{ClassLevel, FrequencyBand, RoadPsd};
+use crate::road::{ClassLevel, RoadPsd};
 use crate::setup::{Setup, SetupDocument};
 use crate::units::{self, Dimension};
 
@@ -59,8 +58,7 @@ fn parse_vars(text: &str) -> Result<Vec<Variable>, CliError> {
 fn parse_scenarios(text: &str, index: usize) -> Result<Vec<Scenario>, CliError> {
     if !text.contains('=') {
         let body = std::fs::read_to_string(text).map_err(|e| CliError::bad(format!("--scenario {text}: {e}")))?;
-        let runs = parse_scenario(&body, text).map_err(CliError::bad)?;
-        return Ok(runs.into_iter().map(|r| Scenario { name: r.name, weight: r.weight, run: r.run }).collect());
+        return file_scenarios(&body, text).map_err(CliError::bad);
     }
     let (mut class, mut gd, mut w, mut v, mut weight, mut name) = (None, None, 2.0, 60.0 / 3.6, 1.0, None);
     let number = |key: &str, value: &str| -> Result<f64, CliError> {
@@ -95,12 +93,7 @@ fn parse_scenarios(text: &str, index: usize) -> Result<Vec<Scenario>, CliError> 
         (Some(_), Some(_)) => return Err(CliError::bad(format!("--scenario {text}: give class or gd, not both"))),
     }
     .map_err(|e| CliError::bad(format!("--scenario {text}: {e}")))?;
-    let label = name.unwrap_or_else(|| {
-        let road = class.map_or_else(|| format!("Gd {:.3e} m^3 w {w}", psd.gd_n0), |c| format!("class {}", c.letter()));
-        format!("{road} {:.0} km/h", v * 3.6)
-    });
-    let run = RoadRun { psd, band: FrequencyBand::ISO, speed: v, length: 500.0, dx: 0.05, seed: 1 + index as u64 };
-    Ok(vec![Scenario { name: label, weight, run }])
+    Ok(vec![road_scenario(psd, class, v, weight, name, index)])
 }
 
 /// Available travel per axle: `--travel`, else each axle's bump-stop gap.
@@ -108,9 +101,10 @@ fn available_travel(args: &OptimizeArgs, setup: &Setup) -> Result<(f64, f64), Cl
     if let Some(t) = travel_arg(args)? {
         return Ok((t, t));
     }
+    let gaps = bump_stop_travel(setup);
     let gap = |front: bool| {
-        let axle = if front { &setup.front } else { &setup.rear };
-        axle.bump_stop.as_ref().map(|b| b.gap.si()).ok_or_else(|| {
+        let gap = if front { gaps.0 } else { gaps.1 };
+        gap.ok_or_else(|| {
             CliError::bad(format!(
                 "{}: the {} axle has no bump stop; give the available travel with --travel (e.g. --travel 25mm)",
                 args.file.display(),

@@ -9,6 +9,7 @@ pub mod catalogue;
 pub mod full_car;
 pub mod gradient;
 pub mod objective;
+pub mod posing;
 pub mod problem;
 pub mod quarter_car_conic;
 pub mod quarter_car_setup;

@@ -66,6 +66,12 @@ pub enum Action {
     NewRoadSeed,
     /// Dampers tab: show the next damper of the setup.
     NextDamper,
+    /// Optimise tab: run the optimiser on the chosen problem (on the worker).
+    RunOptimisation,
+    /// Optimise tab: apply a solved result to the setup as one undoable edit.
+    AcceptOptimisation,
+    /// Optimise tab: drop the result, leaving the setup unchanged.
+    DiscardOptimisation,
 }
 
 impl Action {

@@ -172,11 +172,13 @@ impl Model {
         self.rows.iter().find(|r| r.id() == id)
     }
 
-    fn info(&mut self, text: impl Into<String>) {
+    /// Show `text` in the status line.
+    pub(crate) fn info(&mut self, text: impl Into<String>) {
         self.message = Some(Message { text: text.into(), error: false, field: None });
     }
 
-    fn refuse(&mut self, text: impl Into<String>, field: Option<String>) {
+    /// Show a refusal or failure in the status line (red).
+    pub(crate) fn refuse(&mut self, text: impl Into<String>, field: Option<String>) {
         self.message = Some(Message { text: text.into(), error: true, field });
     }
 
@@ -236,6 +238,26 @@ impl Model {
     pub fn set_field_si(&mut self, id: &str, si: f64) -> bool {
         let Some(row) = self.row(id).cloned() else { return false };
         self.edit(id, |doc, rows| setup_rows::set_row(doc, rows, &row, si))
+    }
+
+    /// Set several quantity fields `(id, si)` [SI unit of each field] as
+    /// ONE undoable edit (one undo restores them all); all or nothing: a
+    /// refused value leaves the setup unchanged. `what` names the change in
+    /// the status line.
+    pub fn set_fields_si(&mut self, what: &str, changes: &[(String, f64)]) -> bool {
+        let applied = self.edit(what, |doc, rows| {
+            let mut next = doc.clone();
+            for (id, si) in changes {
+                let row = rows.iter().find(|r| r.id() == *id).ok_or_else(|| format!("{id}: no such field"))?;
+                setup_rows::set_row(&mut next, rows, row, *si).map_err(|e| format!("{id}: {e}"))?;
+            }
+            *doc = next;
+            Ok(())
+        });
+        if applied {
+            self.info(format!("{what}: {} values set (one undo restores them)", changes.len()));
+        }
+        applied
     }
 
     fn undo(&mut self) {

@@ -13,6 +13,7 @@ pub mod cursor;
 pub mod dampers;
 pub mod handling;
 pub mod kinematics;
+pub mod optimise;
 pub mod plot;
 pub mod response;
 pub mod ride;
@@ -58,6 +59,7 @@ pub fn registry() -> Vec<Box<dyn Tab>> {
         Box::new(ride_sim::RideSimTab::default()),
         Box::new(handling::HandlingTab::default()),
         Box::new(kinematics::KinematicsTab::default()),
+        Box::new(optimise::OptimiseTab::default()),
         Box::new(tyre::TyreTab::default()),
         Box::new(road::RoadTab::default()),
         Box::new(bridge::BridgeTab::default()),

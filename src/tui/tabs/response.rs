@@ -69,14 +69,16 @@ impl Default for ResponseTab {
     }
 }
 
-fn log_points(x: &[f64], y: &[f64]) -> Vec<(f64, f64)> {
+/// Points (log10 f, log10 gain) of a gain curve; non-positive gains dropped.
+pub(super) fn log_points(x: &[f64], y: &[f64]) -> Vec<(f64, f64)> {
     x.iter().zip(y).filter(|(_, v)| **v > 0.0 && v.is_finite()).map(|(f, v)| (f.log10(), v.log10())).collect()
 }
 
 /// One plotted curve: points (log10 f, log10 gain), colour, legend name.
-type Curve<'a> = (Vec<(f64, f64)>, Color, &'a str);
+pub(super) type Curve<'a> = (Vec<(f64, f64)>, Color, &'a str);
 
-fn chart<'a>(title: &'a str, unit: &'a str, data: &'a [Curve<'a>]) -> Chart<'a> {
+/// A log-log gain chart of `data` over 0.5..30 Hz.
+pub(super) fn chart<'a>(title: &'a str, unit: &'a str, data: &'a [Curve<'a>]) -> Chart<'a> {
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
     for (points, _, _) in data {
         for (_, y) in points {

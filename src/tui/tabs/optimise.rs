@@ -1,0 +1,434 @@
+//! The Optimise tab: the full-car optimiser of `optimize::full_car` on the
+//! current setup. The panel chooses the free elements (each of the
+//! layout's variables on or off), their bounds (1/f .. f times the setup's
+//! value, f = 4 the CLI's default), the road (ISO 8608 class and speed, or
+//! the thesis's chapter 3 scenario file), the objective weights and the
+//! available travel. `r` runs on the worker; the result shows before/after
+//! (variables, objective, per-scenario metrics, constraints with active
+//! marks, SQP and Clarabel status) and the body-acceleration FRF before vs
+//! after. `a` accepts a solved result as one undoable edit, `x` discards it.
+
+use ratatui::Frame;
+use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::style::{Color, Style};
+use ratatui::text::Line;
+use ratatui::widgets::{Block, Borders, Paragraph, Row, Table, Wrap};
+
+use super::Tab;
+use super::cursor::move_cursor;
+use super::plot::{ParamRow, render_params};
+use super::response::{self, Curve, ResponseResult, chart, log_points};
+use crate::dynamics::ModelKind;
+use crate::optimize::posing::{bump_stop_travel, file_scenarios, layout_variables, road_scenario};
+use crate::optimize::sqp::SqpOptions;
+use crate::optimize::{FullCarOutcome, FullCarProblem, Limits, ObjectiveWeights, SolveStatus, Variable, optimise};
+use crate::road::{ClassLevel, RoadClass, RoadPsd};
+use crate::setup::Setup;
+use crate::sheet::analyses::{THESIS_SCENARIO, THESIS_SCENARIO_NAME};
+use crate::tui::action::Action;
+use crate::tui::app::Model;
+use crate::tui::worker::JobKey;
+use crate::units;
+
+const TITLE: &str = "Optimise";
+
+/// Bound factors f offered: each variable ranges over base/f .. base*f.
+const BOUND_FACTORS: [f64; 5] = [2.0, 3.0, 4.0, 6.0, 10.0];
+/// Available travel when the setup has no bump stops and none is chosen [m].
+const FALLBACK_TRAVEL: f64 = 0.025;
+/// Standard deviations of travel that must fit (the CLI's default) [-].
+const TRAVEL_SIGMAS: f64 = 3.0;
+
+/// Which road the problem is posed on.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Road {
+    /// An ISO 8608 class at its geometric mean (w = 2) at a speed [km/h].
+    Iso { class: RoadClass, speed_kmh: f64 },
+    /// The weighted runs of `setups/scenarios/thesis_chapter3.toml`.
+    ThesisChapter3,
+}
+
+/// The user's choices.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Choices {
+    /// The setup layout's variable names and whether each is free.
+    pub variables: Vec<(String, bool)>,
+    /// Bound factor f [-]: base/f .. base*f.
+    pub bound_factor: f64,
+    pub road: Road,
+    pub weights: ObjectiveWeights,
+    /// Available travel for both axles [m]; `None`: each axle's bump-stop gap.
+    pub travel: Option<f64>,
+}
+
+impl Choices {
+    /// The CLI's defaults: every variable of the layout free, 1/4..4 bounds,
+    /// class C at 60 km/h, weights comfort 1, grip 1, travel 0.2, the bump-stop gaps.
+    pub fn defaults(setup: &Setup) -> Choices {
+        Choices {
+            variables: layout_variables(setup).into_iter().map(|n| (n, true)).collect(),
+            bound_factor: 4.0,
+            road: Road::Iso { class: RoadClass::C, speed_kmh: 60.0 },
+            weights: ObjectiveWeights { comfort: 1.0, grip: 1.0, travel: 0.2 },
+            travel: None,
+        }
+    }
+
+    /// Available travel front and rear [m]: the chosen value, else the
+    /// bump-stop gaps, else [`FALLBACK_TRAVEL`].
+    pub fn available_travel(&self, setup: &Setup) -> (f64, f64) {
+        let gaps = bump_stop_travel(setup);
+        match self.travel {
+            Some(t) => (t, t),
+            None => (gaps.0.unwrap_or(FALLBACK_TRAVEL), gaps.1.unwrap_or(FALLBACK_TRAVEL)),
+        }
+    }
+
+    /// The problem these choices pose on `setup`.
+    pub fn problem(&self, setup: &Setup) -> Result<FullCarProblem, String> {
+        let mut variables = Vec::new();
+        for (name, _) in self.variables.iter().filter(|(_, on)| *on) {
+            let probe = Variable::new(name, None, None).map_err(|e| e.to_string())?;
+            let bounds = if self.bound_factor == 4.0 {
+                None // the optimiser's default range, as the CLI
+            } else {
+                let base = probe.get(setup).map_err(|e| e.to_string())?;
+                Some((base / self.bound_factor, base * self.bound_factor))
+            };
+            variables.push(Variable::new(name, bounds, None).map_err(|e| e.to_string())?);
+        }
+        if variables.is_empty() {
+            return Err("no variable is free: switch one on (+/-)".into());
+        }
+        let scenarios = match self.road {
+            Road::Iso { class, speed_kmh } => {
+                let psd = RoadPsd::from_class(class, ClassLevel::GeometricMean, 2.0).map_err(|e| e.to_string())?;
+                vec![road_scenario(psd, Some(class), speed_kmh / 3.6, 1.0, None, 0)]
+            }
+            Road::ThesisChapter3 => file_scenarios(THESIS_SCENARIO, THESIS_SCENARIO_NAME)?,
+        };
+        Ok(FullCarProblem {
+            baseline: setup.clone(),
+            variables,
+            scenarios,
+            weights: self.weights,
+            limits: Limits {
+                available_travel: self.available_travel(setup),
+                travel_sigmas: TRAVEL_SIGMAS,
+                max_static_sag: None,
+            },
+        })
+    }
+}
+
+/// One finished run.
+#[derive(Debug, Clone)]
+pub struct OptimiseRun {
+    /// Counts the tab's runs; the tab shows only its newest.
+    pub id: u64,
+    pub problem: FullCarProblem,
+    pub outcome: Result<FullCarOutcome, String>,
+    /// Full-car response on the first scenario's speed, before and after (solved runs only).
+    pub frf: Option<(ResponseResult, ResponseResult)>,
+}
+
+/// Solve `problem` and, when solved, compute the FRF before and after.
+pub fn run(id: u64, problem: FullCarProblem) -> OptimiseRun {
+    let outcome = optimise(&problem, &SqpOptions::default(), &mut |_, _, _| {}).map_err(|e| e.to_string());
+    let frf = match (&outcome, problem.scenarios.first()) {
+        (Ok(FullCarOutcome { after: Some(after), .. }), Some(s)) => {
+            let before = response::compute(&problem.baseline, ModelKind::Full, &s.run);
+            let after = response::compute(&problem.setup_at(after), ModelKind::Full, &s.run);
+            before.ok().zip(after.ok())
+        }
+        _ => None,
+    };
+    OptimiseRun { id, problem, outcome, frf }
+}
+
+/// The Optimise tab.
+#[derive(Debug, Default)]
+pub struct OptimiseTab {
+    /// `None` until the first setup is seen.
+    choices: Option<Choices>,
+    selected: usize,
+    /// Id of the last submitted run.
+    last_run: u64,
+    /// Id of the run to show; `None` after accept or discard.
+    shown: Option<u64>,
+}
+
+impl OptimiseTab {
+    /// The current choices (the defaults for `setup` before the first change).
+    pub fn choices(&self) -> Option<&Choices> {
+        self.choices.as_ref()
+    }
+
+    fn rows(&self, model: &Model) -> Vec<ParamRow> {
+        let Some(c) = &self.choices else { return Vec::new() };
+        let mut rows: Vec<ParamRow> = c
+            .variables
+            .iter()
+            .map(|(name, on)| ParamRow::new(short_name(name), if *on { "free" } else { "fixed" }))
+            .collect();
+        let f = c.bound_factor;
+        rows.push(ParamRow::new("bounds", format!("1/{f} .. {f} x setup")));
+        let (road, class, speed) = match c.road {
+            Road::Iso { class, speed_kmh } => {
+                ("ISO 8608 (w = 2)".to_string(), class.letter().to_string(), format!("{speed_kmh:.0} km/h"))
+            }
+            Road::ThesisChapter3 => ("thesis ch. 3 file".to_string(), "(file)".into(), "(file)".into()),
+        };
+        rows.push(ParamRow::new("road", road));
+        rows.push(ParamRow::new("class", class));
+        rows.push(ParamRow::new("speed", speed));
+        rows.push(ParamRow::new("w comfort", format!("{:.1}", c.weights.comfort)));
+        rows.push(ParamRow::new("w grip", format!("{:.1}", c.weights.grip)));
+        rows.push(ParamRow::new("w travel", format!("{:.1}", c.weights.travel)));
+        let (tf, tr) = c.available_travel(model.setup());
+        let source = if c.travel.is_some() { "" } else { " (bump stops)" };
+        rows.push(ParamRow::new("travel", format!("{:.0}/{:.0} mm{source}", tf * 1e3, tr * 1e3)));
+        rows
+    }
+
+    /// Change the selected choice one step up (`up`) or down.
+    fn nudge(&mut self, model: &Model, up: bool) {
+        let Some(c) = self.choices.as_mut() else { return };
+        let dir = if up { 1.0 } else { -1.0 };
+        let n = c.variables.len();
+        let step_weight = |w: &mut f64| *w = ((*w + 0.1 * dir) * 10.0).round().max(0.0) / 10.0;
+        match self.selected {
+            i if i < n => c.variables[i].1 = !c.variables[i].1,
+            i if i == n => {
+                let k = BOUND_FACTORS.iter().position(|f| *f == c.bound_factor).unwrap_or(2) as i64;
+                c.bound_factor = BOUND_FACTORS[(k + dir as i64).clamp(0, 4) as usize];
+            }
+            i if i == n + 1 => {
+                c.road = match c.road {
+                    Road::Iso { .. } => Road::ThesisChapter3,
+                    Road::ThesisChapter3 => Road::Iso { class: RoadClass::C, speed_kmh: 60.0 },
+                }
+            }
+            i if i == n + 2 || i == n + 3 => {
+                if let Road::Iso { class, speed_kmh } = &mut c.road {
+                    if i == n + 2 {
+                        let k = RoadClass::ALL.iter().position(|x| x == class).unwrap_or(2) as i64;
+                        *class = RoadClass::ALL[(k + dir as i64).clamp(0, 7) as usize];
+                    } else {
+                        *speed_kmh = (*speed_kmh + 10.0 * dir).clamp(10.0, 300.0);
+                    }
+                }
+            }
+            i if i == n + 4 => step_weight(&mut c.weights.comfort),
+            i if i == n + 5 => step_weight(&mut c.weights.grip),
+            i if i == n + 6 => step_weight(&mut c.weights.travel),
+            _ => {
+                let now = c.available_travel(model.setup()).0;
+                let mm = ((now * 1e3 / 5.0).round() * 5.0 + 5.0 * dir).clamp(5.0, 200.0);
+                c.travel = Some(mm * 1e-3);
+            }
+        }
+    }
+
+    /// The shown run, if it is finished.
+    fn shown_run<'a>(&self, model: &'a Model) -> Option<(u64, &'a OptimiseRun)> {
+        let id = self.shown?;
+        model.worker.result::<OptimiseRun>(TITLE).filter(|(_, r)| r.id == id)
+    }
+
+    fn submit(&mut self, model: &mut Model) {
+        let Some(c) = &self.choices else { return };
+        match c.problem(model.setup()) {
+            Ok(problem) => {
+                self.last_run += 1;
+                self.shown = Some(self.last_run);
+                let id = self.last_run;
+                model.worker.submit(
+                    JobKey { tab: TITLE, revision: model.revision },
+                    Box::new(move || Box::new(run(id, problem))),
+                );
+                model.info("optimising on the worker...");
+            }
+            Err(e) => model.refuse(format!("not run: {e}"), None),
+        }
+    }
+
+    fn accept(&mut self, model: &mut Model) {
+        let Some((revision, run)) = self.shown_run(model) else {
+            model.refuse("nothing to accept: run the optimiser first (r)", None);
+            return;
+        };
+        if revision != model.revision {
+            model.refuse("not applied: the setup changed since this run; run again (r)", None);
+            return;
+        }
+        let outcome = match &run.outcome {
+            Ok(o) => o,
+            Err(e) => {
+                model.refuse(format!("not applied: the run failed: {e}"), None);
+                return;
+            }
+        };
+        let (SolveStatus::Solved, Some(after)) = (outcome.status, &outcome.after) else {
+            model.refuse(
+                format!("not applied: status is {:?} (SQP {:?}), not Solved", outcome.status, outcome.sqp_status),
+                None,
+            );
+            return;
+        };
+        let changes: Vec<(String, f64)> =
+            run.problem.variables.iter().zip(after).map(|(v, x)| (v.setup_path(), *x)).collect();
+        if model.set_fields_si("optimiser result", &changes) {
+            self.shown = None;
+        }
+    }
+}
+
+/// The run's status (first line: the verdict and what the user can do;
+/// then the SQP and Clarabel details), green only when it can be accepted.
+fn status_text(run: &OptimiseRun, stale: bool) -> Paragraph<'static> {
+    let ok = matches!(&run.outcome, Ok(o) if o.status == SolveStatus::Solved);
+    let verdict = match &run.outcome {
+        Ok(o) if stale => format!("{:?}, but the setup changed since this run: run again (r)", o.status),
+        Ok(o) if ok => format!("{:?}: a accept, x discard", o.status),
+        Ok(o) => format!("{:?}, not Solved: cannot accept (x discard)", o.status),
+        Err(e) => format!("cannot optimise: {e}"),
+    };
+    let mut lines = vec![Line::styled(verdict, Style::new().fg(if ok && !stale { Color::Green } else { Color::Red }))];
+    if let Ok(o) = &run.outcome {
+        let mut details = format!(
+            "SQP {:?}, Clarabel {}, {} iterations, {} evaluations, KKT residual {:.1e}",
+            o.sqp_status, o.clarabel_status, o.iterations, o.evaluations, o.kkt_residual
+        );
+        if !o.conflicting.is_empty() {
+            details.push_str(&format!("; conflicting: {}", o.conflicting.join(", ")));
+        }
+        lines.push(Line::raw(details));
+    }
+    Paragraph::new(lines).wrap(Wrap { trim: true })
+}
+
+/// A constraint's value in engineering units: travel and sag in mm, roll
+/// gradient in deg/g, others as the optimiser gives them (Hz, -, fraction).
+fn constraint_display(name: &str, si: f64) -> String {
+    if name.starts_with("travel") || name.starts_with("static_sag") {
+        format!("{:.2} mm", si * 1e3)
+    } else if name.starts_with("roll_gradient") {
+        format!("{:.3} deg/g", si.to_degrees() * 9.80665)
+    } else {
+        format!("{si:.4}")
+    }
+}
+
+/// `front_heave_spring` as `F heave spring` (fits the panel's label column).
+fn short_name(name: &str) -> String {
+    let short = name.replacen("front_", "F ", 1).replacen("rear_", "R ", 1);
+    short.replace('_', " ")
+}
+
+fn result_rows(run: &OptimiseRun, o: &FullCarOutcome) -> Vec<Row<'static>> {
+    let mut rows = Vec::new();
+    let after = o.after.as_ref();
+    for (i, v) in run.problem.variables.iter().enumerate() {
+        let dim = v.element.dimension();
+        rows.push(Row::new(vec![
+            v.name.clone(),
+            units::format_display(o.before[i], dim),
+            after.map_or("-".into(), |x| units::format_display(x[i], dim)),
+        ]));
+    }
+    let after_eval = o.evaluation_after.as_ref();
+    rows.push(Row::new(vec![
+        "objective J".to_string(),
+        format!("{:.5}", o.evaluation_before.objective),
+        after_eval.map_or("-".into(), |e| format!("{:.5}", e.objective)),
+    ]));
+    for (k, b) in o.evaluation_before.scenarios.iter().enumerate() {
+        let a = after_eval.and_then(|e| e.scenarios.get(k));
+        rows.push(Row::new(vec![b.name.clone(), String::new(), String::new()]).style(Style::new().fg(Color::Cyan)));
+        let mut push = |label: &str, value: &dyn Fn(&crate::optimize::objective::ScenarioMetrics) -> String| {
+            rows.push(Row::new(vec![format!("  {label}"), value(b), a.map_or("-".into(), value)]));
+        };
+        push("a_w Wk RMS [m/s^2]", &|m| format!("{:.4}", m.body_accel_weighted_rms));
+        push("tyre load RMS/static F", &|m| format!("{:.4}", m.tyre_load_ratio.0));
+        push("tyre load RMS/static R", &|m| format!("{:.4}", m.tyre_load_ratio.1));
+        push("travel RMS F [mm]", &|m| format!("{:.2}", m.travel_rms.0 * 1e3));
+        push("travel RMS R [mm]", &|m| format!("{:.2}", m.travel_rms.1 * 1e3));
+    }
+    rows.push(Row::new(vec!["constraint (* active)", "value at end", "bound"]).style(Style::new().fg(Color::Cyan)));
+    for c in o.constraints.iter().filter(|c| c.posed) {
+        let mark = if c.active { "*" } else { " " };
+        rows.push(Row::new(vec![
+            format!("{mark} {}", c.name),
+            constraint_display(&c.name, c.value),
+            constraint_display(&c.name, c.bound),
+        ]));
+    }
+    rows
+}
+
+impl Tab for OptimiseTab {
+    fn title(&self) -> &'static str {
+        TITLE
+    }
+
+    fn setup_changed(&mut self, model: &mut Model) {
+        let names = layout_variables(model.setup());
+        let same_layout = self.choices.as_ref().is_some_and(|c| c.variables.iter().map(|(n, _)| n).eq(names.iter()));
+        if !same_layout {
+            self.choices = Some(Choices::defaults(model.setup()));
+            self.selected = 0;
+        }
+    }
+
+    fn update(&mut self, model: &mut Model, action: &Action) {
+        let rows = self.rows(model).len().max(1);
+        if move_cursor(&mut self.selected, rows, action) {
+            return;
+        }
+        match action {
+            Action::NudgeUp | Action::NudgeDown => self.nudge(model, *action == Action::NudgeUp),
+            Action::RunOptimisation => self.submit(model),
+            Action::AcceptOptimisation => self.accept(model),
+            Action::DiscardOptimisation => match self.shown.take() {
+                Some(_) => model.info("optimiser result discarded; the setup is unchanged"),
+                None => model.info("no optimiser result to discard"),
+            },
+            _ => {}
+        }
+    }
+
+    fn render(&self, model: &Model, frame: &mut Frame, area: Rect) {
+        let [left, right] = Layout::horizontal([Constraint::Length(46), Constraint::Min(20)]).areas(area);
+        let rows = self.rows(model);
+        render_params(frame, left, "optimise: r run, a accept, x discard", &rows, self.selected);
+        let Some(id) = self.shown else {
+            let text = "Choose the free elements, bounds, road, weights and travel, then press r to optimise \
+                        (full car, trust-region SQP on Clarabel QPs).";
+            frame.render_widget(Paragraph::new(text).block(Block::new().borders(Borders::ALL)), right);
+            return;
+        };
+        let Some((revision, run)) = self.shown_run(model) else {
+            frame.render_widget(Paragraph::new(format!("run {id}: computing...")), right);
+            return;
+        };
+        let [status, table_area, plot] =
+            Layout::vertical([Constraint::Length(3), Constraint::Min(8), Constraint::Percentage(40)]).areas(right);
+        frame.render_widget(status_text(run, revision != model.revision), status);
+        let Ok(outcome) = &run.outcome else { return };
+        let widths = [Constraint::Length(36), Constraint::Length(14), Constraint::Length(14)];
+        let table = Table::new(result_rows(run, outcome), widths)
+            .header(Row::new(vec!["", "before", "after"]).style(Style::new().fg(Color::Cyan)))
+            .block(Block::new().borders(Borders::ALL).title(" before / after "));
+        frame.render_widget(table, table_area);
+        if let Some((before, after)) = &run.frf {
+            let curves: Vec<Curve> = vec![
+                (log_points(&before.frequency, &before.body_gain), Color::DarkGray, "before"),
+                (log_points(&after.frequency, &after.body_gain), Color::Cyan, "after"),
+            ];
+            let speed = run.problem.scenarios.first().map_or(0.0, |s| s.run.speed * 3.6);
+            let title = format!("body acceleration / road at {speed:.0} km/h");
+            frame.render_widget(chart(&title, "1/s^2", &curves), plot);
+        }
+    }
+}
