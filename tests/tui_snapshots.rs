@@ -35,3 +35,13 @@ fn setup_tab_scrolls_to_the_last_rows() {
         insta::assert_snapshot!(format!("{name}_setup_end"), render_text(&app, 120, 40));
     }
 }
+
+#[test]
+fn optimise_tab_after_a_run() {
+    let mut app = app("fsae_2022");
+    assert!(app.select_tab("Optimise"));
+    update(&mut app, Action::RunOptimisation);
+    app.model.worker.wait_idle();
+    update(&mut app, Action::Home);
+    insta::assert_snapshot!("fsae_2022_optimise_run", render_text(&app, 120, 40));
+}

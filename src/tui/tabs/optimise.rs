@@ -28,7 +28,7 @@ use crate::sheet::analyses::{THESIS_SCENARIO, THESIS_SCENARIO_NAME};
 use crate::tui::action::Action;
 use crate::tui::app::Model;
 use crate::tui::worker::JobKey;
-use crate::units;
+use crate::units::{self, Dimension};
 
 const TITLE: &str = "Optimise";
 
@@ -186,7 +186,11 @@ impl OptimiseTab {
         rows.push(ParamRow::new("w grip", format!("{:.1}", c.weights.grip)));
         rows.push(ParamRow::new("w travel", format!("{:.1}", c.weights.travel)));
         let (tf, tr) = c.available_travel(model.setup());
-        let source = if c.travel.is_some() { "" } else { " (bump stops)" };
+        let source = match (c.travel, bump_stop_travel(model.setup())) {
+            (Some(_), _) => "",
+            (None, (Some(_), Some(_))) => " (bump stops)",
+            (None, _) => " (default)",
+        };
         rows.push(ParamRow::new("travel", format!("{:.0}/{:.0} mm{source}", tf * 1e3, tr * 1e3)));
         rows
     }
@@ -247,7 +251,7 @@ impl OptimiseTab {
                     JobKey { tab: TITLE, revision: model.revision },
                     Box::new(move || Box::new(run(id, problem))),
                 );
-                model.info("optimising on the worker...");
+                model.info(format!("optimisation run {id} submitted to the worker"));
             }
             Err(e) => model.refuse(format!("not run: {e}"), None),
         }
@@ -320,6 +324,12 @@ fn constraint_display(name: &str, si: f64) -> String {
     }
 }
 
+/// `si` in the dimension's display unit to 4 significant digits (the
+/// file keeps 10; the table is for reading).
+fn engineering(si: f64, dim: Dimension) -> String {
+    format!("{} {}", units::round_significant(dim.to_display(si), 4), dim.display_unit())
+}
+
 /// `front_heave_spring` as `F heave spring` (fits the panel's label column).
 fn short_name(name: &str) -> String {
     let short = name.replacen("front_", "F ", 1).replacen("rear_", "R ", 1);
@@ -333,8 +343,8 @@ fn result_rows(run: &OptimiseRun, o: &FullCarOutcome) -> Vec<Row<'static>> {
         let dim = v.element.dimension();
         rows.push(Row::new(vec![
             v.name.clone(),
-            units::format_display(o.before[i], dim),
-            after.map_or("-".into(), |x| units::format_display(x[i], dim)),
+            engineering(o.before[i], dim),
+            after.map_or("-".into(), |x| engineering(x[i], dim)),
         ]));
     }
     let after_eval = o.evaluation_after.as_ref();
@@ -356,7 +366,10 @@ fn result_rows(run: &OptimiseRun, o: &FullCarOutcome) -> Vec<Row<'static>> {
         push("travel RMS R [mm]", &|m| format!("{:.2}", m.travel_rms.1 * 1e3));
     }
     rows.push(Row::new(vec!["constraint (* active)", "value at end", "bound"]).style(Style::new().fg(Color::Cyan)));
-    for c in o.constraints.iter().filter(|c| c.posed) {
+    // Active constraints first (they shape the optimum), each group in the optimiser's order.
+    let mut posed: Vec<_> = o.constraints.iter().filter(|c| c.posed).collect();
+    posed.sort_by_key(|c| !c.active);
+    for c in posed {
         let mark = if c.active { "*" } else { " " };
         rows.push(Row::new(vec![
             format!("{mark} {}", c.name),
@@ -399,21 +412,23 @@ impl Tab for OptimiseTab {
     }
 
     fn render(&self, model: &Model, frame: &mut Frame, area: Rect) {
-        let [left, right] = Layout::horizontal([Constraint::Length(46), Constraint::Min(20)]).areas(area);
+        let [left, right] = Layout::horizontal([Constraint::Length(44), Constraint::Min(20)]).areas(area);
         let rows = self.rows(model);
-        render_params(frame, left, "optimise: r run, a accept, x discard", &rows, self.selected);
+        let [params, plot] =
+            Layout::vertical([Constraint::Length(rows.len() as u16 + 2), Constraint::Min(0)]).areas(left);
+        render_params(frame, params, "r run", &rows, self.selected);
         let Some(id) = self.shown else {
             let text = "Choose the free elements, bounds, road, weights and travel, then press r to optimise \
                         (full car, trust-region SQP on Clarabel QPs).";
-            frame.render_widget(Paragraph::new(text).block(Block::new().borders(Borders::ALL)), right);
+            let hint = Paragraph::new(text).wrap(Wrap { trim: true }).block(Block::new().borders(Borders::ALL));
+            frame.render_widget(hint, right);
             return;
         };
         let Some((revision, run)) = self.shown_run(model) else {
             frame.render_widget(Paragraph::new(format!("run {id}: computing...")), right);
             return;
         };
-        let [status, table_area, plot] =
-            Layout::vertical([Constraint::Length(3), Constraint::Min(8), Constraint::Percentage(40)]).areas(right);
+        let [status, table_area] = Layout::vertical([Constraint::Length(3), Constraint::Min(8)]).areas(right);
         frame.render_widget(status_text(run, revision != model.revision), status);
         let Ok(outcome) = &run.outcome else { return };
         let widths = [Constraint::Length(36), Constraint::Length(14), Constraint::Length(14)];
@@ -427,7 +442,7 @@ impl Tab for OptimiseTab {
                 (log_points(&after.frequency, &after.body_gain), Color::Cyan, "after"),
             ];
             let speed = run.problem.scenarios.first().map_or(0.0, |s| s.run.speed * 3.6);
-            let title = format!("body acceleration / road at {speed:.0} km/h");
+            let title = format!("body accel / road, {speed:.0} km/h");
             frame.render_widget(chart(&title, "1/s^2", &curves), plot);
         }
     }
