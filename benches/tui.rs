@@ -75,5 +75,27 @@ fn chart_tabs_redraw(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, edit_recompute_redraw, chart_tabs_redraw);
+/// Redraw of the Optimise tab at 200x60 with a finished run (8 variables,
+/// class C at 60 km/h: table and before/after FRF), and the run itself on
+/// the worker (optimise + the two FRFs).
+fn optimise_tab(c: &mut Criterion) {
+    let mut terminal = test_terminal(200, 60);
+    let mut app = self::app();
+    assert!(app.select_tab("Optimise"));
+    update(&mut app, Action::RunOptimisation);
+    app.model.worker.wait_idle();
+    c.bench_function("tui redraw Optimise tab with a result 200x60", |b| b.iter(|| redraw(&mut terminal, &app)));
+    let mut group = c.benchmark_group("tui Optimise run");
+    group.sample_size(10);
+    group.bench_function("8 variables on the worker + redraw 200x60", |b| {
+        b.iter(|| {
+            update(&mut app, Action::RunOptimisation);
+            app.model.worker.wait_idle();
+            redraw(&mut terminal, &app);
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, edit_recompute_redraw, chart_tabs_redraw, optimise_tab);
 criterion_main!(benches);
