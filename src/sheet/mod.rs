@@ -41,6 +41,8 @@ pub enum SheetError {
     Run(#[from] crate::dynamics::scenario::RunError),
     #[error(transparent)]
     Handling(#[from] crate::handling::HandlingError),
+    #[error(transparent)]
+    Kinematics(#[from] crate::kinematics::resolve::KinematicsError),
     /// A plot could not be drawn, or shipped data did not parse.
     #[error("{0}")]
     Internal(String),
@@ -55,6 +57,10 @@ pub enum SheetError {
 /// The sheet of a validated `setup` read from `origin`; `source` names the
 /// file on the sheet.
 pub fn build_sheet(setup: &Setup, origin: &SetupOrigin, source: &str) -> Result<Sheet, SheetError> {
+    // The sheet prints the values the analyses use: with hardpoints, the
+    // kinematic motion ratios, roll centres and camber gains.
+    let resolved = crate::kinematics::resolve(setup)?;
+    let setup = &resolved.setup;
     let analyses = analyse(setup, origin)?;
     Ok(Sheet {
         car: setup.car.name.clone(),
@@ -62,4 +68,27 @@ pub fn build_sheet(setup: &Setup, origin: &SetupOrigin, source: &str) -> Result<
         sections: sections::sections(setup, source, &analyses),
         plots: plots::plots(&analyses)?,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::setup::{EMBEDDED_DEFAULT, parse_setup};
+
+    /// With hardpoints the sheet prints the motion ratio the analyses use
+    /// (the linkage's 0.5), not a typed value that disagrees (0.6).
+    #[test]
+    fn sheet_prints_the_kinematic_motion_ratio() {
+        let text = EMBEDDED_DEFAULT.replace("heave_motion_ratio = 0.5", "heave_motion_ratio = 0.6");
+        assert_ne!(text, EMBEDDED_DEFAULT);
+        let setup = parse_setup(&text, "t").unwrap();
+        let sheet = build_sheet(&setup, &SetupOrigin::Embedded, "t").unwrap();
+        let row = sheet
+            .flat_rows()
+            .into_iter()
+            .find(|r| r.section == "axles.front" && r.name == "heave_motion_ratio")
+            .unwrap();
+        let value = row.value.and_then(|v| v.as_f64()).unwrap();
+        assert!((value - 0.5).abs() < 1e-9, "{value}");
+    }
 }
