@@ -31,6 +31,19 @@ fn failed(e: impl std::fmt::Display) -> SheetError {
     SheetError::Internal(format!("plot: {e}"))
 }
 
+/// The series legend every sheet plot draws, in the sheet's one style.
+fn draw_legend<'a, DB: DrawingBackend + 'a, CT: CoordTranslate>(
+    chart: &mut ChartContext<'a, DB, CT>,
+) -> Result<(), SheetError> {
+    chart
+        .configure_series_labels()
+        .label_font(("sans-serif", 15))
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .draw()
+        .map_err(failed)
+}
+
 /// Every plot the analyses allow, in print order.
 pub fn plots(a: &Analyses) -> Result<Vec<Plot>, SheetError> {
     let mut out = vec![
@@ -96,13 +109,7 @@ pub fn damper_curves(sites: &[DamperSite], curves: &[DamperCurve]) -> Result<Str
                 .label(site.name.clone())
                 .legend(move |(x, y)| PathElement::new([(x, y), (x + 16, y)], colour.stroke_width(2)));
         }
-        chart
-            .configure_series_labels()
-            .label_font(("sans-serif", 15))
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .draw()
-            .map_err(failed)?;
+        draw_legend(&mut chart)?;
         root.present().map_err(failed)?;
     }
     Ok(svg)
@@ -141,13 +148,7 @@ pub fn transmissibility(curves: &[Transmissibility]) -> Result<String, SheetErro
                 .label(c.axle)
                 .legend(move |(x, y)| PathElement::new([(x, y), (x + 16, y)], colour.stroke_width(2)));
         }
-        chart
-            .configure_series_labels()
-            .label_font(("sans-serif", 15))
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .draw()
-            .map_err(failed)?;
+        draw_legend(&mut chart)?;
         root.present().map_err(failed)?;
     }
     Ok(svg)
