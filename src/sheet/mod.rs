@@ -58,9 +58,9 @@ pub enum SheetError {
 /// file on the sheet.
 pub fn build_sheet(setup: &Setup, origin: &SetupOrigin, source: &str) -> Result<Sheet, SheetError> {
     // The sheet prints the values the analyses use: with hardpoints, the
-    // kinematic motion ratios, roll centres and camber gains.
-    let resolved = crate::kinematics::resolve(setup)?;
-    let setup = &resolved.setup;
+    // kinematic motion ratios, roll centres and camber gains. Frozen, so the
+    // analyses below do not solve the linkage again, each on its own.
+    let setup = &crate::kinematics::resolve::frozen(setup)?;
     let analyses = analyse(setup, origin)?;
     Ok(Sheet {
         car: setup.car.name.clone(),
