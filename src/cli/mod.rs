@@ -10,16 +10,16 @@ mod damper;
 mod kinematics;
 mod loads;
 mod modes;
-mod optimize;
-mod optimize_full_car;
+mod optimise;
+mod optimise_full_car;
 mod response;
 mod ride;
 mod road;
 pub mod sheet;
 mod simulate;
 mod springs;
-mod tire;
 pub mod tui;
+mod tyre;
 mod vbi;
 mod vehicle_args;
 mod ymd;
@@ -55,7 +55,8 @@ pub enum Command {
     /// Frequency responses and spectral RMS estimates on an ISO 8608 road.
     Response(response::ResponseArgs),
     /// Read a .tir file and evaluate its Magic Formula.
-    Tire(tire::TireArgs),
+    #[command(visible_alias = "tire")]
+    Tyre(tyre::TyreArgs),
     /// Generate or analyse ISO 8608 road profiles.
     Road(road::RoadArgs),
     /// Damper curves from damping ratios, damping-ratio readouts, click fits to dyno data.
@@ -67,7 +68,8 @@ pub enum Command {
     /// Wheel loads, load transfer by path, roll and pitch at a steady acceleration.
     Loads(loads::LoadsArgs),
     /// Choose springs and dampers against a w = 2 road (quarter-car conic program on Clarabel).
-    Optimize(optimize::OptimizeArgs),
+    #[command(visible_alias = "optimize")]
+    Optimise(optimise::OptimiseArgs),
     /// Vehicle–bridge interaction: a vehicle crossing a simply supported bridge.
     Vbi(vbi::VbiArgs),
     /// Setup sheet (Markdown, HTML with plots, CSV, JSON); --compare for two setups side by side.
@@ -85,13 +87,13 @@ pub fn run(command: &Command, out: &mut dyn Write) -> Result<(), CliError> {
         Command::Modes(args) => modes::run(args, out),
         Command::Simulate(args) => simulate::run(args, out),
         Command::Response(args) => response::run(args, out),
-        Command::Tire(args) => tire::run(args, out),
+        Command::Tyre(args) => tyre::run(args, out),
         Command::Road(args) => road::run(args, out),
         Command::Damper(args) => damper::run(args, out),
         Command::Tui(args) => tui::run(args, out),
         Command::Ymd(args) => ymd::run(args, out),
         Command::Loads(args) => loads::run(args, out),
-        Command::Optimize(args) => optimize::run(args, out),
+        Command::Optimise(args) => optimise::run(args, out),
         Command::Vbi(args) => vbi::run_vbi(args, out),
         Command::Sheet(args) => sheet::run(args, out),
         Command::Kinematics(args) => kinematics::run(args, out),

@@ -12,7 +12,7 @@ use serde::Serialize;
 use super::CliError;
 use super::format::{OutputFormat, Table, write_csv, write_json};
 use super::loads::{flag_value, handling_car, locate};
-use super::tire::{parse_range, quantity};
+use super::tyre::{parse_range, quantity};
 use crate::handling::{Ymd, YmdComparison, YmdMode, YmdPoint, YmdRequest, YmdSummary, compare, yaw_moment_diagram};
 use crate::units::{DEG_PER_RAD, Dimension, STANDARD_GRAVITY, round_significant};
 

@@ -64,7 +64,7 @@ pub fn spectral_run(
 pub const SPECTRAL_POINTS: usize = 1200;
 
 /// [`spectral_run`] on a grid of `points` frequencies (the optimiser's
-/// inner loop uses fewer; see `docs/optimize.md` for the accuracy).
+/// inner loop uses fewer; see `docs/optimise.md` for the accuracy).
 pub fn spectral_run_with_points(
     setup: &Setup,
     kind: ModelKind,

@@ -5,7 +5,7 @@
 //! Conventions. The handling slip angle of a wheel is
 //! alpha = delta_i - atan((V_y + r x_i) / (V_x - r y_i)) (`seed-errata.md`,
 //! eqs. 3.45-3.48): positive alpha gives a force towards +y (left) in the
-//! wheel's frame. The evaluator works in ISO-W (`src/tire/axes.rs`), where
+//! wheel's frame. The evaluator works in ISO-W (`src/tyre/axes.rs`), where
 //! the slip angle is the angle of the wheel's velocity from its heading,
 //! alpha_ISO = -alpha, and Fy, Mz are along the wheel's y (left) and z (up)
 //! axes, the vehicle's own directions. Camber (negative top-in, both sides)
@@ -32,7 +32,7 @@ use std::sync::Arc;
 
 use super::HandlingError;
 use crate::setup::{Axle, SetupOrigin, read_tyre_file};
-use crate::tire::{EvalOptions, TireInput, TireModel};
+use crate::tyre::{EvalOptions, TyreInput, TyreModel};
 
 /// Forces and moment of one wheel in its own frame (x along its heading,
 /// y left, z up) [N, N, N m].
@@ -50,14 +50,14 @@ pub struct WheelForces {
 #[derive(Debug, Clone)]
 pub enum AxleTyre {
     /// A Magic Formula property file; `right_handed` when its TYRESIDE is RIGHT.
-    MagicFormula { model: Arc<TireModel>, right_handed: bool },
+    MagicFormula { model: Arc<TyreModel>, right_handed: bool },
     /// A linear tyre of cornering stiffness [N/rad], load independent.
     Linear { cornering_stiffness: f64 },
 }
 
 impl AxleTyre {
     /// A Magic Formula tyre from a model, its side from TYRESIDE.
-    pub fn magic_formula(model: TireModel) -> Self {
+    pub fn magic_formula(model: TyreModel) -> Self {
         let right_handed = model.tyre_side.as_deref().is_some_and(|s| s.trim().eq_ignore_ascii_case("right"));
         AxleTyre::MagicFormula { model: Arc::new(model), right_handed }
     }
@@ -69,7 +69,7 @@ impl AxleTyre {
             AxleTyre::Linear { .. } => self.clone(),
             AxleTyre::MagicFormula { model, .. } => {
                 let input =
-                    TireInput { fz, kappa: 0.0, alpha: 0.0, gamma: 0.0, vx: model.coefficients.longvl, pressure: None };
+                    TyreInput { fz, kappa: 0.0, alpha: 0.0, gamma: 0.0, vx: model.coefficients.longvl, pressure: None };
                 // ISO-W Kya is dFy/dalpha_ISO < 0; in the handling convention the slope is -Kya.
                 AxleTyre::Linear { cornering_stiffness: -model.evaluate(&input, &EvalOptions::default()).kya }
             }
@@ -88,7 +88,7 @@ impl AxleTyre {
                 let (alpha_iso, gamma_iso) = (-alpha, if left { -camber } else { camber });
                 let mirrored = left == *right_handed;
                 let sign = if mirrored { -1.0 } else { 1.0 };
-                let input = TireInput {
+                let input = TyreInput {
                     fz: fz.max(0.0),
                     kappa: 0.0,
                     alpha: sign * alpha_iso,
@@ -133,7 +133,7 @@ mod tests {
 
     fn fsae_tyre() -> AxleTyre {
         let text = crate::setup::EMBEDDED_TIR_FILES[0].1;
-        AxleTyre::magic_formula(TireModel::from_text(text, "fsae").unwrap())
+        AxleTyre::magic_formula(TyreModel::from_text(text, "fsae").unwrap())
     }
 
     /// Positive handling slip angle pushes the wheel left; the aligning

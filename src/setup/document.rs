@@ -1,5 +1,5 @@
 //! An editable setup: the parsed [`Setup`] together with its TOML text as a
-//! `toml_edit` document, so edits (TUI, `springs --write`, `optimize --out`)
+//! `toml_edit` document, so edits (TUI, `springs --write`, `optimise --out`)
 //! keep the file's comments and layout. Every edit is validated by parsing
 //! the edited text again; a refused edit leaves the document unchanged.
 

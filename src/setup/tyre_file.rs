@@ -2,14 +2,14 @@
 //! reading it (from disk, or from the shipped files compiled into the binary
 //! for the embedded default setup).
 //!
-//! The setup layer reads the `.tir` file itself (through `tire`'s reader,
+//! The setup layer reads the `.tir` file itself (through `tyre`'s reader,
 //! which depends on nothing but `units`) because a missing `tyre_rate` is
 //! filled from the file's `VERTICAL_STIFFNESS` while the setup is loaded:
 //! every analysis then sees one resolved tyre rate.
 
 use std::path::{Component, Path, PathBuf};
 
-use crate::tire::TireModel;
+use crate::tyre::TyreModel;
 
 /// Shipped property files compiled into the binary, by their path in the
 /// repository; the embedded default setup resolves its `tyre_file` here.
@@ -51,10 +51,10 @@ pub fn resolve_tyre_path(origin: &SetupOrigin, relative: &str) -> PathBuf {
 }
 
 /// Read and parse the tyre file `relative` of a setup at `origin`.
-pub fn read_tyre_file(origin: &SetupOrigin, relative: &str) -> Result<TireModel, TyreFileError> {
+pub fn read_tyre_file(origin: &SetupOrigin, relative: &str) -> Result<TyreModel, TyreFileError> {
     let path = resolve_tyre_path(origin, relative);
     let model = match origin {
-        SetupOrigin::File(_) => TireModel::from_file(&path),
+        SetupOrigin::File(_) => TyreModel::from_file(&path),
         SetupOrigin::Embedded => {
             let key = path.to_string_lossy().replace('\\', "/");
             let Some((_, text)) = EMBEDDED_TIR_FILES.iter().find(|(name, _)| *name == key) else {
@@ -63,7 +63,7 @@ pub fn read_tyre_file(origin: &SetupOrigin, relative: &str) -> Result<TireModel,
                     reason: format!("the embedded setup can only use the shipped tyre files ({key} is not one)"),
                 });
             };
-            TireModel::from_text(text, &key)
+            TyreModel::from_text(text, &key)
         }
     };
     model.map_err(|e| TyreFileError { path: path.display().to_string(), reason: e.to_string() })

@@ -6,7 +6,7 @@
 //! its module), write a builder here and list it in [`sections`]. The
 //! optimiser (issue 9: targets met, objective) and kinematics from
 //! hardpoints (issue 11: camber/toe curves, roll centre migration) go in
-//! as `optimize.rs` and `kinematics.rs` beside these.
+//! as `optimise.rs` and `kinematics.rs` beside these.
 
 mod axles;
 mod corners;

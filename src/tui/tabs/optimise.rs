@@ -1,4 +1,4 @@
-//! The Optimise tab: the full-car optimiser of `optimize::full_car` on the
+//! The Optimise tab: the full-car optimiser of `optimise::full_car` on the
 //! current setup. The panel chooses the free elements (each of the
 //! layout's variables on or off), their bounds (1/f .. f times the setup's
 //! value, f = 4 the CLI's default), the road (ISO 8608 class and speed, or
@@ -19,9 +19,9 @@ use super::cursor::move_cursor;
 use super::plot::{ParamRow, render_params};
 use super::response::{self, Curve, ResponseResult, chart, log_points};
 use crate::dynamics::ModelKind;
-use crate::optimize::posing::{bump_stop_travel, file_scenarios, layout_variables, road_scenario};
-use crate::optimize::sqp::SqpOptions;
-use crate::optimize::{FullCarOutcome, FullCarProblem, Limits, ObjectiveWeights, SolveStatus, Variable, optimise};
+use crate::optimise::posing::{bump_stop_travel, file_scenarios, layout_variables, road_scenario};
+use crate::optimise::sqp::SqpOptions;
+use crate::optimise::{FullCarOutcome, FullCarProblem, Limits, ObjectiveWeights, SolveStatus, Variable, optimise};
 use crate::road::{ClassLevel, RoadClass, RoadPsd};
 use crate::setup::Setup;
 use crate::sheet::analyses::{THESIS_SCENARIO, THESIS_SCENARIO_NAME};
@@ -356,7 +356,7 @@ fn result_rows(run: &OptimiseRun, o: &FullCarOutcome) -> Vec<Row<'static>> {
     for (k, b) in o.evaluation_before.scenarios.iter().enumerate() {
         let a = after_eval.and_then(|e| e.scenarios.get(k));
         rows.push(Row::new(vec![b.name.clone(), String::new(), String::new()]).style(Style::new().fg(Color::Cyan)));
-        let mut push = |label: &str, value: &dyn Fn(&crate::optimize::objective::ScenarioMetrics) -> String| {
+        let mut push = |label: &str, value: &dyn Fn(&crate::optimise::objective::ScenarioMetrics) -> String| {
             rows.push(Row::new(vec![format!("  {label}"), value(b), a.map_or("-".into(), value)]));
         };
         push("a_w Wk RMS [m/s^2]", &|m| format!("{:.4}", m.body_accel_weighted_rms));

@@ -1,10 +1,10 @@
 //! The Tyre tab: the characteristic curves of a `.tir` property file as the
-//! Magic Formula evaluates them (`tire::curves`, every point from
-//! `TireModel::evaluate`, ISO-W axes): Fy–alpha, Fx–kappa and Mz–alpha at
+//! Magic Formula evaluates them (`tyre::curves`, every point from
+//! `TyreModel::evaluate`, ISO-W axes): Fy–alpha, Fx–kappa and Mz–alpha at
 //! three loads (0.5, 1 and 1.5 times the chosen load), the combined-slip
 //! friction ellipse (Fx against Fy as kappa sweeps, one curve per slip
 //! angle) at the chosen load, the peak forces, and the file's summary
-//! (`TireModel::info`: model version, dimensions, nominal load and
+//! (`TyreModel::info`: model version, dimensions, nominal load and
 //! pressure, input limits, warnings).
 //!
 //! The tyre comes from a path held by the tab (default
@@ -25,11 +25,11 @@ use ratatui::widgets::{Block, Borders, Chart, LegendPosition, Paragraph, Wrap};
 use super::Tab;
 use super::cursor::move_cursor;
 use super::plot::{PALETTE, ParamRow, line, linear_x_axis, linear_y_axis, range, render_params};
-use crate::tire::TireModel;
-use crate::tire::curves::{CurveConditions, TireInfo, friction_ellipse, fx_kappa, fy_alpha, linspace, mz_alpha};
 use crate::tui::action::Action;
 use crate::tui::app::{Message, Model};
 use crate::tui::worker::JobKey;
+use crate::tyre::TyreModel;
+use crate::tyre::curves::{CurveConditions, TyreInfo, friction_ellipse, fx_kappa, fy_alpha, linspace, mz_alpha};
 
 /// The default tyre file, relative to the crate root.
 pub const DEFAULT_TYRE_FILE: &str = "tire_files/FSAE_Defaults.tir";
@@ -88,13 +88,13 @@ pub struct TyreCurves {
     /// The three loads [N].
     pub loads: [f64; 3],
     /// Fy [N] against alpha [rad], one per load.
-    pub fy: Vec<crate::tire::curves::Curve>,
+    pub fy: Vec<crate::tyre::curves::Curve>,
     /// Fx [N] against kappa [-], one per load.
-    pub fx: Vec<crate::tire::curves::Curve>,
+    pub fx: Vec<crate::tyre::curves::Curve>,
     /// Mz [N m] against alpha [rad], one per load.
-    pub mz: Vec<crate::tire::curves::Curve>,
+    pub mz: Vec<crate::tyre::curves::Curve>,
     /// (Fx, Fy) [N] at the chosen load, one curve per slip angle.
-    pub ellipse: Vec<crate::tire::curves::Curve>,
+    pub ellipse: Vec<crate::tyre::curves::Curve>,
     /// Peak |Fy| per load (x in rad).
     pub fy_peak: [Peak; 3],
     /// Peak |Fx| per load (x is kappa).
@@ -111,7 +111,7 @@ pub fn peak(points: &[(f64, f64)]) -> Peak {
 }
 
 /// The curves of `model` at `inputs` (the Tyre tab's worker job).
-pub fn tyre_curves(model: &TireModel, inputs: &TyreInputs) -> TyreCurves {
+pub fn tyre_curves(model: &TyreModel, inputs: &TyreInputs) -> TyreCurves {
     let loads = LOAD_FACTORS.map(|f| f * inputs.load);
     let cond = CurveConditions { gamma: inputs.gamma, pressure: inputs.pressure, ..CurveConditions::nominal(model) };
     let alphas = linspace(-ALPHA_MAX, ALPHA_MAX, CURVE_POINTS);
@@ -127,7 +127,7 @@ pub fn tyre_curves(model: &TireModel, inputs: &TyreInputs) -> TyreCurves {
         &linspace(-ELLIPSE_KAPPA_MAX, ELLIPSE_KAPPA_MAX, 81),
         &cond,
     );
-    let peaks = |c: &[crate::tire::curves::Curve]| [0, 1, 2].map(|i| peak(&c[i].points));
+    let peaks = |c: &[crate::tyre::curves::Curve]| [0, 1, 2].map(|i| peak(&c[i].points));
     TyreCurves {
         inputs: inputs.clone(),
         loads,
@@ -163,17 +163,17 @@ pub fn shipped_tyre_files() -> Vec<PathBuf> {
 /// Read the tyre at `path` (relative paths from the crate root). The
 /// default path falls back to the compiled-in copy when it cannot be read.
 /// Returns the name shown and the model, or why it cannot be used.
-pub fn load_tyre(path: &Path) -> (String, Result<TireModel, String>) {
+pub fn load_tyre(path: &Path) -> (String, Result<TyreModel, String>) {
     let shown = path.display().to_string();
     let full = if path.is_relative() { Path::new(env!("CARGO_MANIFEST_DIR")).join(path) } else { path.to_path_buf() };
     match std::fs::read_to_string(&full) {
         Ok(text) => {
-            let model = TireModel::from_text(&text, &shown).map_err(|e| e.to_string());
+            let model = TyreModel::from_text(&text, &shown).map_err(|e| e.to_string());
             (shown, model)
         }
         Err(_) if path == Path::new(DEFAULT_TYRE_FILE) => {
             let name = format!("{DEFAULT_TYRE_FILE} (embedded)");
-            let model = TireModel::from_text(EMBEDDED_TYRE, &name).map_err(|e| e.to_string());
+            let model = TyreModel::from_text(EMBEDDED_TYRE, &name).map_err(|e| e.to_string());
             (name, model)
         }
         Err(e) => (shown.clone(), Err(format!("{shown}: cannot read: {e}"))),
@@ -185,7 +185,7 @@ pub struct TyreTab {
     path: PathBuf,
     files: Vec<PathBuf>,
     shown: String,
-    model: Result<Arc<TireModel>, String>,
+    model: Result<Arc<TyreModel>, String>,
     /// The chosen load [N].
     load: f64,
     /// Inclination [rad].
@@ -252,7 +252,7 @@ impl TyreTab {
         TyreInputs { file: self.shown.clone(), load: self.load, gamma: self.gamma, pressure: self.pressure }
     }
 
-    fn info(&self) -> Option<TireInfo> {
+    fn info(&self) -> Option<TyreInfo> {
         self.model.as_ref().ok().map(|m| m.info())
     }
 
@@ -353,7 +353,7 @@ impl TyreTab {
     }
 }
 
-fn chart<'a>(title: &str, curves: &'a [crate::tire::curves::Curve], x_title: &str, y_title: &str) -> Chart<'a> {
+fn chart<'a>(title: &str, curves: &'a [crate::tyre::curves::Curve], x_title: &str, y_title: &str) -> Chart<'a> {
     let (x_lo, x_hi) = range(curves.iter().flat_map(|c| c.points.iter().map(|p| p.0)));
     let (y_lo, y_hi) = range(curves.iter().flat_map(|c| c.points.iter().map(|p| p.1)));
     let datasets =
@@ -367,17 +367,17 @@ fn chart<'a>(title: &str, curves: &'a [crate::tire::curves::Curve], x_title: &st
 }
 
 /// Curves with x scaled for display (rad -> deg).
-fn scaled(curves: &[crate::tire::curves::Curve], x_scale: f64) -> Vec<crate::tire::curves::Curve> {
+fn scaled(curves: &[crate::tyre::curves::Curve], x_scale: f64) -> Vec<crate::tyre::curves::Curve> {
     curves
         .iter()
-        .map(|c| crate::tire::curves::Curve {
+        .map(|c| crate::tyre::curves::Curve {
             points: c.points.iter().map(|&(x, y)| (x * x_scale, y)).collect(),
             ..c.clone()
         })
         .collect()
 }
 
-fn info_lines(info: &TireInfo) -> String {
+fn info_lines(info: &TyreInfo) -> String {
     let kpa = |p: Option<f64>| p.map_or("-".to_string(), |p| format!("{:.0} kPa", p / 1e3));
     let lim = |(a, b): (f64, f64), scale: f64, d: usize| {
         let f = |v: f64| if v.is_finite() { format!("{:.d$}", v * scale) } else { "-".into() };
@@ -560,7 +560,7 @@ mod tests {
     #[test]
     fn the_default_file_and_its_embedded_copy_are_the_same_tyre() {
         let (_, on_disk) = load_tyre(Path::new(DEFAULT_TYRE_FILE));
-        let embedded = TireModel::from_text(EMBEDDED_TYRE, "x").unwrap();
+        let embedded = TyreModel::from_text(EMBEDDED_TYRE, "x").unwrap();
         assert_eq!(on_disk.unwrap().coefficients, embedded.coefficients);
         assert!(shipped_tyre_files().contains(&PathBuf::from(DEFAULT_TYRE_FILE)));
     }

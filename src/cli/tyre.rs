@@ -1,0 +1,470 @@
+//! `setupbench tyre`: summarise a `.tir` file, sweep its Magic Formula, or
+//! evaluate the points of a CSV file (see `docs/cli.md`).
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+use serde::Serialize;
+
+use super::format::{Table, fixed, write_csv, write_json};
+use super::{CliError, OutputFormat};
+use crate::tyre::curves::TyreInfo;
+use crate::tyre::{EvalOptions, TyreError, TyreInput, TyreModel, TyreOutput, axes};
+use crate::units::{self, DEG_PER_RAD, Dimension};
+
+/// Arguments of `setupbench tyre`.
+#[derive(Debug, clap::Args)]
+pub struct TyreArgs {
+    /// The tyre property file (.tir).
+    pub file: PathBuf,
+    /// Print the file's summary: model version, dimensions, nominal load and pressure, limits, warnings.
+    #[arg(long)]
+    pub info: bool,
+    /// Vertical load [N]: a value or start:stop:step (units allowed, e.g. 4kN).
+    #[arg(long, allow_hyphen_values = true)]
+    pub fz: Option<String>,
+    /// Slip angle [deg]: a value or start:stop:step.
+    #[arg(long = "alpha-deg", allow_hyphen_values = true)]
+    pub alpha_deg: Option<String>,
+    /// Longitudinal slip ratio [-]: a value or start:stop:step.
+    #[arg(long, allow_hyphen_values = true)]
+    pub kappa: Option<String>,
+    /// Inclination angle [deg]: a value or start:stop:step.
+    #[arg(long = "gamma-deg", allow_hyphen_values = true)]
+    pub gamma_deg: Option<String>,
+    /// Forward speed [m/s] (default LONGVL): a value or start:stop:step.
+    #[arg(long, allow_hyphen_values = true)]
+    pub vx: Option<String>,
+    /// Inflation pressure [kPa unless a unit is given, e.g. 85kPa, 1.2bar] (default INFLPRES).
+    #[arg(long, allow_hyphen_values = true)]
+    pub pressure: Option<String>,
+    /// Read inputs and write outputs in SAE axes (y right, z down) instead of ISO-W.
+    #[arg(long)]
+    pub sae: bool,
+    /// Evaluate every row of this CSV (columns Fz,kappa,alpha,gamma,Vx,p in SI and radians).
+    #[arg(long)]
+    pub inputs: Option<PathBuf>,
+    /// Do not clip inputs to the file's ranges nor reduce below VXLOW.
+    #[arg(long)]
+    pub no_limits: bool,
+    /// Use alpha* = tan(alpha) and gamma* = sin(gamma) (Pacejka book form).
+    #[arg(long)]
+    pub alpha_star: bool,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = OutputFormat::Table)]
+    pub format: OutputFormat,
+}
+
+impl From<TyreError> for CliError {
+    fn from(e: TyreError) -> Self {
+        CliError::BadInput(e.to_string())
+    }
+}
+
+/// The output columns appended to each point, in order (CSV header names).
+const OUTPUT_COLUMNS: [&str; 12] = ["Fx", "Fy", "Mz", "Mx", "My", "t", "Mzr", "mux", "muy", "Kya", "Kxk", "Re"];
+/// Input columns of `--inputs`.
+const INPUT_COLUMNS: [&str; 6] = ["Fz", "kappa", "alpha", "gamma", "Vx", "p"];
+
+/// Run `setupbench tyre`.
+pub fn run(args: &TyreArgs, out: &mut dyn Write) -> Result<(), CliError> {
+    let model = TyreModel::from_file(&args.file)?;
+    let options = EvalOptions { apply_limits: !args.no_limits, alpha_star: args.alpha_star };
+    let sweeping =
+        [&args.fz, &args.alpha_deg, &args.kappa, &args.gamma_deg, &args.vx, &args.pressure].iter().any(|a| a.is_some());
+    if args.info && (sweeping || args.inputs.is_some()) || (sweeping && args.inputs.is_some()) {
+        return Err(CliError::bad("give one of --info, --inputs FILE or sweep flags (--fz, --alpha-deg, ...)"));
+    }
+    match &args.inputs {
+        Some(path) => run_inputs(&model, path, args, &options, out),
+        None if sweeping => run_sweep(&model, args, &options, out),
+        None => write_info(&model.info(), args.format, out),
+    }
+}
+
+fn evaluate(model: &TyreModel, input: &TyreInput, sae: bool, options: &EvalOptions) -> TyreOutput {
+    if sae {
+        axes::output_to_sae(&model.evaluate(&axes::input_from_sae(input), options))
+    } else {
+        model.evaluate(input, options)
+    }
+}
+
+fn output_values(o: &TyreOutput) -> [f64; 12] {
+    [o.fx, o.fy, o.mz, o.mx, o.my, o.trail, o.mzr, o.mux, o.muy, o.kya, o.kxk, o.re]
+}
+
+/// Full-precision number for CSV/JSON-like text.
+fn exact(v: f64) -> String {
+    // Adding 0.0 turns -0 into 0, so zero forces print as 0.
+    format!("{}", v + 0.0)
+}
+
+// ---------------------------------------------------------------- --inputs
+
+fn run_inputs(
+    model: &TyreModel,
+    path: &Path,
+    args: &TyreArgs,
+    options: &EvalOptions,
+    out: &mut dyn Write,
+) -> Result<(), CliError> {
+    let file = path.display().to_string();
+    let mut reader = csv::Reader::from_path(path).map_err(|e| CliError::bad(format!("{file}: cannot read: {e}")))?;
+    let headers = reader.headers().map_err(|e| CliError::bad(format!("{file}: {e}")))?.clone();
+    let find = |name: &str| headers.iter().position(|h| h.trim().eq_ignore_ascii_case(name));
+    let mut index = [0usize; 6];
+    for (slot, name) in index.iter_mut().zip(INPUT_COLUMNS) {
+        *slot = find(name).ok_or_else(|| {
+            CliError::bad(format!(
+                "{file}: missing column {name}; the inputs need columns {} (SI, radians)",
+                INPUT_COLUMNS.join(",")
+            ))
+        })?;
+    }
+    // Columns echoed: all but those named like an output (they are recomputed).
+    let kept: Vec<usize> = (0..headers.len())
+        .filter(|&i| !OUTPUT_COLUMNS.iter().chain(["omega"].iter()).any(|o| headers[i].trim().eq_ignore_ascii_case(o)))
+        .collect();
+    let mut rows = Vec::new();
+    for (n, record) in reader.records().enumerate() {
+        let line = n + 2;
+        let record = record.map_err(|e| CliError::bad(format!("{file}:{line}: {e}")))?;
+        let mut v = [0.0; 6];
+        for (k, (&i, name)) in index.iter().zip(INPUT_COLUMNS).enumerate() {
+            let text = record.get(i).unwrap_or("").trim();
+            v[k] = if name == "p" && text.is_empty() {
+                f64::NAN
+            } else {
+                text.parse::<f64>().map_err(|_| {
+                    CliError::bad(format!(
+                        "{file}:{line}: column {name} = {text:?} is not a number (SI units, radians)"
+                    ))
+                })?
+            };
+        }
+        let input = TyreInput {
+            fz: v[0],
+            kappa: v[1],
+            alpha: v[2],
+            gamma: v[3],
+            vx: v[4],
+            pressure: if v[5].is_nan() { None } else { Some(v[5]) },
+        };
+        input.validate().map_err(|e| CliError::bad(format!("{file}:{line}: {e}")))?;
+        let o = evaluate(model, &input, args.sae, options);
+        let mut row: Vec<String> = kept.iter().map(|&i| record.get(i).unwrap_or("").to_string()).collect();
+        row.extend(output_values(&o).iter().map(|&x| exact(x)));
+        rows.push((input, o, row));
+    }
+    let mut header: Vec<&str> = kept.iter().map(|&i| &headers[i]).collect();
+    header.extend(OUTPUT_COLUMNS);
+    match args.format {
+        OutputFormat::Csv => write_csv(out, &header, rows.into_iter().map(|(_, _, r)| r)),
+        OutputFormat::Json => write_json(out, &points_json(model, args, options, rows.iter().map(|(i, o, _)| (i, o)))),
+        OutputFormat::Table => write_points_table(rows.iter().map(|(i, o, _)| (i, o)), model, out),
+    }
+}
+
+// ---------------------------------------------------------------- sweep
+
+/// Parse `start:stop:step` or one value; each part through `one`.
+pub(super) fn parse_range(
+    flag: &str,
+    text: &str,
+    one: impl Fn(&str) -> Result<f64, String>,
+) -> Result<Vec<f64>, CliError> {
+    let parts: Vec<&str> = text.split(':').collect();
+    let bad = |reason: String| CliError::bad(format!("--{flag} {text:?}: {reason}"));
+    let values: Vec<f64> = parts.iter().map(|p| one(p.trim())).collect::<Result<_, _>>().map_err(bad)?;
+    match values.as_slice() {
+        [v] => Ok(vec![*v]),
+        [start, stop, step] => {
+            if *step <= 0.0 || stop < start {
+                return Err(bad("a range is start:stop:step with step > 0 and stop >= start".into()));
+            }
+            // Half a part-per-million of a step absorbs the rounding of (stop - start) / step.
+            let count = ((stop - start) / step + 1e-6).floor() as usize + 1;
+            if count > 1_000_000 {
+                return Err(bad(format!("{count} values; at most 1000000 per range")));
+            }
+            Ok((0..count).map(|i| start + i as f64 * step).collect())
+        }
+        _ => Err(bad("expected a value or start:stop:step".into())),
+    }
+}
+
+pub(super) fn quantity(dimension: Dimension, default_unit: &'static str) -> impl Fn(&str) -> Result<f64, String> {
+    move |t| units::parse_with_default_unit(t, dimension, default_unit).map_err(|e| e.to_string())
+}
+
+fn plain(t: &str) -> Result<f64, String> {
+    t.parse::<f64>().ok().filter(|v| v.is_finite()).ok_or_else(|| format!("{t:?} is not a number"))
+}
+
+fn run_sweep(model: &TyreModel, args: &TyreArgs, options: &EvalOptions, out: &mut dyn Write) -> Result<(), CliError> {
+    let c = &model.coefficients;
+    let list = |flag: &str, text: &Option<String>, default: f64, one: &dyn Fn(&str) -> Result<f64, String>| match text {
+        Some(t) => parse_range(flag, t, one),
+        None => Ok(vec![default]),
+    };
+    let fzs = list("fz", &args.fz, c.fnomin, &quantity(Dimension::Force, "N"))?;
+    let alphas = list("alpha-deg", &args.alpha_deg, 0.0, &quantity(Dimension::Angle, "deg"))?;
+    let kappas = list("kappa", &args.kappa, 0.0, &plain)?;
+    let gammas = list("gamma-deg", &args.gamma_deg, 0.0, &quantity(Dimension::Angle, "deg"))?;
+    let vxs = list("vx", &args.vx, c.longvl, &quantity(Dimension::Velocity, "m/s"))?;
+    let pressures: Vec<Option<f64>> = match &args.pressure {
+        Some(t) => parse_range("pressure", t, quantity(Dimension::Pressure, "kPa"))?.into_iter().map(Some).collect(),
+        None => vec![None],
+    };
+    let total = fzs.len() * alphas.len() * kappas.len() * gammas.len() * vxs.len() * pressures.len();
+    if total > 1_000_000 {
+        return Err(CliError::bad(format!("the sweep has {total} points; at most 1000000")));
+    }
+    let mut points = Vec::with_capacity(total);
+    for &fz in &fzs {
+        for &gamma in &gammas {
+            for &pressure in &pressures {
+                for &vx in &vxs {
+                    for &kappa in &kappas {
+                        for &alpha in &alphas {
+                            let input = TyreInput { fz, kappa, alpha, gamma, vx, pressure };
+                            input.validate()?;
+                            points.push((input, evaluate(model, &input, args.sae, options)));
+                        }
+                    }
+                }
+            }
+        }
+    }
+    match args.format {
+        OutputFormat::Table => write_points_table(points.iter().map(|(i, o)| (i, o)), model, out),
+        OutputFormat::Json => write_json(out, &points_json(model, args, options, points.iter().map(|(i, o)| (i, o)))),
+        OutputFormat::Csv => {
+            let mut header: Vec<&str> = INPUT_COLUMNS.to_vec();
+            header.extend(OUTPUT_COLUMNS);
+            header.push("omega");
+            let rows = points.iter().map(|(i, o)| {
+                let p = i.pressure.unwrap_or(model.coefficients.inflpres);
+                let mut r: Vec<String> = [i.fz, i.kappa, i.alpha, i.gamma, i.vx, p].iter().map(|&x| exact(x)).collect();
+                r.extend(output_values(o).iter().map(|&x| exact(x)));
+                r.push(exact(o.omega));
+                r
+            });
+            write_csv(out, &header, rows)
+        }
+    }
+}
+
+// ---------------------------------------------------------------- output
+
+#[derive(Serialize)]
+struct PointJson {
+    fz: f64,
+    kappa: f64,
+    alpha: f64,
+    gamma: f64,
+    vx: f64,
+    p: f64,
+    fx: f64,
+    fy: f64,
+    mz: f64,
+    mx: f64,
+    my: f64,
+    t: f64,
+    mzr: f64,
+    mux: f64,
+    muy: f64,
+    kya: f64,
+    kxk: f64,
+    re: f64,
+    omega: f64,
+}
+
+#[derive(Serialize)]
+struct PointsJson {
+    file: String,
+    model_version: &'static str,
+    axes: &'static str,
+    options: EvalOptions,
+    points: Vec<PointJson>,
+}
+
+fn points_json<'a>(
+    model: &TyreModel,
+    args: &TyreArgs,
+    options: &EvalOptions,
+    points: impl Iterator<Item = (&'a TyreInput, &'a TyreOutput)>,
+) -> PointsJson {
+    PointsJson {
+        file: model.file.clone(),
+        model_version: model.version.name(),
+        axes: if args.sae { "SAE" } else { "ISO-W" },
+        options: *options,
+        points: points
+            .map(|(i, o)| PointJson {
+                fz: i.fz,
+                kappa: i.kappa,
+                alpha: i.alpha,
+                gamma: i.gamma,
+                vx: i.vx,
+                p: i.pressure.unwrap_or(model.coefficients.inflpres),
+                fx: o.fx,
+                fy: o.fy,
+                mz: o.mz,
+                mx: o.mx,
+                my: o.my,
+                t: o.trail,
+                mzr: o.mzr,
+                mux: o.mux,
+                muy: o.muy,
+                kya: o.kya,
+                kxk: o.kxk,
+                re: o.re,
+                omega: o.omega,
+            })
+            .collect(),
+    }
+}
+
+fn write_points_table<'a>(
+    points: impl Iterator<Item = (&'a TyreInput, &'a TyreOutput)>,
+    model: &TyreModel,
+    out: &mut dyn Write,
+) -> Result<(), CliError> {
+    let mut t = Table::new([
+        "Fz [N]",
+        "kappa [-]",
+        "alpha [deg]",
+        "gamma [deg]",
+        "Vx [m/s]",
+        "p [kPa]",
+        "Fx [N]",
+        "Fy [N]",
+        "Mz [N m]",
+        "Mx [N m]",
+        "My [N m]",
+        "t [mm]",
+        "Mzr [N m]",
+        "mux [-]",
+        "muy [-]",
+        "Kya [N/deg]",
+        "Kxk [N]",
+        "Re [mm]",
+        "omega [rad/s]",
+    ]);
+    for (i, o) in points {
+        let p = i.pressure.unwrap_or(model.coefficients.inflpres);
+        t.row([
+            fixed(i.fz, 0),
+            fixed(i.kappa, 3),
+            fixed(i.alpha * DEG_PER_RAD, 2),
+            fixed(i.gamma * DEG_PER_RAD, 2),
+            fixed(i.vx, 2),
+            fixed(p / 1e3, 1),
+            fixed(o.fx, 1),
+            fixed(o.fy, 1),
+            fixed(o.mz, 2),
+            fixed(o.mx, 2),
+            fixed(o.my, 2),
+            fixed(o.trail * 1e3, 2),
+            fixed(o.mzr, 2),
+            fixed(o.mux, 3),
+            fixed(o.muy, 3),
+            fixed(o.kya / DEG_PER_RAD, 1),
+            fixed(o.kxk, 0),
+            fixed(o.re * 1e3, 2),
+            fixed(o.omega, 2),
+        ]);
+    }
+    out.write_all(t.render().as_bytes())?;
+    Ok(())
+}
+
+fn range_text(range: (f64, f64), scale: f64, decimals: usize) -> String {
+    let end = |v: f64| if v.is_finite() { fixed(v * scale, decimals) } else { "none".to_string() };
+    format!("{} .. {}", end(range.0), end(range.1))
+}
+
+fn write_info(info: &TyreInfo, format: OutputFormat, out: &mut dyn Write) -> Result<(), CliError> {
+    if format == OutputFormat::Json {
+        return write_json(out, info);
+    }
+    let opt = |v: Option<f64>, scale: f64| v.map_or("-".to_string(), |p| fixed(p * scale, 1));
+    let rows: Vec<(String, String)> = vec![
+        ("file".into(), info.file.clone()),
+        ("model version".into(), info.model_version.clone()),
+        ("FITTYP".into(), info.fittyp.map_or("-".into(), |f| f.to_string())),
+        ("property file format".into(), info.property_file_format.clone().unwrap_or_else(|| "-".into())),
+        ("tyre side".into(), info.tyre_side.clone().unwrap_or_else(|| "-".into())),
+        ("unloaded radius [mm]".into(), fixed(info.unloaded_radius * 1e3, 1)),
+        ("width [mm]".into(), fixed(info.width * 1e3, 1)),
+        ("aspect ratio [-]".into(), fixed(info.aspect_ratio, 3)),
+        ("rim radius [mm]".into(), fixed(info.rim_radius * 1e3, 1)),
+        ("rim width [mm]".into(), fixed(info.rim_width * 1e3, 1)),
+        ("nominal load FNOMIN [N]".into(), fixed(info.nominal_load, 1)),
+        ("nominal pressure NOMPRES [kPa]".into(), opt(info.nominal_pressure, 1e-3)),
+        ("inflation pressure INFLPRES [kPa]".into(), opt(info.inflation_pressure, 1e-3)),
+        ("measurement speed LONGVL [m/s]".into(), fixed(info.measurement_speed, 2)),
+        ("low-speed limit VXLOW [m/s]".into(), fixed(info.vxlow, 2)),
+        ("vertical stiffness [N/mm]".into(), fixed(info.vertical.nominal_rate * 1e-3, 2)),
+        ("vertical damping [N s/m]".into(), fixed(info.vertical.damping, 1)),
+        ("Fz range [N]".into(), range_text(info.limits.fz, 1.0, 0)),
+        ("kappa range [-]".into(), range_text(info.limits.kappa, 1.0, 3)),
+        ("alpha range [deg]".into(), range_text(info.limits.alpha, DEG_PER_RAD, 2)),
+        ("gamma range [deg]".into(), range_text(info.limits.gamma, DEG_PER_RAD, 2)),
+        ("pressure range [kPa]".into(), range_text(info.limits.pressure, 1e-3, 1)),
+        ("warnings".into(), info.warnings.len().to_string()),
+    ];
+    let warnings: Vec<(String, String)> = info
+        .warnings
+        .iter()
+        .map(|w| (format!("warning line {}", w.line), format!("[{}] {}: {}", w.section, w.key, w.message)))
+        .collect();
+    match format {
+        OutputFormat::Csv => {
+            write_csv(out, &["field", "value"], rows.into_iter().chain(warnings).map(|(k, v)| vec![k, v]))
+        }
+        _ => {
+            let mut t = Table::new(["field", "value"]);
+            for (k, v) in rows.into_iter().chain(warnings) {
+                t.row([k, v]);
+            }
+            out.write_all(t.render().as_bytes())?;
+            Ok(())
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn range_counts_include_the_end_despite_rounding() {
+        let v = parse_range("alpha-deg", "-12:12:0.5", plain).unwrap();
+        assert_eq!(v.len(), 49);
+        assert_eq!(v[0], -12.0);
+        assert!((v[48] - 12.0).abs() < 1e-12);
+        let v = parse_range("kappa", "0:0.3:0.1", plain).unwrap();
+        assert_eq!(v.len(), 4);
+        assert_eq!(parse_range("fz", "1000", plain).unwrap(), vec![1000.0]);
+    }
+
+    #[test]
+    fn bad_ranges_are_rejected() {
+        assert!(parse_range("fz", "1:0:1", plain).is_err());
+        assert!(parse_range("fz", "0:1:0", plain).is_err());
+        assert!(parse_range("fz", "0:1", plain).is_err());
+        assert!(parse_range("fz", "abc", plain).is_err());
+    }
+
+    #[test]
+    fn pressure_defaults_to_kpa_and_accepts_units() {
+        let q = quantity(Dimension::Pressure, "kPa");
+        assert_eq!(q("85").unwrap(), 85_000.0);
+        assert_eq!(q("85kPa").unwrap(), 85_000.0);
+        // 1 bar = 1e5 Pa exactly.
+        assert!((q("1.2 bar").unwrap() - 1.2e5).abs() < 1e-9);
+    }
+}

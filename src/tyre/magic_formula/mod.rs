@@ -1,0 +1,276 @@
+//! Steady-state Magic Formula, MF 5.2 and MF 6.1/6.2, in the ISO-W axis
+//! system (x forward, y left, z up; positive alpha gives negative Fy).
+//!
+//! Sources: Pacejka, *Tyre and Vehicle Dynamics*, 3rd ed. (2012), equations
+//! (4.E1)-(4.E78) (MF 6.1); the TNO MF-Tyre 5.2 equation manual for the
+//! MF 5.2 differences; Besselink, Schmeitz and Pacejka, "An improved Magic
+//! Formula/Swift tyre model that can handle inflation pressure changes"
+//! (VSD 2010), eqs. (A48)-(A60); the thesis uses the same formula (its
+//! section 3.4, eq. 3.41: y = D sin[C arctan{Bx - E(Bx - arctan Bx)}] + Sv).
+//! The formulation reproduces mfeval (M. Furlan Tassara, validated against
+//! TNO MF-Tyre), including where it departs from the book:
+//!
+//! - Bt, Dt use gamma (not gamma*) and signed gamma in the QDZ3 term (A58, A60);
+//! - the Fx moment arm s uses FNOMIN, not FNOMIN*LFZO (A56);
+//! - the pneumatic trail of the combined moment is multiplied by LFZO;
+//! - the combined residual torque Mzr has no cos(alpha') factor;
+//! - My follows (A48) for MF 6.x and the MF 5.2 manual for MF 5.2;
+//! - low-speed and limit handling as in [`super::limits`].
+//!
+//! Turn slip (phi) is not modelled: the inputs are those of mfeval's modes
+//! without turn slip (phit = 0). Every division that can meet a zero uses
+//! the book's epsilon = 1e-6 guard (4.E6a).
+//!
+//! Module map: [`longitudinal`] Fx0, Gxa; [`lateral`] Fy0, Gyk, SVyk;
+//! [`aligning`] Mz0, Mz, t, Mzr; [`moments`] Mx, My; [`rolling_radius`] Re, omega.
+
+#![allow(non_snake_case)]
+
+pub mod aligning;
+pub mod lateral;
+pub mod longitudinal;
+pub mod moments;
+pub mod rolling_radius;
+
+use super::limits::{OperatingPoint, prepare};
+use super::model::{MfVersion, TyreModel};
+use super::{Coefficients, TyreError};
+
+/// Guard against division by zero (Pacejka 2012, 4.E6a).
+pub(crate) const EPSILON: f64 = 1e-6;
+
+/// One operating point, ISO-W axes.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct TyreInput {
+    /// Vertical load, positive in compression [N].
+    pub fz: f64,
+    /// Longitudinal slip ratio, positive when driving [-].
+    pub kappa: f64,
+    /// Slip angle [rad].
+    pub alpha: f64,
+    /// Inclination (camber) angle [rad].
+    pub gamma: f64,
+    /// Forward speed of the wheel centre [m/s].
+    pub vx: f64,
+    /// Inflation pressure [Pa]; `None` uses the file's INFLPRES.
+    pub pressure: Option<f64>,
+}
+
+impl TyreInput {
+    /// Check every input is finite (and the pressure, if given, positive).
+    pub fn validate(&self) -> Result<(), TyreError> {
+        let fields =
+            [("Fz", self.fz), ("kappa", self.kappa), ("alpha", self.alpha), ("gamma", self.gamma), ("Vx", self.vx)];
+        for (field, value) in fields {
+            if !value.is_finite() {
+                return Err(TyreError::BadInput {
+                    field: field.into(),
+                    value,
+                    allowed: "must be a finite number".into(),
+                });
+            }
+        }
+        match self.pressure {
+            Some(p) if !(p.is_finite() && p > 0.0) => Err(TyreError::BadInput {
+                field: "p".into(),
+                value: p,
+                allowed: "must be a positive pressure [Pa]".into(),
+            }),
+            _ => Ok(()),
+        }
+    }
+}
+
+/// How to evaluate.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+pub struct EvalOptions {
+    /// Clip inputs to the file's ranges and reduce below VXLOW (default on).
+    pub apply_limits: bool,
+    /// Use alpha* = tan(alpha) sign(Vx) and gamma* = sin(gamma) (the book's
+    /// form, 4.E3-4.E4) instead of alpha and gamma (TNO/mfeval, default off).
+    pub alpha_star: bool,
+}
+
+impl Default for EvalOptions {
+    fn default() -> Self {
+        EvalOptions { apply_limits: true, alpha_star: false }
+    }
+}
+
+/// Forces, moments and characteristics at one operating point, ISO-W, SI.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct TyreOutput {
+    /// Longitudinal force, combined slip [N].
+    pub fx: f64,
+    /// Lateral force, combined slip [N].
+    pub fy: f64,
+    /// Self-aligning moment, combined slip [N m].
+    pub mz: f64,
+    /// Overturning moment [N m].
+    pub mx: f64,
+    /// Rolling resistance moment [N m].
+    pub my: f64,
+    /// Pneumatic trail [m].
+    pub trail: f64,
+    /// Residual aligning torque [N m].
+    pub mzr: f64,
+    /// Longitudinal friction coefficient [-].
+    pub mux: f64,
+    /// Lateral friction coefficient [-].
+    pub muy: f64,
+    /// Cornering stiffness dFy0/dalpha at zero slip [N/rad].
+    pub kya: f64,
+    /// Longitudinal slip stiffness dFx0/dkappa at zero slip [N].
+    pub kxk: f64,
+    /// Effective rolling radius [m].
+    pub re: f64,
+    /// Wheel spin velocity Vx (1 + kappa) / Re [rad/s].
+    pub omega: f64,
+    /// Whether the rolling-radius iteration converged (always when Q_V1 = 0).
+    pub re_converged: bool,
+    /// Pure-slip longitudinal force Fx0 [N].
+    pub fx0: f64,
+    /// Pure-slip lateral force Fy0 [N].
+    pub fy0: f64,
+    /// Pure-slip aligning moment Mz0 [N m].
+    pub mz0: f64,
+}
+
+/// Quantities shared by all force and moment equations (4.E1-4.E8).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Shared {
+    /// Scaled nominal load FNOMIN*LFZO [N] (4.E1).
+    pub fz0_prime: f64,
+    /// Normalised pressure increment (4.E2b); 0 for MF 5.2.
+    pub dpi: f64,
+    /// Slip angle as used by the formula: alpha or alpha* [rad].
+    pub alpha_star: f64,
+    /// Inclination as used by the formula: gamma or gamma* [rad].
+    pub gamma_star: f64,
+    /// Friction scale factors with slip-speed decay (4.E7) [-].
+    pub lmux_star: f64,
+    pub lmuy_star: f64,
+    /// Digressive friction factors (4.E8, A_mu = 10) [-].
+    pub lmux_prime: f64,
+    pub lmuy_prime: f64,
+    /// cos(alpha'), alpha' = acos(Vx / Vc') (4.E6) [-].
+    pub cos_alpha_prime: f64,
+}
+
+/// Normalised load increment dfz (4.E2a) [-].
+pub(crate) fn dfz(fz: f64, fz0_prime: f64) -> f64 {
+    (fz - fz0_prime) / fz0_prime
+}
+
+/// Sign with sign(0) = +1, as the epsilon guards need.
+pub(crate) fn sign(x: f64) -> f64 {
+    if x >= 0.0 { 1.0 } else { -1.0 }
+}
+
+/// Sign with sign(0) = 0 (MATLAB's `sign`, as mfeval uses outside the
+/// epsilon guards): a zero slip angle has a zero equivalent slip angle.
+pub(crate) fn sign_or_zero(x: f64) -> f64 {
+    if x > 0.0 {
+        1.0
+    } else if x < 0.0 {
+        -1.0
+    } else {
+        0.0
+    }
+}
+
+/// The Magic Formula sine curve D sin(C atan(B x - E (B x - atan(B x)))) (4.E9).
+pub(crate) fn magic_sine(b: f64, c: f64, d: f64, e: f64, x: f64) -> f64 {
+    let bx = b * x;
+    d * (c * (bx - e * (bx - bx.atan())).atan()).sin()
+}
+
+/// The combined-slip weighting cos(C atan(B x - E (B x - atan(B x)))) (4.E51).
+pub(crate) fn magic_cosine(b: f64, c: f64, e: f64, x: f64) -> f64 {
+    let bx = b * x;
+    (c * (bx - e * (bx - bx.atan())).atan()).cos()
+}
+
+fn shared(c: &Coefficients, version: MfVersion, op: &OperatingPoint, options: &EvalOptions) -> Shared {
+    let fz0_prime = c.fnomin * c.lfzo;
+    let dpi = if version.is_mf6() { (op.pressure - c.nompres) / c.nompres } else { 0.0 };
+    let (alpha_star, gamma_star) =
+        if options.alpha_star { (op.alpha.tan() * sign(op.vx), op.gamma.sin()) } else { (op.alpha, op.gamma) };
+    // Slip velocities (4.E5, 2.12): Vsx = -kappa |Vx|, Vsy = tan(alpha) |Vx|; Vcy = Vsy.
+    let vsx = -op.kappa * op.vx.abs();
+    let vsy = op.alpha.tan() * op.vx.abs();
+    let vs = vsx.hypot(vsy);
+    let vc = op.vx.hypot(vsy);
+    let vc_prime = vc + EPSILON * sign(vc);
+    let cos_alpha_prime = (op.vx / vc_prime).clamp(-1.0, 1.0);
+    let decay = 1.0 + c.lmuv * vs / c.longvl;
+    let lmux_star = c.lmux / decay;
+    let lmuy_star = c.lmuy / decay;
+    // (4.E8) with A_mu = 10 gives lambda' = 10 l / (1 + 9 l); mfeval takes A_mu = 1
+    // ("perfect match with TNO"), i.e. lambda' = lambda*.
+    Shared {
+        fz0_prime,
+        dpi,
+        alpha_star,
+        gamma_star,
+        lmux_star,
+        lmuy_star,
+        lmux_prime: lmux_star,
+        lmuy_prime: lmuy_star,
+        cos_alpha_prime,
+    }
+}
+
+impl TyreModel {
+    /// Evaluate the steady-state Magic Formula at one operating point
+    /// (ISO-W). Non-finite inputs give non-finite outputs; check them with
+    /// [`TyreInput::validate`] where they come from a user.
+    pub fn evaluate(&self, input: &TyreInput, options: &EvalOptions) -> TyreOutput {
+        let c = &self.coefficients;
+        let pressure = input.pressure.unwrap_or(c.inflpres);
+        let op = prepare(c, options.apply_limits, input.fz, input.kappa, input.alpha, input.gamma, input.vx, pressure);
+        let s = shared(c, self.version, &op, options);
+        let dfz = dfz(op.fz, s.fz0_prime);
+
+        let fx_pure = longitudinal::pure(c, &op, &s, dfz);
+        let fy_pure = lateral::pure(c, self.version, op.fz, dfz, s.alpha_star, s.gamma_star, op.reduction_smooth, &s);
+        let fy_pure = fy_pure.flipped_backwards(options.alpha_star, op.vx);
+
+        let fx = longitudinal::combined_weight(c, op.kappa, s.alpha_star, s.gamma_star, dfz) * fx_pure.fx0;
+        let gyk = lateral::combined_weight(c, op.kappa, s.alpha_star, s.gamma_star, dfz);
+        let svyk = lateral::kappa_induced_shift(c, fy_pure.muy, op.fz, dfz, op.kappa, s.alpha_star, s.gamma_star)
+            * op.reduction_smooth;
+        let fy = gyk * fy_pure.fy0 + svyk;
+
+        let mx = moments::overturning(c, &op, s.dpi, fy);
+        let my = moments::rolling_resistance(c, self.version, &op, fx);
+        let mz = aligning::evaluate(
+            c,
+            self.version,
+            &op,
+            &s,
+            &aligning::Forces { fx, fy, svyk, kxk: fx_pure.kxk, fy_pure: &fy_pure },
+            options,
+        );
+        let radius = rolling_radius::effective(c, op.fz_unclipped, op.kappa_unclipped, op.vx, s.dpi);
+        TyreOutput {
+            fx,
+            fy,
+            mz: mz.mz,
+            mx,
+            my,
+            trail: mz.trail,
+            mzr: mz.mzr,
+            mux: fx_pure.mux,
+            muy: fy_pure.muy,
+            kya: fy_pure.kya,
+            kxk: fx_pure.kxk,
+            re: radius.re,
+            omega: radius.omega,
+            re_converged: radius.converged,
+            fx0: fx_pure.fx0,
+            fy0: fy_pure.fy0,
+            mz0: mz.mz0,
+        }
+    }
+}

@@ -1,0 +1,32 @@
+//! Tyres: ADAMS/TNO `.tir` property files and the steady-state Magic
+//! Formula (MF 5.2, MF 6.1, MF 6.2) in ISO-W axes.
+//!
+//! - [`tir_file`] reads the text format; [`tir_units`] converts `[UNITS]`;
+//!   [`model`] turns a file into a [`TyreModel`] (version, coefficients,
+//!   warnings); [`coefficients`] lists every coefficient with its default.
+//! - [`magic_formula`] evaluates forces and moments ([`TyreModel::evaluate`]),
+//!   [`limits`] applies the file's input ranges and the low-speed reduction.
+//! - [`axes`] converts between ISO-W and SAE; [`curves`] builds the
+//!   characteristic curves and friction ellipse a view draws; [`vertical`]
+//!   gives the file's vertical stiffness for ride models.
+//!
+//! The reference is mfeval (use mode 111), see `tests/tyre_reference.rs`
+//! and `docs/tyre.md`.
+
+pub mod axes;
+pub mod coefficients;
+pub mod curves;
+pub mod error;
+pub mod limits;
+pub mod magic_formula;
+pub mod model;
+pub mod tir_file;
+pub mod tir_units;
+pub mod vertical;
+
+pub use coefficients::Coefficients;
+pub use error::TyreError;
+pub use limits::InputLimits;
+pub use magic_formula::{EvalOptions, TyreInput, TyreOutput};
+pub use model::{MfVersion, TirWarning, TyreModel};
+pub use vertical::VerticalStiffness;

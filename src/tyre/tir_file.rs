@@ -1,0 +1,237 @@
+//! Lexical reader of ADAMS/TNO tyre property files (`.tir`).
+//!
+//! The format (MSC ADAMS tyre property file, as written by TNO MF-Tyre,
+//! OptimumTire, mfeval and Project Chrono) is line based:
+//!
+//! - `[SECTION]` opens a section (`[MDI_HEADER]`, `[UNITS]`, `[MODEL]`, ...);
+//! - `KEY = value` gives a value: a number (`0.3135`, `-3.7604e-005`,
+//!   Fortran `1.0D-3`) or a quoted string (`'PAC2002'`, `"meter"`);
+//! - `$` and `!` start a comment, alone on a line or after a value
+//!   (outside quotes);
+//! - table sections such as `[SHAPE]` hold a `{column names}` line and rows of
+//!   numbers.
+//!
+//! Keys are case-insensitive (stored upper case). A key given twice in one
+//! section, a malformed number or a line of any other shape is an error
+//! naming the file and line. This module only reads; [`super::model`] gives
+//! the keys their meaning.
+
+use super::TyreError;
+
+/// A value on the right of `=`.
+#[derive(Debug, Clone, PartialEq)]
+pub enum TirValue {
+    /// A number, exactly as written (no unit conversion yet).
+    Number(f64),
+    /// A quoted string (quotes removed) or a bare word such as `YES`.
+    Text(String),
+}
+
+/// One `KEY = value` line.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TirEntry {
+    /// Section the key is in, upper case, without brackets ("" before the first section).
+    pub section: String,
+    /// Key, upper case.
+    pub key: String,
+    pub value: TirValue,
+    /// 1-based line number in the file.
+    pub line: usize,
+}
+
+/// One row of a table section (e.g. `[SHAPE]`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct TirTableRow {
+    pub section: String,
+    pub values: Vec<f64>,
+    pub line: usize,
+}
+
+/// A property file read into entries, in file order.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct TirDocument {
+    /// Name used in messages (path or label).
+    pub file: String,
+    pub entries: Vec<TirEntry>,
+    pub table_rows: Vec<TirTableRow>,
+}
+
+impl TirDocument {
+    /// The entry for `key` (upper case) in `section`, if present.
+    pub fn get(&self, section: &str, key: &str) -> Option<&TirEntry> {
+        self.entries.iter().find(|e| e.section == section && e.key == key)
+    }
+}
+
+/// Read the text of a property file. `file` names it in error messages.
+pub fn parse(text: &str, file: &str) -> Result<TirDocument, TyreError> {
+    let mut doc = TirDocument { file: file.to_string(), ..TirDocument::default() };
+    let mut section = String::new();
+    for (index, raw) in text.lines().enumerate() {
+        let line = index + 1;
+        let content = strip_comment(raw).trim();
+        if content.is_empty() {
+            continue;
+        }
+        let syntax = |reason: &str| TyreError::Syntax {
+            file: file.to_string(),
+            line,
+            text: raw.trim().to_string(),
+            reason: reason.to_string(),
+        };
+        if let Some(rest) = content.strip_prefix('[') {
+            let name = rest.strip_suffix(']').ok_or_else(|| syntax("section header without closing `]`"))?;
+            if !is_identifier(name.trim()) {
+                return Err(syntax("section name must be letters, digits and `_`"));
+            }
+            section = name.trim().to_ascii_uppercase();
+            continue;
+        }
+        if content.starts_with('{') {
+            // Column names of a table section, e.g. `{radial width}`.
+            if !content.ends_with('}') {
+                return Err(syntax("table header without closing `}`"));
+            }
+            continue;
+        }
+        if let Some((key, value)) = content.split_once('=') {
+            let key = key.trim();
+            if !is_identifier(key) {
+                return Err(syntax("expected KEY = value with a key of letters, digits and `_`"));
+            }
+            let key = key.to_ascii_uppercase();
+            let value = parse_value(value.trim()).map_err(|reason| match reason {
+                ValueError::Number(text) => {
+                    TyreError::BadNumber { file: file.to_string(), line, key: key.clone(), value: text }
+                }
+                ValueError::Syntax(reason) => syntax(reason),
+            })?;
+            if let Some(first) = doc.get(&section, &key) {
+                return Err(TyreError::DuplicateKey { file: file.to_string(), line, key, first_line: first.line });
+            }
+            doc.entries.push(TirEntry { section: section.clone(), key, value, line });
+            continue;
+        }
+        let numbers: Result<Vec<f64>, _> = content.split_whitespace().map(parse_number).collect();
+        match numbers {
+            Ok(values) => doc.table_rows.push(TirTableRow { section: section.clone(), values, line }),
+            Err(_) => return Err(syntax("expected `[SECTION]`, `KEY = value`, a comment or a row of numbers")),
+        }
+    }
+    Ok(doc)
+}
+
+enum ValueError {
+    Number(String),
+    Syntax(&'static str),
+}
+
+fn parse_value(text: &str) -> Result<TirValue, ValueError> {
+    if text.is_empty() {
+        return Err(ValueError::Syntax("missing value after `=`"));
+    }
+    let first = text.chars().next().unwrap_or(' ');
+    if first == '\'' || first == '"' {
+        let inner = &text[1..];
+        return match inner.find(first) {
+            Some(end) if inner[end + 1..].trim().is_empty() => Ok(TirValue::Text(inner[..end].trim().to_string())),
+            Some(_) => Err(ValueError::Syntax("text after the closing quote")),
+            None => Err(ValueError::Syntax("unterminated quoted string")),
+        };
+    }
+    if first.is_ascii_digit() || first == '-' || first == '+' || first == '.' {
+        return parse_number(text).map(TirValue::Number).map_err(|_| ValueError::Number(text.to_string()));
+    }
+    if text.chars().all(|c| c.is_ascii_alphanumeric() || c == '_') {
+        return Ok(TirValue::Text(text.to_string()));
+    }
+    Err(ValueError::Number(text.to_string()))
+}
+
+/// A number as written in property files, accepting a Fortran `D` exponent.
+fn parse_number(text: &str) -> Result<f64, std::num::ParseFloatError> {
+    let normalised = text.replace(['D', 'd'], "E");
+    let value: f64 = normalised.parse()?;
+    if value.is_finite() { Ok(value) } else { "not finite".parse::<f64>() }
+}
+
+/// The line without its `$` or `!` comment (outside quotes).
+fn strip_comment(line: &str) -> &str {
+    let mut quote: Option<char> = None;
+    for (i, c) in line.char_indices() {
+        match (quote, c) {
+            (None, '$' | '!') => return &line[..i],
+            (None, '\'' | '"') => quote = Some(c),
+            (Some(q), _) if c == q => quote = None,
+            _ => {}
+        }
+    }
+    line
+}
+
+fn is_identifier(text: &str) -> bool {
+    let mut chars = text.chars();
+    matches!(chars.next(), Some(c) if c.is_ascii_alphabetic() || c == '_')
+        && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reads_values_comments_and_case() {
+        let text = "$ header\n[Model]\nfittyp = 61 $Magic Formula\nTYRESIDE = 'Left' ! side\n\
+                    PEX4 = -3.7604e-005\nPHX1 = 8.731E-5\nQ = 1.5D-3\nMESSAGES = YES\n";
+        let doc = parse(text, "t.tir").unwrap();
+        assert_eq!(doc.get("MODEL", "FITTYP").unwrap().value, TirValue::Number(61.0));
+        assert_eq!(doc.get("MODEL", "TYRESIDE").unwrap().value, TirValue::Text("Left".into()));
+        assert_eq!(doc.get("MODEL", "PEX4").unwrap().value, TirValue::Number(-3.7604e-5));
+        assert_eq!(doc.get("MODEL", "PHX1").unwrap().value, TirValue::Number(8.731e-5));
+        assert_eq!(doc.get("MODEL", "Q").unwrap().value, TirValue::Number(1.5e-3));
+        assert_eq!(doc.get("MODEL", "MESSAGES").unwrap().value, TirValue::Text("YES".into()));
+        assert_eq!(doc.get("MODEL", "PEX4").unwrap().line, 5);
+    }
+
+    #[test]
+    fn comment_characters_inside_quotes_are_kept() {
+        let doc = parse("[A]\nNAME = 'a$b!c' $ comment\n", "t").unwrap();
+        assert_eq!(doc.get("A", "NAME").unwrap().value, TirValue::Text("a$b!c".into()));
+    }
+
+    #[test]
+    fn table_rows_are_kept() {
+        let doc = parse("[SHAPE]\n{radial width}\n 1.0 0.0\n 0.9 1.0\n", "t").unwrap();
+        assert_eq!(doc.table_rows.len(), 2);
+        assert_eq!(doc.table_rows[1].values, vec![0.9, 1.0]);
+    }
+
+    #[test]
+    fn malformed_number_names_line_and_key() {
+        let err = parse("[A]\nB = 1\nFNOMIN = 4.5.6\n", "x.tir").unwrap_err();
+        assert_eq!(
+            err,
+            TyreError::BadNumber { file: "x.tir".into(), line: 3, key: "FNOMIN".into(), value: "4.5.6".into() }
+        );
+    }
+
+    #[test]
+    fn duplicate_key_names_both_lines() {
+        let err = parse("[A]\nB = 1\nb = 2\n", "x.tir").unwrap_err();
+        assert_eq!(err, TyreError::DuplicateKey { file: "x.tir".into(), line: 3, key: "B".into(), first_line: 2 });
+    }
+
+    #[test]
+    fn same_key_in_two_sections_is_allowed_here() {
+        let doc = parse("[UNITS]\nMASS = 'kg'\n[INERTIA]\nMASS = 9.3\n", "t").unwrap();
+        assert_eq!(doc.entries.len(), 2);
+    }
+
+    #[test]
+    fn garbage_line_is_a_syntax_error() {
+        let err = parse("[A]\nthis is not a line\n", "x.tir").unwrap_err();
+        assert!(matches!(err, TyreError::Syntax { line: 2, .. }), "{err:?}");
+        let err = parse("[A]\nB = 'open\n", "x.tir").unwrap_err();
+        assert!(matches!(err, TyreError::Syntax { line: 2, .. }), "{err:?}");
+    }
+}

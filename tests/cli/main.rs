@@ -1,0 +1,14 @@
+//! Command-line contract: the real binary (assert_cmd) and the library functions behind each subcommand.
+//! One test binary per area keeps linking cheap (docs/architecture.md, Tests).
+
+mod damper;
+mod dynamics;
+mod handling;
+mod kinematics;
+mod optimise;
+mod ride;
+mod road;
+mod sheet;
+mod sheet_render;
+mod tyre;
+mod vbi;

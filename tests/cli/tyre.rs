@@ -1,0 +1,188 @@
+//! `setupbench tyre` through the real binary.
+
+use std::path::Path;
+
+use assert_cmd::Command;
+use predicates::prelude::*;
+
+fn root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn setupbench() -> Command {
+    Command::cargo_bin("setupbench").unwrap()
+}
+
+/// Run `--inputs` on a reference CSV and compare each appended column with
+/// the reference's own column of that name. Tolerance: 1e-6 of the column's
+/// largest magnitude within the case (the acceptance criterion);
+/// the CSV output carries full f64 precision so printing adds nothing.
+fn inputs_reproduce_reference(tir: &str, reference: &str) {
+    let reference_path = root().join("tests/data").join(reference);
+    let output = setupbench()
+        .args(["tyre", root().join("tire_files").join(tir).to_str().unwrap(), "--inputs"])
+        .arg(&reference_path)
+        .args(["--format", "csv"])
+        .output()
+        .unwrap();
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let mut got = csv::Reader::from_reader(output.stdout.as_slice());
+    let got_header = got.headers().unwrap().clone();
+    let expected_header = [
+        "case", "Fz", "kappa", "alpha", "gamma", "phit", "Vx", "p", "Fx", "Fy", "Mz", "Mx", "My", "t", "Mzr", "mux",
+        "muy", "Kya", "Kxk", "Re",
+    ];
+    assert_eq!(got_header.iter().collect::<Vec<_>>(), expected_header);
+    let mut want = csv::Reader::from_path(&reference_path).unwrap();
+    let want_header = want.headers().unwrap().clone();
+    let got_rows: Vec<csv::StringRecord> = got.records().map(Result::unwrap).collect();
+    let want_rows: Vec<csv::StringRecord> = want.records().map(Result::unwrap).collect();
+    assert_eq!(got_rows.len(), want_rows.len());
+    let wcol = |name: &str| want_header.iter().position(|h| h == name).unwrap();
+    let mut scale = std::collections::HashMap::new();
+    for r in &want_rows {
+        for name in &expected_header[8..] {
+            let s = scale.entry((r[0].to_string(), *name)).or_insert(0.0_f64);
+            *s = s.max(r[wcol(name)].parse::<f64>().unwrap().abs());
+        }
+    }
+    for (g, w) in got_rows.iter().zip(&want_rows) {
+        for (i, name) in expected_header.iter().enumerate() {
+            if i < 8 {
+                assert_eq!(&g[i], &w[wcol(name)], "input column {name} echoed unchanged");
+                continue;
+            }
+            let (gv, wv): (f64, f64) = (g[i].parse().unwrap(), w[wcol(name)].parse().unwrap());
+            let allowed = 1e-6 * scale[&(w[0].to_string(), *name)];
+            assert!((gv - wv).abs() <= allowed, "{name}: got {gv}, reference {wv} (case {})", &w[0]);
+        }
+    }
+}
+
+#[test]
+fn inputs_csv_reproduces_mfeval_fsae() {
+    inputs_reproduce_reference("FSAE_Defaults.tir", "reference_FSAE_Defaults_mode111.csv");
+}
+
+#[test]
+fn inputs_csv_reproduces_mfeval_mf52() {
+    inputs_reproduce_reference("MagicFormula52_Parameters.tir", "reference_MagicFormula52_Parameters_mode111.csv");
+}
+
+#[test]
+fn info_names_version_load_and_limits() {
+    setupbench()
+        .args(["tyre", root().join("tire_files/FSAE_Defaults.tir").to_str().unwrap(), "--info"])
+        .assert()
+        .success()
+        .stdout(predicate::str::contains("MF6.1"))
+        .stdout(predicate::str::contains("1000.0"))
+        .stdout(predicate::str::contains("0 .. 2000"));
+}
+
+#[test]
+fn info_json_is_si() {
+    let out = setupbench()
+        .args(["tyre", root().join("tire_files/Sedan_Pac02Tire.tir").to_str().unwrap(), "--info", "--format", "json"])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["model_version"], "MF5.2");
+    assert_eq!(v["unloaded_radius"], 0.344);
+    assert_eq!(v["nominal_load"], 4850.0);
+    assert_eq!(v["limits"]["fz"][1], 10125.0);
+    assert!(v["limits"]["pressure"][0].is_null(), "absent range is null");
+}
+
+#[test]
+fn sweep_json_has_one_point_per_value_and_odd_symmetry_without_shifts() {
+    // FSAE_Defaults has no lateral shifts (PHY*, PVY* = 0): Fy(-alpha) = -Fy(alpha) exactly.
+    let out = setupbench()
+        .args(["tyre", root().join("tire_files/FSAE_Defaults.tir").to_str().unwrap()])
+        .args(["--fz", "1000", "--alpha-deg", "-12:12:0.5", "--pressure", "85kPa", "--format", "json"])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let points = v["points"].as_array().unwrap();
+    assert_eq!(points.len(), 49);
+    let fy = |i: usize| points[i]["fy"].as_f64().unwrap();
+    for i in 0..49 {
+        assert!((fy(i) + fy(48 - i)).abs() < 1e-9 * fy(0).abs(), "row {i}");
+    }
+    assert_eq!(points[0]["p"], 85000.0);
+}
+
+#[test]
+fn sae_flag_flips_alpha_and_lateral_outputs() {
+    let run = |sae: bool| {
+        let mut cmd = setupbench();
+        cmd.args(["tyre", root().join("tire_files/MagicFormula61_Parameters.tir").to_str().unwrap()]).args([
+            "--fz",
+            "4000",
+            "--alpha-deg",
+            "3",
+            "--format",
+            "json",
+        ]);
+        if sae {
+            cmd.arg("--sae");
+        }
+        let v: serde_json::Value = serde_json::from_slice(&cmd.output().unwrap().stdout).unwrap();
+        v["points"][0].clone()
+    };
+    let iso = run(false);
+    let sae = run(true);
+    let iso_neg = {
+        let v: serde_json::Value = serde_json::from_slice(
+            &setupbench()
+                .args(["tyre", root().join("tire_files/MagicFormula61_Parameters.tir").to_str().unwrap()])
+                .args(["--fz", "4000", "--alpha-deg", "-3", "--format", "json"])
+                .output()
+                .unwrap()
+                .stdout,
+        )
+        .unwrap();
+        v["points"][0].clone()
+    };
+    // SAE alpha = +3 deg is ISO alpha = -3 deg; Fy, Mz, My change sign, Fx and Mx do not.
+    assert_eq!(sae["fy"].as_f64().unwrap(), -iso_neg["fy"].as_f64().unwrap());
+    assert_eq!(sae["mz"].as_f64().unwrap(), -iso_neg["mz"].as_f64().unwrap());
+    assert_eq!(sae["my"].as_f64().unwrap(), -iso_neg["my"].as_f64().unwrap());
+    assert_eq!(sae["fx"], iso_neg["fx"]);
+    assert_eq!(sae["mx"], iso_neg["mx"]);
+    assert_ne!(sae["fy"], iso["fy"]);
+}
+
+#[test]
+fn bad_inputs_exit_2_with_a_message() {
+    let dir = tempfile::tempdir().unwrap();
+    let bad = dir.path().join("bad.tir");
+    std::fs::write(&bad, "[MODEL]\nFITTYP = 61\nLONGVL = 1x\n").unwrap();
+    setupbench()
+        .args(["tyre", bad.to_str().unwrap(), "--info"])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("bad.tir:3: LONGVL"));
+    let csv = dir.path().join("points.csv");
+    std::fs::write(&csv, "Fz,kappa,alpha,gamma,Vx\n1000,0,0,0,10\n").unwrap();
+    setupbench()
+        .args(["tyre", root().join("tire_files/FSAE_Defaults.tir").to_str().unwrap(), "--inputs"])
+        .arg(&csv)
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("missing column p"));
+    std::fs::write(&csv, "Fz,kappa,alpha,gamma,Vx,p\n1000,zero,0,0,10,85000\n").unwrap();
+    setupbench()
+        .args(["tyre", root().join("tire_files/FSAE_Defaults.tir").to_str().unwrap(), "--inputs"])
+        .arg(&csv)
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains(":2: column kappa"));
+    setupbench()
+        .args(["tyre", root().join("tire_files/FSAE_Defaults.tir").to_str().unwrap(), "--fz", "1000", "--vx", "3 N"])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("--vx"));
+}

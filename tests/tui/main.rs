@@ -1,0 +1,13 @@
+//! The workbench: headless scripts, TestBackend snapshots, the worker, and a real terminal under tmux.
+//! One test binary per area keeps linking cheap (docs/architecture.md, Tests).
+
+mod cli;
+mod export;
+mod handling;
+mod kinematics;
+mod optimise;
+mod screens;
+mod tabs;
+mod tabs_cli;
+mod tmux;
+mod update;
