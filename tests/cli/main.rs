@@ -1,6 +1,9 @@
 //! Command-line contract: the real binary (assert_cmd) and the library functions behind each subcommand.
 //! One test binary per area keeps linking cheap (docs/architecture.md, Tests).
 
+#[path = "../support/tools.rs"]
+mod tools;
+
 mod damper;
 mod dynamics;
 mod handling;

@@ -4,7 +4,8 @@
 //! holds the car name and every plot (`--dump-dom`).
 //!
 //! Chromium is a system package (`apt-get install chromium`; `.ci/run`
-//! installs it under CI). Without it the test prints why and passes as a skip.
+//! installs it under CI). Without it the test prints why and is skipped;
+//! under CI=true it fails (`tests/support/tools.rs`).
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
@@ -13,9 +14,10 @@ use std::time::{Duration, Instant};
 use assert_cmd::cargo::CommandCargoExt;
 
 fn chromium() -> Option<PathBuf> {
-    let names = ["chromium", "chromium-browser", "google-chrome", "google-chrome-stable"];
-    let path = std::env::var_os("PATH")?;
-    std::env::split_paths(&path).flat_map(|dir| names.iter().map(move |n| dir.join(n))).find(|p| p.is_file())
+    crate::tools::required_tool(
+        &["chromium", "chromium-browser", "google-chrome", "google-chrome-stable"],
+        "the HTML sheet was not rendered (apt-get install chromium)",
+    )
 }
 
 /// What a chromium run printed.
@@ -53,7 +55,6 @@ fn run_chromium(chromium: &Path, profile: &Path, args: &[String], page: &Path) -
 #[test]
 fn html_sheet_renders_to_png_and_pdf_in_headless_chromium() {
     let Some(chromium) = chromium() else {
-        println!("SKIPPED: no chromium on PATH (apt-get install chromium); the HTML sheet was not rendered");
         return;
     };
     let dir = tempfile::tempdir().unwrap();

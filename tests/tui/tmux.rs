@@ -2,7 +2,8 @@
 //! FSAE setup, switches to the Ride tab, checks the front frequency on
 //! screen, quits, and checks the terminal was restored (the alternate
 //! screen left, the shell's output visible) and the exit code is 0.
-//! Without tmux the test prints a skip notice (CI installs tmux).
+//! Without tmux the test prints a skip notice; under CI=true it fails
+//! (`tests/support/tools.rs`).
 
 use std::process::Command;
 use std::time::{Duration, Instant};
@@ -44,8 +45,8 @@ impl Drop for Tmux {
 
 #[test]
 fn workbench_runs_in_a_real_terminal_under_tmux() {
-    if Command::new("tmux").arg("-V").output().is_err() {
-        eprintln!("SKIPPED tui_tmux: tmux is not installed; install tmux to run the real-terminal smoke test");
+    if crate::tools::required_tool(&["tmux"], "the real-terminal smoke test needs it (apt-get install tmux)").is_none()
+    {
         return;
     }
     let dir = tempfile::tempdir().unwrap();
