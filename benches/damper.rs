@@ -11,7 +11,7 @@ fn bench(c: &mut Criterion) {
     let data = parse_dyno(&text, "example").unwrap();
     let map = ClickMap::from_dyno(&data).unwrap();
     let setup = parse_setup(EMBEDDED_DEFAULT, "default").unwrap();
-    let site = damper_sites(&setup).unwrap().remove(0);
+    let site = damper_sites(&setupbench::kinematics::resolve(&setup).unwrap()).unwrap().remove(0);
     let target = DamperCurve::Piecewise(design_curve(&site, 1.0, &DesignOptions::default()).unwrap());
     c.bench_function("dyno_parse_and_click_map", |b| {
         b.iter(|| ClickMap::from_dyno(&parse_dyno(&text, "example").unwrap()).unwrap())

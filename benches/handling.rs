@@ -12,7 +12,7 @@ use setupbench::setup::{SetupOrigin, load_setup};
 fn car() -> HandlingCar {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("setups/club_single_seater.toml");
     let setup = load_setup(&path).unwrap();
-    HandlingCar::from_setup(&setup, &SetupOrigin::File(path)).unwrap()
+    HandlingCar::from_setup(&setupbench::kinematics::resolve(&setup).unwrap(), &SetupOrigin::File(path)).unwrap()
 }
 
 fn degrees(n: usize, max: f64) -> Vec<f64> {

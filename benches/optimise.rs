@@ -18,6 +18,8 @@ use std::hint::black_box;
 
 fn bench(c: &mut Criterion) {
     let setup = parse_setup(include_str!("../setups/fsae_2022.toml"), "fsae_2022.toml").unwrap();
+    // The resolution stage runs once per load or edit, outside the timed work.
+    let resolved = setupbench::kinematics::resolve(&setup).unwrap();
     let psd = RoadPsd::from_class(RoadClass::C, ClassLevel::GeometricMean, 2.0).unwrap();
     let run = SetupRun {
         velocity_psd: road_velocity_psd(psd.gd_n0, N0, 60.0 / 3.6),
@@ -30,7 +32,7 @@ fn bench(c: &mut Criterion) {
         DesignVariable::new("front_heave_damper", None).unwrap(),
     ];
     c.bench_function("quarter_car_conic_fsae_front", |b| {
-        b.iter(|| quarter_car_study(black_box(&setup), &vars, &run).unwrap().problem.solve().unwrap())
+        b.iter(|| quarter_car_study(black_box(&resolved), &vars, &run).unwrap().problem.solve().unwrap())
     });
     let names = [
         "front_heave_spring",
@@ -41,7 +43,7 @@ fn bench(c: &mut Criterion) {
         "rear_roll_damper",
     ];
     let problem = FullCarProblem {
-        baseline: setup.clone(),
+        baseline: resolved.clone(),
         variables: names.iter().map(|n| Variable::new(n, None, None).unwrap()).collect(),
         scenarios: vec![Scenario {
             name: "C 60 km/h".into(),

@@ -11,11 +11,18 @@ fn bench(c: &mut Criterion) {
     let setup = parse_embedded_default().unwrap();
     c.bench_function("sheet_html_default_setup", |b| {
         b.iter(|| {
-            let sheet = build_sheet(&setup, &SetupOrigin::Embedded, EMBEDDED_DEFAULT_NAME).unwrap();
+            let sheet = build_sheet(
+                &setupbench::kinematics::resolve(&setup).unwrap(),
+                &SetupOrigin::Embedded,
+                EMBEDDED_DEFAULT_NAME,
+            )
+            .unwrap();
             std::hint::black_box(html::render(&sheet))
         })
     });
-    let sheet = build_sheet(&setup, &SetupOrigin::Embedded, EMBEDDED_DEFAULT_NAME).unwrap();
+    let sheet =
+        build_sheet(&setupbench::kinematics::resolve(&setup).unwrap(), &SetupOrigin::Embedded, EMBEDDED_DEFAULT_NAME)
+            .unwrap();
     c.bench_function("sheet_html_render_only", |b| b.iter(|| std::hint::black_box(html::render(&sheet))));
 }
 

@@ -1,9 +1,14 @@
 //! setupbench: a suspension design and tuning workbench.
 //!
-//! The library is pure: it takes typed inputs and returns results; only
-//! [`cli`] (and the TUI) print. Dependencies point one way:
-//! units -> tyre -> setup -> kinematics -> ride, road -> damper -> dynamics,
-//! handling -> optimise, bridge, sheet -> cli, tui.
+//! The library is pure: it takes typed inputs and returns results; only the
+//! command line (`cli`, feature `cli`) and the workbench (`tui`, feature
+//! `tui`) print or draw. A setup is loaded ([`setup::load_setup`]), resolved
+//! once ([`kinematics::resolve`]) and the resolved setup is what every
+//! analysis takes.
+//!
+//! Dependencies point one way (`a <- b`: `b` uses `a`):
+//! `units <- tyre <- setup <- kinematics <- ride, road <- damper <-
+//! dynamics, handling <- optimise, bridge, sheet <- cli, tui`.
 //! See `docs/architecture.md`.
 
 pub mod atomic_write;

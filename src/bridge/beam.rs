@@ -1,10 +1,10 @@
 //! Euler–Bernoulli beam by Hermite cubic finite elements, simply supported
-//! (thesis section 2.2.2, eqs. 2.66–2.83 as corrected in `seed-errata.md`).
+//! (thesis section 2.2.2, eqs. 2.66–2.83 as corrected in `docs/thesis-corrections.md`).
 //!
 //! Element of length h, local coordinate xi in [-1, 1] with
 //! x = x_A + (h/2)(1 + xi) (eq. 2.66), DOFs [u_A, theta_A, u_B, theta_B]
 //! (eq. 2.69) and the Hermite shape functions (eqs. 2.72–2.75, the rotation
-//! ones with the h/8 factor the thesis drops, errata 2.73/2.75):
+//! ones with the h/8 factor the thesis drops, thesis-corrections 2.73/2.75):
 //!
 //! ```text
 //! N1 = (2 - 3 xi + xi^3) / 4          N2 = (h/8)(1 - xi - xi^2 + xi^3)
@@ -12,7 +12,7 @@
 //! ```
 //!
 //! Consistent mass and stiffness (eqs. 2.78–2.81; the mass carries m h / 420,
-//! errata 2.80), m = rho A:
+//! thesis-corrections 2.80), m = rho A:
 //!
 //! ```text
 //! M_e = (m h / 420) [156 22h 54 -13h; 22h 4h^2 13h -3h^2; 54 13h 156 -22h; -13h -3h^2 -22h 4h^2]
@@ -67,7 +67,7 @@ pub fn shape_slopes(xi: f64, h: f64) -> [f64; 4] {
     d.map(|v| v * 2.0 / h)
 }
 
-/// Consistent element mass matrix (errata eq. 2.80) [kg, kg m, kg m^2].
+/// Consistent element mass matrix (thesis corrections, eq. 2.80) [kg, kg m, kg m^2].
 pub fn element_mass(mass_per_length: f64, h: f64) -> Matrix4<f64> {
     let (h2, s) = (h * h, mass_per_length * h / 420.0);
     Matrix4::new(

@@ -323,7 +323,8 @@ impl LoadedConfig {
                 let s = v.setup.as_ref().ok_or_else(|| self.missing_vehicle("setup"))?;
                 let path = self.folder.join(&s.file);
                 let setup = crate::setup::load_setup(&path).map_err(|e| BridgeError::Setup(e.to_string()))?;
-                Vehicle::from_setup(&setup)
+                let resolved = crate::kinematics::resolve(&setup).map_err(crate::dynamics::model::ModelError::from)?;
+                Vehicle::from_setup(&resolved)
             }
         };
         built.map_err(|e| self.locate(e))

@@ -1,6 +1,6 @@
 //! The coupled vehicle–bridge system and its monolithic Newmark solution
 //! (thesis sections 2.4, 2.6, 2.7; eqs. 2.103–2.105, 2.112–2.122 as
-//! corrected in `seed-errata.md`).
+//! corrected in `docs/thesis-corrections.md`).
 //!
 //! Unknowns q = [q_v; q_b]: the vehicle DOFs (about static equilibrium on a
 //! rigid road) and the bridge's free DOFs (from the unloaded beam), all
@@ -10,7 +10,7 @@
 //! under the contact is the Hermite interpolation w_i = N_i^T q_b (not
 //! linear, unlike the thesis's text in 2.4) and its total rate
 //! dw_i/dt = N_i^T q_b' + V (dN_i/dx)^T q_b. The tyre of contact i joins wheel
-//! DOF j to the contact elevation w_i + r_i (errata 2.102: bridge deflection
+//! DOF j to the contact elevation w_i + r_i (thesis corrections, 2.102: bridge deflection
 //! plus road profile). With g_i = e_j - [0; N_i] the tyre compression is
 //! Delta_i = r_i - g_i^T q and its load (compression positive)
 //!

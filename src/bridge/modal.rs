@@ -3,7 +3,7 @@
 //! L^-1 K L^-T y = omega^2 y with M = L L^T (Cholesky), phi = L^-T y.
 //!
 //! The exact simply supported beam has omega_r = (r pi / L)^2 sqrt(EI / rho A)
-//! (thesis eq. 2.25 as corrected in `seed-errata.md`) and shapes
+//! (thesis eq. 2.25 as corrected in `docs/thesis-corrections.md`) and shapes
 //! sin(r pi x / L) (eq. 2.26). Hermite cubic elements converge to it from
 //! above (Rayleigh–Ritz) with the frequency error O(h^4).
 
@@ -21,7 +21,7 @@ pub struct BeamMode {
     pub shape: DVector<f64>,
 }
 
-/// Exact natural frequency of mode `r` of the simply supported beam (errata eq. 2.25) [Hz].
+/// Exact natural frequency of mode `r` of the simply supported beam (thesis corrections, eq. 2.25) [Hz].
 pub fn exact_frequency(beam: &Beam, r: usize) -> f64 {
     let k = r as f64 * std::f64::consts::PI / beam.length;
     k * k * (beam.flexural_rigidity / beam.mass_per_length).sqrt() / (2.0 * std::f64::consts::PI)

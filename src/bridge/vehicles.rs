@@ -12,7 +12,7 @@
 //!   damper c) whose lower end follows the contact point: 1 DOF;
 //! - one-wheel vehicle (eqs. 2.90–2.92): body m_c on k_c, c_c above a wheel
 //!   m_w on the tyre k_w, c_w: 2 DOF;
-//! - two-wheel vehicle (eqs. 2.93–2.102 as corrected in `seed-errata.md`):
+//! - two-wheel vehicle (eqs. 2.93–2.102 as corrected in `docs/thesis-corrections.md`):
 //!   a half car, heave u_c, pitch theta, wheels u_wf, u_wr, front contact at
 //!   l_f ahead of the CG and rear at l_r behind; the matrices come from the
 //!   suspension energies (1/2) k_s (u_w - u_c + x theta)^2, so the
@@ -21,7 +21,7 @@
 //! - half car of any setup: [`crate::dynamics::build_model`] with
 //!   `ModelKind::Half`.
 //!
-//! Table 2.3 (c_w in N s/m, errata): weight bias 40 % front is read as the
+//! Table 2.3 (c_w in N s/m, thesis corrections): weight bias 40 % front is read as the
 //! sprung CG at l_f = 0.6 l behind the front axle (the body's weight shares
 //! 40/60 between the axles); the wheels are equal.
 
@@ -29,7 +29,7 @@ use nalgebra::DMatrix;
 
 use super::BridgeError;
 use crate::dynamics::model::{Corner, ModelDamper, ModelKind, RideModel, Track, build_model};
-use crate::setup::Setup;
+
 use crate::units::STANDARD_GRAVITY;
 
 /// A vehicle that crosses the bridge.
@@ -194,7 +194,7 @@ impl Vehicle {
         Ok(Vehicle::Model { name: "one_wheel".into(), model: Box::new(model) })
     }
 
-    /// The two-wheel (4-DOF half car) vehicle (errata eqs. 2.95–2.101).
+    /// The two-wheel (4-DOF half car) vehicle (thesis corrections, eqs. 2.95–2.101).
     pub fn two_wheel(p: &TwoWheel) -> Result<Vehicle, BridgeError> {
         positive("vehicles.two_wheel.body_mass", p.body_mass, "kg")?;
         positive("vehicles.two_wheel.pitch_inertia", p.pitch_inertia, "kg m^2")?;
@@ -271,7 +271,7 @@ impl Vehicle {
     }
 
     /// The half car of a setup (`dynamics::build_model(setup, ModelKind::Half, ..)`).
-    pub fn from_setup(setup: &Setup) -> Result<Vehicle, BridgeError> {
+    pub fn from_setup(setup: &crate::kinematics::Resolved) -> Result<Vehicle, BridgeError> {
         let model = build_model(setup, ModelKind::Half, true)?;
         Ok(Vehicle::Model { name: format!("setup:{}", setup.car.name), model: Box::new(model) })
     }

@@ -16,7 +16,7 @@ use crate::damper::fit::{ClickFit, fit_clicks};
 use crate::damper::readout::{ModeRatios, damping_readouts};
 use crate::damper::site::{DamperSite, damper_sites, find_site};
 use crate::damper::{ClickMap, DamperCurve, DamperError, read_dyno};
-use crate::setup::load_setup;
+
 use crate::units::{Dimension, parse_with_default_unit};
 
 /// Arguments of `setupbench damper`.
@@ -138,7 +138,7 @@ fn points(curve: &DamperCurve, vmax: f64, n: usize) -> CurvePoints {
 
 /// Run `setupbench damper`.
 pub fn run(args: &DamperArgs, out: &mut dyn Write) -> Result<(), CliError> {
-    let setup = load_setup(&args.file)?;
+    let setup = super::load_resolved(&args.file)?;
     let vmax = velocity("vmax", &args.vmax)?;
     let knee = velocity("knee", &args.knee)?;
     if args.points < 2 {

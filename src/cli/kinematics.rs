@@ -22,7 +22,7 @@ use crate::kinematics::loads::{CornerLoads, corner_loads};
 use crate::kinematics::resolve::context;
 use crate::kinematics::{AxleKinematics, AxleOutputs, Limit, Sweep, SweepKind, sweep};
 use crate::ride::rate_curve::{WheelRatePoint, wheel_rates_along};
-use crate::setup::load_setup;
+
 use crate::units::{self, DEG_PER_RAD, Dimension, round_significant};
 
 /// Which axle.
@@ -145,7 +145,7 @@ struct LoadsJson<'a> {
 
 /// Run `setupbench kinematics`.
 pub fn run(args: &KinematicsArgs, out: &mut dyn Write) -> Result<(), CliError> {
-    let setup = load_setup(&args.file)?;
+    let setup = super::load_resolved(&args.file)?;
     let (name, axle) = match args.axle {
         AxleChoice::Front => ("front", &setup.front),
         AxleChoice::Rear => ("rear", &setup.rear),

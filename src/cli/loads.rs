@@ -12,8 +12,8 @@ use serde::Serialize;
 use super::CliError;
 use super::format::{OutputFormat, Table, write_csv, write_json};
 use crate::handling::{HandlingCar, HandlingError, LoadState, WHEEL_NAMES};
+use crate::setup::SetupOrigin;
 use crate::setup::source::SourceMap;
-use crate::setup::{SetupOrigin, load_setup};
 use crate::units::{self, DEG_PER_RAD, Dimension, STANDARD_GRAVITY, round_significant};
 
 /// Arguments of `setupbench loads`.
@@ -44,7 +44,7 @@ pub(super) fn flag_value(flag: &str, text: &str, dimension: Dimension, default_u
 /// Read a setup and build its handling model; tyre file problems are
 /// located at the setup's line. Warnings go to stderr.
 pub(super) fn handling_car(path: &Path) -> Result<HandlingCar, CliError> {
-    let setup = load_setup(path)?;
+    let setup = super::load_resolved(path)?;
     let car = HandlingCar::from_setup(&setup, &SetupOrigin::File(path.to_path_buf())).map_err(|e| locate(path, e))?;
     for w in &car.warnings {
         eprintln!("setupbench: warning: {}: {w}", path.display());

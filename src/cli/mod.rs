@@ -31,6 +31,19 @@ use clap::{Parser, Subcommand};
 pub use error::CliError;
 pub use format::OutputFormat;
 
+/// Load the setup at `path` and run the resolution stage on it once
+/// (`kinematics::resolve`: tyre rate from the file, kinematics from the
+/// hardpoints), printing each of its warnings on stderr. Every subcommand
+/// that analyses a setup starts here, so every one says what `check` says.
+pub fn load_resolved(path: &std::path::Path) -> Result<crate::kinematics::Resolved, CliError> {
+    let setup = crate::setup::load_setup(path)?;
+    let resolved = crate::kinematics::resolve(&setup).map_err(|e| CliError::bad(format!("{}: {e}", path.display())))?;
+    for w in resolved.warnings() {
+        eprintln!("setupbench: warning: {}: {w}", path.display());
+    }
+    Ok(resolved)
+}
+
 /// setupbench: suspension design and tuning workbench.
 #[derive(Debug, Parser)]
 #[command(name = "setupbench", version, about, long_about = None)]

@@ -9,7 +9,6 @@ use super::format::{OutputFormat, Table, write_csv, write_json};
 use super::vehicle_args::{AxleArg, ModelArg};
 use crate::dynamics::build_model;
 use crate::dynamics::modal::modes;
-use crate::setup::load_setup;
 
 /// Arguments of `setupbench modes`.
 #[derive(Debug, clap::Args)]
@@ -35,7 +34,7 @@ impl From<crate::dynamics::model::ModelError> for CliError {
 
 /// Run `setupbench modes`.
 pub fn run(args: &ModesArgs, out: &mut dyn Write) -> Result<(), CliError> {
-    let setup = load_setup(&args.file)?;
+    let setup = super::load_resolved(&args.file)?;
     let model = build_model(&setup, args.model.into(), args.axle == AxleArg::Front)?;
     let list = modes(&model);
     match args.format {

@@ -232,7 +232,7 @@ fn run_conic(args: &OptimiseArgs, out: &mut dyn Write) -> Result<(), CliError> {
         available_travel,
         travel_sigmas: args.travel_sigmas,
     };
-    let study = quarter_car_study(&setup, &vars, &run)?;
+    let study = quarter_car_study(&crate::kinematics::resolve(&setup).map_err(CliError::bad)?, &vars, &run)?;
     let outcome = study.problem.solve()?;
     if let (Some(path), Some(opt)) = (&args.out, outcome.optimum) {
         let mut tuned = doc.clone();

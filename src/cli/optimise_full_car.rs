@@ -131,7 +131,7 @@ fn problem(args: &OptimiseArgs, setup: &Setup) -> Result<FullCarProblem, CliErro
         return Err(CliError::bad(format!("--travel-sigmas {}: must be positive", args.travel_sigmas)));
     }
     Ok(FullCarProblem {
-        baseline: setup.clone(),
+        baseline: crate::kinematics::resolve(setup).map_err(CliError::bad)?,
         variables: parse_vars(&args.vars)?,
         scenarios,
         weights: ObjectiveWeights { comfort: w.comfort, grip: w.road_holding, travel: w.travel },

@@ -14,7 +14,6 @@ use crate::dynamics::frf::road_gain_curves;
 use crate::dynamics::scenario::{RoadRun, spectral_run};
 use crate::dynamics::spectral::log_grid;
 use crate::road::FrequencyBand;
-use crate::setup::load_setup;
 
 /// Arguments of `setupbench response`.
 #[derive(Debug, clap::Args)]
@@ -45,7 +44,7 @@ pub struct ResponseArgs {
 
 /// Run `setupbench response`.
 pub fn run(args: &ResponseArgs, out: &mut dyn Write) -> Result<(), CliError> {
-    let setup = load_setup(&args.file)?;
+    let setup = super::load_resolved(&args.file)?;
     let v = speed(&args.speed)?;
     let (lo, hi) = args
         .frequencies

@@ -8,7 +8,7 @@ use super::CliError;
 use super::format::{OutputFormat, Table, write_csv, write_json};
 use crate::ride::quantities::{axle_quantities, car_quantities, display_value, label_with_unit};
 use crate::ride::{RideReport, ride_report};
-use crate::setup::{Setup, TyreRateSource, load_setup};
+use crate::setup::{Setup, TyreRateSource};
 use crate::units::round_significant;
 
 /// Arguments of `setupbench ride`.
@@ -23,11 +23,8 @@ pub struct RideArgs {
 
 /// Run `setupbench ride`.
 pub fn run(args: &RideArgs, out: &mut dyn Write) -> Result<(), CliError> {
-    let setup = load_setup(&args.file)?;
+    let setup = super::load_resolved(&args.file)?;
     let report = ride_report(&setup)?;
-    for w in crate::kinematics::resolve(&setup).map_err(CliError::bad)?.warnings {
-        eprintln!("setupbench: warning: {}: {w}", args.file.display());
-    }
     match args.format {
         OutputFormat::Json => write_json(out, &report),
         OutputFormat::Csv => write_ride_csv(out, &setup, &report),

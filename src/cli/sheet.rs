@@ -12,7 +12,6 @@ use std::path::{Path, PathBuf};
 use super::CliError;
 use super::loads::locate;
 use crate::setup::SetupOrigin;
-use crate::setup::{Setup, load_setup};
 use crate::sheet::export::{SheetFormat, render, write_output};
 use crate::sheet::{Sheet, SheetError, build_sheet};
 
@@ -57,12 +56,12 @@ fn sheet_error(path: &Path, e: SheetError) -> CliError {
 
 /// The sheet of the setup file at `path`.
 pub fn sheet_of_file(path: &Path) -> Result<Sheet, CliError> {
-    let setup = load_setup(path)?;
+    let setup = super::load_resolved(path)?;
     sheet_of(&setup, &SetupOrigin::File(path.to_path_buf()), &path.display().to_string())
 }
 
 /// The sheet of a validated setup from `origin`, named `source` on the sheet.
-pub fn sheet_of(setup: &Setup, origin: &SetupOrigin, source: &str) -> Result<Sheet, CliError> {
+pub fn sheet_of(setup: &crate::kinematics::Resolved, origin: &SetupOrigin, source: &str) -> Result<Sheet, CliError> {
     build_sheet(setup, origin, source).map_err(|e| sheet_error(Path::new(source), e))
 }
 

@@ -16,7 +16,7 @@ use crate::dynamics::scenario::{RoadRun, RunError, time_run, time_run_on_profile
 use crate::dynamics::scenario_file::{NamedRun, parse_scenario};
 use crate::dynamics::time_domain::TimeHistory;
 use crate::road::FrequencyBand;
-use crate::setup::load_setup;
+
 use crate::units::{self, Dimension};
 
 /// Arguments of `setupbench simulate`.
@@ -88,7 +88,7 @@ pub fn runs(
 
 /// Run `setupbench simulate`.
 pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<(), CliError> {
-    let setup = load_setup(&args.file)?;
+    let setup = super::load_resolved(&args.file)?;
     let kind: ModelKind = args.model.into();
     if let Some(csv) = &args.road_csv {
         let profile = crate::road::csv_import::read_profile_csv(csv)?;

@@ -7,7 +7,7 @@ use std::path::PathBuf;
 use super::CliError;
 use super::format::{OutputFormat, Table, write_json};
 use crate::ride::{SelectionError, SpringTargets, select_springs};
-use crate::setup::{SetupDocument, load_setup};
+use crate::setup::SetupDocument;
 use crate::units::{Dimension, format_display, parse_with_default_unit};
 
 /// Arguments of `setupbench springs`.
@@ -70,7 +70,7 @@ fn targets(args: &SpringsArgs) -> Result<SpringTargets, CliError> {
 
 /// Run `setupbench springs`.
 pub fn run(args: &SpringsArgs, out: &mut dyn Write) -> Result<(), CliError> {
-    let setup = load_setup(&args.file)?;
+    let setup = super::load_resolved(&args.file)?;
     let targets = targets(args)?;
     let selection = select_springs(&setup, &targets)?;
     if let Some(path) = &args.write {

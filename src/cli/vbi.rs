@@ -183,7 +183,7 @@ fn apply_flags(args: &VbiArgs, loaded: &mut LoadedConfig) -> Result<Option<PathB
 fn build_vehicle(loaded: &LoadedConfig, setup_file: &Option<PathBuf>) -> Result<Vehicle, CliError> {
     match setup_file {
         Some(file) => {
-            let setup = crate::setup::load_setup(file)?;
+            let setup = super::load_resolved(file)?;
             Ok(Vehicle::from_setup(&setup)?)
         }
         None => Ok(loaded.vehicle(&loaded.config.run.vehicle)?),

@@ -20,7 +20,7 @@
 //! damper does; scaling the slope is the reading that keeps it continuous
 //! and monotone. Corner dampers are designed on heave with the heave
 //! shaping. The knee velocity is not in the thesis: it is a parameter
-//! (`seed-errata.md`, "things the thesis leaves open").
+//! (`docs/thesis-corrections.md`, "What the thesis leaves open").
 
 use serde::Serialize;
 
@@ -140,7 +140,7 @@ mod tests {
     #[test]
     fn table_3_1_design_by_hand() {
         let setup = parse_setup(EMBEDDED_DEFAULT, "t").unwrap();
-        let sites = damper_sites(&setup).unwrap();
+        let sites = damper_sites(&crate::kinematics::resolve(&setup).unwrap()).unwrap();
         let opts = DesignOptions::default();
         // Independent path: eq. 3.16 from f_s and m_s, then eq. 3.17 with the sharing factor.
         let hand = |ms: f64, wr: f64| {
@@ -187,7 +187,7 @@ mod tests {
     #[test]
     fn family_scales_with_zeta() {
         let setup = parse_setup(EMBEDDED_DEFAULT, "t").unwrap();
-        let site = &damper_sites(&setup).unwrap()[2];
+        let site = &damper_sites(&crate::kinematics::resolve(&setup).unwrap()).unwrap()[2];
         let zetas = [0.5, 0.6, 0.7, 0.8, 0.9, 1.0];
         let family = design_family(site, &zetas, &DesignOptions::default()).unwrap();
         assert_eq!(family.len(), 6);

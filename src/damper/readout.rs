@@ -18,7 +18,6 @@ use super::curve::{DamperCurve, Slopes};
 use super::site::{DamperMode, DamperSite};
 use crate::ride::axle::axle_ride;
 use crate::ride::mass_breakdown;
-use crate::setup::Setup;
 
 /// Effective damping ratios of one mode [-].
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -62,13 +61,11 @@ pub fn pitch_ratio(k_f: f64, k_r: f64, c_f: f64, c_r: f64, a: f64, b: f64, i_y: 
 /// (same order as `sites`); `high_speed_velocity` [m/s] is where table
 /// curves are read for their high-speed slope.
 pub fn damping_readouts(
-    setup: &Setup,
+    setup: &crate::kinematics::Resolved,
     sites: &[DamperSite],
     curves: &[DamperCurve],
     high_speed_velocity: f64,
 ) -> Result<Vec<ModeRatios>, DamperError> {
-    let resolved = crate::kinematics::resolve(setup)?;
-    let setup = &resolved.setup;
     let m = mass_breakdown(setup).ok_or(DamperError::UnresolvedMass)?;
     let mut out = Vec::new();
     let mut wheel = [None, None]; // heave-carrying damper slopes at the wheel, per axle
@@ -140,11 +137,11 @@ mod tests {
     #[test]
     fn readouts_return_the_design_ratios() {
         let setup = parse_setup(EMBEDDED_DEFAULT, "t").unwrap();
-        let sites = damper_sites(&setup).unwrap();
+        let sites = damper_sites(&crate::kinematics::resolve(&setup).unwrap()).unwrap();
         let opts = DesignOptions::default();
         let curves: Vec<DamperCurve> =
             sites.iter().map(|s| DamperCurve::Piecewise(design_curve(s, 0.7, &opts).unwrap())).collect();
-        let r = damping_readouts(&setup, &sites, &curves, 0.2).unwrap();
+        let r = damping_readouts(&crate::kinematics::resolve(&setup).unwrap(), &sites, &curves, 0.2).unwrap();
         let tol = 1e-12; // one multiply and divide
         assert!((r[0].ls_bump - 0.7 * 2.0 / 3.0).abs() < tol);
         assert!((r[0].hs_rebound - 0.7 * 0.75).abs() < tol);
@@ -152,8 +149,8 @@ mod tests {
         assert!((r[3].hs_bump - 0.35).abs() < tol);
         assert_eq!(r[4].mode, "pitch");
         let linear: Vec<DamperCurve> = sites.iter().map(|s| s.curve(0.05).unwrap()).collect();
-        let r = damping_readouts(&setup, &sites, &linear, 0.2).unwrap();
-        let report = crate::ride::ride_report(&setup).unwrap();
+        let r = damping_readouts(&crate::kinematics::resolve(&setup).unwrap(), &sites, &linear, 0.2).unwrap();
+        let report = crate::ride::ride_report(&crate::kinematics::resolve(&setup).unwrap()).unwrap();
         assert!((r[0].ls_bump - report.front.damping_ratio).abs() < 1e-12);
         assert!((r[3].hs_rebound - report.rear.damping_ratio_roll).abs() < 1e-12);
     }

@@ -176,10 +176,7 @@ fn axle_sites(axle: &Axle, front: bool, ride: &AxleRide) -> Result<Vec<DamperSit
 }
 
 /// Every damper of a validated setup, front first.
-pub fn damper_sites(setup: &Setup) -> Result<Vec<DamperSite>, DamperError> {
-    // Axles with hardpoints take their kinematic motion ratios, as the ride does.
-    let resolved = crate::kinematics::resolve(setup)?;
-    let setup = &resolved.setup;
+pub fn damper_sites(setup: &crate::kinematics::Resolved) -> Result<Vec<DamperSite>, DamperError> {
     let m = mass_breakdown(setup).ok_or(DamperError::UnresolvedMass)?;
     let mut sites = axle_sites(&setup.front, true, &axle_ride(&setup.front, true, &m))?;
     sites.extend(axle_sites(&setup.rear, false, &axle_ride(&setup.rear, false, &m))?);
@@ -209,7 +206,7 @@ mod tests {
         // whose kinematic ratios equal them only to the printed digits.
         let mut setup = parse_setup(EMBEDDED_DEFAULT, "t").unwrap();
         (setup.front.hardpoints, setup.rear.hardpoints) = (None, None);
-        let sites = damper_sites(&setup).unwrap();
+        let sites = damper_sites(&crate::kinematics::resolve(&setup).unwrap()).unwrap();
         let names: Vec<&str> = sites.iter().map(|s| s.name.as_str()).collect();
         assert_eq!(names, ["front_heave", "front_roll", "rear_heave", "rear_roll"]);
         for s in &sites {
@@ -222,7 +219,7 @@ mod tests {
         }
         let text = std::fs::read_to_string("setups/club_single_seater.toml").unwrap();
         let corner = parse_setup(&text, "club").unwrap();
-        let sites = damper_sites(&corner).unwrap();
+        let sites = damper_sites(&crate::kinematics::resolve(&corner).unwrap()).unwrap();
         assert_eq!(sites.iter().map(|s| s.name.as_str()).collect::<Vec<_>>(), ["fl", "fr", "rl", "rr"]);
         for s in &sites {
             let mr = s.motion_ratio;

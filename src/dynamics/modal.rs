@@ -94,7 +94,7 @@ mod tests {
     #[test]
     fn quarter_car_modes_match_the_closed_form() {
         let setup = parse_setup(EMBEDDED_DEFAULT, "t").unwrap();
-        let model = build_model(&setup, ModelKind::Quarter, true).unwrap();
+        let model = build_model(&crate::kinematics::resolve(&setup).unwrap(), ModelKind::Quarter, true).unwrap();
         let (ms, mu) = (model.mass[(0, 0)], model.mass[(1, 1)]);
         let k = model.stiffness[(0, 0)];
         let kt = model.stiffness[(1, 1)] - k;
@@ -116,8 +116,8 @@ mod tests {
         let mut setup = parse_setup(EMBEDDED_DEFAULT, "t").unwrap();
         setup.front.tyre_rate = crate::units::Stiffness::new(1e12);
         setup.rear.tyre_rate = crate::units::Stiffness::new(1e12);
-        let report = crate::ride::ride_report(&setup).unwrap();
-        let model = build_model(&setup, ModelKind::Full, true).unwrap();
+        let report = crate::ride::ride_report(&crate::kinematics::resolve(&setup).unwrap()).unwrap();
+        let model = build_model(&crate::kinematics::resolve(&setup).unwrap(), ModelKind::Full, true).unwrap();
         let k_roll =
             report.front.wheel_rate_roll * 1.22f64.powi(2) / 2.0 + report.rear.wheel_rate_roll * 1.18f64.powi(2) / 2.0;
         let expected = (k_roll / report.mass.roll_inertia).sqrt() / (2.0 * PI);
@@ -129,7 +129,7 @@ mod tests {
     #[test]
     fn full_car_has_all_named_modes() {
         let setup = parse_setup(EMBEDDED_DEFAULT, "t").unwrap();
-        let model = build_model(&setup, ModelKind::Full, true).unwrap();
+        let model = build_model(&crate::kinematics::resolve(&setup).unwrap(), ModelKind::Full, true).unwrap();
         let names: Vec<String> = modes(&model).into_iter().map(|m| m.name).collect();
         for expected in ["heave", "pitch", "roll"] {
             assert!(names.iter().any(|n| n == expected), "{names:?}");

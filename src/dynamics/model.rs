@@ -3,7 +3,7 @@
 //! pitch, roll, four wheels).
 //!
 //! Equations of motion about static equilibrium (thesis ch. 2.3; the
-//! half-car matrices as corrected in `seed-errata.md`, eqs. 2.95-2.101):
+//! half-car matrices as corrected in `docs/thesis-corrections.md`, eqs. 2.95-2.101):
 //!
 //!   M x'' + C x' + K x = K_r r + C_r r'
 //!
@@ -226,11 +226,11 @@ fn lumped_dampers(
 
 /// Build the ride model of `kind` from `setup`; `front_axle` picks the
 /// quarter car's axle.
-pub fn build_model(setup: &Setup, kind: ModelKind, front_axle: bool) -> Result<RideModel, ModelError> {
-    // Springs, like the dampers (`damper_sites`) and the static ride, act
-    // through the kinematic motion ratios when the setup has hardpoints.
-    let resolved = crate::kinematics::resolve(setup)?;
-    let setup = &resolved.setup;
+pub fn build_model(
+    setup: &crate::kinematics::Resolved,
+    kind: ModelKind,
+    front_axle: bool,
+) -> Result<RideModel, ModelError> {
     let m = mass_breakdown(setup).ok_or(ModelError::UnresolvedMass)?;
     let sites = damper_sites(setup)?;
     let mut model = match kind {
@@ -417,15 +417,20 @@ mod tests {
     fn springs_use_the_kinematic_motion_ratios() {
         let wrong = EMBEDDED_DEFAULT.replace("heave_motion_ratio = 0.5", "heave_motion_ratio = 0.6");
         assert_ne!(wrong, EMBEDDED_DEFAULT);
-        let a = build_model(&fsae(), ModelKind::Full, true).unwrap();
-        let b = build_model(&parse_setup(&wrong, "t").unwrap(), ModelKind::Full, true).unwrap();
+        let a = build_model(&crate::kinematics::resolve(&fsae()).unwrap(), ModelKind::Full, true).unwrap();
+        let b = build_model(
+            &crate::kinematics::resolve(&parse_setup(&wrong, "t").unwrap()).unwrap(),
+            ModelKind::Full,
+            true,
+        )
+        .unwrap();
         assert!((&a.stiffness - &b.stiffness).amax() <= 1e-9 * a.stiffness.amax());
     }
 
     #[test]
     fn matrices_are_symmetric_for_all_models() {
         for kind in [ModelKind::Quarter, ModelKind::Half, ModelKind::Full] {
-            let model = build_model(&fsae(), kind, true).unwrap();
+            let model = build_model(&crate::kinematics::resolve(&fsae()).unwrap(), kind, true).unwrap();
             assert!(symmetric(&model.mass) && symmetric(&model.damping) && symmetric(&model.stiffness), "{kind:?}");
         }
     }
@@ -437,7 +442,7 @@ mod tests {
     #[test]
     fn full_car_static_sag_matches_hand_statics() {
         let setup = fsae();
-        let model = build_model(&setup, ModelKind::Full, true).unwrap();
+        let model = build_model(&crate::kinematics::resolve(&setup).unwrap(), ModelKind::Full, true).unwrap();
         let m = mass_breakdown(&setup).unwrap();
         // Gravity force vector: weights on heave and wheel DOFs, pitch moment
         // of the sprung weight about the CG is zero by definition.
@@ -447,7 +452,7 @@ mod tests {
             f[i] = -model.mass[(i, i)] * STANDARD_GRAVITY;
         }
         let x = model.stiffness.clone().lu().solve(&f).unwrap();
-        let report = crate::ride::ride_report(&setup).unwrap();
+        let report = crate::ride::ride_report(&crate::kinematics::resolve(&setup).unwrap()).unwrap();
         // Front wheels sink by corner load / tyre rate.
         assert!((x[3] + report.front.tyre_deflection).abs() < 1e-9);
         assert!((x[5] + report.rear.tyre_deflection).abs() < 1e-9);
@@ -464,8 +469,8 @@ mod tests {
     #[test]
     fn roll_stiffness_of_the_body_matches_the_wheel_rates() {
         let setup = fsae();
-        let model = build_model(&setup, ModelKind::Full, true).unwrap();
-        let r = crate::ride::ride_report(&setup).unwrap();
+        let model = build_model(&crate::kinematics::resolve(&setup).unwrap(), ModelKind::Full, true).unwrap();
+        let r = crate::ride::ride_report(&crate::kinematics::resolve(&setup).unwrap()).unwrap();
         let expected = r.front.wheel_rate_roll * 1.22f64.powi(2) / 2.0 + r.rear.wheel_rate_roll * 1.18f64.powi(2) / 2.0;
         assert!((model.stiffness[(2, 2)] - expected).abs() < 1e-6 * expected);
     }

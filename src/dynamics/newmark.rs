@@ -1,6 +1,6 @@
 //! Newmark's average-acceleration method (gamma = 1/2, beta = 1/4) with a
 //! Newton iteration inside each step for nonlinear force elements (thesis
-//! section 2.7, eqs. 2.115-2.122 as corrected in `seed-errata.md`).
+//! section 2.7, eqs. 2.115-2.122 as corrected in `docs/thesis-corrections.md`).
 //!
 //! Solve M a + f(x, v) = p(t) where f holds C v + K x and any nonlinear
 //! elements. With the step's unknown x_{n+1}:

@@ -7,6 +7,7 @@ use super::model::{ModelError, ModelKind, RideModel, build_model};
 use super::road_input::{ProfileRoad, PsdRoad};
 use super::spectral::{SpectralOptions, spectral_response};
 use super::time_domain::{SimulationError, TimeHistory, TimeOptions, metrics, simulate};
+use crate::kinematics::Resolved;
 use crate::road::{FrequencyBand, IsotropicCoherence, Method, Profile, RoadError, RoadPsd, RoadSpec, Tracks, generate};
 use crate::setup::Setup;
 
@@ -52,7 +53,7 @@ fn spectrum(setup: &Setup, kind: ModelKind, psd: RoadPsd) -> Result<PsdRoad, Roa
 
 /// Spectral RMS estimates of a run.
 pub fn spectral_run(
-    setup: &Setup,
+    setup: &Resolved,
     kind: ModelKind,
     front_axle: bool,
     run: &RoadRun,
@@ -66,7 +67,7 @@ pub const SPECTRAL_POINTS: usize = 1200;
 /// [`spectral_run`] on a grid of `points` frequencies (the optimiser's
 /// inner loop uses fewer; see `docs/optimise.md` for the accuracy).
 pub fn spectral_run_with_points(
-    setup: &Setup,
+    setup: &Resolved,
     kind: ModelKind,
     front_axle: bool,
     run: &RoadRun,
@@ -92,7 +93,7 @@ pub fn road_profile(setup: &Setup, kind: ModelKind, run: &RoadRun) -> Result<Pro
 /// Time-domain run on a generated road; the first second is start-up and
 /// left out of the metrics.
 pub fn time_run(
-    setup: &Setup,
+    setup: &Resolved,
     kind: ModelKind,
     front_axle: bool,
     run: &RoadRun,
@@ -106,7 +107,7 @@ pub fn time_run(
 /// car. The first second (at most a fifth of the run) is start-up and left
 /// out of the metrics.
 pub fn time_run_on_profile(
-    setup: &Setup,
+    setup: &Resolved,
     kind: ModelKind,
     front_axle: bool,
     profile: &Profile,

@@ -182,7 +182,7 @@ mod tests {
     fn quarter_car_spectral_equals_lyapunov() {
         let mut setup = parse_setup(EMBEDDED_DEFAULT, "t").unwrap();
         setup.front.tyre_damping_ratio = None;
-        let model = build_model(&setup, ModelKind::Quarter, true).unwrap();
+        let model = build_model(&crate::kinematics::resolve(&setup).unwrap(), ModelKind::Quarter, true).unwrap();
         let (gd_n0, speed) = (64e-6, 60.0 / 3.6);
         let exact = white_noise_response(&model, road_velocity_psd(gd_n0, 0.1, speed)).unwrap();
         let spectral = spectral_response(
@@ -206,7 +206,7 @@ mod tests {
     #[test]
     fn coherent_tracks_give_no_roll() {
         let setup = parse_setup(EMBEDDED_DEFAULT, "t").unwrap();
-        let model = build_model(&setup, ModelKind::Full, true).unwrap();
+        let model = build_model(&crate::kinematics::resolve(&setup).unwrap(), ModelKind::Full, true).unwrap();
         let r = spectral_response(
             &model,
             &WhiteVelocityRoad { gd_n0: 64e-6 },

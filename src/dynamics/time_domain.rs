@@ -239,7 +239,7 @@ mod tests {
     #[test]
     fn sine_road_steady_state_matches_the_frf_and_excites_no_roll() {
         let setup = parse_setup(EMBEDDED_DEFAULT, "t").unwrap();
-        let model = build_model(&setup, ModelKind::Full, true).unwrap();
+        let model = build_model(&crate::kinematics::resolve(&setup).unwrap(), ModelKind::Full, true).unwrap();
         let road = SineRoad { amplitude: 0.002, wavelength: 5.0, speed: 15.0, right_phase: 0.0 };
         let options = TimeOptions { duration: 6.0, max_step: 1e-3, warmup: 3.0 };
         let h = simulate(&model, &road, &options).unwrap();
@@ -270,7 +270,7 @@ mod tests {
     #[test]
     fn tyres_lift_off_but_never_pull() {
         let setup = parse_setup(EMBEDDED_DEFAULT, "t").unwrap();
-        let model = build_model(&setup, ModelKind::Quarter, true).unwrap();
+        let model = build_model(&crate::kinematics::resolve(&setup).unwrap(), ModelKind::Quarter, true).unwrap();
         let road = SineRoad { amplitude: 0.03, wavelength: 1.0, speed: 18.0, right_phase: 0.0 };
         let h = simulate(&model, &road, &TimeOptions { duration: 3.0, max_step: 2e-4, warmup: 1.0 }).unwrap();
         let m = metrics(&model, &h, 1.0);

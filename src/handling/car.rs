@@ -7,12 +7,13 @@
 //!
 //! Wheel positions (ISO 8855, from the CG): front x = a, rear x = -b, left
 //! y = +t/2, right y = -t/2, with a the CG's distance behind the front axle
-//! and b = L - a (the rear arm l_r of `seed-errata.md`, Appendix A).
+//! and b = L - a (the rear arm l_r of `docs/thesis-corrections.md`, Appendix A).
 
 use super::HandlingError;
 use super::tyres::{AxleTyre, load_axle_tyre};
+use crate::kinematics::Resolved;
 use crate::ride::{AxleTransfer, mass_breakdown, ride_report};
-use crate::setup::Setup;
+
 use crate::setup::SetupOrigin;
 
 /// Front-left, front-right, rear-left, rear-right: the order of every
@@ -118,7 +119,8 @@ pub struct HandlingCar {
     pub anti: Option<AntiSi>,
     /// Tyres, front and rear, when the setup names them.
     pub tyres: [Option<AxleTyre>; 2],
-    /// Things the user should know (e.g. tyre_rate differs from the tyre file's).
+    /// Things the user should know about the tyres (e.g. tyre_rate differs
+    /// from the tyre file's); the resolution's warnings are on the `Resolved`.
     pub warnings: Vec<String>,
 }
 
@@ -130,18 +132,16 @@ impl HandlingCar {
     /// Build from a validated setup, reading its tyre files relative to
     /// `origin`. Axles without `tyre_file` have no tyre (load transfer still
     /// works; the yaw moment diagram needs both).
-    pub fn from_setup(setup: &Setup, origin: &SetupOrigin) -> Result<Self, HandlingError> {
+    pub fn from_setup(setup: &Resolved, origin: &SetupOrigin) -> Result<Self, HandlingError> {
         let front = load_axle_tyre(&setup.front, "front", origin)?;
         let rear = load_axle_tyre(&setup.rear, "rear", origin)?;
         Self::with_tyres(setup, [front, rear])
     }
 
-    /// Build from a validated setup with the given tyres.
-    /// Axles with hardpoints use their kinematic roll centres and camber
-    /// gains (`kinematics::resolve`); typed values that differ are warned.
-    pub fn with_tyres(setup: &Setup, tyres: [Option<AxleTyre>; 2]) -> Result<Self, HandlingError> {
-        let resolved = crate::kinematics::resolve(setup).map_err(crate::ride::RideError::from)?;
-        let setup = &resolved.setup;
+    /// Build from a resolved setup with the given tyres. Axles with
+    /// hardpoints use their kinematic roll centres and camber gains (the
+    /// resolution's own warnings stay on `setup`; `warnings` holds the tyre's).
+    pub fn with_tyres(setup: &Resolved, tyres: [Option<AxleTyre>; 2]) -> Result<Self, HandlingError> {
         let m = mass_breakdown(setup).ok_or(HandlingError::UnresolvedMass)?;
         let ride = ride_report(setup)?;
         let l = m.wheelbase;
@@ -162,7 +162,7 @@ impl HandlingCar {
                 toe: al.toe.si(),
             })
         });
-        let mut warnings = resolved.warnings.clone();
+        let mut warnings = Vec::new();
         for (i, (name, axle)) in [("front", &setup.front), ("rear", &setup.rear)].into_iter().enumerate() {
             if let Some(file_rate) = tyres[i].as_ref().and_then(AxleTyre::vertical_rate) {
                 let rate = axle.tyre_rate.si();

@@ -226,7 +226,7 @@ mod tests {
     }
 
     fn car(setup: &Setup) -> HandlingCar {
-        HandlingCar::with_tyres(setup, [None, None]).unwrap()
+        HandlingCar::with_tyres(&crate::kinematics::resolve(setup).unwrap(), [None, None]).unwrap()
     }
 
     /// Table 3.1 car (tracks 1.22 / 1.18 m): the transfers' moments sum to
@@ -289,7 +289,7 @@ mod tests {
     #[test]
     fn attitude_matches_ride_gradients() {
         let setup = fsae();
-        let ride = ride_report(&setup).unwrap();
+        let ride = ride_report(&crate::kinematics::resolve(&setup).unwrap()).unwrap();
         let c = car(&setup);
         let s = c.load_state(STANDARD_GRAVITY, -STANDARD_GRAVITY, 0.0);
         assert!((s.pitch * DEG_PER_RAD - ride.pitch_gradient_deg_per_g).abs() < 1e-12);

@@ -2,7 +2,7 @@
 //! longitudinal acceleration (load transfer split by path, roll, pitch,
 //! aero, camber, anti-geometry), and the yaw moment diagram over body slip
 //! and steer with Magic Formula or linear tyres (thesis section 3.5 and
-//! Appendix A, corrected by `seed-errata.md`; Milliken & Milliken, "Race
+//! Appendix A, corrected by `docs/thesis-corrections.md`; Milliken & Milliken, "Race
 //! Car Vehicle Dynamics", ch. 8). See `docs/handling.md`.
 //!
 //! - [`car`]: the setup resolved for handling ([`HandlingCar`]);

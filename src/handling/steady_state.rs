@@ -1,13 +1,13 @@
 //! One steady state of the yaw moment diagram: body slip beta and steer
 //! delta given, lateral acceleration solved (Milliken & Milliken, RCVD
-//! ch. 8; thesis Appendix A with `seed-errata.md`'s corrections).
+//! ch. 8; thesis Appendix A with `docs/thesis-corrections.md`'s corrections).
 //!
 //! For a guess of a_y:
 //! - yaw rate and speed: constant speed V, r = a_y / V; constant radius R
-//!   (a left turn), V = sqrt(a_y R), r = V / R (errata: r = V/R = a_y/V);
+//!   (a left turn), V = sqrt(a_y R), r = V / R (thesis corrections: r = V/R = a_y/V);
 //! - velocity at wheel i at (x_i, y_i) from the CG: (V_x - r y_i, V_y +
 //!   r x_i) with V_x = V cos(beta), V_y = V sin(beta); slip angle
-//!   alpha_i = delta_i - atan((V_y + r x_i) / (V_x - r y_i)) (errata,
+//!   alpha_i = delta_i - atan((V_y + r x_i) / (V_x - r y_i)) (thesis corrections,
 //!   eqs. 3.45-3.48), delta_i from steering, Ackermann and toe;
 //! - wheel loads from a_y with the load transfer of `loads.rs` (a_x = 0:
 //!   the drive force that holds the speed against the steer drag is not
@@ -15,9 +15,9 @@
 //!   steer;
 //! - tyre forces f_x, f_y and moment m_z per wheel (`tyres.rs`), in the
 //!   vehicle frame F_x,i = f_x cos(delta_i) - f_y sin(delta_i), F_y,i =
-//!   f_x sin(delta_i) + f_y cos(delta_i) (errata, eq. 3.50);
+//!   f_x sin(delta_i) + f_y cos(delta_i) (thesis corrections, eq. 3.50);
 //! - yaw moment about the CG N = sum_i (x_i F_y,i - y_i F_x,i + m_z,i),
-//!   which holds the rear arm b = l_r of the errata and the F_x and M_z terms
+//!   which holds the rear arm b = l_r of the thesis-corrections and the F_x and M_z terms
 //!   of eq. 3.51;
 //! - residual g(a_y) = sum F_y,i / m - a_y.
 //!

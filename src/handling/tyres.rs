@@ -3,7 +3,7 @@
 //! wheel in the vehicle's handling convention.
 //!
 //! Conventions. The handling slip angle of a wheel is
-//! alpha = delta_i - atan((V_y + r x_i) / (V_x - r y_i)) (`seed-errata.md`,
+//! alpha = delta_i - atan((V_y + r x_i) / (V_x - r y_i)) (`docs/thesis-corrections.md`,
 //! eqs. 3.45-3.48): positive alpha gives a force towards +y (left) in the
 //! wheel's frame. The evaluator works in ISO-W (`src/tyre/axes.rs`), where
 //! the slip angle is the angle of the wheel's velocity from its heading,

@@ -12,7 +12,7 @@
 //!
 //! Camber (negative top-in) per wheel, with body roll phi (ISO 8855,
 //! positive leaning right, i.e. in a left turn) and road-wheel steer
-//! delta_i (`seed-errata.md`, Appendix A camber):
+//! delta_i (`docs/thesis-corrections.md`, Appendix A camber):
 //! - left:  camber = c0 - g_roll phi + g_steer delta_i
 //! - right: camber = c0 + g_roll phi - g_steer delta_i
 //!
@@ -63,7 +63,7 @@ mod tests {
 
     fn car(ackermann: f64) -> HandlingCar {
         let setup = parse_setup(EMBEDDED_DEFAULT, "t").unwrap();
-        let mut car = HandlingCar::with_tyres(&setup, [None, None]).unwrap();
+        let mut car = HandlingCar::with_tyres(&crate::kinematics::resolve(&setup).unwrap(), [None, None]).unwrap();
         car.ackermann = ackermann;
         car.alignment = [Default::default(); 2];
         car

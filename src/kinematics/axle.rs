@@ -33,6 +33,18 @@ pub enum Layout {
     Corner { bar: bool },
 }
 
+impl Layout {
+    /// The layout of an axle with `suspension` and hardpoints `h`: a corner
+    /// layout has a bar on the levers when it types a bar rate and its
+    /// hardpoints place the lever.
+    pub fn of(suspension: &Suspension, h: &Hardpoints) -> Self {
+        match suspension {
+            Suspension::Decoupled(_) => Layout::Decoupled,
+            Suspension::Corner(c) => Layout::Corner { bar: c.bar_rate.is_some() && h.lever_arm.is_some() },
+        }
+    }
+}
+
 /// An axle's kinematic model.
 #[derive(Debug, Clone, PartialEq)]
 pub struct AxleKinematics {
@@ -56,11 +68,7 @@ pub struct AxlePosition {
 impl AxleKinematics {
     /// The axle of a setup's hardpoints and layout.
     pub fn new(h: &Hardpoints, suspension: &Suspension) -> Self {
-        let layout = match suspension {
-            Suspension::Decoupled(_) => Layout::Decoupled,
-            Suspension::Corner(c) => Layout::Corner { bar: c.bar_rate.is_some() && h.lever_arm.is_some() },
-        };
-        Self::of_geometry(CornerGeometry::left(h), layout)
+        Self::of_geometry(CornerGeometry::left(h), Layout::of(suspension, h))
     }
 
     /// The axle of a left corner's geometry (mirrored for the right).

@@ -39,13 +39,114 @@ pub struct KinematicAxle {
     pub camber_gain_roll: f64,
 }
 
-/// A setup resolved through its kinematics.
+/// A setup as every analysis takes it: the resolution stage run once per
+/// load or edit (`docs/architecture.md`, "Resolve once").
+///
+/// It holds the setup as written (`source`), the setup the models read
+/// (the `Deref` target: kinematic motion ratios, roll centres and camber
+/// gains written in), the static kinematics of each axle with hardpoints,
+/// and the warnings for typed values that differ. The analyses
+/// (`ride::ride_report`, `dynamics::build_model`, `ride::select_springs`,
+/// the damper sites and readouts, `handling::HandlingCar`, the sheet, the
+/// optimiser) take `&Resolved`, so none of them solves the linkage again.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Resolved {
-    pub setup: Setup,
-    /// Kinematic values of the front and rear axles with hardpoints.
-    pub axles: [Option<KinematicAxle>; 2],
-    pub warnings: Vec<String>,
+    /// The setup the models read: `source` with the kinematic values in.
+    analysed: Setup,
+    /// The setup as loaded or edited.
+    source: Setup,
+    /// Layout and static kinematic values of the front and rear axles with hardpoints.
+    axles: [Option<(Layout, KinematicAxle)>; 2],
+    /// Typed values that differ from the hardpoints' (each names its field).
+    warnings: Vec<String>,
+}
+
+impl std::ops::Deref for Resolved {
+    type Target = Setup;
+
+    /// The setup the models read.
+    fn deref(&self) -> &Setup {
+        &self.analysed
+    }
+}
+
+impl Resolved {
+    /// The setup as loaded or edited (typed values as written).
+    pub fn source(&self) -> &Setup {
+        &self.source
+    }
+
+    /// The setup the models read (the same as `*self`).
+    pub fn analysed(&self) -> &Setup {
+        &self.analysed
+    }
+
+    /// Static kinematic values of the front (`0`) and rear (`1`) axle, for
+    /// an axle with hardpoints.
+    pub fn kinematics(&self, axle: usize) -> Option<&KinematicAxle> {
+        self.axles[axle].as_ref().map(|(_, v)| v)
+    }
+
+    /// Typed values that differ from the hardpoints' (each names its field).
+    pub fn warnings(&self) -> &[String] {
+        &self.warnings
+    }
+
+    /// The resolved setup after `edit` is applied to the source setup.
+    ///
+    /// The linkage is solved again only when the edit changes what the
+    /// kinematics depend on ([`KinematicInputs`]: hardpoints, layouts,
+    /// wheelbase, CG height, weight split, anti-geometry shares); an edit of
+    /// rates (springs, bars, dampers, tyres: the optimiser's and a study's
+    /// usual variables) re-applies the stored static values, which gives the
+    /// same setup as a full [`resolve`] of the edited source at a fraction
+    /// of the cost.
+    pub fn edited(&self, edit: impl FnOnce(&mut Setup)) -> Result<Resolved, KinematicsError> {
+        let mut source = self.source.clone();
+        edit(&mut source);
+        if KinematicInputs::of(&source) != KinematicInputs::of(&self.source) {
+            return resolve(&source);
+        }
+        let mut analysed = source.clone();
+        let mut warnings = Vec::new();
+        for (i, name) in ["front", "rear"].into_iter().enumerate() {
+            if let Some((layout, values)) = &self.axles[i] {
+                let axle = if i == 0 { &mut analysed.front } else { &mut analysed.rear };
+                apply(axle, name, *layout, values, &mut warnings);
+            }
+        }
+        Ok(Resolved { analysed, source, axles: self.axles.clone(), warnings })
+    }
+}
+
+/// What the static kinematics of a setup depend on: two setups with equal
+/// inputs have equal [`KinematicAxle`] values. [`resolve`] reads the setup
+/// only through this (`static_values` of the axles built from it), which is
+/// what makes [`Resolved::edited`] exact.
+#[derive(Debug, Clone, PartialEq)]
+pub struct KinematicInputs {
+    /// Hardpoints of the front and rear axles.
+    hardpoints: [Option<crate::setup::Hardpoints>; 2],
+    /// Layout of the front and rear axles (decoupled, corner with or without bar).
+    layouts: [Option<Layout>; 2],
+    /// Axle contexts: wheelbase, CG height, braking and drive shares.
+    contexts: [AxleContext; 2],
+}
+
+impl KinematicInputs {
+    /// The inputs of `setup`'s kinematics.
+    pub fn of(setup: &Setup) -> Self {
+        KinematicInputs {
+            hardpoints: [setup.front.hardpoints.clone(), setup.rear.hardpoints.clone()],
+            layouts: [layout(&setup.front), layout(&setup.rear)],
+            contexts: [context(setup, true), context(setup, false)],
+        }
+    }
+}
+
+/// The layout of `axle` as its kinematics see it (none without hardpoints).
+fn layout(axle: &Axle) -> Option<Layout> {
+    axle.hardpoints.as_ref().map(|h| Layout::of(&axle.suspension, h))
 }
 
 /// Why the kinematics of a setup failed.
@@ -84,33 +185,22 @@ pub fn static_values(k: &AxleKinematics, ctx: &AxleContext) -> Result<KinematicA
     Ok(KinematicAxle { camber_gain_roll: -roll.camber_gain, heave, roll })
 }
 
-/// Resolve a validated setup through the kinematics of its hardpoints.
+/// Resolve a validated setup through the kinematics of its hardpoints:
+/// the resolution stage every command and the TUI run once per load or edit.
 pub fn resolve(setup: &Setup) -> Result<Resolved, KinematicsError> {
-    let mut out = setup.clone();
+    let inputs = KinematicInputs::of(setup);
+    let mut analysed = setup.clone();
     let mut axles = [None, None];
     let mut warnings = Vec::new();
     for (i, name) in ["front", "rear"].into_iter().enumerate() {
-        let axle = if i == 0 { &mut out.front } else { &mut out.rear };
-        let Some(h) = &axle.hardpoints else { continue };
+        let axle = if i == 0 { &mut analysed.front } else { &mut analysed.rear };
+        let Some(h) = &inputs.hardpoints[i] else { continue };
         let k = AxleKinematics::new(h, &axle.suspension);
-        let values =
-            static_values(&k, &context(setup, i == 0)).map_err(|reason| KinematicsError { axle: name, reason })?;
-        apply(axle, name, &k, &values, &mut warnings);
-        axles[i] = Some(values);
+        let values = static_values(&k, &inputs.contexts[i]).map_err(|reason| KinematicsError { axle: name, reason })?;
+        apply(axle, name, k.layout, &values, &mut warnings);
+        axles[i] = Some((k.layout, values));
     }
-    Ok(Resolved { setup: out, axles, warnings })
-}
-
-/// `setup` with its kinematics written in: the static kinematic motion
-/// ratios, roll centres and camber gains of [`resolve`], and no hardpoints
-/// left to resolve again. For repeated evaluations that change only rates
-/// (springs, bars, dampers: the optimiser's variables), which do not move the
-/// linkage, it gives the numbers of `setup` without re-solving the linkage.
-pub fn frozen(setup: &Setup) -> Result<Setup, KinematicsError> {
-    let mut s = resolve(setup)?.setup;
-    s.front.hardpoints = None;
-    s.rear.hardpoints = None;
-    Ok(s)
+    Ok(Resolved { analysed, source: setup.clone(), axles, warnings })
 }
 
 fn ratio(warnings: &mut Vec<String>, field: String, typed: &mut Ratio, kinematic: f64) {
@@ -124,15 +214,15 @@ fn ratio(warnings: &mut Vec<String>, field: String, typed: &mut Ratio, kinematic
     *typed = Ratio::new(kinematic);
 }
 
-fn apply(axle: &mut Axle, name: &str, k: &AxleKinematics, v: &KinematicAxle, warnings: &mut Vec<String>) {
-    set_motion_ratios(axle, name, k, &v.heave, warnings);
+fn apply(axle: &mut Axle, name: &str, layout: Layout, v: &KinematicAxle, warnings: &mut Vec<String>) {
+    set_motion_ratios(axle, name, layout, &v.heave, warnings);
     apply_roll_geometry(axle, name, v, warnings);
 }
 
 /// Replace the typed motion ratios of `axle` (named `name`) by those of the
 /// kinematic position `o`, noting in `warnings` each typed value that differs.
-pub fn set_motion_ratios(axle: &mut Axle, name: &str, k: &AxleKinematics, o: &AxleOutputs, warnings: &mut Vec<String>) {
-    match (&mut axle.suspension, k.layout) {
+pub fn set_motion_ratios(axle: &mut Axle, name: &str, layout: Layout, o: &AxleOutputs, warnings: &mut Vec<String>) {
+    match (&mut axle.suspension, layout) {
         (Suspension::Decoupled(d), _) => {
             let f = |key: &str| format!("{name}.suspension.decoupled.{key}");
             ratio(warnings, f("heave_motion_ratio"), &mut d.heave_motion_ratio, o.heave_motion_ratio);

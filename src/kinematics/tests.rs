@@ -349,15 +349,34 @@ fn unreachable_travel_is_reported_where_it_happens() {
     assert!(s.points.iter().all(|o| o.travel < 0.3));
 }
 
-/// A frozen setup (kinematics written in, hardpoints dropped) gives the ride
-/// report of the setup itself, for both shipped setups with hardpoints.
+/// An edit of rates re-applies the stored kinematics without solving them:
+/// it must give exactly the setup a full resolution of the edited source
+/// gives, for both shipped setups with hardpoints; an edit of a hardpoint
+/// must solve again (the kinematic motion ratio moves).
 #[test]
-fn frozen_setup_has_the_ride_of_the_original() {
+fn an_edited_resolution_equals_a_fresh_one() {
+    use crate::setup::Suspension;
     for file in ["setups/fsae_2022.toml", "setups/club_single_seater.toml"] {
         let setup = crate::setup::load_setup(std::path::Path::new(file)).unwrap();
         assert!(setup.front.hardpoints.is_some(), "{file}");
-        let frozen = super::resolve::frozen(&setup).unwrap();
-        assert!(frozen.front.hardpoints.is_none() && frozen.rear.hardpoints.is_none());
-        assert_eq!(crate::ride::ride_report(&frozen).unwrap(), crate::ride::ride_report(&setup).unwrap(), "{file}");
+        let resolved = super::resolve(&setup).unwrap();
+        let soften = |s: &mut crate::setup::Setup| match &mut s.front.suspension {
+            Suspension::Decoupled(d) => d.heave_spring = crate::units::Stiffness::new(0.7 * d.heave_spring.si()),
+            Suspension::Corner(c) => c.spring = crate::units::Stiffness::new(0.7 * c.spring.si()),
+        };
+        let edited = resolved.edited(soften).unwrap();
+        let mut source = setup.clone();
+        soften(&mut source);
+        assert_eq!(edited, super::resolve(&source).unwrap(), "{file}: rate edit");
+
+        let move_pivot = |s: &mut crate::setup::Setup| {
+            let h = s.front.hardpoints.as_mut().unwrap();
+            h.rocker_pivot[2] = crate::units::Length::new(h.rocker_pivot[2].si() + 0.01);
+        };
+        let moved = resolved.edited(move_pivot).unwrap();
+        let mut source = setup.clone();
+        move_pivot(&mut source);
+        assert_eq!(moved, super::resolve(&source).unwrap(), "{file}: hardpoint edit");
+        assert_ne!(moved.kinematics(0), resolved.kinematics(0), "{file}: the linkage was solved again");
     }
 }

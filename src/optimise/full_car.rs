@@ -20,7 +20,6 @@ use super::objective::{Evaluation, OBJECTIVE_POINTS, evaluate};
 use super::problem::FullCarProblem;
 use super::quarter_car_conic::{BoundKind, SolveStatus};
 use super::sqp::{self, SqpOptions, SqpStatus};
-use crate::kinematics::resolve::frozen;
 
 /// Constraint at the reported point, with its SQP role.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
@@ -76,10 +75,6 @@ pub fn optimise(
     progress: &mut dyn FnMut(usize, f64, f64),
 ) -> Result<FullCarOutcome, OptimiseError> {
     problem.check()?;
-    // The variables are rates, which do not move the linkage: solve the
-    // hardpoints once instead of at every evaluation.
-    let baseline = frozen(&problem.baseline).map_err(crate::dynamics::model::ModelError::from)?;
-    let problem = &FullCarProblem { baseline, ..problem.clone() };
     let base = problem.baseline_values()?;
     let bounds = problem.bounds()?;
     let points = OBJECTIVE_POINTS;

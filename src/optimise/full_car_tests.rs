@@ -28,7 +28,7 @@ pub(super) fn class_run(class: RoadClass, speed: f64, seed: u64) -> RoadRun {
 
 pub(super) fn fsae_problem(names: &[&str], weights: ObjectiveWeights) -> FullCarProblem {
     FullCarProblem {
-        baseline: parse_setup(EMBEDDED_DEFAULT, "fsae").unwrap(),
+        baseline: crate::kinematics::resolve(&parse_setup(EMBEDDED_DEFAULT, "fsae").unwrap()).unwrap(),
         variables: names.iter().map(|n| Variable::new(n, None, None).unwrap()).collect(),
         scenarios: vec![Scenario {
             name: "C 60 km/h".into(),
@@ -243,7 +243,10 @@ fn the_objective_grid_is_converged() {
 fn an_infeasible_set_is_reported_with_its_constraints_named() {
     let mut problem = fsae_problem(&["front_heave_spring"], WEIGHTS);
     problem.variables[0].bounds = Some((20e3, 80e3));
-    problem.baseline.targets.ride_frequency_front = Some(Band { min: Quantity::new(1.0), max: Quantity::new(2.0) });
+    problem.baseline = problem
+        .baseline
+        .edited(|s| s.targets.ride_frequency_front = Some(Band { min: Quantity::new(1.0), max: Quantity::new(2.0) }))
+        .unwrap();
     let out = optimise(&problem, &SqpOptions::default(), &mut |_, _, _| {}).unwrap();
     assert_eq!(out.status, SolveStatus::Infeasible, "{:?}", out.sqp_status);
     assert!(out.after.is_none() && out.evaluation_after.is_none());

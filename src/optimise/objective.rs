@@ -27,8 +27,9 @@ use super::quarter_car_conic::BoundKind;
 use crate::dynamics::ModelKind;
 use crate::dynamics::metrics::RideMetrics;
 use crate::dynamics::scenario::spectral_run_with_points;
+use crate::kinematics::Resolved;
 use crate::ride::ride_report;
-use crate::setup::{Band, Setup};
+use crate::setup::Band;
 use crate::units::{DEG_PER_RAD, Dim, STANDARD_GRAVITY};
 
 /// Spectral grid of the optimiser's objective: 400 logarithmic points over
@@ -128,7 +129,7 @@ pub fn weighted_objective(scenarios: &[ScenarioMetrics]) -> f64 {
 }
 
 /// Evaluate `setup` (the problem's baseline with the variables set) on the problem's scenarios.
-pub fn evaluate_setup(problem: &FullCarProblem, setup: &Setup, points: usize) -> Result<Evaluation, OptimiseError> {
+pub fn evaluate_setup(problem: &FullCarProblem, setup: &Resolved, points: usize) -> Result<Evaluation, OptimiseError> {
     let Limits { available_travel, travel_sigmas, max_static_sag } = problem.limits;
     let mut scenarios = Vec::new();
     let mut travel_constraints = Vec::new();
@@ -193,5 +194,5 @@ pub fn evaluate_setup(problem: &FullCarProblem, setup: &Setup, points: usize) ->
 
 /// Evaluate the problem at variable `values` [SI].
 pub fn evaluate(problem: &FullCarProblem, values: &[f64], points: usize) -> Result<Evaluation, OptimiseError> {
-    evaluate_setup(problem, &problem.setup_at(values), points)
+    evaluate_setup(problem, &problem.setup_at(values)?, points)
 }

@@ -11,6 +11,7 @@
 
 use super::OptimiseError;
 use crate::dynamics::scenario::RoadRun;
+use crate::kinematics::Resolved;
 use crate::setup::{Setup, Suspension};
 use crate::units::{Damping, Dimension, Stiffness};
 
@@ -198,8 +199,10 @@ pub struct Limits {
 /// The posed problem.
 #[derive(Debug, Clone)]
 pub struct FullCarProblem {
-    /// The setup at the start (the baseline).
-    pub baseline: Setup,
+    /// The setup at the start (the baseline), resolved once: every
+    /// evaluation edits its rates (`Resolved::edited`), which does not solve
+    /// the linkage again.
+    pub baseline: Resolved,
     pub variables: Vec<Variable>,
     pub scenarios: Vec<Scenario>,
     pub weights: ObjectiveWeights,
@@ -264,11 +267,12 @@ impl FullCarProblem {
     }
 
     /// The baseline with the variables set to `values` [SI].
-    pub fn setup_at(&self, values: &[f64]) -> Setup {
-        let mut s = self.baseline.clone();
-        for (v, x) in self.variables.iter().zip(values) {
-            v.set(&mut s, *x);
-        }
-        s
+    pub fn setup_at(&self, values: &[f64]) -> Result<Resolved, OptimiseError> {
+        let edited = self.baseline.edited(|s| {
+            for (v, x) in self.variables.iter().zip(values) {
+                v.set(s, *x);
+            }
+        });
+        edited.map_err(|e| OptimiseError::Model(crate::dynamics::model::ModelError::from(e)))
     }
 }

@@ -17,6 +17,7 @@ use super::OptimiseError;
 use super::quarter_car_conic::{QuarterCarPoint, QuarterCarProblem, VariableRange, Weights};
 use super::quarter_car_variance::QuarterCarMasses;
 use crate::dynamics::{ModelKind, RideModel, build_model};
+use crate::kinematics::Resolved;
 use crate::setup::{Setup, Suspension};
 use crate::units::{Damping, Stiffness};
 
@@ -160,15 +161,21 @@ impl QuarterCarStudy {
     }
 }
 
+/// `setup` after `edit`, as an optimiser error when the edit does not resolve.
+fn edited(setup: &Resolved, edit: impl FnOnce(&mut Setup)) -> Result<Resolved, OptimiseError> {
+    setup.edited(edit).map_err(|e| OptimiseError::Model(crate::dynamics::model::ModelError::from(e)))
+}
+
 /// Affine map wheel = offset + gain element, read off the model at the
 /// baseline and twice the baseline element.
-fn element_map(setup: &Setup, var: &DesignVariable) -> Result<(f64, f64), OptimiseError> {
+fn element_map(setup: &Resolved, var: &DesignVariable) -> Result<(f64, f64), OptimiseError> {
     let base = element(setup, var.front, var.kind);
-    let wheel = |s: &Setup| -> Result<f64, OptimiseError> {
+    let wheel = |s: &Resolved| -> Result<f64, OptimiseError> {
         let (k, c) = quarter_car_rates(&build_model(s, ModelKind::Quarter, var.front)?);
         Ok(if var.kind == ElementKind::Spring { k } else { c })
     };
-    let (w1, w2) = (wheel(setup)?, wheel(&with_element(setup, var.front, var.kind, 2.0 * base))?);
+    let doubled = edited(setup, |s| *s = with_element(s, var.front, var.kind, 2.0 * base))?;
+    let (w1, w2) = (wheel(setup)?, wheel(&doubled)?);
     let gain = (w2 - w1) / base;
     if !(gain.is_finite() && gain > 1e-12) {
         return Err(OptimiseError::UnsupportedVariable {
@@ -185,7 +192,7 @@ fn element_map(setup: &Setup, var: &DesignVariable) -> Result<(f64, f64), Optimi
 /// damper; the other held at the setup's value) on `run`, with the setup's
 /// ride-frequency and damping-ratio targets as constraints.
 pub fn quarter_car_study(
-    setup: &Setup,
+    setup: &Resolved,
     variables: &[DesignVariable],
     run: &SetupRun,
 ) -> Result<QuarterCarStudy, OptimiseError> {
@@ -207,10 +214,9 @@ pub fn quarter_car_study(
     if variables.iter().any(|v| v.front != front) || repeated {
         return Err(OptimiseError::MixedAxles { names: names() });
     }
-    // The variables are rates, which do not move the linkage: solve the
-    // hardpoints once (`kinematics::resolve::frozen`).
-    let frozen = crate::kinematics::resolve::frozen(setup).map_err(crate::dynamics::model::ModelError::from)?;
-    let setup = without_tyre_damping(&frozen);
+    // The variables are rates, which do not move the linkage: the edits
+    // below re-apply the resolved kinematics without solving them again.
+    let setup = edited(setup, |s| *s = without_tyre_damping(s))?;
     let model = build_model(&setup, ModelKind::Quarter, front)?;
     let (k0, c0) = quarter_car_rates(&model);
     let corner = &model.corners[0];

@@ -118,9 +118,9 @@ fn independent(setup: &Setup, run: &SetupRun) -> Option<f64> {
     let mut s = setup.clone();
     s.front.tyre_damping_ratio = None;
     s.front.tyre_damping = None;
-    let model = build_model(&s, ModelKind::Quarter, true).unwrap();
+    let model = build_model(&crate::kinematics::resolve(&s).unwrap(), ModelKind::Quarter, true).unwrap();
     let r = white_noise_response(&model, run.velocity_psd).unwrap();
-    let ride = ride_report(&s).unwrap().front;
+    let ride = ride_report(&crate::kinematics::resolve(&s).unwrap()).unwrap().front;
     let t = &s.targets;
     let within = |x: f64, band: Option<(f64, f64)>| band.is_none_or(|(lo, hi)| x >= lo && x <= hi);
     let travel = run.available_travel.unwrap();
@@ -171,14 +171,16 @@ fn fsae_conic_optimum_equals_a_grid_search_on_the_lyapunov_objective() {
         DesignVariable::new("front_heave_spring", Some(bounds[0])).unwrap(),
         DesignVariable::new("front_heave_damper", Some(bounds[1])).unwrap(),
     ];
-    let study = quarter_car_study(&setup, &vars, &run).unwrap();
+    let study = quarter_car_study(&crate::kinematics::resolve(&setup).unwrap(), &vars, &run).unwrap();
     let out = study.problem.solve().unwrap();
     assert_eq!(out.status, SolveStatus::Solved, "{out:?}");
     let opt = out.optimum.unwrap();
     let tuned = study.apply(&setup, &opt);
     let (k_el, c_el) = (study.element_at(&vars[0], &opt), study.element_at(&vars[1], &opt));
     // The mapped setup's own quarter car has the optimum's wheel rates (the map is exact, affine).
-    let (k_w, c_w) = quarter_car_rates(&build_model(&tuned, ModelKind::Quarter, true).unwrap());
+    let (k_w, c_w) = quarter_car_rates(
+        &build_model(&crate::kinematics::resolve(&tuned).unwrap(), ModelKind::Quarter, true).unwrap(),
+    );
     assert!(close(k_w, opt.rate, 1e-9) && close(c_w, opt.damping, 1e-9));
     // The conic objective is the independently evaluated one at the same point
     // (closed form vs numerical Lyapunov: 1e-9 for the LU round-off).
@@ -200,7 +202,7 @@ fn independent_objective(setup: &Setup, run: &SetupRun) -> f64 {
     let mut s = relaxed.clone();
     s.front.tyre_damping_ratio = None;
     s.front.tyre_damping = None;
-    let model = build_model(&s, ModelKind::Quarter, true).unwrap();
+    let model = build_model(&crate::kinematics::resolve(&s).unwrap(), ModelKind::Quarter, true).unwrap();
     let r = white_noise_response(&model, run.velocity_psd).unwrap();
     let (w, travel, load) = (run.weights, run.available_travel.unwrap(), model.corners[0].static_load);
     w.comfort * (r.body_accel_rms / STANDARD_GRAVITY).powi(2)
@@ -248,13 +250,18 @@ fn a_soft_band_with_a_damping_ceiling_and_a_tight_travel_is_infeasible_and_named
 fn element_maps_are_the_installation_ratios() {
     let run = fsae_run();
     let vars = [DesignVariable::new("front_heave_spring", None).unwrap()];
-    let study = quarter_car_study(&fsae(), &vars, &run).unwrap();
+    let study = quarter_car_study(&crate::kinematics::resolve(&fsae()).unwrap(), &vars, &run).unwrap();
     // Affine map read off two model builds: exact but for round-off.
     assert!(close(study.spring_map.1, 1.0 / (2.0 * 0.5 * 0.5), 1e-12));
     assert!(study.spring_map.0.abs() < 1e-6);
     let club = parse_setup(include_str!("../../setups/club_single_seater.toml"), "club.toml").unwrap();
     let vars = [DesignVariable::new("front_spring", None).unwrap()];
-    let study = quarter_car_study(&club, &vars, &SetupRun { available_travel: None, ..run }).unwrap();
+    let study = quarter_car_study(
+        &crate::kinematics::resolve(&club).unwrap(),
+        &vars,
+        &SetupRun { available_travel: None, ..run },
+    )
+    .unwrap();
     assert!(close(study.spring_map.1, 1.0 / (1.2 * 1.2), 1e-12), "{:?}", study.spring_map);
 }
 
@@ -270,7 +277,7 @@ fn fsae_grip_only_interior_optimum_equals_grid_search_and_closed_form() {
         DesignVariable::new("front_heave_spring", Some(bounds[0])).unwrap(),
         DesignVariable::new("front_heave_damper", Some(bounds[1])).unwrap(),
     ];
-    let study = quarter_car_study(&setup, &vars, &run).unwrap();
+    let study = quarter_car_study(&crate::kinematics::resolve(&setup).unwrap(), &vars, &run).unwrap();
     let out = study.problem.solve().unwrap();
     let opt = out.optimum.unwrap();
     assert!(out.constraints.iter().all(|c| !c.active), "{:?}", out.constraints);

@@ -21,7 +21,7 @@
 //!   k_h = WR MR_rocker^2 / 2, the thesis's eq. 3.30.
 //! - decoupled roll element, MR_r: g = (1, -1) / (2 MR_r), WR_roll = k_r / (2
 //!   MR_r^2). The thesis's eq. 3.39 (k_r = WR MR^2) drops this sharing factor
-//!   (`seed-errata.md`, eqs. 3.25-3.30, 3.39).
+//!   (`docs/thesis-corrections.md`, eqs. 3.25-3.30, 3.39).
 //! - corner spring, MR: g = (1, 0) / MR and (0, 1) / MR: WR = k / MR^2 (eq. 3.3).
 //! - anti-roll bar, rate k_b per drop link with the other end held, MR_b:
 //!   g = (1, -1) / MR_b, adding 2 k_b / MR_b^2 to the roll rate, k_b / MR_b^2

@@ -3,7 +3,7 @@
 //!
 //! From the setup's total mass m, front distribution f and unsprung axle
 //! masses m_uf, m_ur (given, or derived from the sprung distribution s as
-//! m_uf = m f - (m - m_u) s, see `seed-errata.md` "things the thesis leaves
+//! m_uf = m f - (m - m_u) s, see `docs/thesis-corrections.md` "What the thesis leaves
 //! open"):
 //!
 //! - sprung axle masses: m_sf = m f - m_uf (+ driver share), m_sr = m_s - m_sf

@@ -2,7 +2,7 @@
 //! balance for both spring layouts, sprung/unsprung and body heave/pitch/roll
 //! frequencies, critical damping and damping ratios, roll stiffness, load
 //! transfer split and LLTD, static loads and sag, and spring selection (the
-//! thesis's inverse path, eqs. 3.28-3.40 as corrected in `seed-errata.md`).
+//! thesis's inverse path, eqs. 3.28-3.40 as corrected in `docs/thesis-corrections.md`).
 //! See `docs/ride.md` for the definitions.
 
 pub mod axle;

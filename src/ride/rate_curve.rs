@@ -35,7 +35,7 @@ pub fn wheel_rates_along(axle: &Axle, name: &str, k: &AxleKinematics, points: &[
             let mut at = axle.clone();
             // The typed values are replaced here on purpose; the differences
             // are reported once, by `kinematics::resolve`, at the static position.
-            set_motion_ratios(&mut at, name, k, o, &mut Vec::new());
+            set_motion_ratios(&mut at, name, k.layout, o, &mut Vec::new());
             let kw = AxleInstallation::of(&at).stiffness_matrix();
             WheelRatePoint { travel: o.travel, heave: heave_rate(&kw), roll: roll_rate(&kw) }
         })

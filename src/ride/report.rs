@@ -8,7 +8,6 @@ use super::axle::{AxleRide, axle_ride};
 use super::heave_pitch::{HeavePitch, heave_pitch};
 use super::load_transfer::{LoadTransfer, load_transfer};
 use super::mass::{MassBreakdown, mass_breakdown};
-use crate::setup::Setup;
 
 /// Why a report could not be computed.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -68,9 +67,7 @@ pub struct MassSummary {
 /// Compute the ride report of a validated setup. An axle with hardpoints
 /// uses its kinematic motion ratios and roll centre at the static position
 /// (`kinematics::resolve`).
-pub fn ride_report(setup: &Setup) -> Result<RideReport, RideError> {
-    let resolved = crate::kinematics::resolve(setup)?;
-    let setup = &resolved.setup;
+pub fn ride_report(setup: &crate::kinematics::Resolved) -> Result<RideReport, RideError> {
     let m: MassBreakdown = mass_breakdown(setup).ok_or(RideError::UnresolvedMass)?;
     let front = axle_ride(&setup.front, true, &m);
     let rear = axle_ride(&setup.rear, false, &m);
@@ -117,6 +114,7 @@ pub fn ride_report(setup: &Setup) -> Result<RideReport, RideError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::setup::Setup;
     use crate::setup::{DecoupledSuspension, EMBEDDED_DEFAULT, Suspension, parse_setup};
     use crate::units::{STANDARD_GRAVITY, Stiffness};
 
@@ -130,7 +128,7 @@ mod tests {
     /// RG = 164.85 x 9.80665 x (0.293616 - 0.0414) / 40380.82 rad/g.
     #[test]
     fn roll_gradient_by_hand() {
-        let r = ride_report(&fsae()).unwrap();
+        let r = ride_report(&crate::kinematics::resolve(&fsae()).unwrap()).unwrap();
         let kf = 3.0e6 / 130.0 * 1.22 * 1.22 / 2.0;
         let kr = 5.0e6 / 150.0 * 1.18 * 1.18 / 2.0;
         let hs = (208.0 * 0.28 - 43.15 * 0.228) / 164.85;
@@ -149,7 +147,7 @@ mod tests {
             if let Suspension::Decoupled(DecoupledSuspension { roll_spring: k, .. }) = &mut setup.front.suspension {
                 *k = Stiffness::new(roll_spring);
             }
-            let r = ride_report(&setup).unwrap();
+            let r = ride_report(&crate::kinematics::resolve(&setup).unwrap()).unwrap();
             let moment = r.load_transfer.front.total * 1.22 + r.load_transfer.rear.total * 1.18;
             let expected = 208.0 * STANDARD_GRAVITY * 0.28;
             assert!((moment - expected).abs() < 1e-9 * expected, "{moment} vs {expected}");
@@ -159,18 +157,18 @@ mod tests {
     /// Stiffer front roll springs move LLTD forward.
     #[test]
     fn lltd_follows_roll_stiffness() {
-        let base = ride_report(&fsae()).unwrap().lltd_front;
+        let base = ride_report(&crate::kinematics::resolve(&fsae()).unwrap()).unwrap().lltd_front;
         let mut setup = fsae();
         if let Suspension::Decoupled(d) = &mut setup.front.suspension {
             d.roll_spring = Stiffness::new(30_000.0);
         }
-        assert!(ride_report(&setup).unwrap().lltd_front > base);
+        assert!(ride_report(&crate::kinematics::resolve(&setup).unwrap()).unwrap().lltd_front > base);
     }
 
     /// Longitudinal transfer m g h / L = 208 x 9.80665 x 0.28 / 1.53 (eq. 3.59).
     #[test]
     fn longitudinal_transfer_by_hand() {
-        let r = ride_report(&fsae()).unwrap();
+        let r = ride_report(&crate::kinematics::resolve(&fsae()).unwrap()).unwrap();
         let expected = 208.0 * STANDARD_GRAVITY * 0.28 / 1.53;
         assert!((r.load_transfer.longitudinal_transfer - expected).abs() < 1e-9 * expected);
         // Wheel loads sum to the weight.

@@ -1,5 +1,5 @@
 //! Spring selection, the thesis's inverse path (section 3.3.2.2, eqs.
-//! 3.28-3.40 as corrected in `seed-errata.md`): from target heave ride
+//! 3.28-3.40 as corrected in `docs/thesis-corrections.md`): from target heave ride
 //! frequencies, a roll gradient and an LLTD to spring and bar rates.
 //!
 //! 1. Heave, per axle: K_R = (2 pi f)^2 m_s,corner (eq. 3.28);
@@ -103,12 +103,13 @@ fn round_to(value: f64, step: Option<f64>) -> f64 {
 /// `setup`, keeping its layouts and motion ratios. A setup with hardpoints is
 /// resolved through its kinematics first (`kinematics::resolve`), so the
 /// motion ratios and roll centres are those `ride_report` will use.
-pub fn select_springs(setup: &Setup, targets: &SpringTargets) -> Result<SpringSelection, SelectionError> {
+pub fn select_springs(
+    setup: &crate::kinematics::Resolved,
+    targets: &SpringTargets,
+) -> Result<SpringSelection, SelectionError> {
     check_targets(targets)?;
-    let resolved = crate::kinematics::resolve(setup)?;
-    let setup = &resolved.setup;
     let m = mass_breakdown(setup).ok_or(SelectionError::UnresolvedMass)?;
-    let mut new = setup.clone();
+    let mut new = setup.analysed().clone();
     let mut rates = Vec::new();
     let mut assumed = Vec::new();
 
@@ -181,7 +182,11 @@ pub fn select_springs(setup: &Setup, targets: &SpringTargets) -> Result<SpringSe
             }
         }
     }
-    let achieved = ride_report(&new).map_err(|_| SelectionError::UnresolvedMass)?;
+    let chosen = setup.edited(|s| {
+        s.front.suspension = new.front.suspension.clone();
+        s.rear.suspension = new.rear.suspension.clone();
+    })?;
+    let achieved = ride_report(&chosen).map_err(|_| SelectionError::UnresolvedMass)?;
     Ok(SpringSelection { rates, roll_stiffness_share_front: share, assumed, setup: new, achieved })
 }
 
@@ -259,7 +264,7 @@ mod tests {
     #[test]
     fn round_trip_meets_targets_exactly() {
         let setup = parse_setup(EMBEDDED_DEFAULT, "t").unwrap();
-        let s = select_springs(&setup, &targets(None)).unwrap();
+        let s = select_springs(&crate::kinematics::resolve(&setup).unwrap(), &targets(None)).unwrap();
         let r = &s.achieved;
         assert!((r.front.sprung_frequency - 4.0).abs() < 1e-9);
         assert!((r.rear.sprung_frequency - 4.4).abs() < 1e-9);
@@ -273,7 +278,7 @@ mod tests {
     #[test]
     fn rounded_selection_reports_what_it_really_gives() {
         let setup = parse_setup(EMBEDDED_DEFAULT, "t").unwrap();
-        let s = select_springs(&setup, &targets(Some(5_000.0))).unwrap();
+        let s = select_springs(&crate::kinematics::resolve(&setup).unwrap(), &targets(Some(5_000.0))).unwrap();
         for rate in &s.rates {
             let steps = rate.chosen / 5_000.0;
             assert!((steps - steps.round()).abs() < 1e-9, "{rate:?}");
@@ -283,7 +288,7 @@ mod tests {
         assert!((r.front.sprung_frequency - 4.0).abs() < 0.2);
         assert!((r.roll_gradient_deg_per_g - 0.6).abs() < 0.06);
         // The achieved values are recomputed from the rounded setup, not the targets.
-        assert_eq!(ride_report(&s.setup).unwrap(), s.achieved);
+        assert_eq!(ride_report(&crate::kinematics::resolve(&s.setup).unwrap()).unwrap(), s.achieved);
     }
 
     /// With hardpoints, the selection works on the kinematic motion ratios:
@@ -296,7 +301,7 @@ mod tests {
         assert_ne!(text, EMBEDDED_DEFAULT);
         let setup = parse_setup(&text, "t").unwrap();
         assert!(setup.front.hardpoints.is_some());
-        let s = select_springs(&setup, &targets(None)).unwrap();
+        let s = select_springs(&crate::kinematics::resolve(&setup).unwrap(), &targets(None)).unwrap();
         let r = &s.achieved;
         assert!((r.front.motion_ratio_heave - 0.5).abs() < 1e-9, "{}", r.front.motion_ratio_heave);
         assert!((r.front.sprung_frequency - 4.0).abs() < 1e-9, "{}", r.front.sprung_frequency);
@@ -309,10 +314,13 @@ mod tests {
         let setup = parse_setup(EMBEDDED_DEFAULT, "t").unwrap();
         let mut t = targets(None);
         t.heave_frequency[0] = 9.0; // K_R = (2 pi 9)^2 x 35.44 = 113 N/mm > 100 N/mm tyre
-        let err = select_springs(&setup, &t).unwrap_err();
+        let err = select_springs(&crate::kinematics::resolve(&setup).unwrap(), &t).unwrap_err();
         assert!(matches!(err, SelectionError::RideRateNotBelowTyre { axle: "front", .. }), "{err}");
         let mut t = targets(None);
         t.lltd_front = 0.95;
-        assert!(matches!(select_springs(&setup, &t), Err(SelectionError::LltdOutOfReach { .. })));
+        assert!(matches!(
+            select_springs(&crate::kinematics::resolve(&setup).unwrap(), &t),
+            Err(SelectionError::LltdOutOfReach { .. })
+        ));
     }
 }

@@ -9,7 +9,7 @@
 //! ```
 //!
 //! The thesis prints n0 = 0.01 cycles/m in the text; ISO 8608 and the
-//! thesis's own Table 2.1 use 0.1 (see `seed-errata.md`).
+//! thesis's own Table 2.1 use 0.1 (see `docs/thesis-corrections.md`).
 //!
 //! **Converting the two forms.** The variance in a frequency interval is the
 //! same whichever variable measures it, `Gd(Omega) dOmega = Gd(n) dn`, and
@@ -20,7 +20,7 @@
 //! Gd(Omega0) = Gd(n0) (Omega0 / (2 pi n0))^-w / (2 pi) = Gd(n0) (2 pi n0 / Omega0)^w / (2 pi)
 //! ```
 //!
-//! For w = 2 and Omega0 = 1 rad/m this is `Gd(n0) 2 pi n0^2` (errata: 32e-6 m^3
+//! For w = 2 and Omega0 = 1 rad/m this is `Gd(n0) 2 pi n0^2` (thesis corrections: 32e-6 m^3
 //! becomes 2.01e-6 m^3), the exponent w is the same in both forms. The thesis's
 //! Table 3.2 (Gd(Omega0) = 5.3, 2.1, 0.7 e-6 m^3 with w = 2.4, 2.3, 1.8) is in
 //! the Omega form; converted, Gd(n0) = 101.6, 38.4 and 10.2 e-6 m^3, i.e. ISO
@@ -305,8 +305,8 @@ mod tests {
     use super::*;
 
     #[test]
-    fn errata_conversion_for_w_2() {
-        // seed-errata: Gd(Omega0 = 1) = Gd(n0) 2 pi n0^2 for w = 2: 32e-6 -> 2.0e-6 m^3
+    fn corrected_conversion_for_w_2() {
+        // docs/thesis-corrections.md: Gd(Omega0 = 1) = Gd(n0) 2 pi n0^2 for w = 2: 32e-6 -> 2.0e-6 m^3
         // (Table 2.1 rounds 2.01e-6 to 2).
         let psd = RoadPsd::new(32e-6, 2.0).unwrap();
         let expected = 32e-6 * 2.0 * std::f64::consts::PI * 0.01;
@@ -390,7 +390,7 @@ mod tests {
 
     #[test]
     fn class_limits_follow_iso_table() {
-        // Thesis Table 2.2 / errata: boundaries 2^(2k-1) 1e-6 m^3 for k = 3..9.
+        // Thesis Table 2.2 / thesis corrections: boundaries 2^(2k-1) 1e-6 m^3 for k = 3..9.
         for (k, b) in (3..=9).zip(BOUNDARIES) {
             assert_eq!(b, 2f64.powi(2 * k - 1) * 1e-6);
         }

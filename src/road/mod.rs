@@ -4,7 +4,7 @@
 //! - [`iso8608`]: the displacement PSD `Gd(n) = Gd(n0) (n/n0)^-w`, its n and
 //!   Omega forms, classes A–H and the 0.011–2.83 cycles/m band.
 //! - [`synthesis`]: seeded profiles by the thesis's sum of cosines (eq.
-//!   2.111 as corrected in `seed-errata.md`) or by inverse FFT.
+//!   2.111 as corrected in `docs/thesis-corrections.md`) or by inverse FFT.
 //! - [`two_track`]: isotropic-surface coherence of left and right paths
 //!   (Kamash & Robson).
 //! - [`welch`], [`analysis`]: Welch PSD and coherence, fitted Gd(n0) and w,

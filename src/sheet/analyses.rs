@@ -23,7 +23,7 @@ use crate::dynamics::scenario_file::{NamedRun, parse_scenario};
 use crate::handling::tyres::AxleTyre;
 use crate::handling::{HandlingCar, HandlingError, Ymd, YmdMode, YmdRequest, yaw_moment_diagram};
 use crate::ride::{RideReport, ride_report};
-use crate::setup::{Setup, SetupOrigin};
+use crate::setup::SetupOrigin;
 
 use super::SheetError;
 
@@ -97,7 +97,7 @@ fn frequencies() -> Vec<f64> {
 }
 
 /// Compute every analysis of a validated `setup` read from `origin`.
-pub fn analyse(setup: &Setup, origin: &SetupOrigin) -> Result<Analyses, SheetError> {
+pub fn analyse(setup: &crate::kinematics::Resolved, origin: &SetupOrigin) -> Result<Analyses, SheetError> {
     let ride = ride_report(setup)?;
     let sites = damper_sites(setup)?;
     let curves = sites.iter().map(|s| s.curve(LINEAR_KNEE)).collect::<Result<Vec<_>, _>>()?;
@@ -133,7 +133,10 @@ fn figures(tyre: &Option<AxleTyre>) -> Option<TyreFigures> {
     }
 }
 
-fn handling(setup: &Setup, origin: &SetupOrigin) -> Result<(Handling, [Option<TyreFigures>; 2]), SheetError> {
+fn handling(
+    setup: &crate::kinematics::Resolved,
+    origin: &SetupOrigin,
+) -> Result<(Handling, [Option<TyreFigures>; 2]), SheetError> {
     if setup.front.tyre_file.is_none() && setup.rear.tyre_file.is_none() {
         return Ok((Handling::NotAvailable("no tyre_file given: no yaw moment diagram".into()), [None, None]));
     }
@@ -173,7 +176,7 @@ mod tests {
     #[test]
     fn transmissibility_is_the_hand_solved_quarter_car() {
         let setup = parse_embedded_default().unwrap();
-        let a = analyse(&setup, &SetupOrigin::Embedded).unwrap();
+        let a = analyse(&crate::kinematics::resolve(&setup).unwrap(), &SetupOrigin::Embedded).unwrap();
         for (t, axle) in a.transmissibility.iter().zip([&a.ride.front, &a.ride.rear]) {
             let (ms, mu) = (axle.sprung_mass / 2.0, axle.unsprung_mass / 2.0);
             let (ks, cs) = (axle.wheel_rate_heave, axle.damping_ratio * axle.critical_damping);

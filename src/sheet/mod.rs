@@ -27,7 +27,7 @@ pub use analyses::{Analyses, analyse};
 pub use compare::{Comparison, compare};
 pub use model::{Cell, FlatRow, Plot, Row, RowUnit, Section, Sheet};
 
-use crate::setup::Setup;
+use crate::kinematics::Resolved;
 use crate::setup::SetupOrigin;
 
 /// Why a sheet could not be made.
@@ -56,11 +56,11 @@ pub enum SheetError {
 
 /// The sheet of a validated `setup` read from `origin`; `source` names the
 /// file on the sheet.
-pub fn build_sheet(setup: &Setup, origin: &SetupOrigin, source: &str) -> Result<Sheet, SheetError> {
-    // The sheet prints the values the analyses use: with hardpoints, the
-    // kinematic motion ratios, roll centres and camber gains. Frozen, so the
-    // analyses below do not solve the linkage again, each on its own.
-    let setup = &crate::kinematics::resolve::frozen(setup)?;
+///
+/// The sheet prints the values the analyses use: with hardpoints, the
+/// kinematic motion ratios, roll centres and camber gains of the resolved
+/// setup.
+pub fn build_sheet(setup: &Resolved, origin: &SetupOrigin, source: &str) -> Result<Sheet, SheetError> {
     let analyses = analyse(setup, origin)?;
     Ok(Sheet {
         car: setup.car.name.clone(),
@@ -82,7 +82,7 @@ mod tests {
         let text = EMBEDDED_DEFAULT.replace("heave_motion_ratio = 0.5", "heave_motion_ratio = 0.6");
         assert_ne!(text, EMBEDDED_DEFAULT);
         let setup = parse_setup(&text, "t").unwrap();
-        let sheet = build_sheet(&setup, &SetupOrigin::Embedded, "t").unwrap();
+        let sheet = build_sheet(&crate::kinematics::resolve(&setup).unwrap(), &SetupOrigin::Embedded, "t").unwrap();
         let row = sheet
             .flat_rows()
             .into_iter()

@@ -7,6 +7,7 @@
 //! - yaw moment diagram: lines of constant steer and of constant body slip
 //!   in the (a_y [g], N [N m]) plane, broken where a point did not converge.
 
+use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
 use plotters::prelude::*;
 
 use super::SheetError;
@@ -78,10 +79,34 @@ fn bounds(values: impl Iterator<Item = f64>) -> (f64, f64) {
     (lo - pad, hi + pad)
 }
 
-/// Force-velocity curves of `sites` with curves `curves` [m/s, N].
-pub fn damper_curves(sites: &[DamperSite], curves: &[DamperCurve]) -> Result<String, SheetError> {
-    let samples: Vec<(Vec<f64>, Vec<f64>)> = curves.iter().map(|c| c.sample(DAMPER_VMAX, 61)).collect();
-    let (lo, hi) = bounds(samples.iter().flat_map(|(_, f)| f.iter().copied()));
+/// Axis descriptions of a sheet chart.
+struct Axes<'a> {
+    /// Horizontal axis description, with its unit.
+    x: &'a str,
+    /// Vertical axis description, with its unit.
+    y: &'a str,
+    /// Width of the vertical tick labels [px].
+    y_labels: u32,
+    /// Whether the chart has a legend of its labelled series.
+    legend: bool,
+}
+
+/// A standalone SVG chart in the sheet's one style (size, margins, fonts,
+/// mesh) on the coordinate ranges `x`, `y`; `series` draws into it.
+fn chart_svg<X, Y>(
+    x: X,
+    y: Y,
+    axes: Axes,
+    series: impl FnOnce(
+        &mut ChartContext<'_, SVGBackend<'_>, Cartesian2d<X::CoordDescType, Y::CoordDescType>>,
+    ) -> Result<(), SheetError>,
+) -> Result<String, SheetError>
+where
+    X: AsRangedCoord,
+    Y: AsRangedCoord,
+    X::CoordDescType: ValueFormatter<<X::CoordDescType as Ranged>::ValueType>,
+    Y::CoordDescType: ValueFormatter<<Y::CoordDescType as Ranged>::ValueType>,
+{
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
@@ -89,30 +114,58 @@ pub fn damper_curves(sites: &[DamperSite], curves: &[DamperCurve]) -> Result<Str
         let mut chart = ChartBuilder::on(&root)
             .margin(10)
             .x_label_area_size(36)
-            .y_label_area_size(56)
-            .build_cartesian_2d(-DAMPER_VMAX..DAMPER_VMAX, lo..hi)
+            .y_label_area_size(axes.y_labels)
+            .build_cartesian_2d(x, y)
             .map_err(failed)?;
         chart
             .configure_mesh()
             .label_style(("sans-serif", 15))
             .axis_desc_style(("sans-serif", 16))
             .light_line_style(RGBColor(235, 235, 235))
-            .x_desc("damper velocity [m/s]")
-            .y_desc("force [N]")
+            .x_desc(axes.x)
+            .y_desc(axes.y)
             .draw()
             .map_err(failed)?;
-        for (i, ((v, f), site)) in samples.iter().zip(sites).enumerate() {
-            let colour = COLOURS[i % COLOURS.len()];
-            chart
-                .draw_series(LineSeries::new(v.iter().copied().zip(f.iter().copied()), colour.stroke_width(2)))
-                .map_err(failed)?
-                .label(site.name.clone())
-                .legend(move |(x, y)| PathElement::new([(x, y), (x + 16, y)], colour.stroke_width(2)));
+        series(&mut chart)?;
+        if axes.legend {
+            draw_legend(&mut chart)?;
         }
-        draw_legend(&mut chart)?;
         root.present().map_err(failed)?;
     }
     Ok(svg)
+}
+
+/// Draw `points` as a labelled line in `colour` (legend entry included).
+fn labelled_line<DB: DrawingBackend, X: Ranged, Y: Ranged>(
+    chart: &mut ChartContext<'_, DB, Cartesian2d<X, Y>>,
+    points: impl IntoIterator<Item = (X::ValueType, Y::ValueType)>,
+    colour: RGBColor,
+    label: String,
+) -> Result<(), SheetError>
+where
+    X::ValueType: Clone + 'static,
+    Y::ValueType: Clone + 'static,
+{
+    chart
+        .draw_series(LineSeries::new(points, colour.stroke_width(2)))
+        .map_err(failed)?
+        .label(label)
+        .legend(move |(x, y)| PathElement::new([(x, y), (x + 16, y)], colour.stroke_width(2)));
+    Ok(())
+}
+
+/// Force-velocity curves of `sites` with curves `curves` [m/s, N].
+pub fn damper_curves(sites: &[DamperSite], curves: &[DamperCurve]) -> Result<String, SheetError> {
+    let samples: Vec<(Vec<f64>, Vec<f64>)> = curves.iter().map(|c| c.sample(DAMPER_VMAX, 61)).collect();
+    let (lo, hi) = bounds(samples.iter().flat_map(|(_, f)| f.iter().copied()));
+    let axes = Axes { x: "damper velocity [m/s]", y: "force [N]", y_labels: 56, legend: true };
+    chart_svg(-DAMPER_VMAX..DAMPER_VMAX, lo..hi, axes, |chart| {
+        for (i, ((v, f), site)) in samples.iter().zip(sites).enumerate() {
+            let points = v.iter().copied().zip(f.iter().copied());
+            labelled_line(chart, points, COLOURS[i % COLOURS.len()], site.name.clone())?;
+        }
+        Ok(())
+    })
 }
 
 /// Transmissibility curves [Hz, -] on a log frequency axis.
@@ -120,38 +173,14 @@ pub fn transmissibility(curves: &[Transmissibility]) -> Result<String, SheetErro
     let (_, hi) = bounds(curves.iter().flat_map(|c| c.gain.iter().copied()));
     let (f_lo, f_hi) =
         curves.first().and_then(|c| Some((*c.frequency.first()?, *c.frequency.last()?))).unwrap_or((0.5, 30.0));
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
-        root.fill(&WHITE).map_err(failed)?;
-        let mut chart = ChartBuilder::on(&root)
-            .margin(10)
-            .x_label_area_size(36)
-            .y_label_area_size(56)
-            .build_cartesian_2d((f_lo..f_hi).log_scale(), 0.0..hi)
-            .map_err(failed)?;
-        chart
-            .configure_mesh()
-            .label_style(("sans-serif", 15))
-            .axis_desc_style(("sans-serif", 16))
-            .light_line_style(RGBColor(235, 235, 235))
-            .x_desc("frequency [Hz]")
-            .y_desc("|z_body / z_road|")
-            .draw()
-            .map_err(failed)?;
+    let axes = Axes { x: "frequency [Hz]", y: "|z_body / z_road|", y_labels: 56, legend: true };
+    chart_svg((f_lo..f_hi).log_scale(), 0.0..hi, axes, |chart| {
         for (i, c) in curves.iter().enumerate() {
-            let colour = COLOURS[i % COLOURS.len()];
             let points = c.frequency.iter().copied().zip(c.gain.iter().copied()).filter(|(_, g)| g.is_finite());
-            chart
-                .draw_series(LineSeries::new(points, colour.stroke_width(2)))
-                .map_err(failed)?
-                .label(c.axle)
-                .legend(move |(x, y)| PathElement::new([(x, y), (x + 16, y)], colour.stroke_width(2)));
+            labelled_line(chart, points, COLOURS[i % COLOURS.len()], c.axle.to_string())?;
         }
-        draw_legend(&mut chart)?;
-        root.present().map_err(failed)?;
-    }
-    Ok(svg)
+        Ok(())
+    })
 }
 
 /// The yaw moment diagram in (a_y [g], N [N m]).
@@ -164,31 +193,13 @@ pub fn yaw_moment_diagram(ymd: &Ymd) -> Result<String, SheetError> {
     let all = || delta.iter().chain(&beta).flatten();
     let (x_lo, x_hi) = bounds(all().map(|p| p.0));
     let (y_lo, y_hi) = bounds(all().map(|p| p.1));
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
-        root.fill(&WHITE).map_err(failed)?;
-        let mut chart = ChartBuilder::on(&root)
-            .margin(10)
-            .x_label_area_size(36)
-            .y_label_area_size(64)
-            .build_cartesian_2d(x_lo..x_hi, y_lo..y_hi)
-            .map_err(failed)?;
-        chart
-            .configure_mesh()
-            .label_style(("sans-serif", 15))
-            .axis_desc_style(("sans-serif", 16))
-            .light_line_style(RGBColor(235, 235, 235))
-            .x_desc("lateral acceleration [g]")
-            .y_desc("yaw moment [N m]")
-            .draw()
-            .map_err(failed)?;
+    let axes = Axes { x: "lateral acceleration [g]", y: "yaw moment [N m]", y_labels: 64, legend: false };
+    chart_svg(x_lo..x_hi, y_lo..y_hi, axes, |chart| {
         for (lines, colour) in [(&delta, COLOURS[0]), (&beta, COLOURS[1])] {
             for segment in lines.iter() {
                 chart.draw_series(LineSeries::new(segment.iter().copied(), colour.stroke_width(1))).map_err(failed)?;
             }
         }
-        root.present().map_err(failed)?;
-    }
-    Ok(svg)
+        Ok(())
+    })
 }

@@ -13,6 +13,7 @@ use super::keymap::{Key, Keymap, Mode};
 use super::setup_rows::{self, SetupRow, parse_typed, setup_rows};
 use super::tabs::{Tab, registry};
 use super::worker::Worker;
+use crate::kinematics::Resolved;
 use crate::ride::{RideReport, ride_report};
 use crate::setup::SetupOrigin;
 use crate::setup::{EMBEDDED_DEFAULT_NAME, Setup, SetupDocument};
@@ -62,6 +63,8 @@ pub enum Question {
 #[derive(Debug, Clone)]
 pub struct Baseline {
     pub setup: Setup,
+    /// The baseline through the resolution stage (`None` if it does not resolve).
+    pub resolved: Option<Resolved>,
     pub ride: Option<RideReport>,
 }
 
@@ -77,6 +80,10 @@ pub struct Model {
     redo: Vec<SetupDocument>,
     /// Counts setup changes (edits, undo, redo); keys worker jobs.
     pub revision: u64,
+    /// The current setup through the resolution stage (run once per edit:
+    /// `kinematics::resolve`), or why it does not resolve. Every tab's
+    /// analysis takes this.
+    pub resolved: Result<Resolved, String>,
     /// The ride report of the current setup, or why it cannot be computed.
     pub ride: Result<RideReport, String>,
     /// The setup rows of the current setup (Setup tab, edits).
@@ -104,6 +111,7 @@ impl Model {
             undo: Vec::new(),
             redo: Vec::new(),
             revision: 0,
+            resolved: Err(String::new()),
             ride: Err(String::new()),
             rows: Vec::new(),
             baseline: None,
@@ -122,6 +130,11 @@ impl Model {
     /// The validated setup.
     pub fn setup(&self) -> &Setup {
         self.doc.setup()
+    }
+
+    /// The resolved current setup, or why it does not resolve.
+    pub fn resolved(&self) -> Result<&Resolved, String> {
+        self.resolved.as_ref().map_err(Clone::clone)
     }
 
     /// Where the setup came from, to resolve its relative tyre files.
@@ -144,7 +157,10 @@ impl Model {
     /// outcome goes to the status line.
     fn export_sheet(&mut self, path: &Path, format: SheetFormat, overwrite: bool) {
         let source = self.path.as_ref().map_or(EMBEDDED_DEFAULT_NAME.to_string(), |p| p.display().to_string());
-        let written = build_sheet(self.setup(), &self.origin(), &source)
+        let written = self
+            .resolved()
+            .map_err(crate::sheet::SheetError::Internal)
+            .and_then(|setup| build_sheet(setup, &self.origin(), &source))
             .and_then(|sheet| render(sheet, None, format))
             .and_then(|bytes| write_output(path, &bytes, overwrite));
         match written {
@@ -164,7 +180,8 @@ impl Model {
     }
 
     fn recompute(&mut self) {
-        self.ride = ride_report(self.doc.setup()).map_err(|e| e.to_string());
+        self.resolved = crate::kinematics::resolve(self.doc.setup()).map_err(|e| e.to_string());
+        self.ride = self.resolved.clone().and_then(|r| ride_report(&r).map_err(|e| e.to_string()));
         self.rows = setup_rows(self.doc.setup());
     }
 
@@ -427,7 +444,11 @@ fn apply(app: &mut App, action: Action) {
         Action::Undo => model.undo(),
         Action::Redo => model.redo(),
         Action::MarkBaseline => {
-            model.baseline = Some(Baseline { setup: model.setup().clone(), ride: model.ride.clone().ok() });
+            model.baseline = Some(Baseline {
+                setup: model.setup().clone(),
+                resolved: model.resolved.clone().ok(),
+                ride: model.ride.clone().ok(),
+            });
             model.baseline_generation += 1;
             model.info("baseline marked: values show their delta to it");
         }

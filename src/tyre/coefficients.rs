@@ -258,7 +258,7 @@ pub const KNOWN_UNUSED_KEYS: &[&str] = &[
     "ROAD_DIRECTION",
     "PROPERTY_FILE_FORMAT",
     "USER_SUB_ID",
-    "N_TYRE_STATES",
+    "N_TIRE_STATES",
     "USE_MODE",
     "HMAX_LOCAL",
     "TIME_SWITCH_INTEG",

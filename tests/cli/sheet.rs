@@ -68,7 +68,8 @@ fn csv_values_are_the_analyses_own_outputs() {
         let file = path(name);
         let rows = csv_rows(&sheet(&[file.to_str().unwrap(), "--format", "csv"]));
         let setup = load_setup(&file).unwrap();
-        let report = serde_json::to_value(ride_report(&setup).unwrap()).unwrap();
+        let report =
+            serde_json::to_value(ride_report(&setupbench::kinematics::resolve(&setup).unwrap()).unwrap()).unwrap();
         let mut checked = 0;
         for (section, key, _, _) in rows.iter().filter(|r| r.0.starts_with("ride_axle") || r.0 == "ride_car") {
             let expected = match section.as_str() {
@@ -91,7 +92,7 @@ fn csv_values_are_the_analyses_own_outputs() {
         }
         assert!(checked >= 23 * 2 + 12, "{name}: {checked} ride rows");
 
-        let sites = damper_sites(&setup).unwrap();
+        let sites = damper_sites(&setupbench::kinematics::resolve(&setup).unwrap()).unwrap();
         for s in &sites {
             let section = format!("dampers.{}", s.name);
             close(value(&rows, &section, "linear_coefficient"), s.linear_damper, &section);
@@ -101,14 +102,20 @@ fn csv_values_are_the_analyses_own_outputs() {
 
         let scenario = fs::read_to_string("setups/scenarios/thesis_chapter3.toml").unwrap();
         for run in parse_scenario(&scenario, "s").unwrap() {
-            let (_, m) = spectral_run(&setup, ModelKind::Half, true, &run.run).unwrap();
+            let (_, m) =
+                spectral_run(&setupbench::kinematics::resolve(&setup).unwrap(), ModelKind::Half, true, &run.run)
+                    .unwrap();
             let section = format!("ride_roads.{}", run.name.to_lowercase().replace([' ', '.'], "_"));
             close(value(&rows, &section, "body_accel_weighted_rms"), m.body_accel_weighted_rms, &section);
             close(value(&rows, &section, "travel_rms_front"), m.corners[0].travel_rms, &section);
         }
 
         if setup.front.tyre_file.is_some() {
-            let car = HandlingCar::from_setup(&setup, &SetupOrigin::File(file.clone())).unwrap();
+            let car = HandlingCar::from_setup(
+                &setupbench::kinematics::resolve(&setup).unwrap(),
+                &SetupOrigin::File(file.clone()),
+            )
+            .unwrap();
             let deg = std::f64::consts::PI / 180.0;
             let request = YmdRequest::new(
                 YmdMode::ConstantSpeed { speed: 15.0 },
@@ -232,11 +239,11 @@ fn comparison_shows_the_edit_and_its_consequences() {
     };
     close(delta("axles.front", "heave_spring"), 5_000.0, "edit");
     let mut setup = load_setup(Path::new("setups/fsae_2022.toml")).unwrap();
-    let f0 = ride_report(&setup).unwrap().front.sprung_frequency;
+    let f0 = ride_report(&setupbench::kinematics::resolve(&setup).unwrap()).unwrap().front.sprung_frequency;
     if let Suspension::Decoupled(d) = &mut setup.front.suspension {
         d.heave_spring = setupbench::units::Stiffness::new(25_000.0);
     }
-    let f1 = ride_report(&setup).unwrap().front.sprung_frequency;
+    let f1 = ride_report(&setupbench::kinematics::resolve(&setup).unwrap()).unwrap().front.sprung_frequency;
     assert!((delta("ride_axle.front", "sprung_frequency") - (f1 - f0)).abs() < 1e-10);
     // unchanged rows carry a zero delta
     assert_eq!(delta("ride_axle.rear", "sprung_frequency"), 0.0);

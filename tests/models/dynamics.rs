@@ -57,7 +57,7 @@ proptest! {
         let base = shipped(["fsae_2022", "road_car_hatchback", "club_single_seater"][which]);
         let setup = perturbed(&base, &f);
         for kind in [ModelKind::Quarter, ModelKind::Half, ModelKind::Full] {
-            let m = build_model(&setup, kind, true).unwrap();
+            let m = build_model(&setupbench::kinematics::resolve(&setup).unwrap(), kind, true).unwrap();
             prop_assert!(symmetric_and_psd(&m.mass), "{kind:?} M");
             prop_assert!(symmetric_and_psd(&m.damping), "{kind:?} C");
             prop_assert!(symmetric_and_psd(&m.stiffness), "{kind:?} K");
@@ -79,7 +79,7 @@ fn symmetric_car_in_phase_input_neither_pitches_nor_rolls() {
         ..Default::default()
     };
     setup.driver = None;
-    let model = build_model(&setup, ModelKind::Full, true).unwrap();
+    let model = build_model(&setupbench::kinematics::resolve(&setup).unwrap(), ModelKind::Full, true).unwrap();
     for f in [0.5, 2.0, 4.6, 10.0, 18.0] {
         let x = displacement_response(&model, f).unwrap();
         let total = |o: Output| -> Complex<f64> { output_response(&model, o, f, &x).iter().sum() };

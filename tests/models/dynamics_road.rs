@@ -27,7 +27,7 @@ use setupbench::setup::{EMBEDDED_DEFAULT, parse_setup};
 fn quarter_car_time_domain_matches_lyapunov() {
     let mut setup = parse_setup(EMBEDDED_DEFAULT, "t").unwrap();
     setup.front.tyre_damping_ratio = None;
-    let model = build_model(&setup, ModelKind::Quarter, true).unwrap();
+    let model = build_model(&setupbench::kinematics::resolve(&setup).unwrap(), ModelKind::Quarter, true).unwrap();
     let (gd_n0, speed) = (2e-6, 60.0 / 3.6);
     let exact = white_noise_response(&model, road_velocity_psd(gd_n0, 0.1, speed)).unwrap();
     for seed in [3, 11] {
@@ -97,7 +97,7 @@ fn rebound_stiff_damper_slows_rebound_in_the_time_domain() {
         ..Default::default()
     });
     let rates = |setup: &setupbench::setup::Setup| {
-        let model = build_model(setup, ModelKind::Quarter, true).unwrap();
+        let model = build_model(&setupbench::kinematics::resolve(setup).unwrap(), ModelKind::Quarter, true).unwrap();
         let options = TimeOptions { duration: 1.5, max_step: 2.5e-4, warmup: 0.0 };
         let h = simulate(&model, &Bump { speed: 10.0 }, &options).unwrap();
         let rate: Vec<f64> = h.travel[0].windows(2).map(|w| (w[1] - w[0]) / h.dt).collect();

@@ -25,7 +25,7 @@ fn linear_car() -> HandlingCar {
     setup.steering = None;
     let tyres =
         [Some(AxleTyre::Linear { cornering_stiffness: C_F }), Some(AxleTyre::Linear { cornering_stiffness: C_R })];
-    HandlingCar::with_tyres(&setup, tyres).unwrap()
+    HandlingCar::with_tyres(&setupbench::kinematics::resolve(&setup).unwrap(), tyres).unwrap()
 }
 
 fn relative(a: f64, b: f64) -> f64 {
@@ -127,7 +127,8 @@ fn points_without_steady_state_are_flagged_not_plotted() {
 /// tolerances 1e-8 m/s^2 and 1e-5 N m. Seeded (ChaCha, fixed seed).
 #[test]
 fn symmetric_car_gives_an_antisymmetric_diagram() {
-    let car = HandlingCar::from_setup(&fsae(), &SetupOrigin::Embedded).unwrap();
+    let car =
+        HandlingCar::from_setup(&setupbench::kinematics::resolve(&fsae()).unwrap(), &SetupOrigin::Embedded).unwrap();
     let config = Config { cases: 200, failure_persistence: None, ..Config::default() };
     let mut runner = TestRunner::new_with_rng(config, TestRng::from_seed(RngAlgorithm::ChaCha, &[11u8; 32]));
     // Constant radius holds a left turn only (its mirror is another
@@ -170,8 +171,8 @@ fn stiffer_front_roll_springs_move_balance_towards_understeer() {
         let mut setup = base.clone();
         let Suspension::Corner(front) = &mut setup.front.suspension else { panic!("corner layout expected") };
         front.bar_rate = front.bar_rate.map(|k| Stiffness::new(k.si() * factor));
-        lltd.push(setupbench::ride::ride_report(&setup).unwrap().lltd_front);
-        let car = HandlingCar::from_setup(&setup, &origin).unwrap();
+        lltd.push(setupbench::ride::ride_report(&setupbench::kinematics::resolve(&setup).unwrap()).unwrap().lltd_front);
+        let car = HandlingCar::from_setup(&setupbench::kinematics::resolve(&setup).unwrap(), &origin).unwrap();
         let ymd = yaw_moment_diagram(&car, &request).unwrap();
         assert_eq!(ymd.summary.converged_fraction, 1.0);
         balances.push(ymd.summary.balance_at_max_ay.unwrap());

@@ -44,7 +44,10 @@ fn the_optimised_fsae_setup_improves_in_the_time_domain_by_the_predicted_amount(
         "rear_roll_damper",
     ];
     let problem = FullCarProblem {
-        baseline: parse_setup(include_str!("../../setups/fsae_2022.toml"), "fsae_2022.toml").unwrap(),
+        baseline: setupbench::kinematics::resolve(
+            &parse_setup(include_str!("../../setups/fsae_2022.toml"), "fsae_2022.toml").unwrap(),
+        )
+        .unwrap(),
         variables: names.iter().map(|n| Variable::new(n, None, None).unwrap()).collect(),
         scenarios: vec![Scenario { name: "A 60 km/h".into(), weight: 1.0, run }],
         weights: ObjectiveWeights { comfort: 1.0, grip: 1.0, travel: 0.2 },
@@ -52,7 +55,7 @@ fn the_optimised_fsae_setup_improves_in_the_time_domain_by_the_predicted_amount(
     };
     let out = optimise(&problem, &SqpOptions::default(), &mut |_, _, _| {}).unwrap();
     let predicted = out.evaluation_before.objective - out.evaluation_after.as_ref().unwrap().objective;
-    let optimum = problem.setup_at(out.after.as_ref().unwrap());
+    let optimum = problem.setup_at(out.after.as_ref().unwrap()).unwrap();
     let time_objective = |setup, seed| {
         let seeded = Scenario { run: RoadRun { seed, ..run }, ..problem.scenarios[0].clone() };
         let (_, _, m) = time_run(setup, ModelKind::Full, true, &seeded.run).unwrap();

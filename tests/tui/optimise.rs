@@ -41,7 +41,7 @@ fn hand_problem(setup: &Setup) -> FullCarProblem {
     let psd = RoadPsd::from_class(RoadClass::C, ClassLevel::GeometricMean, 2.0).unwrap();
     let run = RoadRun { psd, band: FrequencyBand::ISO, speed: 60.0 / 3.6, length: 500.0, dx: 0.05, seed: 1 };
     FullCarProblem {
-        baseline: setup.clone(),
+        baseline: setupbench::kinematics::resolve(&setup.clone()).unwrap(),
         variables: FREE.iter().map(|n| Variable::new(n, None, None).unwrap()).collect(),
         scenarios: vec![Scenario { name: "class C 60 km/h".into(), weight: 1.0, run }],
         weights: ObjectiveWeights { comfort: 1.0, grip: 1.0, travel: 0.2 },

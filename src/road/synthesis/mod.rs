@@ -1,7 +1,7 @@
 //! Random road profiles with a given ISO 8608 PSD, one or two wheel paths.
 //!
 //! Model: the harmonic superposition of the thesis (eqs. 2.108–2.111, as
-//! corrected in `seed-errata.md`: sum from i = 1, uniform phases,
+//! corrected in `docs/thesis-corrections.md`: sum from i = 1, uniform phases,
 //! `A_i = sqrt(2 Gd(n_i) dn)`):
 //!
 //! ```text

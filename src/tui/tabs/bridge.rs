@@ -21,8 +21,8 @@ use crate::bridge::config::parse_config;
 use crate::bridge::outputs::{VbiSummary, run, speed_sweep};
 use crate::bridge::vehicles::Vehicle;
 use crate::bridge::vehicles::VehicleKind;
+use crate::kinematics::Resolved;
 use crate::road::RoadClass;
-use crate::setup::Setup;
 use crate::tui::action::Action;
 use crate::tui::app::Model;
 use crate::tui::worker::JobKey;
@@ -62,7 +62,7 @@ fn thin(t: &[f64], v: &[f64], scale: f64) -> Vec<(f64, f64)> {
 
 /// Run the Table 2.3 bridge with vehicle `vehicle` (index into the list; 4
 /// = the half car of `setup`), road `class`, at `speed_kmh`.
-fn compute(setup: &Setup, vehicle: usize, class: Option<RoadClass>, speed_kmh: f64) -> Result<BridgeResult, String> {
+fn compute(setup: &Resolved, vehicle: usize, class: Option<RoadClass>, speed_kmh: f64) -> Result<BridgeResult, String> {
     let folder = Path::new(env!("CARGO_MANIFEST_DIR")).join("setups");
     let config = parse_config(CONFIG, "setups/vbi_table_2_3.toml", &folder).map_err(|e| e.to_string())?;
     let vehicle = match vehicle {
@@ -103,11 +103,11 @@ impl Default for BridgeTab {
 
 impl BridgeTab {
     fn submit(&self, model: &mut Model) {
-        let setup = model.setup().clone();
+        let setup = model.resolved.clone();
         let p = self.params;
         model.worker.submit(
             JobKey { tab: TITLE, revision: model.revision },
-            Box::new(move || Box::new(compute(&setup, p.vehicle, CLASSES[p.class], p.speed_kmh))),
+            Box::new(move || Box::new(setup.and_then(|s| compute(&s, p.vehicle, CLASSES[p.class], p.speed_kmh)))),
         );
     }
 }

@@ -25,7 +25,7 @@ use crate::damper::{
     DamperCurve, DamperError, DamperMode, DamperSite, DesignOptions, ModeRatios, damper_sites, damping_readouts,
     design_family,
 };
-use crate::setup::Setup;
+use crate::kinematics::Resolved;
 use crate::tui::action::Action;
 use crate::tui::app::{Message, Model};
 
@@ -63,7 +63,7 @@ pub fn zetas(from: f64, to: f64) -> Vec<f64> {
 
 /// The view of damper `index` (wrapped) of `setup` with the family over
 /// `zetas` [-]; table curves are read for their high-speed slope at `vmax` [m/s].
-pub fn damper_view(setup: &Setup, index: usize, zetas: &[f64], vmax: f64) -> Result<DamperView, DamperError> {
+pub fn damper_view(setup: &Resolved, index: usize, zetas: &[f64], vmax: f64) -> Result<DamperView, DamperError> {
     let options = DesignOptions::default();
     let sites = damper_sites(setup)?;
     if sites.is_empty() {
@@ -103,7 +103,7 @@ impl Default for DampersTab {
 
 impl DampersTab {
     /// The view of the current state on `setup`.
-    pub fn view(&self, setup: &Setup) -> Result<DamperView, DamperError> {
+    pub fn view(&self, setup: &Resolved) -> Result<DamperView, DamperError> {
         damper_view(setup, self.damper, &zetas(self.zeta_from, self.zeta_to), VELOCITY_RANGES[self.range])
     }
 
@@ -112,7 +112,7 @@ impl DampersTab {
         let round = |z: f64| (z * 10.0).round() / 10.0;
         match self.selected {
             0 => {
-                let n = damper_sites(model.setup()).map(|s| s.len()).unwrap_or(1).max(1);
+                let n = model.resolved().ok().and_then(|r| damper_sites(r).ok()).map_or(1, |s| s.len()).max(1);
                 self.damper = if up { (self.damper + 1) % n } else { (self.damper + n - 1) % n };
             }
             1 | 2 => {
@@ -279,7 +279,7 @@ impl Tab for DampersTab {
     }
 
     fn render(&self, model: &Model, frame: &mut Frame, area: Rect) {
-        let view = match self.view(model.setup()) {
+        let view = match model.resolved().and_then(|r| self.view(r).map_err(|e| e.to_string())) {
             Ok(v) => v,
             Err(e) => {
                 render_params(frame, area, "dampers", &self.param_rows(None), self.selected);

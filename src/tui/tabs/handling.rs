@@ -15,7 +15,8 @@ use ratatui::widgets::{Axis, Block, Borders, Chart, Dataset, GraphType, Paragrap
 use super::Tab;
 use super::plot::{ParamRow, render_params};
 use crate::handling::{HandlingCar, LoadState, YmdMode, YmdRequest, YmdSummary, yaw_moment_diagram};
-use crate::setup::{Setup, SetupOrigin};
+use crate::kinematics::Resolved;
+use crate::setup::SetupOrigin;
 use crate::tui::action::Action;
 use crate::tui::app::Model;
 use crate::tui::worker::JobKey;
@@ -50,7 +51,7 @@ struct Params {
 
 /// The diagram of `setup` at `speed` [m/s] over beta -8..8 deg and delta
 /// -12..12 deg (17 x 25, the benchmarked grid), and loads at `ay` [m/s^2].
-pub fn compute(setup: &Setup, origin: &SetupOrigin, speed: f64, ay: f64) -> Result<Diagram, String> {
+pub fn compute(setup: &Resolved, origin: &SetupOrigin, speed: f64, ay: f64) -> Result<Diagram, String> {
     let car = HandlingCar::from_setup(setup, origin).map_err(|e| e.to_string())?;
     let deg = std::f64::consts::PI / 180.0;
     let betas = (-8..=8).map(|b| b as f64 * deg).collect();
@@ -69,7 +70,7 @@ pub fn compute(setup: &Setup, origin: &SetupOrigin, speed: f64, ay: f64) -> Resu
         beta_lines: to_g(ymd.lines_constant_beta()),
         summary: ymd.summary.clone(),
         loads: car.load_state(ay, 0.0, speed),
-        warnings: car.warnings.clone(),
+        warnings: setup.warnings().iter().chain(&car.warnings).cloned().collect(),
     })
 }
 
@@ -87,14 +88,16 @@ impl Default for HandlingTab {
 
 impl HandlingTab {
     fn submit(&self, model: &mut Model) {
-        let (setup, origin) = (model.setup().clone(), model.origin());
-        let baseline = model.baseline.as_ref().map(|b| b.setup.clone());
+        let (setup, origin) = (model.resolved.clone(), model.origin());
+        let baseline = model.baseline.as_ref().and_then(|b| b.resolved.clone());
         let (speed, ay) = (self.params.speed, self.params.ay_g * STANDARD_GRAVITY);
         model.worker.submit(
             JobKey { tab: TITLE, revision: model.revision },
             Box::new(move || {
-                let pair: DiagramPair =
-                    (compute(&setup, &origin, speed, ay), baseline.map(|b| compute(&b, &origin, speed, ay)));
+                let pair: DiagramPair = (
+                    setup.and_then(|s| compute(&s, &origin, speed, ay)),
+                    baseline.map(|b| compute(&b, &origin, speed, ay)),
+                );
                 Box::new(pair)
             }),
         );

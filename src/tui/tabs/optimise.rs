@@ -19,6 +19,7 @@ use super::cursor::move_cursor;
 use super::plot::{ParamRow, render_params};
 use super::response::{self, Curve, ResponseResult, chart, log_points};
 use crate::dynamics::ModelKind;
+use crate::kinematics::Resolved;
 use crate::optimise::posing::{bump_stop_travel, file_scenarios, layout_variables, road_scenario};
 use crate::optimise::sqp::SqpOptions;
 use crate::optimise::{FullCarOutcome, FullCarProblem, Limits, ObjectiveWeights, SolveStatus, Variable, optimise};
@@ -85,7 +86,7 @@ impl Choices {
     }
 
     /// The problem these choices pose on `setup`.
-    pub fn problem(&self, setup: &Setup) -> Result<FullCarProblem, String> {
+    pub fn problem(&self, setup: &Resolved) -> Result<FullCarProblem, String> {
         let mut variables = Vec::new();
         for (name, _) in self.variables.iter().filter(|(_, on)| *on) {
             let probe = Variable::new(name, None, None).map_err(|e| e.to_string())?;
@@ -138,7 +139,10 @@ pub fn run(id: u64, problem: FullCarProblem) -> OptimiseRun {
     let frf = match (&outcome, problem.scenarios.first()) {
         (Ok(FullCarOutcome { after: Some(after), .. }), Some(s)) => {
             let before = response::compute(&problem.baseline, ModelKind::Full, &s.run);
-            let after = response::compute(&problem.setup_at(after), ModelKind::Full, &s.run);
+            let after = problem
+                .setup_at(after)
+                .map_err(|e| e.to_string())
+                .and_then(|a| response::compute(&a, ModelKind::Full, &s.run));
             before.ok().zip(after.ok())
         }
         _ => None,
@@ -242,7 +246,7 @@ impl OptimiseTab {
 
     fn submit(&mut self, model: &mut Model) {
         let Some(c) = &self.choices else { return };
-        match c.problem(model.setup()) {
+        match model.resolved().and_then(|r| c.problem(r)) {
             Ok(problem) => {
                 self.last_run += 1;
                 self.shown = Some(self.last_run);

@@ -18,7 +18,7 @@ use crate::dynamics::metrics::RideMetrics;
 use crate::dynamics::modal::{Mode, modes};
 use crate::dynamics::scenario::{RoadRun, spectral_run};
 use crate::dynamics::spectral::log_grid;
-use crate::setup::Setup;
+use crate::kinematics::Resolved;
 use crate::tui::action::Action;
 use crate::tui::app::Model;
 
@@ -41,7 +41,7 @@ pub struct ResponseResult {
 pub type ResponsePair = RunPair<ResponseResult>;
 
 /// Compute the response of `setup` for `kind` on `run`.
-pub fn compute(setup: &Setup, kind: ModelKind, run: &RoadRun) -> Result<ResponseResult, String> {
+pub fn compute(setup: &Resolved, kind: ModelKind, run: &RoadRun) -> Result<ResponseResult, String> {
     let (model, metrics) = spectral_run(setup, kind, true, run).map_err(|e| e.to_string())?;
     let frequency = log_grid(0.5, 30.0, 160);
     let curves = road_gain_curves(&model, run.speed, &frequency);

@@ -16,7 +16,7 @@ use super::run_params::{ParamSet, RunPair, RunParams, finished_run, metric_rows,
 use crate::dynamics::ModelKind;
 use crate::dynamics::metrics::RideMetrics;
 use crate::dynamics::scenario::{RoadRun, time_run};
-use crate::setup::Setup;
+use crate::kinematics::Resolved;
 use crate::tui::action::Action;
 use crate::tui::app::Model;
 
@@ -47,7 +47,7 @@ fn thin(time: &[f64], values: &[f64], scale: f64) -> Vec<(f64, f64)> {
 }
 
 /// Run `setup` for `kind` on `run`.
-pub fn compute(setup: &Setup, kind: ModelKind, run: &RoadRun) -> Result<SimResult, String> {
+pub fn compute(setup: &Resolved, kind: ModelKind, run: &RoadRun) -> Result<SimResult, String> {
     let (_, h, metrics) = time_run(setup, kind, true, run).map_err(|e| e.to_string())?;
     Ok(SimResult {
         body_accel: thin(&h.time, &h.body_accel, 1.0),

@@ -14,8 +14,8 @@ use super::plot::{ParamRow, render_params};
 use crate::dynamics::ModelKind;
 use crate::dynamics::metrics::RideMetrics;
 use crate::dynamics::scenario::RoadRun;
+use crate::kinematics::Resolved;
 use crate::road::{ClassLevel, FrequencyBand, RoadClass, RoadPsd};
-use crate::setup::Setup;
 use crate::tui::action::Action;
 use crate::tui::app::Model;
 use crate::tui::worker::JobKey;
@@ -138,15 +138,16 @@ pub fn submit_run<T: Send + 'static>(
     model: &mut Model,
     tab: &'static str,
     params: &RunParams,
-    compute: fn(&Setup, ModelKind, &RoadRun) -> Result<T, String>,
+    compute: fn(&Resolved, ModelKind, &RoadRun) -> Result<T, String>,
 ) {
-    let setup = model.setup().clone();
-    let baseline = model.baseline.as_ref().map(|b| b.setup.clone());
+    let setup = model.resolved.clone();
+    let baseline = model.baseline.as_ref().and_then(|b| b.resolved.clone());
     let (kind, run) = (params.model, params.road_run());
     model.worker.submit(
         JobKey { tab, revision: model.revision },
         Box::new(move || {
-            let pair: RunPair<T> = (compute(&setup, kind, &run), baseline.map(|b| compute(&b, kind, &run)));
+            let pair: RunPair<T> =
+                (setup.and_then(|s| compute(&s, kind, &run)), baseline.map(|b| compute(&b, kind, &run)));
             Box::new(pair)
         }),
     );
