@@ -19,6 +19,7 @@ pub mod ride;
 pub mod road;
 pub mod setup;
 pub mod sheet;
+pub mod study;
 pub mod text_output;
 #[cfg(feature = "tui")]
 pub mod tui;

@@ -367,6 +367,16 @@ pub fn format_display(si: f64, dimension: Dimension) -> String {
     if unit.is_empty() { format!("{value}") } else { format!("{value} {unit}") }
 }
 
+/// Read a value as [`format_display`] writes it (`"20 N/mm"`: a number, a
+/// space and one dimension's display unit) back to its SI value and
+/// dimension; `None` for any other text.
+pub fn parse_display(text: &str) -> Option<(f64, Dimension)> {
+    let (number, unit) = text.split_once(' ')?;
+    let number: f64 = number.parse().ok()?;
+    let dimension = *Dimension::ALL.iter().find(|d| !d.display_unit().is_empty() && d.display_unit() == unit)?;
+    Some((dimension.to_si(number, unit)?, dimension))
+}
+
 /// Type-level tag of a [`Dimension`], so setup fields carry their dimension.
 pub trait Dim {
     const DIMENSION: Dimension;

@@ -18,6 +18,7 @@ mod road;
 pub mod sheet;
 mod simulate;
 mod springs;
+mod study;
 pub mod tui;
 mod tyre;
 mod vbi;
@@ -76,6 +77,8 @@ pub enum Command {
     Sheet(sheet::SheetArgs),
     /// Suspension kinematics from hardpoints: sweeps (camber, toe, motion ratio, roll centre, anti) and member loads.
     Kinematics(kinematics::KinematicsArgs),
+    /// Parameter sweeps (grid, Latin hypercube) over road scenarios, sensitivities; `study merge` joins shards.
+    Study(study::StudyArgs),
 }
 
 /// Run one subcommand, writing its output to `out`.
@@ -97,5 +100,6 @@ pub fn run(command: &Command, out: &mut dyn Write) -> Result<(), CliError> {
         Command::Vbi(args) => vbi::run_vbi(args, out),
         Command::Sheet(args) => sheet::run(args, out),
         Command::Kinematics(args) => kinematics::run(args, out),
+        Command::Study(args) => study::run(args, out),
     }
 }

@@ -17,8 +17,8 @@ use crate::handling::Ymd;
 use crate::units::STANDARD_GRAVITY;
 
 /// Plot size [px]; the HTML scales it to the column width.
-const SIZE: (u32, u32) = (640, 360);
-const COLOURS: [RGBColor; 6] = [
+pub(crate) const SIZE: (u32, u32) = (640, 360);
+pub(crate) const COLOURS: [RGBColor; 6] = [
     RGBColor(31, 119, 180),
     RGBColor(214, 39, 40),
     RGBColor(44, 160, 44),
@@ -68,7 +68,7 @@ pub fn plots(a: &Analyses) -> Result<Vec<Plot>, SheetError> {
     Ok(out)
 }
 
-fn bounds(values: impl Iterator<Item = f64>) -> (f64, f64) {
+pub(crate) fn bounds(values: impl Iterator<Item = f64>) -> (f64, f64) {
     let (lo, hi) =
         values.filter(|v| v.is_finite()).fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| (l.min(v), h.max(v)));
     if !lo.is_finite() {

@@ -137,13 +137,9 @@ fn leaf(value: &Value) -> Option<RowValue> {
     }
 }
 
-/// Read `"20 N/mm"` as written by the model's serializer: a number, a space
-/// and one dimension's display unit.
+/// Read `"20 N/mm"` as written by the model's serializer ([`units::parse_display`]).
 fn quantity_of(text: &str) -> Option<RowValue> {
-    let (number, unit) = text.split_once(' ')?;
-    let number: f64 = number.parse().ok()?;
-    let dimension = *Dimension::ALL.iter().find(|d| !d.display_unit().is_empty() && d.display_unit() == unit)?;
-    Some(RowValue::Quantity { si: dimension.to_si(number, unit)?, dimension })
+    units::parse_display(text).map(|(si, dimension)| RowValue::Quantity { si, dimension })
 }
 
 /// Read what the user typed for a field of `dimension`: a number with or

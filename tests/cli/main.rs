@@ -10,5 +10,6 @@ mod ride;
 mod road;
 mod sheet;
 mod sheet_render;
+mod study;
 mod tyre;
 mod vbi;

@@ -7,5 +7,6 @@ mod dynamics_road;
 mod handling;
 mod optimise_time_domain;
 mod road_psd;
+mod study;
 mod tyre_properties;
 mod tyre_reference;

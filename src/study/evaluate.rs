@@ -1,0 +1,167 @@
+//! One point of a study: the setup with the point's values, its static
+//! ride report (`ride::ride_report`, as `setupbench ride`), and per
+//! scenario the full car's spectral run (`dynamics::scenario::spectral_run`,
+//! as `setupbench response`) or time runs (`dynamics::scenario::time_run`,
+//! as `setupbench simulate`). A row depends on nothing but its point, so
+//! rows are the same whatever thread computes them.
+//!
+//! A point is infeasible when the setup refuses its values (the
+//! validation's reason), when a model cannot be built or a run fails, or
+//! when a wheel lifts off: spectrally, a corner's RMS dynamic load above a
+//! third of its static load (the 3 sigma load exceeds the static load); in
+//! the time domain, a corner below 10 % of its static load at any sample.
+//! Infeasible rows keep the metrics that could be computed.
+
+use super::metric::{Domain, Source, dynamic_values, mean_and_standard_error, static_values};
+use super::parameter::apply;
+use super::plan::Study;
+use crate::dynamics::ModelKind;
+use crate::dynamics::metrics::RideMetrics;
+use crate::dynamics::scenario::{RoadRun, spectral_run, time_run};
+use crate::ride::ride_report;
+use crate::setup::Setup;
+
+/// Whether a row could be evaluated as posed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Status {
+    /// Every metric computed, no wheel lifts off.
+    Ok,
+    /// See the row's reason.
+    Infeasible,
+}
+
+impl Status {
+    /// `ok` or `infeasible`, as written in the `status` column.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Status::Ok => "ok",
+            Status::Infeasible => "infeasible",
+        }
+    }
+}
+
+/// One row: a point on a scenario.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Row {
+    /// Point index (0-based, design order).
+    pub point: usize,
+    /// Scenario index (0-based, as given).
+    pub scenario: usize,
+    /// Parameter values [SI].
+    pub values: Vec<f64>,
+    /// Metric columns (see `Study::metric_columns`) [SI]; `None` where not computed.
+    pub metrics: Vec<Option<f64>>,
+    /// Ok or infeasible.
+    pub status: Status,
+    /// Why a row is infeasible (empty when ok).
+    pub reason: String,
+}
+
+/// Spectral lift-off criterion: RMS dynamic load over static load [-].
+const SPECTRAL_LIFT_OFF: f64 = 1.0 / 3.0;
+
+fn lift_off(m: &RideMetrics, domain: Domain) -> Option<String> {
+    m.corners.iter().find_map(|c| match domain {
+        Domain::Spectral if c.tyre_load_rms_ratio > SPECTRAL_LIFT_OFF => Some(format!(
+            "wheel lifts off: {} RMS dynamic load is {:.3} of static, the 3 sigma load exceeds the static load",
+            c.name, c.tyre_load_rms_ratio
+        )),
+        Domain::Time { .. } if c.lift_off_fraction > 0.0 => Some(format!(
+            "wheel lifts off: {} below 10 % of its static load {:.2} % of the time",
+            c.name,
+            100.0 * c.lift_off_fraction
+        )),
+        _ => None,
+    })
+}
+
+/// Dynamic metric values of `setup` on `run` (mean and standard error in
+/// the time domain), or why the run failed; and a lift-off reason.
+fn dynamic(setup: &Setup, run: &RoadRun, domain: Domain) -> Result<(Vec<(Option<f64>, Option<f64>)>, Option<String>), String> {
+    match domain {
+        Domain::Spectral => {
+            let (_, m) = spectral_run(setup, ModelKind::Full, true, run).map_err(|e| e.to_string())?;
+            Ok((dynamic_values(&m).into_iter().map(|v| (v, None)).collect(), lift_off(&m, domain)))
+        }
+        Domain::Time { seeds } => {
+            let mut runs = Vec::with_capacity(seeds);
+            for k in 0..seeds as u64 {
+                let seeded = RoadRun { seed: run.seed + k, ..*run };
+                let (_, _, m) = time_run(setup, ModelKind::Full, true, &seeded).map_err(|e| e.to_string())?;
+                runs.push(m);
+            }
+            let reason = runs.iter().find_map(|m| lift_off(m, domain));
+            let per_run: Vec<Vec<Option<f64>>> = runs.iter().map(dynamic_values).collect();
+            let values = (0..per_run[0].len())
+                .map(|i| {
+                    let samples: Option<Vec<f64>> = per_run.iter().map(|r| r[i]).collect();
+                    match samples {
+                        Some(s) => {
+                            let (mean, se) = mean_and_standard_error(&s);
+                            (Some(mean), se)
+                        }
+                        None => (None, None),
+                    }
+                })
+                .collect();
+            Ok((values, reason))
+        }
+    }
+}
+
+/// The rows of point `point` on the scenarios `scenarios` (indices).
+pub(crate) fn evaluate_point(study: &Study, point: usize, scenarios: &[usize]) -> Vec<Row> {
+    evaluate_values(study, point, study.point(point), scenarios)
+}
+
+/// The rows of parameter values `values` [SI], numbered `point`, on the
+/// scenarios `scenarios` (indices).
+pub(crate) fn evaluate_values(study: &Study, point: usize, values: Vec<f64>, scenarios: &[usize]) -> Vec<Row> {
+    let columns = study.metric_columns().len();
+    let row = |scenario: usize, metrics: Vec<Option<f64>>, reason: Option<String>| Row {
+        point,
+        scenario,
+        values: values.clone(),
+        metrics,
+        status: if reason.is_some() { Status::Infeasible } else { Status::Ok },
+        reason: reason.unwrap_or_default(),
+    };
+    let infeasible = |reason: String| scenarios.iter().map(|&s| row(s, vec![None; columns], Some(reason.clone()))).collect();
+    let setup = match apply(&study.base, &study.tree, &study.parameters, &values) {
+        Ok(s) => s,
+        Err(reason) => return infeasible(reason),
+    };
+    let statics = match ride_report(&setup) {
+        Ok(report) => static_values(&report, &setup.targets),
+        Err(e) => return infeasible(e.to_string()),
+    };
+    let time = matches!(study.domain, Domain::Time { .. });
+    scenarios
+        .iter()
+        .map(|&s| {
+            let run = study.has_dynamic_metrics().then(|| dynamic(&setup, &study.scenarios[s].run, study.domain));
+            let (dynamics, mut reason) = match run {
+                Some(Ok((d, r))) => (d, r),
+                Some(Err(e)) => (Vec::new(), Some(e)),
+                None => (Vec::new(), None),
+            };
+            let mut metrics = Vec::with_capacity(columns);
+            for m in &study.metrics {
+                match m.source {
+                    Source::Static(i) => metrics.push(Some(statics[i].1)),
+                    Source::Dynamic(i) => {
+                        let (value, se) = dynamics.get(i).copied().unwrap_or((None, None));
+                        metrics.push(value);
+                        if time {
+                            metrics.push(se);
+                        }
+                    }
+                }
+            }
+            if reason.is_none() && metrics.iter().flatten().any(|v| !v.is_finite()) {
+                reason = Some("a metric is not finite".into());
+            }
+            row(s, metrics, reason)
+        })
+        .collect()
+}
