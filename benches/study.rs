@@ -16,7 +16,7 @@ fn bench(c: &mut Criterion) {
     let setup = parse_setup(include_str!("../setups/fsae_2022.toml"), "setups/fsae_2022.toml").unwrap();
     let scenarios = [parse_inline("B@60km/h").unwrap(), parse_inline("C@60km/h").unwrap()].concat();
     let vary: Vec<String> =
-        ["front_heave_spring=60N/mm..200N/mm:20", "rear_heave_spring=80N/mm..250N/mm:20"].map(String::from).to_vec();
+        ["front_heave_spring=10N/mm..40N/mm:20", "rear_heave_spring=20N/mm..60N/mm:20"].map(String::from).to_vec();
     let study = Study::new(setup.clone(), &vary, Design::Grid, scenarios.clone(), &[], Domain::Spectral).unwrap();
     let evaluations = (study.points() * study.scenarios.len()) as u64;
     let mut group = c.benchmark_group("study_grid_20x20_two_scenarios");

@@ -127,7 +127,7 @@ pub(crate) fn evaluate_values(study: &Study, point: usize, values: Vec<f64>, sce
         reason: reason.unwrap_or_default(),
     };
     let infeasible = |reason: String| scenarios.iter().map(|&s| row(s, vec![None; columns], Some(reason.clone()))).collect();
-    let setup = match apply(&study.base, &study.tree, &study.parameters, &values) {
+    let setup = match apply(&study.start, &study.tree, &study.parameters, &values) {
         Ok(s) => s,
         Err(reason) => return infeasible(reason),
     };

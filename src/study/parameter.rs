@@ -85,6 +85,12 @@ impl Parameter {
         }
     }
 
+    /// True for a design variable (a spring, bar or damper rate: it does not
+    /// move the linkage, so the hardpoints may be solved once).
+    pub(crate) fn is_rate(&self) -> bool {
+        matches!(self.target, Target::Variable(_))
+    }
+
     /// The parameter's value in `setup` [SI] (`tree` is [`setup_tree`] of it).
     pub(crate) fn get(&self, setup: &Setup, tree: &toml::Value) -> Option<f64> {
         match &self.target {
@@ -157,9 +163,9 @@ mod tests {
         let by_path = Parameter::new("front.suspension.decoupled.heave_spring", &setup, &tree).unwrap();
         assert_eq!(by_name.dimension, Dimension::Stiffness);
         assert_eq!(by_path.dimension, Dimension::Stiffness);
-        // The file writes 130 N/mm (setups/fsae_2022.toml).
-        assert_eq!(by_name.get(&setup, &tree), Some(130_000.0));
-        assert_eq!(by_path.get(&setup, &tree), Some(130_000.0));
+        // The file writes 20 N/mm (setups/fsae_2022.toml).
+        assert_eq!(by_name.get(&setup, &tree), Some(20_000.0));
+        assert_eq!(by_path.get(&setup, &tree), Some(20_000.0));
         let a = apply(&setup, &tree, &[by_name], &[90_000.0]).unwrap();
         let b = apply(&setup, &tree, &[by_path], &[90_000.0]).unwrap();
         assert_eq!(a, b);

@@ -16,6 +16,11 @@ pub struct Study {
     /// The setup every point starts from.
     pub base: Setup,
     pub(crate) tree: toml::Value,
+    /// The setup the points are built from: `base`, with its hardpoints
+    /// solved once (`kinematics::resolve::frozen`) when every parameter is
+    /// a rate, as the optimiser does; else `base` (a field may move the
+    /// linkage or its context, so each point resolves its own).
+    pub(crate) start: Setup,
     /// The varied parameters, in column order.
     pub parameters: Vec<Parameter>,
     /// Their ranges [SI].
@@ -112,7 +117,16 @@ impl Study {
                 latin_hypercube(&ranges, samples, seed)
             }
         };
-        Ok(Study { base, tree, parameters, ranges, design, lhs, scenarios, metrics, domain })
+        let start = if parameters.iter().all(Parameter::is_rate) {
+            crate::kinematics::resolve::frozen(&base).map_err(|e| StudyError::BadOption {
+                name: "setup".into(),
+                value: base.car.name.clone(),
+                reason: e.to_string(),
+            })?
+        } else {
+            base.clone()
+        };
+        Ok(Study { base, tree, start, parameters, ranges, design, lhs, scenarios, metrics, domain })
     }
 
     /// Number of points of the design.

@@ -9,6 +9,7 @@
 //! - tornado chart of one metric's elasticities: one bar per parameter,
 //!   largest |elasticity| on top.
 
+use plotters::coord::ranged1d::AsRangedCoord;
 use plotters::prelude::*;
 
 use super::StudyError;
@@ -16,6 +17,36 @@ use crate::sheet::plots::{COLOURS, SIZE, bounds};
 
 fn failed(e: impl std::fmt::Display) -> StudyError {
     StudyError::Internal(format!("plot: {e}"))
+}
+
+type Area<'a> = DrawingArea<SVGBackend<'a>, plotters::coord::Shift>;
+type Chart<'a, 'b, X, Y> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<X, Y>>;
+
+/// An SVG of the sheet's plot size, white, drawn by `draw`.
+fn svg(draw: impl FnOnce(&Area) -> Result<(), StudyError>) -> Result<String, StudyError> {
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
+        root.fill(&WHITE).map_err(failed)?;
+        draw(&root)?;
+        root.present().map_err(failed)?;
+    }
+    Ok(svg)
+}
+
+/// Cartesian axes over `x` and `y` with the sheet's margins.
+fn axes<'a, 'b, X: AsRangedCoord, Y: AsRangedCoord>(
+    root: &'a Area<'b>,
+    y_label_area: u32,
+    x: X,
+    y: Y,
+) -> Result<Chart<'a, 'b, X::CoordDescType, Y::CoordDescType>, StudyError> {
+    ChartBuilder::on(root)
+        .margin(10)
+        .x_label_area_size(36)
+        .y_label_area_size(y_label_area)
+        .build_cartesian_2d(x, y)
+        .map_err(failed)
 }
 
 /// Colour bands of the contour.
@@ -54,16 +85,8 @@ fn edges(x: &[f64]) -> Vec<f64> {
 pub fn contour(x: &[f64], y: &[f64], values: &[Vec<Option<f64>>], x_desc: &str, y_desc: &str) -> Result<String, StudyError> {
     let (xe, ye) = (edges(x), edges(y));
     let (lo, hi) = bounds(values.iter().flatten().flatten().copied());
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
-        root.fill(&WHITE).map_err(failed)?;
-        let mut chart = ChartBuilder::on(&root)
-            .margin(10)
-            .x_label_area_size(36)
-            .y_label_area_size(64)
-            .build_cartesian_2d(xe[0]..xe[xe.len() - 1], ye[0]..ye[ye.len() - 1])
-            .map_err(failed)?;
+    svg(|root| {
+        let mut chart = axes(root, 64, xe[0]..xe[xe.len() - 1], ye[0]..ye[ye.len() - 1])?;
         chart
             .configure_mesh()
             .disable_mesh()
@@ -83,9 +106,8 @@ pub fn contour(x: &[f64], y: &[f64], values: &[Vec<Option<f64>>], x_desc: &str, 
                 Rectangle::new([(xe[i], ye[j]), (xe[i + 1], ye[j + 1])], colour.filled())
             }))
             .map_err(failed)?;
-        root.present().map_err(failed)?;
-    }
-    Ok(svg)
+        Ok(())
+    })
 }
 
 /// Tornado chart of `bars` (parameter, elasticity), in the order given
@@ -94,16 +116,8 @@ pub fn tornado(bars: &[(String, f64)], x_desc: &str) -> Result<String, StudyErro
     let reach = bars.iter().map(|(_, e)| e.abs()).fold(0.0, f64::max).max(1e-9) * 1.1;
     let n = bars.len().max(1);
     let names: Vec<String> = bars.iter().map(|(name, _)| name.clone()).collect();
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
-        root.fill(&WHITE).map_err(failed)?;
-        let mut chart = ChartBuilder::on(&root)
-            .margin(10)
-            .x_label_area_size(36)
-            .y_label_area_size(170)
-            .build_cartesian_2d(-reach..reach, 0.0..n as f64)
-            .map_err(failed)?;
+    svg(|root| {
+        let mut chart = axes(root, 170, -reach..reach, 0.0..n as f64)?;
         let label = |y: &f64| {
             let slot = y.floor() as usize;
             let k = n.saturating_sub(slot + 1);
@@ -126,9 +140,8 @@ pub fn tornado(bars: &[(String, f64)], x_desc: &str) -> Result<String, StudyErro
                 Rectangle::new([(0.0, slot + 0.15), (*e, slot + 0.85)], colour.filled())
             }))
             .map_err(failed)?;
-        root.present().map_err(failed)?;
-    }
-    Ok(svg)
+        Ok(())
+    })
 }
 
 #[cfg(test)]

@@ -15,7 +15,7 @@ fn bin() -> Command {
 }
 
 const SETUP: &str = "setups/fsae_2022.toml";
-const VARY: &str = "front_heave_spring=90N/mm..170N/mm:3,rear_heave_spring=120N/mm..200N/mm:3";
+const VARY: &str = "front_heave_spring=15N/mm..25N/mm:3,rear_heave_spring=30N/mm..40N/mm:3";
 
 fn study(dir: &Path, out: &str, extra: &[&str]) -> Vec<u8> {
     let path = dir.join(out);
@@ -46,9 +46,9 @@ fn csv_rows_follow_the_contract_and_threads_do_not_change_a_byte() {
     // 9 points x 2 scenarios, in design order; the journal is gone.
     let rows: Vec<&str> = lines.collect();
     assert_eq!(rows.len(), 18);
-    assert!(rows[0].starts_with("0,90000,120000,class B 60 km/h,"), "{}", rows[0]);
-    assert!(rows[1].starts_with("0,90000,120000,class B 90 km/h,"), "{}", rows[1]);
-    assert!(rows[17].starts_with("8,170000,200000,class B 90 km/h,") && rows[17].ends_with(",ok,"));
+    assert!(rows[0].starts_with("0,15000,30000,class B 60 km/h,"), "{}", rows[0]);
+    assert!(rows[1].starts_with("0,15000,30000,class B 90 km/h,"), "{}", rows[1]);
+    assert!(rows[17].starts_with("8,25000,40000,class B 90 km/h,") && rows[17].ends_with(",ok,"));
     assert!(!dir.path().join("one.csv.partial.jsonl").exists());
 }
 
@@ -89,7 +89,7 @@ fn merged_shards_equal_the_unsharded_run() {
 #[test]
 fn resume_after_a_kill_gives_the_uninterrupted_result() {
     let dir = tempfile::tempdir().unwrap();
-    let vary = "front_heave_spring=90N/mm..170N/mm:6,rear_heave_spring=120N/mm..200N/mm:5";
+    let vary = "front_heave_spring=15N/mm..25N/mm:6,rear_heave_spring=30N/mm..40N/mm:5";
     let args = ["study", SETUP, "--vary", vary, "--scenario", "C@60km/h", "--model", "time", "--threads", "1"];
     let whole = dir.path().join("whole.csv");
     bin().args(args).arg("-o").arg(&whole).assert().success();
@@ -188,7 +188,7 @@ fn sensitivity_csv_states_the_step_and_ranks() {
     assert!(lines[0].starts_with("# study "));
     assert_eq!(lines[1], "metric,scenario,rank,parameter,parameter_value,metric_value,elasticity,step");
     assert_eq!(lines.len(), 5);
-    assert!(lines[2].starts_with("sprung_frequency_front,-,1,front_heave_spring,130000,"), "{}", lines[2]);
+    assert!(lines[2].starts_with("sprung_frequency_front,-,1,front_heave_spring,20000,"), "{}", lines[2]);
     assert!(lines[4].contains(",3,rear_heave_spring,") && lines[4].ends_with(",0,0.002"), "{}", lines[4]);
 }
 

@@ -52,7 +52,7 @@ fn study_rows_equal_the_single_point_results() {
         "rr_travel_rms",
         "travel_3sigma_rear",
     ]);
-    let vary = strings(&["front_heave_spring=90N/mm..170N/mm:3", "rear_roll_damper=1000Ns/m..3000Ns/m:2"]);
+    let vary = strings(&["front_heave_spring=15N/mm..25N/mm:3", "rear_roll_damper=300Ns/m..600Ns/m:2"]);
     let study = Study::new(fsae(), &vary, Design::Grid, scenarios.clone(), &metrics, Domain::Spectral).unwrap();
     let rows = rows_of(&study, 2);
     assert_eq!(rows.len(), 12);
@@ -79,9 +79,9 @@ fn study_rows_equal_the_single_point_results() {
         let got: Vec<f64> = row.metrics.iter().map(|v| v.unwrap()).collect();
         assert_eq!(got, expected, "point {} scenario {}", row.point, row.scenario);
     }
-    // The grid's levels: 90, 130, 170 N/mm (first parameter slowest).
-    assert_eq!(rows[0].values, vec![90_000.0, 1000.0]);
-    assert_eq!(rows[4].values, vec![130_000.0, 1000.0]);
+    // The grid's levels: 15, 20, 25 N/mm (first parameter slowest).
+    assert_eq!(rows[0].values, vec![15_000.0, 300.0]);
+    assert_eq!(rows[4].values, vec![20_000.0, 300.0]);
 }
 
 /// A field-path parameter gives the setup `SetupDocument::set` (the TUI's
@@ -116,7 +116,7 @@ fn field_path_parameters_equal_an_edited_document() {
 fn time_domain_rows_are_the_mean_of_simulate_runs() {
     let scenarios = parse_inline("C@60km/h").unwrap();
     let metrics = strings(&["body_accel_weighted_rms", "fl_travel_max"]);
-    let vary = strings(&["front_heave_spring=130N/mm..130N/mm:1"]);
+    let vary = strings(&["front_heave_spring=20N/mm..20N/mm:1"]);
     let runs: Vec<_> = (1..=3u64)
         .map(|seed| {
             let run = RoadRun { seed, ..scenarios[0].run };
@@ -142,7 +142,7 @@ fn time_domain_rows_are_the_mean_of_simulate_runs() {
 /// A spring below zero and a wheel that lifts off are rows with a reason.
 #[test]
 fn infeasible_points_are_rows_with_a_reason() {
-    let vary = strings(&["front_heave_spring=-10N/mm..130N/mm:2"]);
+    let vary = strings(&["front_heave_spring=-10N/mm..20N/mm:2"]);
     let study =
         Study::new(fsae(), &vary, Design::Grid, parse_inline("B@60km/h").unwrap(), &[], Domain::Spectral).unwrap();
     let rows = rows_of(&study, 1);
@@ -153,7 +153,7 @@ fn infeasible_points_are_rows_with_a_reason() {
     // Class H at 150 km/h: the RMS dynamic load far exceeds a third of the static load.
     let study = Study::new(
         fsae(),
-        &strings(&["front_heave_spring=130N/mm..130N/mm:1"]),
+        &strings(&["front_heave_spring=20N/mm..20N/mm:1"]),
         Design::Grid,
         parse_inline("H@150km/h").unwrap(),
         &strings(&["fl_tyre_load_rms_ratio"]),
@@ -169,13 +169,13 @@ fn infeasible_points_are_rows_with_a_reason() {
 /// Latin hypercube rows: each stratum of each range once, the same rows for 1 and 2 threads.
 #[test]
 fn latin_hypercube_rows_fill_the_strata_for_any_thread_count() {
-    let vary = strings(&["front_heave_spring=80N/mm..160N/mm", "rear_heave_spring=100N/mm..200N/mm"]);
+    let vary = strings(&["front_heave_spring=12N/mm..28N/mm", "rear_heave_spring=25N/mm..45N/mm"]);
     let design = Design::Lhs { samples: 8, seed: 5 };
     let metrics = strings(&["body_accel_weighted_rms"]);
     let study = Study::new(fsae(), &vary, design, parse_inline("B@60km/h").unwrap(), &metrics, Domain::Spectral).unwrap();
     let a = rows_of(&study, 1);
     assert_eq!(a, rows_of(&study, 2));
-    let mut strata: Vec<usize> = a.iter().map(|r| ((r.values[0] - 80_000.0) / 10_000.0).floor() as usize).collect();
+    let mut strata: Vec<usize> = a.iter().map(|r| ((r.values[0] - 12_000.0) / 2_000.0).floor() as usize).collect();
     strata.sort();
     assert_eq!(strata, (0..8).collect::<Vec<_>>());
 }
