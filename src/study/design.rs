@@ -24,11 +24,7 @@ pub struct Range {
 impl Range {
     /// Level `j` of `levels` evenly spaced from `lo` to `hi` [SI].
     pub fn level(&self, j: usize) -> f64 {
-        if self.levels <= 1 {
-            self.lo
-        } else {
-            self.lo + (self.hi - self.lo) * j as f64 / (self.levels - 1) as f64
-        }
+        if self.levels <= 1 { self.lo } else { self.lo + (self.hi - self.lo) * j as f64 / (self.levels - 1) as f64 }
     }
 }
 

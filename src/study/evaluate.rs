@@ -57,31 +57,31 @@ pub struct Row {
     pub reason: String,
 }
 
-/// Spectral lift-off criterion: RMS dynamic load over static load [-].
-const SPECTRAL_LIFT_OFF: f64 = 1.0 / 3.0;
+/// Lift-off criterion: largest share of time below 10 % of static load [-].
+const LIFT_OFF: f64 = 0.05;
 
-fn lift_off(m: &RideMetrics, domain: Domain) -> Option<String> {
-    m.corners.iter().find_map(|c| match domain {
-        Domain::Spectral if c.tyre_load_rms_ratio > SPECTRAL_LIFT_OFF => Some(format!(
-            "wheel lifts off: {} RMS dynamic load is {:.3} of static, the 3 sigma load exceeds the static load",
-            c.name, c.tyre_load_rms_ratio
-        )),
-        Domain::Time { .. } if c.lift_off_fraction > 0.0 => Some(format!(
-            "wheel lifts off: {} below 10 % of its static load {:.2} % of the time",
+fn lift_off(m: &RideMetrics) -> Option<String> {
+    m.corners.iter().find(|c| c.lift_off_fraction > LIFT_OFF).map(|c| {
+        format!(
+            "wheel lifts off: {} below 10 % of its static load {:.1} % of the time (more than {:.0} %)",
             c.name,
-            100.0 * c.lift_off_fraction
-        )),
-        _ => None,
+            100.0 * c.lift_off_fraction,
+            100.0 * LIFT_OFF
+        )
     })
 }
 
 /// Dynamic metric values of `setup` on `run` (mean and standard error in
 /// the time domain), or why the run failed; and a lift-off reason.
-fn dynamic(setup: &Setup, run: &RoadRun, domain: Domain) -> Result<(Vec<(Option<f64>, Option<f64>)>, Option<String>), String> {
+fn dynamic(
+    setup: &Setup,
+    run: &RoadRun,
+    domain: Domain,
+) -> Result<(Vec<(Option<f64>, Option<f64>)>, Option<String>), String> {
     match domain {
         Domain::Spectral => {
             let (_, m) = spectral_run(setup, ModelKind::Full, true, run).map_err(|e| e.to_string())?;
-            Ok((dynamic_values(&m).into_iter().map(|v| (v, None)).collect(), lift_off(&m, domain)))
+            Ok((dynamic_values(&m).into_iter().map(|v| (v, None)).collect(), lift_off(&m)))
         }
         Domain::Time { seeds } => {
             let mut runs = Vec::with_capacity(seeds);
@@ -90,7 +90,7 @@ fn dynamic(setup: &Setup, run: &RoadRun, domain: Domain) -> Result<(Vec<(Option<
                 let (_, _, m) = time_run(setup, ModelKind::Full, true, &seeded).map_err(|e| e.to_string())?;
                 runs.push(m);
             }
-            let reason = runs.iter().find_map(|m| lift_off(m, domain));
+            let reason = runs.iter().find_map(lift_off);
             let per_run: Vec<Vec<Option<f64>>> = runs.iter().map(dynamic_values).collect();
             let values = (0..per_run[0].len())
                 .map(|i| {
@@ -126,7 +126,8 @@ pub(crate) fn evaluate_values(study: &Study, point: usize, values: Vec<f64>, sce
         status: if reason.is_some() { Status::Infeasible } else { Status::Ok },
         reason: reason.unwrap_or_default(),
     };
-    let infeasible = |reason: String| scenarios.iter().map(|&s| row(s, vec![None; columns], Some(reason.clone()))).collect();
+    let infeasible =
+        |reason: String| scenarios.iter().map(|&s| row(s, vec![None; columns], Some(reason.clone()))).collect();
     let setup = match apply(&study.start, &study.tree, &study.parameters, &values) {
         Ok(s) => s,
         Err(reason) => return infeasible(reason),

@@ -146,7 +146,9 @@ pub fn sensitivity_html(s: &Sensitivities, title: &str) -> Result<String, StudyE
         body.push_str(&figure(&format!("{metric}{on}"), &svg));
     }
     let columns: Vec<String> =
-        ["metric", "scenario", "rank", "parameter", "parameter_value", "metric_value", "elasticity"].map(String::from).to_vec();
+        ["metric", "scenario", "rank", "parameter", "parameter_value", "metric_value", "elasticity"]
+            .map(String::from)
+            .to_vec();
     let num = |x: Option<f64>| x.map_or(Cell::Empty, Cell::Num);
     let rows: Vec<Vec<Cell>> = s
         .rows

@@ -47,7 +47,11 @@ pub fn merge(parts: Vec<(String, StudyTable)>) -> Result<StudyTable, StudyError>
                 return Err(StudyError::BadFile {
                     file: file.clone(),
                     line: 0,
-                    reason: format!("point {p} is also in {} (part {}): give each shard once", parts[other].0, other + 1),
+                    reason: format!(
+                        "point {p} is also in {} (part {}): give each shard once",
+                        parts[other].0,
+                        other + 1
+                    ),
                 });
             }
             mine.push(p);

@@ -62,7 +62,8 @@ impl Metric {
 
 /// Corners of the full car, in the model's order.
 const CORNERS: [&str; 4] = ["fl", "fr", "rl", "rr"];
-const BODY: [&str; 5] = ["body_accel_rms", "body_accel_peak", "body_accel_weighted_rms", "pitch_accel_rms", "roll_accel_rms"];
+const BODY: [&str; 5] =
+    ["body_accel_rms", "body_accel_peak", "body_accel_weighted_rms", "pitch_accel_rms", "roll_accel_rms"];
 const CORNER: [&str; 5] = ["travel_rms", "travel_max", "tyre_load_rms", "tyre_load_rms_ratio", "lift_off_fraction"];
 
 /// Metrics a study reports when `--metrics` is not given.
@@ -122,9 +123,11 @@ pub(crate) fn dynamic_values(m: &RideMetrics) -> Vec<Option<f64>> {
         }
     }
     for pair in [["fl", "fr"], ["rl", "rr"]] {
-        let t = pair.iter().filter_map(|n| corner(n)).map(|c| c.travel_rms).fold(None, |a: Option<f64>, t| {
-            Some(a.map_or(t, |a| a.max(t)))
-        });
+        let t = pair
+            .iter()
+            .filter_map(|n| corner(n))
+            .map(|c| c.travel_rms)
+            .fold(None, |a: Option<f64>, t| Some(a.map_or(t, |a| a.max(t))));
         out.push(t.map(|t| 3.0 * t));
     }
     out

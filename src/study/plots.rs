@@ -82,7 +82,13 @@ fn edges(x: &[f64]) -> Vec<f64> {
 
 /// Filled contour of `values[i][j]` (`None`: infeasible) over levels `x`
 /// (first parameter) and `y` (second), axes labelled `x_desc`, `y_desc`.
-pub fn contour(x: &[f64], y: &[f64], values: &[Vec<Option<f64>>], x_desc: &str, y_desc: &str) -> Result<String, StudyError> {
+pub fn contour(
+    x: &[f64],
+    y: &[f64],
+    values: &[Vec<Option<f64>>],
+    x_desc: &str,
+    y_desc: &str,
+) -> Result<String, StudyError> {
     let (xe, ye) = (edges(x), edges(y));
     let (lo, hi) = bounds(values.iter().flatten().flatten().copied());
     svg(|root| {
@@ -117,27 +123,27 @@ pub fn tornado(bars: &[(String, f64)], x_desc: &str) -> Result<String, StudyErro
     let n = bars.len().max(1);
     let names: Vec<String> = bars.iter().map(|(name, _)| name.clone()).collect();
     svg(|root| {
-        let mut chart = axes(root, 170, -reach..reach, 0.0..n as f64)?;
-        let label = |y: &f64| {
-            let slot = y.floor() as usize;
-            let k = n.saturating_sub(slot + 1);
-            if (y - y.floor() - 0.5).abs() < 1e-6 { names.get(k).cloned().unwrap_or_default() } else { String::new() }
-        };
+        let mut chart = axes(root, 20, -reach..reach, 0.0..n as f64)?;
         chart
             .configure_mesh()
             .label_style(("sans-serif", 14))
             .axis_desc_style(("sans-serif", 16))
             .light_line_style(RGBColor(235, 235, 235))
-            .y_labels(2 * n + 1)
-            .y_label_formatter(&label)
+            .y_labels(0)
             .x_desc(x_desc)
             .draw()
             .map_err(failed)?;
+        let slot = |k: usize| (n - 1 - k) as f64;
         chart
             .draw_series(bars.iter().enumerate().map(|(k, (_, e))| {
-                let slot = (n - 1 - k) as f64;
                 let colour = if *e >= 0.0 { COLOURS[1] } else { COLOURS[0] };
-                Rectangle::new([(0.0, slot + 0.15), (*e, slot + 0.85)], colour.filled())
+                Rectangle::new([(0.0, slot(k) + 0.15), (*e, slot(k) + 0.85)], colour.filled())
+            }))
+            .map_err(failed)?;
+        // Names at the left edge, over the bars.
+        chart
+            .draw_series(names.iter().enumerate().map(|(k, name)| {
+                Text::new(name.clone(), (-0.98 * reach, slot(k) + 0.7), ("sans-serif", 14).into_font())
             }))
             .map_err(failed)?;
         Ok(())

@@ -28,9 +28,9 @@ const DX: f64 = 0.05;
 /// `simulate`'s default.
 pub fn parse_inline(spec: &str) -> Result<Vec<StudyScenario>, StudyError> {
     let bad = |reason: String| StudyError::BadScenario { text: spec.to_string(), reason };
-    let (class, speeds) = spec.split_once('@').ok_or_else(|| {
-        bad("give CLASS@SPEED[,SPEED...] (for example C@60km/h) or a scenario file (.toml)".into())
-    })?;
+    let (class, speeds) = spec
+        .split_once('@')
+        .ok_or_else(|| bad("give CLASS@SPEED[,SPEED...] (for example C@60km/h) or a scenario file (.toml)".into()))?;
     let letter = class.trim().chars().next().filter(|_| class.trim().len() == 1);
     let class = letter
         .and_then(|c| RoadClass::from_letter(c.to_ascii_uppercase()))

@@ -194,14 +194,19 @@ impl StudyTable {
             line: e.line(),
             reason: format!("{e} (a study's JSON output has `study` and `rows`)"),
         })?;
-        let columns: Vec<String> = doc.rows.first().map(|r| r.0.iter().map(|(k, _)| k.clone()).collect()).unwrap_or_default();
+        let columns: Vec<String> =
+            doc.rows.first().map(|r| r.0.iter().map(|(k, _)| k.clone()).collect()).unwrap_or_default();
         let mut table = StudyTable { study: doc.study, columns, rows: Vec::new() };
         if doc.rows.is_empty() {
             return Ok(table);
         }
         table.check_columns(file)?;
         for (i, OrderedRow(fields)) in doc.rows.into_iter().enumerate() {
-            let bad = |reason: String| StudyError::BadFile { file: file.into(), line: 0, reason: format!("row {i}: {reason}") };
+            let bad = |reason: String| StudyError::BadFile {
+                file: file.into(),
+                line: 0,
+                reason: format!("row {i}: {reason}"),
+            };
             let keys: Vec<&String> = fields.iter().map(|(k, _)| k).collect();
             if keys.len() != table.columns.len() || keys.iter().zip(&table.columns).any(|(a, b)| *a != b) {
                 return Err(bad("keys differ from the first row's".into()));

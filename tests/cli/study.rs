@@ -159,8 +159,8 @@ fn resume_drops_a_cut_line_and_refuses_another_study() {
 #[test]
 fn html_has_contours_for_a_two_parameter_grid_and_a_tornado_for_sensitivities() {
     let dir = tempfile::tempdir().unwrap();
-    let page = String::from_utf8(study(dir.path(), "s.html", &["--metrics", "body_accel_weighted_rms,lltd_front"]))
-        .unwrap();
+    let page =
+        String::from_utf8(study(dir.path(), "s.html", &["--metrics", "body_accel_weighted_rms,lltd_front"])).unwrap();
     // Two metrics x two scenarios.
     assert_eq!(page.matches("<svg").count(), 4);
     assert!(page.contains("body_accel_weighted_rms on class B 90 km/h"));
@@ -204,14 +204,31 @@ fn fails_with(args: &[&str], needles: &[&str]) {
 fn bad_input_exits_2_with_a_clear_message() {
     fails_with(&["study", SETUP, "--vary", "front_heave_sprnig=1..2:2"], &["front_heave_sprnig", "front_heave_spring"]);
     fails_with(&["study", SETUP, "--vary", "front_heave_spring=80mm..160mm:3"], &["length", "stiffness", "N/mm"]);
-    fails_with(&["study", SETUP, "--vary", "front_heave_spring=80N/mm..160N/mm:3", "--shard", "3/2"], &["3/2", "1 <= i <= n"]);
-    fails_with(&["study", SETUP, "--vary", "front_heave_spring=80N/mm..160N/mm:3", "--metrics", "comfort"], &["comfort", "body_accel_weighted_rms"]);
-    fails_with(&["study", SETUP, "--vary", "front_heave_spring=80N/mm..160N/mm:3", "--scenario", "Q@60km/h"], &["Q@60km/h", "A to H"]);
+    fails_with(
+        &["study", SETUP, "--vary", "front_heave_spring=80N/mm..160N/mm:3", "--shard", "3/2"],
+        &["3/2", "1 <= i <= n"],
+    );
+    fails_with(
+        &["study", SETUP, "--vary", "front_heave_spring=80N/mm..160N/mm:3", "--metrics", "comfort"],
+        &["comfort", "body_accel_weighted_rms"],
+    );
+    fails_with(
+        &["study", SETUP, "--vary", "front_heave_spring=80N/mm..160N/mm:3", "--scenario", "Q@60km/h"],
+        &["Q@60km/h", "A to H"],
+    );
     let dir = tempfile::tempdir().unwrap();
     let a = dir.path().join("a.csv");
     let b = dir.path().join("b.csv");
-    bin().args(["study", SETUP, "--vary", "front_heave_spring=80N/mm..160N/mm:2", "--shard", "1/2", "-o"]).arg(&a).assert().success();
-    bin().args(["study", SETUP, "--vary", "front_heave_spring=80N/mm..170N/mm:2", "--shard", "2/2", "-o"]).arg(&b).assert().success();
+    bin()
+        .args(["study", SETUP, "--vary", "front_heave_spring=80N/mm..160N/mm:2", "--shard", "1/2", "-o"])
+        .arg(&a)
+        .assert()
+        .success();
+    bin()
+        .args(["study", SETUP, "--vary", "front_heave_spring=80N/mm..170N/mm:2", "--shard", "2/2", "-o"])
+        .arg(&b)
+        .assert()
+        .success();
     let merged = dir.path().join("m.csv");
     let assert = bin().args(["study", "merge"]).arg(&a).arg(&b).arg("-o").arg(&merged).assert().code(2);
     let err = String::from_utf8_lossy(&assert.get_output().stderr).to_string();
