@@ -13,5 +13,6 @@ mod ride;
 mod road;
 mod sheet;
 mod sheet_render;
+mod study;
 mod tyre;
 mod vbi;
