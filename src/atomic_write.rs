@@ -8,12 +8,28 @@ use std::path::Path;
 /// Write `contents` to `path` atomically. With `overwrite` false an existing
 /// file is refused (`AlreadyExists`) and left untouched.
 pub fn write_atomic(path: &Path, contents: &[u8], overwrite: bool) -> std::io::Result<()> {
+    write_atomic_with(path, overwrite, |out| out.write_all(contents))
+}
+
+/// Write what `write` produces to `path` atomically, through a buffered
+/// writer on the temporary file, so a large output is streamed rather than
+/// held; an error from `write` leaves `path` untouched. `overwrite` as in
+/// [`write_atomic`].
+pub fn write_atomic_with(
+    path: &Path,
+    overwrite: bool,
+    write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
+) -> std::io::Result<()> {
     let folder = match path.parent() {
         Some(p) if !p.as_os_str().is_empty() => p,
         _ => Path::new("."),
     };
     let mut temp = tempfile::NamedTempFile::new_in(folder)?;
-    temp.write_all(contents)?;
+    {
+        let mut out = std::io::BufWriter::with_capacity(1 << 16, temp.as_file_mut());
+        write(&mut out)?;
+        out.flush()?;
+    }
     temp.as_file().sync_all()?;
     if overwrite {
         temp.persist(path).map_err(|e| e.error)?;

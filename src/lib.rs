@@ -14,6 +14,7 @@ pub mod damper;
 pub mod dynamics;
 pub mod handling;
 pub mod kinematics;
+pub mod number_text;
 pub mod optimise;
 pub mod ride;
 pub mod road;

@@ -23,6 +23,37 @@ pub fn write_csv(out: &mut dyn Write, header: &[&str], rows: impl IntoIterator<I
     writer.flush()
 }
 
+/// Rows formatted per parallel task by [`write_rows`].
+const ROWS_PER_TASK: usize = 4096;
+/// Tasks per round of [`write_rows`]: the text held at once is at most
+/// this many tasks' rows, whatever the number of rows.
+const TASKS_PER_ROUND: usize = 16;
+
+/// Write rows `0..count` to `out` in order, `row(j, buffer)` appending row
+/// `j` (its line end included) to a buffer. Blocks of rows are formatted on
+/// every core into reused buffers and written in row order, so the bytes
+/// are those of a sequential loop and memory does not grow with `count`.
+pub fn write_rows(out: &mut dyn Write, count: usize, row: impl Fn(usize, &mut Vec<u8>) + Sync) -> io::Result<()> {
+    use rayon::prelude::*;
+    let mut buffers = vec![Vec::new(); TASKS_PER_ROUND];
+    let mut start = 0;
+    while start < count {
+        let round = (count - start).min(ROWS_PER_TASK * TASKS_PER_ROUND);
+        buffers.par_iter_mut().enumerate().for_each(|(task, buffer)| {
+            buffer.clear();
+            let first = start + task * ROWS_PER_TASK;
+            for j in first..(first + ROWS_PER_TASK).min(start + round) {
+                row(j, buffer);
+            }
+        });
+        for buffer in &buffers {
+            out.write_all(buffer)?;
+        }
+        start += round;
+    }
+    out.flush()
+}
+
 /// A CSV writer's error as an I/O error: its own I/O errors as they are (so
 /// a closed pipe stays a closed pipe), anything else as `Other`.
 fn csv_to_io(e: csv::Error) -> io::Error {
@@ -35,6 +66,17 @@ fn csv_to_io(e: csv::Error) -> io::Error {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Rows in parallel blocks come out in row order, across round edges.
+    #[test]
+    fn rows_are_written_in_order() {
+        for count in [0, 1, ROWS_PER_TASK + 3, ROWS_PER_TASK * TASKS_PER_ROUND * 2 + 17] {
+            let mut out = Vec::new();
+            write_rows(&mut out, count, |j, b| b.extend_from_slice(format!("{j}\n").as_bytes())).unwrap();
+            let expected: String = (0..count).map(|j| format!("{j}\n")).collect();
+            assert_eq!(String::from_utf8(out).unwrap(), expected);
+        }
+    }
 
     #[test]
     fn csv_quotes_fields_that_need_it_and_json_ends_with_a_newline() {
