@@ -266,15 +266,21 @@ fn sig(value: f64) -> String {
 }
 
 fn write_profile_csv(out: &mut dyn Write, profile: &Profile) -> Result<(), CliError> {
+    use crate::number_text::push_fixed;
     let header: &[&str] = if profile.z_right.is_some() { &["x", "z_left", "z_right"] } else { &["x", "z"] };
-    let rows = (0..profile.len()).map(|j| {
-        let mut row = vec![format!("{:.6}", profile.x[j]), format!("{:.9}", profile.z_left[j])];
+    write_csv(out, header, std::iter::empty())?;
+    // Rows as `{:.6},{:.9}[,{:.9}]`: numbers never need CSV quoting.
+    crate::text_output::write_rows(out, profile.len(), |j, row| {
+        push_fixed(row, profile.x[j], 6);
+        row.push(b',');
+        push_fixed(row, profile.z_left[j], 9);
         if let Some(right) = &profile.z_right {
-            row.push(format!("{:.9}", right[j]));
+            row.push(b',');
+            push_fixed(row, right[j], 9);
         }
-        row
-    });
-    write_csv(out, header, rows)
+        row.push(b'\n');
+    })?;
+    Ok(())
 }
 
 /// Per-track summary in the analysis JSON.

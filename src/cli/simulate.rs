@@ -197,18 +197,29 @@ pub fn metrics_table(m: &RideMetrics) -> String {
 }
 
 fn write_time_series(path: &std::path::Path, model: &RideModel, h: &TimeHistory) -> Result<(), CliError> {
-    let mut text = String::from("t,body_accel,pitch_accel,roll_accel");
+    use crate::number_text::push_shortest;
+    let mut header = String::from("t,body_accel,pitch_accel,roll_accel");
     for c in &model.corners {
-        text.push_str(&format!(",travel_{0},tyre_load_{0}", c.name));
+        header.push_str(&format!(",travel_{0},tyre_load_{0}", c.name));
     }
-    text.push('\n');
-    for k in 0..h.time.len() {
-        text.push_str(&format!("{},{},{},{}", h.time[k], h.body_accel[k], h.pitch_accel[k], h.roll_accel[k]));
-        for i in 0..model.corners.len() {
-            text.push_str(&format!(",{},{}", h.travel[i][k], h.tyre_load[i][k]));
-        }
-        text.push('\n');
-    }
-    crate::atomic_write::write_atomic(path, text.as_bytes(), true)
-        .map_err(|e| CliError::bad(format!("{}: {e}", path.display())))
+    header.push('\n');
+    crate::atomic_write::write_atomic_with(path, true, |out| {
+        out.write_all(header.as_bytes())?;
+        crate::text_output::write_rows(out, h.time.len(), |k, row| {
+            for (i, value) in [h.time[k], h.body_accel[k], h.pitch_accel[k], h.roll_accel[k]].into_iter().enumerate() {
+                if i > 0 {
+                    row.push(b',');
+                }
+                push_shortest(row, value);
+            }
+            for i in 0..model.corners.len() {
+                row.push(b',');
+                push_shortest(row, h.travel[i][k]);
+                row.push(b',');
+                push_shortest(row, h.tyre_load[i][k]);
+            }
+            row.push(b'\n');
+        })
+    })
+    .map_err(|e| CliError::bad(format!("{}: {e}", path.display())))
 }

@@ -4,6 +4,7 @@
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
+use rayon::prelude::*;
 use serde::Serialize;
 
 use super::format::{Table, fixed, write_csv, write_json};
@@ -96,50 +97,63 @@ fn output_values(o: &TyreOutput) -> [f64; 12] {
 
 /// Full-precision number for CSV/JSON-like text.
 fn exact(v: f64) -> String {
-    // Adding 0.0 turns -0 into 0, so zero forces print as 0.
-    format!("{}", v + 0.0)
+    let mut text = Vec::new();
+    push_exact(&mut text, v);
+    String::from_utf8(text).expect("digits are ASCII")
+}
+
+/// Append `v` as `format!("{}", v + 0.0)` prints it (shortest round trip;
+/// adding 0.0 turns -0 into 0, so zero forces print as 0).
+fn push_exact(out: &mut Vec<u8>, v: f64) {
+    crate::number_text::push_shortest(out, v + 0.0);
 }
 
 // ---------------------------------------------------------------- --inputs
 
-fn run_inputs(
-    model: &TyreModel,
-    path: &Path,
-    args: &TyreArgs,
-    options: &EvalOptions,
-    out: &mut dyn Write,
-) -> Result<(), CliError> {
-    let file = path.display().to_string();
-    let mut reader = csv::Reader::from_path(path).map_err(|e| CliError::bad(format!("{file}: cannot read: {e}")))?;
-    let headers = reader.headers().map_err(|e| CliError::bad(format!("{file}: {e}")))?.clone();
-    let find = |name: &str| headers.iter().position(|h| h.trim().eq_ignore_ascii_case(name));
-    let mut index = [0usize; 6];
-    for (slot, name) in index.iter_mut().zip(INPUT_COLUMNS) {
-        *slot = find(name).ok_or_else(|| {
-            CliError::bad(format!(
-                "{file}: missing column {name}; the inputs need columns {} (SI, radians)",
-                INPUT_COLUMNS.join(",")
-            ))
-        })?;
+/// Rows read, then evaluated over every core, per chunk: enough to keep the
+/// cores busy, few enough that memory does not grow with the file.
+const CHUNK_ROWS: usize = 16_384;
+/// Rows one task of a chunk parses, evaluates and formats.
+const TASK_ROWS: usize = 1_024;
+
+/// Where the columns of an `--inputs` file are.
+struct InputColumns {
+    /// Index of each of [`INPUT_COLUMNS`] in a record.
+    index: [usize; 6],
+    /// Columns echoed: all but those named like an output (they are recomputed).
+    kept: Vec<usize>,
+}
+
+impl InputColumns {
+    fn find(headers: &csv::StringRecord, file: &str) -> Result<Self, CliError> {
+        let find = |name: &str| headers.iter().position(|h| h.trim().eq_ignore_ascii_case(name));
+        let mut index = [0usize; 6];
+        for (slot, name) in index.iter_mut().zip(INPUT_COLUMNS) {
+            *slot = find(name).ok_or_else(|| {
+                CliError::bad(format!(
+                    "{file}: missing column {name}; the inputs need columns {} (SI, radians)",
+                    INPUT_COLUMNS.join(",")
+                ))
+            })?;
+        }
+        let kept = (0..headers.len())
+            .filter(|&i| {
+                !OUTPUT_COLUMNS.iter().chain(["omega"].iter()).any(|o| headers[i].trim().eq_ignore_ascii_case(o))
+            })
+            .collect();
+        Ok(InputColumns { index, kept })
     }
-    // Columns echoed: all but those named like an output (they are recomputed).
-    let kept: Vec<usize> = (0..headers.len())
-        .filter(|&i| !OUTPUT_COLUMNS.iter().chain(["omega"].iter()).any(|o| headers[i].trim().eq_ignore_ascii_case(o)))
-        .collect();
-    let mut rows = Vec::new();
-    for (n, record) in reader.records().enumerate() {
-        let line = n + 2;
-        let record = record.map_err(|e| CliError::bad(format!("{file}:{line}: {e}")))?;
+
+    /// The operating point of one record (file line `line`), checked.
+    fn point(&self, record: &csv::StringRecord, file: &str, line: usize) -> Result<TyreInput, CliError> {
         let mut v = [0.0; 6];
-        for (k, (&i, name)) in index.iter().zip(INPUT_COLUMNS).enumerate() {
+        for (k, (&i, name)) in self.index.iter().zip(INPUT_COLUMNS).enumerate() {
             let text = record.get(i).unwrap_or("").trim();
             v[k] = if name == "p" && text.is_empty() {
                 f64::NAN
             } else {
                 text.parse::<f64>().map_err(|_| {
-                    CliError::bad(format!(
-                        "{file}:{line}: column {name} = {text:?} is not a number (SI units, radians)"
-                    ))
+                    CliError::bad(format!("{file}:{line}: column {name} = {text:?} is not a number (SI units, radians)"))
                 })?
             };
         }
@@ -152,18 +166,186 @@ fn run_inputs(
             pressure: if v[5].is_nan() { None } else { Some(v[5]) },
         };
         input.validate().map_err(|e| CliError::bad(format!("{file}:{line}: {e}")))?;
-        let o = evaluate(model, &input, args.sae, options);
-        let mut row: Vec<String> = kept.iter().map(|&i| record.get(i).unwrap_or("").to_string()).collect();
-        row.extend(output_values(&o).iter().map(|&x| exact(x)));
-        rows.push((input, o, row));
+        Ok(input)
     }
-    let mut header: Vec<&str> = kept.iter().map(|&i| &headers[i]).collect();
-    header.extend(OUTPUT_COLUMNS);
+}
+
+/// Read up to `records.len()` records into `records` (reused); the count,
+/// and the CSV error that stopped the read early, if any, naming its line.
+fn read_chunk(
+    reader: &mut csv::Reader<std::fs::File>,
+    records: &mut [csv::StringRecord],
+    first_line: usize,
+    file: &str,
+) -> (usize, Option<CliError>) {
+    for (filled, record) in records.iter_mut().enumerate() {
+        match reader.read_record(record) {
+            Ok(true) => {}
+            Ok(false) => return (filled, None),
+            Err(e) => return (filled, Some(CliError::bad(format!("{file}:{}: {e}", first_line + filled)))),
+        }
+    }
+    (records.len(), None)
+}
+
+/// Read `reader` in chunks of [`CHUNK_ROWS`] reused records; `work` a chunk
+/// (with the file line of its first record) into `state` on every core while
+/// the next chunk is read, then `emit` it. A CSV error is reported after
+/// the rows before it, so the first bad row wins.
+fn pipeline<S: Send>(
+    reader: &mut csv::Reader<std::fs::File>,
+    file: &str,
+    state: &mut S,
+    work: impl Fn(&[csv::StringRecord], usize, &mut S) -> Result<(), CliError> + Sync,
+    mut emit: impl FnMut(&mut S) -> Result<(), CliError>,
+) -> Result<(), CliError> {
+    let mut current = vec![csv::StringRecord::new(); CHUNK_ROWS];
+    let mut next = vec![csv::StringRecord::new(); CHUNK_ROWS];
+    let mut first_line = 2;
+    let (mut filled, mut failure) = read_chunk(reader, &mut current, first_line, file);
+    loop {
+        let more = failure.is_none() && filled == CHUNK_ROWS;
+        let next_line = first_line + filled;
+        let ((next_filled, next_failure), done) = rayon::join(
+            || if more { read_chunk(reader, &mut next, next_line, file) } else { (0, None) },
+            || work(&current[..filled], first_line, state),
+        );
+        done?;
+        emit(state)?;
+        if let Some(e) = failure {
+            return Err(e);
+        }
+        if !more {
+            return Ok(());
+        }
+        std::mem::swap(&mut current, &mut next);
+        (first_line, filled, failure) = (next_line, next_filled, next_failure);
+    }
+}
+
+fn run_inputs(
+    model: &TyreModel,
+    path: &Path,
+    args: &TyreArgs,
+    options: &EvalOptions,
+    out: &mut dyn Write,
+) -> Result<(), CliError> {
+    let file = path.display().to_string();
+    let mut reader = csv::Reader::from_path(path).map_err(|e| CliError::bad(format!("{file}: cannot read: {e}")))?;
+    let headers = reader.headers().map_err(|e| CliError::bad(format!("{file}: {e}")))?.clone();
+    let columns = InputColumns::find(&headers, &file)?;
+    if args.format == OutputFormat::Csv {
+        let mut header: Vec<&str> = columns.kept.iter().map(|&i| &headers[i]).collect();
+        header.extend(OUTPUT_COLUMNS);
+        return stream_csv(model, &mut reader, &file, &columns, &header, args, options, out);
+    }
+    // JSON and the table need every point before the first line (one object, aligned columns).
+    let mut points: Vec<(TyreInput, TyreOutput)> = Vec::new();
+    let mut chunk: Vec<(TyreInput, TyreOutput)> = Vec::new();
+    pipeline(
+        &mut reader,
+        &file,
+        &mut chunk,
+        |records, first_line, chunk| {
+            *chunk = records
+                .par_iter()
+                .enumerate()
+                .map(|(j, record)| {
+                    let input = columns.point(record, &file, first_line + j)?;
+                    Ok((input, evaluate(model, &input, args.sae, options)))
+                })
+                .collect::<Result<_, CliError>>()?;
+            Ok(())
+        },
+        |chunk| {
+            points.append(chunk);
+            Ok(())
+        },
+    )?;
     match args.format {
-        OutputFormat::Csv => write_csv(out, &header, rows.into_iter().map(|(_, _, r)| r)),
-        OutputFormat::Json => write_json(out, &points_json(model, args, options, rows.iter().map(|(i, o, _)| (i, o)))),
-        OutputFormat::Table => write_points_table(rows.iter().map(|(i, o, _)| (i, o)), model, out),
+        OutputFormat::Json => write_json(out, &points_json(model, args, options, points.iter().map(|(i, o)| (i, o)))),
+        _ => write_points_table(points.iter().map(|(i, o)| (i, o)), model, out),
     }
+}
+
+/// `--inputs` as CSV, streamed: each chunk is parsed, evaluated and
+/// formatted in tasks on every core into reused buffers, written in order.
+#[allow(clippy::too_many_arguments)]
+fn stream_csv(
+    model: &TyreModel,
+    reader: &mut csv::Reader<std::fs::File>,
+    file: &str,
+    columns: &InputColumns,
+    header: &[&str],
+    args: &TyreArgs,
+    options: &EvalOptions,
+    out: &mut dyn Write,
+) -> Result<(), CliError> {
+    let mut writer = csv::Writer::from_writer(Vec::new());
+    writer.write_record(header).map_err(|e| CliError::bad(format!("{file}: {e}")))?;
+    out.write_all(&writer.into_inner().map_err(|e| CliError::bad(format!("{file}: {e}")))?)?;
+    let mut buffers: Vec<Vec<u8>> = vec![Vec::new(); CHUNK_ROWS / TASK_ROWS];
+    pipeline(
+        reader,
+        file,
+        &mut buffers,
+        |records, first_line, buffers| {
+            // Every task runs; the first failing one (in file order) is reported.
+            let done: Vec<Result<(), CliError>> = records
+                .par_chunks(TASK_ROWS)
+                .zip(buffers.par_iter_mut())
+                .enumerate()
+                .map(|(task, (records, buffer))| {
+                    let first = first_line + task * TASK_ROWS;
+                    format_rows(model, records, first, file, columns, args, options, buffer)
+                })
+                .collect();
+            done.into_iter().collect()
+        },
+        |buffers| {
+            for buffer in buffers.iter_mut() {
+                out.write_all(buffer)?;
+                buffer.clear();
+            }
+            Ok(())
+        },
+    )?;
+    out.flush()?;
+    Ok(())
+}
+
+/// Evaluate `records` (the first on file line `first_line`) and write them
+/// as CSV rows into `buffer` (cleared first, its capacity reused).
+#[allow(clippy::too_many_arguments)]
+fn format_rows(
+    model: &TyreModel,
+    records: &[csv::StringRecord],
+    first_line: usize,
+    file: &str,
+    columns: &InputColumns,
+    args: &TyreArgs,
+    options: &EvalOptions,
+    buffer: &mut Vec<u8>,
+) -> Result<(), CliError> {
+    let csv_error = |e: csv::Error| CliError::bad(format!("{file}: {e}"));
+    buffer.clear();
+    let mut writer = csv::WriterBuilder::new().has_headers(false).from_writer(std::mem::take(buffer));
+    let mut number = Vec::with_capacity(32);
+    for (j, record) in records.iter().enumerate() {
+        let input = columns.point(record, file, first_line + j)?;
+        let o = evaluate(model, &input, args.sae, options);
+        for &i in &columns.kept {
+            writer.write_field(record.get(i).unwrap_or("")).map_err(csv_error)?;
+        }
+        for x in output_values(&o) {
+            number.clear();
+            push_exact(&mut number, x);
+            writer.write_field(&number).map_err(csv_error)?;
+        }
+        writer.write_record(None::<&[u8]>).map_err(csv_error)?;
+    }
+    *buffer = writer.into_inner().map_err(|e| CliError::bad(format!("{file}: {e}")))?;
+    Ok(())
 }
 
 // ---------------------------------------------------------------- sweep

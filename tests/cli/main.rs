@@ -10,5 +10,6 @@ mod ride;
 mod road;
 mod sheet;
 mod sheet_render;
+mod streaming;
 mod tyre;
 mod vbi;
