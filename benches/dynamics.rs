@@ -1,9 +1,15 @@
 //! Speed of the ride-dynamics paths the optimiser and the TUI call: a full
-//! spectral evaluation and a full-car time simulation of 1 km at 60 km/h.
+//! spectral evaluation and a full-car time simulation of 1 km at 60 km/h
+//! (class B and, the case, class C: whole run, and the integration
+//! alone with the cached factorisations and with full Newton, the path it
+//! replaced).
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use setupbench::dynamics::ModelKind;
-use setupbench::dynamics::scenario::{RoadRun, spectral_run, time_run};
+use setupbench::dynamics::road_input::ProfileRoad;
+use setupbench::dynamics::scenario::{RoadRun, road_profile, spectral_run, time_run};
+use setupbench::dynamics::time_domain::{TimeOptions, simulate, simulate_newton};
+use setupbench::dynamics::build_model;
 use setupbench::road::{ClassLevel, FrequencyBand, RoadClass, RoadPsd};
 use setupbench::setup::{EMBEDDED_DEFAULT, parse_setup};
 use std::hint::black_box;
@@ -28,6 +34,20 @@ fn dynamics(c: &mut Criterion) {
     });
     group.bench_function("quarter_car_1km_60kmh", |b| {
         b.iter(|| time_run(black_box(&setup), ModelKind::Quarter, true, &run).unwrap())
+    });
+    let class_c = RoadRun { psd: RoadPsd::from_class(RoadClass::C, ClassLevel::GeometricMean, 2.0).unwrap(), ..run };
+    group.bench_function("full_car_1km_60kmh_class_c", |b| {
+        b.iter(|| time_run(black_box(&setup), ModelKind::Full, true, &class_c).unwrap())
+    });
+    let model = build_model(&setup, ModelKind::Full, true).unwrap();
+    let profile = road_profile(&setup, ModelKind::Full, &class_c).unwrap();
+    let road = ProfileRoad::new(&profile, class_c.speed, model.wheelbase);
+    let options = TimeOptions { duration: road.duration(), max_step: profile.dx() / class_c.speed, warmup: 1.0 };
+    group.bench_function("full_car_1km_60kmh_class_c_integration_cached", |b| {
+        b.iter(|| simulate(black_box(&model), &road, &options).unwrap())
+    });
+    group.bench_function("full_car_1km_60kmh_class_c_integration_newton", |b| {
+        b.iter(|| simulate_newton(black_box(&model), &road, &options).unwrap())
     });
     group.finish();
 }

@@ -232,6 +232,23 @@ impl DamperCurve {
         }
     }
 
+    /// Index of the linear piece of the curve at damper velocity `v`: the
+    /// force is affine in `v` and [`DamperCurve::slope_at`] constant while
+    /// the index stays the same (piecewise: 0 rebound above the knee, 1
+    /// rebound below it, 2 bump below the knee, 3 bump above it; table: the
+    /// segment). The time integrator keys its factorisations on it.
+    pub fn piece(&self, v: f64) -> usize {
+        match self {
+            DamperCurve::Piecewise(c) => match v >= 0.0 {
+                true if v <= c.bump.knee_velocity => 2,
+                true => 3,
+                false if -v <= c.rebound.knee_velocity => 1,
+                false => 0,
+            },
+            DamperCurve::Table(t) => t.segment(v),
+        }
+    }
+
     /// Linearised coefficient around zero velocity: the mean of the bump and
     /// rebound low-speed slopes (equal dissipation per cycle, see the module
     /// doc) [N s/m].
@@ -398,6 +415,19 @@ mod tests {
             for (vi, fi) in velocity.iter().zip(&force) {
                 // interpolation at a node returns the node's force up to rounding of the sums above
                 prop_assert!((t.force(*vi) - fi).abs() < 1e-9 * (1.0 + fi.abs()));
+            }
+        }
+
+        /// Within one piece the curve is a straight line: the force changes
+        /// by exactly slope x dv (to rounding of forces of order 1e3 N), which
+        /// is what lets the integrator reuse one factorisation per piece.
+        #[test]
+        fn a_piece_is_affine(c in piecewise_strategy(), v in -1.0..1.0f64, dv in -1e-3..1e-3f64) {
+            let curve = DamperCurve::Piecewise(c);
+            if curve.piece(v) == curve.piece(v + dv) {
+                let predicted = curve.force(v) + curve.slope_at(v) * dv;
+                prop_assert!((curve.force(v + dv) - predicted).abs() < 1e-9 * (1.0 + curve.force(v).abs()));
+                prop_assert_eq!(curve.slope_at(v), curve.slope_at(v + dv));
             }
         }
     }

@@ -9,6 +9,7 @@ pub mod metrics;
 pub mod modal;
 pub mod model;
 pub mod newmark;
+pub(crate) mod piecewise_linear;
 pub mod road_input;
 pub mod scenario;
 pub mod scenario_file;

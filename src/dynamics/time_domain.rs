@@ -23,6 +23,7 @@ use super::metrics::{CornerMetrics, RideMetrics, peak, rms};
 use super::modal::modes;
 use super::model::{Corner, RideModel};
 use super::newmark::{Forces, Newmark, StepStatus};
+use super::piecewise_linear::{CachedNewmark, PiecewiseLinearForces};
 use super::wk::weighted_rms;
 
 /// Road elevation and its rate under a tyre at a time.
@@ -72,58 +73,164 @@ pub enum SimulationError {
     Singular,
 }
 
-struct RideForces<'a> {
+pub(crate) struct RideForces<'a> {
     model: &'a RideModel,
     /// Springs and bars only (the tyres are force elements here) [N/m].
     suspension_k: DMatrix<f64>,
+    /// Each damper's force at zero velocity (its gas preload) [N].
+    preload: Vec<f64>,
+    /// (elevation [m], rate [m/s]) under each corner at the current time.
     road: Vec<(f64, f64)>,
 }
 
-impl RideForces<'_> {
-    fn tyre_load(&self, i: usize, x: &DVector<f64>, v: &DVector<f64>) -> f64 {
+impl<'a> RideForces<'a> {
+    fn new(model: &'a RideModel) -> Self {
+        let mut suspension_k = model.stiffness.clone();
+        for c in &model.corners {
+            suspension_k[(c.wheel_dof, c.wheel_dof)] -= c.tyre_rate;
+        }
+        let preload = model.dampers.iter().map(|d| d.curve.force(0.0)).collect();
+        RideForces { model, suspension_k, preload, road: vec![(0.0, 0.0); model.corners.len()] }
+    }
+
+    /// Set the road under every corner at time `t` [s].
+    fn set_road(&mut self, road: &dyn RoadInputs, t: f64) {
+        for (slot, c) in self.road.iter_mut().zip(&self.model.corners) {
+            *slot = road.at(c, t);
+        }
+    }
+
+    fn tyre_load(&self, i: usize, x: &[f64], v: &[f64]) -> f64 {
         let c = &self.model.corners[i];
         let (r, rd) = self.road[i];
         (c.static_load + c.tyre_rate * (r - x[c.wheel_dof]) + c.tyre_damping * (rd - v[c.wheel_dof])).max(0.0)
     }
+
+    fn compression(c: &Corner, x: &[f64]) -> f64 {
+        dot(&c.travel, x)
+    }
 }
 
-impl Forces for RideForces<'_> {
-    fn evaluate(&self, x: &DVector<f64>, v: &DVector<f64>) -> (DVector<f64>, DMatrix<f64>, DMatrix<f64>) {
-        let n = x.len();
-        let mut f = &self.suspension_k * x;
-        let mut kx = self.suspension_k.clone();
-        let mut cv = DMatrix::zeros(n, n);
-        for d in &self.model.dampers {
-            let dir = DVector::from_column_slice(&d.direction);
-            let velocity = dir.dot(v);
-            f += &dir * (d.share * (d.curve.force(velocity) - d.curve.force(0.0)));
-            cv += &dir * dir.transpose() * (d.share * d.curve.slope_at(velocity));
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(a, b)| a * b).sum()
+}
+
+impl PiecewiseLinearForces for RideForces<'_> {
+    fn forces_into(&self, x: &[f64], v: &[f64], f: &mut [f64], regime: &mut Vec<usize>) {
+        regime.clear();
+        for (row, out) in f.iter_mut().enumerate() {
+            *out = (0..x.len()).map(|j| self.suspension_k[(row, j)] * x[j]).sum();
+        }
+        for (d, preload) in self.model.dampers.iter().zip(&self.preload) {
+            let velocity = dot(&d.direction, v);
+            let force = d.share * (d.curve.force(velocity) - preload);
+            for (out, g) in f.iter_mut().zip(&d.direction) {
+                *out += g * force;
+            }
+            regime.push(d.curve.piece(velocity));
         }
         for (i, c) in self.model.corners.iter().enumerate() {
             let load = self.tyre_load(i, x, v);
             f[c.wheel_dof] -= load - c.static_load;
-            if load > 0.0 {
-                kx[(c.wheel_dof, c.wheel_dof)] += c.tyre_rate;
-                cv[(c.wheel_dof, c.wheel_dof)] += c.tyre_damping;
-            }
+            regime.push(usize::from(load > 0.0));
             if let Some((gap, rate)) = c.bump_stop {
-                let t = DVector::from_column_slice(&c.travel);
-                let s = t.dot(x);
+                let s = Self::compression(c, x);
                 if s > gap {
-                    f += &t * (rate * (s - gap));
-                    kx += &t * t.transpose() * rate;
+                    for (out, t) in f.iter_mut().zip(&c.travel) {
+                        *out += t * rate * (s - gap);
+                    }
+                }
+                regime.push(usize::from(s > gap));
+            }
+        }
+    }
+
+    fn tangents_into(&self, x: &[f64], v: &[f64], kx: &mut DMatrix<f64>, cv: &mut DMatrix<f64>) {
+        kx.copy_from(&self.suspension_k);
+        cv.fill(0.0);
+        for d in &self.model.dampers {
+            let slope = d.share * d.curve.slope_at(dot(&d.direction, v));
+            for (i, gi) in d.direction.iter().enumerate() {
+                for (j, gj) in d.direction.iter().enumerate() {
+                    cv[(i, j)] += slope * gi * gj;
                 }
             }
         }
+        for (i, c) in self.model.corners.iter().enumerate() {
+            if self.tyre_load(i, x, v) > 0.0 {
+                kx[(c.wheel_dof, c.wheel_dof)] += c.tyre_rate;
+                cv[(c.wheel_dof, c.wheel_dof)] += c.tyre_damping;
+            }
+            if let Some((gap, rate)) = c.bump_stop
+                && Self::compression(c, x) > gap
+            {
+                for (i, ti) in c.travel.iter().enumerate() {
+                    for (j, tj) in c.travel.iter().enumerate() {
+                        kx[(i, j)] += rate * ti * tj;
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// The allocating form [`Newmark::step`] takes, from the same two routines.
+impl Forces for RideForces<'_> {
+    fn evaluate(&self, x: &DVector<f64>, v: &DVector<f64>) -> (DVector<f64>, DMatrix<f64>, DMatrix<f64>) {
+        let n = x.len();
+        let (mut f, mut kx, mut cv) = (DVector::zeros(n), DMatrix::zeros(n, n), DMatrix::zeros(n, n));
+        self.forces_into(x.as_slice(), v.as_slice(), f.as_mut_slice(), &mut Vec::new());
+        self.tangents_into(x.as_slice(), v.as_slice(), &mut kx, &mut cv);
         (f, kx, cv)
     }
 }
 
+/// How each step is solved.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Solver {
+    /// One factorisation per regime, reused; Newton only across a change of regime.
+    Cached,
+    /// Newton with a fresh tangent at every iterate ([`Newmark::step`]).
+    Newton,
+}
+
+/// Newton tolerance on a step's displacement update [m].
+const TOLERANCE: f64 = 1e-12;
+/// Newton iterations allowed per step.
+const MAX_ITERATIONS: usize = 20;
+
 /// Simulate `model` over `road` for `options`.
+///
+/// Between events (a tyre leaving or touching the road, a bump stop
+/// engaging, a damper crossing a knee or zero velocity) the model is
+/// linear, so each step is one solve with a factorisation kept from the
+/// last time the car was in that regime ([`super::piecewise_linear`]);
+/// Newton iterates only in a step where the regime changes. The result is
+/// that of [`simulate_newton`] to within the Newton tolerance (1e-12 m).
 pub fn simulate(
     model: &RideModel,
     road: &dyn RoadInputs,
     options: &TimeOptions,
+) -> Result<TimeHistory, SimulationError> {
+    run(model, road, options, Solver::Cached)
+}
+
+/// [`simulate`] with a full Newton iteration (fresh tangent and
+/// factorisation at every iterate) in every step: the reference the cached
+/// path is checked against, and slower.
+pub fn simulate_newton(
+    model: &RideModel,
+    road: &dyn RoadInputs,
+    options: &TimeOptions,
+) -> Result<TimeHistory, SimulationError> {
+    run(model, road, options, Solver::Newton)
+}
+
+fn run(
+    model: &RideModel,
+    road: &dyn RoadInputs,
+    options: &TimeOptions,
+    solver: Solver,
 ) -> Result<TimeHistory, SimulationError> {
     if !(options.duration > 0.0 && options.duration > options.warmup) {
         return Err(SimulationError::BadDuration(options.duration));
@@ -131,12 +238,8 @@ pub fn simulate(
     let f_max = modes(model).iter().map(|m| m.frequency).fold(0.0, f64::max);
     let dt = options.max_step.min(1.0 / (20.0 * f_max.max(1e-9)));
     let n = model.n();
-    let mut suspension_k = model.stiffness.clone();
-    for c in &model.corners {
-        suspension_k[(c.wheel_dof, c.wheel_dof)] -= c.tyre_rate;
-    }
-    let road_at = |t: f64| model.corners.iter().map(|c| road.at(c, t)).collect::<Vec<_>>();
-    let mut forces = RideForces { model, suspension_k, road: road_at(0.0) };
+    let mut forces = RideForces::new(model);
+    forces.set_road(road, 0.0);
     let zero = DVector::zeros(n);
     let steps = (options.duration / dt).ceil() as usize;
     let dof = |name: &str| model.dofs.iter().position(|d| *d == name);
@@ -151,28 +254,37 @@ pub fn simulate(
         tyre_load: vec![Vec::with_capacity(steps + 1); model.corners.len()],
         unconverged_steps: 0,
     };
-    let mut state = {
-        let integrator = Newmark { mass: &model.mass, forces: &forces, dt, tolerance: 1e-12, max_iterations: 20 };
-        integrator.initial_state(DVector::zeros(n), DVector::zeros(n), &zero).ok_or(SimulationError::Singular)?
-    };
+    fn newmark<'a, 'f>(mass: &'a DMatrix<f64>, forces: &'a RideForces<'f>, dt: f64) -> Newmark<'a, RideForces<'f>> {
+        Newmark { mass, forces, dt, tolerance: TOLERANCE, max_iterations: MAX_ITERATIONS }
+    }
+    let mut state = newmark(&model.mass, &forces, dt)
+        .initial_state(DVector::zeros(n), DVector::zeros(n), &zero)
+        .ok_or(SimulationError::Singular)?;
+    let mut cached = CachedNewmark::new(&model.mass, dt, TOLERANCE, MAX_ITERATIONS);
     for k in 0..=steps {
         let t = k as f64 * dt;
         if k > 0 {
-            forces.road = road_at(t);
-            let integrator = Newmark { mass: &model.mass, forces: &forces, dt, tolerance: 1e-12, max_iterations: 20 };
-            let (next, status) = integrator.step(&state, &zero);
+            forces.set_road(road, t);
+            let status = match solver {
+                Solver::Cached => cached.step(&forces, &mut state),
+                Solver::Newton => {
+                    let (next, status) = newmark(&model.mass, &forces, dt).step(&state, &zero);
+                    state = next;
+                    status
+                }
+            };
             if !matches!(status, StepStatus::Converged { .. }) {
                 history.unconverged_steps += 1;
             }
-            state = next;
         }
         history.time.push(t);
         history.body_accel.push(state.a[heave]);
         history.pitch_accel.push(pitch.map_or(0.0, |p| state.a[p]));
         history.roll_accel.push(roll.map_or(0.0, |r| state.a[r]));
+        let (x, v) = (state.x.as_slice(), state.v.as_slice());
         for (i, c) in model.corners.iter().enumerate() {
-            history.travel[i].push(c.travel.iter().zip(state.x.iter()).map(|(a, b)| a * b).sum());
-            history.tyre_load[i].push(forces.tyre_load(i, &state.x, &state.v) - c.static_load);
+            history.travel[i].push(RideForces::compression(c, x));
+            history.tyre_load[i].push(forces.tyre_load(i, x, v) - c.static_load);
         }
     }
     Ok(history)

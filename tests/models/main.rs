@@ -1,11 +1,13 @@
 //! The models against independent results: closed forms, limit cases, reference data.
 //! One test binary per area keeps linking cheap (docs/architecture.md, Tests).
 
+mod allocations;
 mod bridge;
 mod dynamics;
 mod dynamics_road;
 mod handling;
 mod optimise_time_domain;
 mod road_psd;
+mod time_domain_fast;
 mod tyre_properties;
 mod tyre_reference;
