@@ -6,10 +6,10 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use setupbench::dynamics::ModelKind;
+use setupbench::dynamics::build_model;
 use setupbench::dynamics::road_input::ProfileRoad;
 use setupbench::dynamics::scenario::{RoadRun, road_profile, spectral_run, time_run};
 use setupbench::dynamics::time_domain::{TimeOptions, simulate, simulate_newton};
-use setupbench::dynamics::build_model;
 use setupbench::road::{ClassLevel, FrequencyBand, RoadClass, RoadPsd};
 use setupbench::setup::{EMBEDDED_DEFAULT, parse_setup};
 use std::hint::black_box;

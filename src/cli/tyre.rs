@@ -153,7 +153,9 @@ impl InputColumns {
                 f64::NAN
             } else {
                 text.parse::<f64>().map_err(|_| {
-                    CliError::bad(format!("{file}:{line}: column {name} = {text:?} is not a number (SI units, radians)"))
+                    CliError::bad(format!(
+                        "{file}:{line}: column {name} = {text:?} is not a number (SI units, radians)"
+                    ))
                 })?
             };
         }

@@ -96,10 +96,11 @@ impl<'a> CachedNewmark<'a> {
         let dt = self.dt;
         let (c_v, c_a) = (1.0 - GAMMA / BETA, dt * (1.0 - GAMMA / (2.0 * BETA)));
         let c_aa = 1.0 / (2.0 * BETA) - 1.0;
-        for i in 0..self.x.len() {
-            let dx = self.x[i] - state.x[i];
-            self.a[i] = dx / (BETA * dt * dt) - state.v[i] / (BETA * dt) - state.a[i] * c_aa;
-            self.v[i] = dx * (GAMMA / (BETA * dt)) + state.v[i] * c_v + state.a[i] * c_a;
+        let previous = self.x.iter().zip(state.x.iter()).zip(state.v.iter().zip(state.a.iter()));
+        for ((a, v), ((x, x0), (v0, a0))) in self.a.iter_mut().zip(self.v.iter_mut()).zip(previous) {
+            let dx = x - x0;
+            *a = dx / (BETA * dt * dt) - v0 / (BETA * dt) - a0 * c_aa;
+            *v = dx * (GAMMA / (BETA * dt)) + v0 * c_v + a0 * c_a;
         }
     }
 
@@ -107,8 +108,8 @@ impl<'a> CachedNewmark<'a> {
     /// external load: the road acts through the force elements).
     pub(crate) fn step(&mut self, forces: &impl PiecewiseLinearForces, state: &mut State) -> StepStatus {
         let dt = self.dt;
-        for i in 0..self.x.len() {
-            self.x[i] = state.x[i] + state.v[i] * dt + state.a[i] * (dt * dt / 2.0);
+        for (x, (x0, (v0, a0))) in self.x.iter_mut().zip(state.x.iter().zip(state.v.iter().zip(state.a.iter()))) {
+            *x = x0 + v0 * dt + a0 * (dt * dt / 2.0);
         }
         let mut status = StepStatus::NotConverged;
         for iteration in 1..=self.max_iterations {

@@ -82,8 +82,8 @@ fn cached_steps_match_newton_through_lift_off_and_bump_stops() {
     let setup = shipped("club_single_seater.toml");
     let model = build_model(&setup, ModelKind::Full, true).unwrap();
     let history = compare(&model, &road(RoadClass::G, 400.0, 1.5), 100.0 / 3.6, 8.0);
-    let lifted = (0..model.corners.len())
-        .any(|i| history.tyre_load[i].iter().any(|l| l + model.corners[i].static_load <= 0.0));
+    let lifted =
+        (0..model.corners.len()).any(|i| history.tyre_load[i].iter().any(|l| l + model.corners[i].static_load <= 0.0));
     assert!(lifted, "the run must include lift-off");
     let bumped = model.corners.iter().enumerate().any(|(i, c)| match c.bump_stop {
         Some((gap, _)) => history.travel[i].iter().any(|s| *s > gap),
