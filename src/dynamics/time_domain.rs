@@ -377,6 +377,67 @@ mod tests {
         );
     }
 
+    /// Through lift-off and bump-stop contact (class H at 100 km/h) a run is
+    /// sensitive to rounding (each landing is a grazing event), so the check
+    /// is step by step: from the full-Newton state of every step, the cached
+    /// step lands on Newton's next state within the Newton tolerance.
+    #[test]
+    fn cached_step_equals_the_newton_step_through_events() {
+        use crate::dynamics::newmark::State;
+        use crate::dynamics::road_input::ProfileRoad;
+        use crate::road::{ClassLevel, FrequencyBand, Method, RoadClass, RoadPsd, RoadSpec, Tracks, generate};
+        let path = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/setups/club_single_seater.toml"));
+        let setup = crate::setup::load_setup(path).unwrap();
+        let model = build_model(&setup, ModelKind::Full, true).unwrap();
+        let spec = RoadSpec {
+            psd: RoadPsd::from_class(RoadClass::H, ClassLevel::GeometricMean, 2.0).unwrap(),
+            band: FrequencyBand::ISO,
+            length: 200.0,
+            dx: 0.05,
+            seed: 5,
+            tracks: Tracks::Two { track_width: 1.5 },
+        };
+        let profile = generate(&spec, Method::Ifft).unwrap();
+        let speed = 100.0 / 3.6;
+        let road = ProfileRoad::new(&profile, speed, model.wheelbase);
+        let dt = 1e-3;
+        let n = model.n();
+        let zero = DVector::zeros(n);
+        let mut forces = RideForces::new(&model);
+        forces.set_road(&road, 0.0);
+        let newton = |forces| Newmark { mass: &model.mass, forces, dt, tolerance: TOLERANCE, max_iterations: 50 };
+        let mut state: State = newton(&forces).initial_state(DVector::zeros(n), DVector::zeros(n), &zero).unwrap();
+        let mut cached = CachedNewmark::new(&model.mass, dt, TOLERANCE, 50);
+        let (mut lifted, mut bumped, mut iterated) = (0, 0, 0);
+        for k in 1..=(4.0 / dt) as usize {
+            forces.set_road(&road, k as f64 * dt);
+            let (next, status) =
+                Newmark { mass: &model.mass, forces: &forces, dt, tolerance: TOLERANCE, max_iterations: 50 }
+                    .step(&state, &zero);
+            assert!(matches!(status, StepStatus::Converged { .. }), "Newton, step {k}: {status:?}");
+            let mut fast = state.clone();
+            let fast_status = cached.step(&forces, &mut fast);
+            match fast_status {
+                StepStatus::Converged { iterations } if iterations > 1 => iterated += 1,
+                StepStatus::Converged { .. } => {}
+                other => panic!("cached, step {k}: {other:?}"),
+            }
+            // Newton stops once its update is below the tolerance, the cached step once
+            // the residual is zero to rounding (x ~ 0.1 m: 1e-16 relative is 1e-17 m).
+            let d = (&fast.x - &next.x).amax();
+            assert!(d <= TOLERANCE + 1e-15, "step {k}: states differ by {d} m");
+            let (x, v) = (next.x.as_slice(), next.v.as_slice());
+            lifted += (0..model.corners.len()).filter(|&i| forces.tyre_load(i, x, v) == 0.0).count();
+            bumped += model
+                .corners
+                .iter()
+                .filter(|c| c.bump_stop.is_some_and(|(gap, _)| RideForces::compression(c, x) > gap))
+                .count();
+            state = next;
+        }
+        assert!(lifted > 0 && bumped > 0 && iterated > 0, "lift-off {lifted}, bump stop {bumped}, Newton {iterated}");
+    }
+
     /// A road far too rough for the tyres makes wheels leave the ground;
     /// the tyre never pulls (the load never goes below zero).
     #[test]

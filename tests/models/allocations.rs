@@ -40,13 +40,14 @@ fn a_magic_formula_point_does_not_allocate() {
     assert_eq!(outputs.len(), inputs.len());
 }
 
-/// A sine road of constant amplitude meets all its regimes (damper pieces,
-/// contacts) within the first periods, so twice the steps must not cost a
+/// A 1 mm sine road keeps every damper below its knees and every tyre on
+/// the ground, so it meets all its regimes (bump or rebound per damper)
+/// within the first periods, so twice the steps must not cost a
 /// single extra allocation: the steps themselves allocate nothing.
 struct SineRoad;
 impl RoadInputs for SineRoad {
     fn at(&self, corner: &Corner, t: f64) -> (f64, f64) {
-        let (amplitude, k, speed) = (0.004, 2.0 * std::f64::consts::PI / 4.0, 15.0);
+        let (amplitude, k, speed) = (0.001, 2.0 * std::f64::consts::PI / 4.0, 15.0);
         let x = speed * t - corner.behind_front_axle;
         (amplitude * (k * x).sin(), amplitude * k * speed * (k * x).cos())
     }
@@ -62,6 +63,6 @@ fn time_steps_do_not_allocate() {
             simulate(&model, &SineRoad, &options).unwrap();
         })
     };
-    let (short, long) = (run(2.0), run(4.0));
-    assert_eq!(short, long, "allocations for 2 s and 4 s runs");
+    let (short, long) = (run(3.0), run(6.0));
+    assert_eq!(short, long, "allocations for 3 s and 6 s runs");
 }

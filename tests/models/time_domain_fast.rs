@@ -1,10 +1,11 @@
 //! The cached-factorisation time stepper against full Newton: the same
-//! histories on the shipped setups, on a run with tyre lift-off and on one
-//! with bump-stop contact.
+//! histories on the shipped setups. Runs through lift-off and bump-stop
+//! contact are compared step by step instead (`dynamics::time_domain`'s
+//! unit tests): a landing is a grazing event, so rounding-level differences
+//! can grow along such a run and only the one-step agreement is a sound check.
 
 use std::path::Path;
 
-use setupbench::dynamics::metrics::peak;
 use setupbench::dynamics::model::RideModel;
 use setupbench::dynamics::road_input::ProfileRoad;
 use setupbench::dynamics::time_domain::{TimeHistory, TimeOptions, simulate, simulate_newton};
@@ -73,21 +74,4 @@ fn cached_steps_match_newton_on_the_shipped_setups() {
             compare(&model, &road(RoadClass::C, 300.0, 1.5), 60.0 / 3.6, 8.0);
         }
     }
-}
-
-/// A class G road at 100 km/h throws the wheels off the ground and into
-/// the bump stops: the runs where Newton is needed across events.
-#[test]
-fn cached_steps_match_newton_through_lift_off_and_bump_stops() {
-    let setup = shipped("club_single_seater.toml");
-    let model = build_model(&setup, ModelKind::Full, true).unwrap();
-    let history = compare(&model, &road(RoadClass::G, 400.0, 1.5), 100.0 / 3.6, 8.0);
-    let lifted =
-        (0..model.corners.len()).any(|i| history.tyre_load[i].iter().any(|l| l + model.corners[i].static_load <= 0.0));
-    assert!(lifted, "the run must include lift-off");
-    let bumped = model.corners.iter().enumerate().any(|(i, c)| match c.bump_stop {
-        Some((gap, _)) => history.travel[i].iter().any(|s| *s > gap),
-        None => false,
-    });
-    assert!(bumped, "the run must include bump-stop contact (max travel {})", peak(&history.travel[0]));
 }
