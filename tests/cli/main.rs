@@ -13,6 +13,7 @@ mod ride;
 mod road;
 mod sheet;
 mod sheet_render;
+mod streaming;
 mod study;
 mod tyre;
 mod vbi;

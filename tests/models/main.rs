@@ -1,6 +1,7 @@
 //! The models against independent results: closed forms, limit cases, reference data.
 //! One test binary per area keeps linking cheap (docs/architecture.md, Tests).
 
+mod allocations;
 mod bridge;
 mod dynamics;
 mod dynamics_road;
@@ -8,5 +9,6 @@ mod handling;
 mod optimise_time_domain;
 mod road_psd;
 mod study;
+mod time_domain_fast;
 mod tyre_properties;
 mod tyre_reference;
