@@ -1,5 +1,8 @@
 //! One edit -> recompute -> full redraw of the workbench at 200x60 on
-//! ratatui's TestBackend (the frame budget at 60 Hz is 16.7 ms).
+//! ratatui's TestBackend (the frame budget at 60 Hz is 16.7 ms). The Setup
+//! tab's edit includes its results panel (ride report, the full car's
+//! spectral run on ISO B at 60 km/h, kinematics, warnings), recomputed
+//! on every edit; at 80x24 the panel is drawn below the list.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use setupbench::setup::SetupDocument;
@@ -19,11 +22,19 @@ fn edit_recompute_redraw(c: &mut Criterion) {
     let mut terminal = test_terminal(200, 60);
     let mut app = app();
     let mut up = true;
-    c.bench_function("tui nudge + recompute + redraw Setup tab 200x60", |b| {
+    c.bench_function("tui nudge + recompute + redraw Setup tab with results panel 200x60", |b| {
         b.iter(|| {
             update(&mut app, if up { Action::NudgeUp } else { Action::NudgeDown });
             up = !up;
             redraw(&mut terminal, &app);
+        })
+    });
+    let mut small = test_terminal(80, 24);
+    c.bench_function("tui nudge + recompute + redraw Setup tab with results panel 80x24", |b| {
+        b.iter(|| {
+            update(&mut app, if up { Action::NudgeUp } else { Action::NudgeDown });
+            up = !up;
+            redraw(&mut small, &app);
         })
     });
     let mut app = self::app();

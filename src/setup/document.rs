@@ -13,6 +13,46 @@ use super::model::Setup;
 use super::tyre_file::SetupOrigin;
 use crate::units::{Dimension, format_display};
 
+/// The table an edit lands in: a `[section]` or an inline `{ ... }`.
+enum ParentTable<'d> {
+    Table(&'d mut toml_edit::Table),
+    Inline(&'d mut toml_edit::InlineTable),
+}
+
+impl ParentTable<'_> {
+    fn is_inline(&self) -> bool {
+        matches!(self, ParentTable::Inline(_))
+    }
+
+    fn get(&self, key: &str) -> Option<&Item> {
+        match self {
+            ParentTable::Table(t) => t.get(key),
+            ParentTable::Inline(t) => toml_edit::TableLike::get(*t, key),
+        }
+    }
+
+    /// Insert `item`; into an inline table only a value goes (callers
+    /// convert a section first), anything else is dropped.
+    fn insert(&mut self, key: &str, item: Item) {
+        match (self, item) {
+            (ParentTable::Table(t), item) => {
+                t.insert(key, item);
+            }
+            (ParentTable::Inline(t), Item::Value(v)) => {
+                t.insert(key, v);
+            }
+            (ParentTable::Inline(_), _) => {}
+        }
+    }
+
+    fn remove(&mut self, key: &str) -> Option<Item> {
+        match self {
+            ParentTable::Table(t) => t.remove(key),
+            ParentTable::Inline(t) => t.remove(key).map(Item::Value),
+        }
+    }
+}
+
 /// A setup file being edited.
 #[derive(Debug, Clone)]
 pub struct SetupDocument {
@@ -72,23 +112,84 @@ impl SetupDocument {
     /// Set the value at dotted `path` (an existing key, or a new key in an
     /// existing table) and re-validate. On error nothing changes.
     pub fn set(&mut self, path: &str, value: Value) -> Result<(), SetupError> {
+        self.edit(path, false, |table, key| {
+            let mut value = value;
+            if let Some(Item::Value(old)) = table.get(key) {
+                *value.decor_mut() = old.decor().clone();
+            }
+            table.insert(key, Item::Value(value));
+            Ok(())
+        })
+    }
+
+    /// Add (or replace) `item` at dotted `path` — a value, or a whole
+    /// section as a table — creating the missing tables on the way as
+    /// `[a.b]` sections, and re-validate: an optional field or section is
+    /// added exactly as if it had been typed into the file. On error
+    /// nothing changes.
+    pub fn set_item(&mut self, path: &str, item: Item) -> Result<(), SetupError> {
+        self.edit(path, true, |table, key| {
+            // An inline table holds values only: a section goes in inline.
+            let item = match (table.is_inline(), item) {
+                (true, Item::Table(t)) => Item::Value(Value::InlineTable(t.into_inline_table())),
+                (_, item) => item,
+            };
+            table.insert(key, item);
+            Ok(())
+        })
+    }
+
+    /// Remove the field or section at dotted `path` and re-validate: a
+    /// required field is refused with the loader's reason. On error
+    /// nothing changes.
+    pub fn remove(&mut self, path: &str) -> Result<(), SetupError> {
+        self.edit(path, false, |table, key| {
+            table.remove(key).map(|_| ()).ok_or_else(|| SetupError::NoSuchField { path: path.to_string() })
+        })
+    }
+
+    /// Apply `change` to the table holding the last key of `path` (created
+    /// on the way when `create`), then re-parse and validate the text; keep
+    /// the edit only if it is valid.
+    fn edit(
+        &mut self,
+        path: &str,
+        create: bool,
+        change: impl FnOnce(&mut ParentTable<'_>, &str) -> Result<(), SetupError>,
+    ) -> Result<(), SetupError> {
         let mut doc = self.doc.clone();
         let (parents, key) = match path.rsplit_once('.') {
             Some((p, k)) => (p.split('.').collect::<Vec<_>>(), k),
             None => (Vec::new(), path),
         };
-        let mut table = doc.as_table_mut() as &mut dyn toml_edit::TableLike;
+        let no_such = || SetupError::NoSuchField { path: path.to_string() };
+        let mut table = ParentTable::Table(doc.as_table_mut());
         for part in parents {
-            table = table
-                .get_mut(part)
-                .and_then(Item::as_table_like_mut)
-                .ok_or_else(|| SetupError::NoSuchField { path: path.to_string() })?;
+            table = match table {
+                ParentTable::Table(t) => {
+                    if create && !t.contains_key(part) {
+                        let mut section = toml_edit::Table::new();
+                        section.set_implicit(true);
+                        t.insert(part, Item::Table(section));
+                    }
+                    match t.get_mut(part) {
+                        Some(Item::Table(sub)) => ParentTable::Table(sub),
+                        Some(Item::Value(Value::InlineTable(sub))) => ParentTable::Inline(sub),
+                        _ => return Err(no_such()),
+                    }
+                }
+                ParentTable::Inline(t) => {
+                    if create && !t.contains_key(part) {
+                        t.insert(part, Value::InlineTable(toml_edit::InlineTable::new()));
+                    }
+                    match t.get_mut(part) {
+                        Some(Value::InlineTable(sub)) => ParentTable::Inline(sub),
+                        _ => return Err(no_such()),
+                    }
+                }
+            };
         }
-        let mut value = value;
-        if let Some(Item::Value(old)) = table.get(key) {
-            *value.decor_mut() = old.decor().clone();
-        }
-        table.insert(key, Item::Value(value));
+        change(&mut table, key)?;
         let setup = parse_setup_at(&doc.to_string(), &self.file, &self.origin)?;
         self.doc = doc;
         self.setup = setup;
@@ -156,6 +257,37 @@ mod tests {
         assert!(err.to_string().contains("greater than zero"), "{err}");
         assert_eq!(doc.text(), before);
         assert!(matches!(doc.set("front.nonexistent.x", Value::from(1.0)), Err(SetupError::NoSuchField { .. })));
+    }
+
+    /// A bump stop added as a whole section (the file had none) reads back
+    /// with its values; removing it restores the setup; a required field
+    /// cannot be removed and a half section cannot be added.
+    #[test]
+    fn sections_are_added_and_removed_with_validation() {
+        let mut doc = SetupDocument::embedded_default().unwrap();
+        assert!(doc.setup().front.bump_stop.is_none());
+        let before = doc.text();
+        let mut stop = toml_edit::Table::new();
+        stop.insert("gap", Item::Value(Value::from("20 mm")));
+        let half = stop.clone();
+        let e = doc.set_item("front.bump_stop", Item::Table(half)).unwrap_err().to_string();
+        assert!(e.contains("rate"), "names the missing field: {e}");
+        assert_eq!(doc.text(), before, "a refused addition changes nothing");
+        stop.insert("rate", Item::Value(Value::from("150 N/mm")));
+        doc.set_item("front.bump_stop", Item::Table(stop)).unwrap();
+        let b = doc.setup().front.bump_stop.clone().unwrap();
+        assert_eq!((b.gap.si(), b.rate.si()), (0.020, 150_000.0));
+        // The reloaded text gives the same setup (what `check` reads).
+        let again = SetupDocument::parse_at(&doc.text(), "t", SetupOrigin::Embedded).unwrap();
+        assert_eq!(again.setup(), doc.setup());
+        doc.remove("front.bump_stop").unwrap();
+        assert!(doc.setup().front.bump_stop.is_none());
+        // A new key in new tables: the sheet's event, [sheet] created.
+        doc.set_item("sheet.event", Item::Value(Value::from("test day"))).unwrap();
+        assert_eq!(doc.setup().sheet.as_ref().and_then(|s| s.event.as_deref()), Some("test day"));
+        let required = doc.remove(HEAVE).unwrap_err().to_string();
+        assert!(required.contains("heave_spring"), "{required}");
+        assert!(matches!(doc.remove("front.no_such_key"), Err(SetupError::NoSuchField { .. })));
     }
 
     use crate::setup::model::Suspension;

@@ -36,8 +36,24 @@ pub enum Action {
     CancelEdit,
     /// Type one character into the open editor (opening it if closed).
     Input(char),
-    /// Delete the last typed character.
+    /// Delete the character before the editor's cursor.
     Backspace,
+    /// Delete the character under the editor's cursor.
+    DeleteForward,
+    /// Move the editor's cursor one character left.
+    CursorLeft,
+    /// Move the editor's cursor one character right.
+    CursorRight,
+    /// Filter the Setup tab's parameters by name (opens the filter entry).
+    Filter,
+    /// Setup tab: add the selected absent optional field or section (a `+`
+    /// row), or open the entry to type `PATH = VALUE`.
+    AddField,
+    /// Setup tab: remove the selected optional field (or the optional
+    /// section whose fields are required together).
+    RemoveField,
+    /// Show or hide the warnings of the setup, in full.
+    ToggleWarnings,
     /// Increase the selected value by one step (1-2-5 series, about 2 %).
     NudgeUp,
     /// Decrease the selected value by one step.

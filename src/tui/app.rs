@@ -9,7 +9,11 @@
 use std::path::{Path, PathBuf};
 
 use super::action::Action;
+pub use super::editor::{EditKey, EditTarget, Editor};
 use super::keymap::{Key, Keymap, Mode};
+use super::optional::{self, Addable};
+use super::results::{self, Results};
+use super::setup_rows::edit_message;
 use super::setup_rows::{self, SetupRow, parse_typed, setup_rows};
 use super::tabs::{Tab, registry};
 use super::worker::Worker;
@@ -18,26 +22,6 @@ use crate::setup::SetupOrigin;
 use crate::setup::{EMBEDDED_DEFAULT_NAME, Setup, SetupDocument};
 use crate::sheet::build_sheet;
 use crate::sheet::export::{SheetFormat, render, write_output};
-
-/// What the open editor is typing.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub enum EditTarget {
-    /// A setup field, by row id (`front.suspension.decoupled.heave_spring`).
-    Field(String),
-    /// A file name to save to.
-    SavePath,
-    /// The format of the setup sheet to export (`md`, `html`, `csv`, `json`).
-    ExportFormat,
-    /// The file to export the setup sheet to, in this format.
-    ExportPath(SheetFormat),
-}
-
-/// The one-line editor.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct Editor {
-    pub target: EditTarget,
-    pub buffer: String,
-}
 
 /// A status message.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -58,11 +42,13 @@ pub enum Question {
     OverwriteExport,
 }
 
-/// The setup marked as baseline and its ride report.
+/// The setup marked as baseline, its ride report and its results panel.
 #[derive(Debug, Clone)]
 pub struct Baseline {
     pub setup: Setup,
     pub ride: Option<RideReport>,
+    /// The Setup tab's results of the baseline (the panel's deltas).
+    pub results: Results,
 }
 
 /// Everything the views draw from, except per-tab view state.
@@ -86,6 +72,16 @@ pub struct Model {
     pub message: Option<Message>,
     pub question: Option<Question>,
     pub show_help: bool,
+    /// The warnings popup is open.
+    pub show_warnings: bool,
+    /// The setup's warnings, in full (status line count, `w` popup).
+    pub warnings: Vec<String>,
+    /// The Setup tab's results panel of the current setup.
+    pub results: Results,
+    /// The Setup tab's name filter (empty: all rows).
+    pub filter: String,
+    /// Optional fields and sections the setup could add (`+` rows).
+    pub addable: Vec<Addable>,
     pub worker: Worker,
     /// Counts baseline marks and clears, so tabs that compare against the
     /// baseline recompute when it changes.
@@ -111,6 +107,11 @@ impl Model {
             message: None,
             question: None,
             show_help: false,
+            show_warnings: false,
+            warnings: Vec::new(),
+            results: Results::empty(),
+            filter: String::new(),
+            addable: Vec::new(),
             worker: Worker::new(),
             baseline_generation: 0,
             pending_export: None,
@@ -165,7 +166,79 @@ impl Model {
 
     fn recompute(&mut self) {
         self.ride = ride_report(self.doc.setup()).map_err(|e| e.to_string());
-        self.rows = setup_rows(self.doc.setup());
+        let rows = setup_rows(self.doc.setup());
+        // The `+` rows depend on which fields exist, not on their values:
+        // recomputed (one validation per candidate) only when that changes.
+        let structure_changed =
+            rows.len() != self.rows.len() || rows.iter().zip(&self.rows).any(|(a, b)| a.path != b.path);
+        self.rows = rows;
+        if structure_changed {
+            let present: Vec<String> = self.rows.iter().map(|r| r.path.clone()).collect();
+            self.addable = optional::addable(&self.doc, &present);
+        }
+        self.results = Results::compute(self.doc.setup(), self.ride.clone());
+        self.warnings = results::warnings(self.doc.setup(), &self.origin());
+    }
+
+    /// Add the absent optional field or section `path` (a `+` row) with
+    /// its shipped starting value, as one undoable edit.
+    pub fn add_optional(&mut self, path: &str) -> bool {
+        let Some(a) = self.addable.iter().find(|a| a.path == path).cloned() else {
+            self.refuse(format!("{path}: not an optional field this setup can add"), None);
+            return false;
+        };
+        let added = self.edit(path, |doc, _| doc.set_item(&a.path, a.item.clone()).map_err(|e| edit_message(&e)));
+        if added {
+            self.info(format!("added {path} with {}'s values: edit them, u undoes", a.source));
+        }
+        added
+    }
+
+    /// Add what the user typed as `PATH = VALUE`, validated like the file.
+    pub fn add_typed(&mut self, text: &str) -> bool {
+        match optional::parse_assignment(text) {
+            Ok((path, item)) => {
+                let added = self.edit(&path, |doc, _| doc.set_item(&path, item).map_err(|e| edit_message(&e)));
+                if added {
+                    self.info(format!("added {path}: u undoes"));
+                }
+                added
+            }
+            Err(reason) => {
+                self.refuse(format!("not added: {reason}"), None);
+                false
+            }
+        }
+    }
+
+    /// Remove the field `path`; when the setup needs it, its innermost
+    /// optional section instead (a bump stop's gap goes with its rate). A
+    /// required field is refused with the loader's reason.
+    pub fn remove_field(&mut self, path: &str) -> bool {
+        let mut candidate = Some(path);
+        let mut first_reason = None;
+        while let Some(p) = candidate {
+            let mut doc = self.doc.clone();
+            match doc.remove(p) {
+                Ok(()) => {
+                    let before = std::mem::replace(&mut self.doc, doc);
+                    self.undo.push(before);
+                    self.redo.clear();
+                    self.changed();
+                    let with =
+                        if p == path { String::new() } else { format!(" (its fields go together: {path} with it)") };
+                    self.info(format!("removed {p}{with}: u undoes"));
+                    return true;
+                }
+                Err(e) => {
+                    first_reason.get_or_insert_with(|| edit_message(&e));
+                }
+            }
+            candidate = p.rsplit_once('.').map(|(parent, _)| parent);
+        }
+        let reason = first_reason.unwrap_or_default();
+        self.refuse(format!("not removed: {reason}"), Some(path.to_string()));
+        false
     }
 
     /// The row with id `id`.
@@ -359,8 +432,9 @@ impl App {
 /// editor, unbound characters are typed; while browsing, an unbound digit
 /// or `.` opens the editor with it.
 pub fn handle_key(app: &mut App, key: Key) {
-    if app.model.show_help {
+    if app.model.show_help || app.model.show_warnings {
         app.model.show_help = false;
+        app.model.show_warnings = false;
         return;
     }
     let mode = app.mode();
@@ -411,8 +485,9 @@ fn apply(app: &mut App, action: Action) {
         }
         return;
     }
-    if model.show_help {
+    if model.show_help || model.show_warnings {
         model.show_help = false;
+        model.show_warnings = false;
         return;
     }
     if model.editor.is_some() {
@@ -427,7 +502,11 @@ fn apply(app: &mut App, action: Action) {
         Action::Undo => model.undo(),
         Action::Redo => model.redo(),
         Action::MarkBaseline => {
-            model.baseline = Some(Baseline { setup: model.setup().clone(), ride: model.ride.clone().ok() });
+            model.baseline = Some(Baseline {
+                setup: model.setup().clone(),
+                ride: model.ride.clone().ok(),
+                results: model.results.clone(),
+            });
             model.baseline_generation += 1;
             model.info("baseline marked: values show their delta to it");
         }
@@ -438,12 +517,18 @@ fn apply(app: &mut App, action: Action) {
         }
         Action::Save => match model.path.clone() {
             Some(path) => model.save_to(&path, true),
-            None => model.editor = Some(Editor { target: EditTarget::SavePath, buffer: String::new() }),
+            None => model.editor = Some(Editor::new(EditTarget::SavePath)),
         },
         Action::ToggleHelp => model.show_help = true,
+        Action::ToggleWarnings => model.show_warnings = true,
         Action::ExportSheet => {
-            model.editor =
-                Some(Editor { target: EditTarget::ExportFormat, buffer: SheetFormat::Html.extension().into() })
+            model.editor = Some(Editor::prefilled(EditTarget::ExportFormat, SheetFormat::Html.extension()))
+        }
+        Action::Filter => {
+            if let Some(i) = app.tabs.iter().position(|t| t.title() == "Setup") {
+                app.active = i;
+            }
+            app.model.editor = Some(Editor::prefilled(EditTarget::Filter, app.model.filter.clone()));
         }
         other => {
             let tab = &mut app.tabs[app.active];
@@ -455,44 +540,74 @@ fn apply(app: &mut App, action: Action) {
 fn edit_action(app: &mut App, action: Action) {
     let model = &mut app.model;
     let Some(editor) = model.editor.as_mut() else { return };
+    let key = match action {
+        Action::Backspace => Some(EditKey::Backspace),
+        Action::DeleteForward => Some(EditKey::Delete),
+        Action::CursorLeft => Some(EditKey::Left),
+        Action::CursorRight => Some(EditKey::Right),
+        Action::Home => Some(EditKey::Home),
+        Action::End => Some(EditKey::End),
+        _ => None,
+    };
     match action {
-        Action::Input(c) => editor.buffer.push(c),
-        Action::Backspace => {
-            editor.buffer.pop();
+        Action::Input(c) => editor.insert(c),
+        _ if key.is_some() => editor.apply(key.unwrap_or(EditKey::End)),
+        Action::CancelEdit | Action::Cancel => {
+            if editor.target == EditTarget::Filter {
+                model.filter.clear();
+            }
+            model.editor = None;
+            return;
         }
-        Action::CancelEdit | Action::Cancel => model.editor = None,
         Action::SubmitEdit => {
             let Some(editor) = model.editor.take() else { return };
-            let text = editor.buffer.trim();
-            match editor.target {
-                EditTarget::ExportFormat | EditTarget::ExportPath(_) if text.is_empty() => {
-                    model.info("nothing typed: sheet not exported")
-                }
-                _ if text.is_empty() => model.info("nothing typed: value kept"),
-                EditTarget::ExportFormat => match SheetFormat::from_name(text) {
-                    Some(format) => {
-                        let buffer = model.default_export_path(format).display().to_string();
-                        model.editor = Some(Editor { target: EditTarget::ExportPath(format), buffer });
-                    }
-                    None => {
-                        model.refuse(format!("sheet not exported: format {text:?} is not md, html, csv or json"), None)
-                    }
-                },
-                EditTarget::ExportPath(format) => {
-                    let path = PathBuf::from(text);
-                    if path.exists() {
-                        model.pending_export = Some((path, format));
-                        model.question = Some(Question::OverwriteExport);
-                    } else {
-                        model.export_sheet(&path, format, false);
-                    }
-                }
-                EditTarget::Field(id) => {
-                    model.set_field_text(&id, text);
-                }
-                EditTarget::SavePath => model.save_to(Path::new(text), false),
+            submit(model, editor);
+            return;
+        }
+        _ => return,
+    }
+    // The filter applies while it is typed.
+    if let Some(Editor { target: EditTarget::Filter, .. }) = &model.editor {
+        model.filter = model.editor.as_ref().map(|e| e.text().trim().to_string()).unwrap_or_default();
+    }
+}
+
+fn submit(model: &mut Model, editor: Editor) {
+    let text = editor.text().trim().to_string();
+    let text = text.as_str();
+    match editor.target {
+        EditTarget::Filter if text.is_empty() => model.filter.clear(),
+        EditTarget::Filter => {
+            let n = model.rows.iter().filter(|r| r.value.is_some() && setup_rows::matches(r, text)).count();
+            model.filter = text.to_string();
+            model.info(format!("filter {text:?}: {n} fields (/ then esc clears)"));
+        }
+        EditTarget::ExportFormat | EditTarget::ExportPath(_) if text.is_empty() => {
+            model.info("nothing typed: sheet not exported")
+        }
+        _ if text.is_empty() => model.info("nothing typed: value kept"),
+        EditTarget::ExportFormat => match SheetFormat::from_name(text) {
+            Some(format) => {
+                let path = model.default_export_path(format).display().to_string();
+                model.editor = Some(Editor::prefilled(EditTarget::ExportPath(format), path));
+            }
+            None => model.refuse(format!("sheet not exported: format {text:?} is not md, html, csv or json"), None),
+        },
+        EditTarget::ExportPath(format) => {
+            let path = PathBuf::from(text);
+            if path.exists() {
+                model.pending_export = Some((path, format));
+                model.question = Some(Question::OverwriteExport);
+            } else {
+                model.export_sheet(&path, format, false);
             }
         }
-        _ => {}
+        EditTarget::Field(id) => {
+            model.set_field_text(&id, text);
+        }
+        EditTarget::AddField => {
+            model.add_typed(text);
+        }
+        EditTarget::SavePath => model.save_to(Path::new(text), false),
     }
 }

@@ -8,17 +8,23 @@
 
 pub mod action;
 pub mod app;
+pub mod editor;
 pub mod error;
 pub mod keymap;
+pub mod mouse;
+pub mod optional;
+pub mod results;
 pub mod script;
 pub mod setup_rows;
+pub mod tab_bar;
 pub mod tabs;
+pub mod text;
 pub mod view;
 pub mod worker;
 
 use std::time::Duration;
 
-use crossterm::event::{self, Event, KeyEventKind};
+use crossterm::event::{self, DisableMouseCapture, EnableMouseCapture, Event, KeyEventKind};
 
 pub use action::Action;
 pub use app::{App, Model, handle_key, update};
@@ -34,7 +40,12 @@ const POLL: Duration = Duration::from_millis(50);
 /// installs, before a panic message is printed.
 pub fn run_interactive(app: &mut App) -> Result<(), TuiError> {
     let mut terminal = ratatui::try_init().map_err(|e| TuiError::io("cannot set up the terminal", e))?;
+    // Without mouse reporting (a terminal that refuses it) the keyboard still does everything.
+    let mouse = crossterm::execute!(std::io::stdout(), EnableMouseCapture).is_ok();
     let result = event_loop(app, &mut terminal);
+    if mouse {
+        let _ = crossterm::execute!(std::io::stdout(), DisableMouseCapture);
+    }
     ratatui::restore();
     result
 }
@@ -53,6 +64,13 @@ fn event_loop(app: &mut App, terminal: &mut ratatui::DefaultTerminal) -> Result<
                         handle_key(app, key);
                     }
                     redraw = true;
+                }
+                Event::Mouse(event) => {
+                    if let Some(input) = mouse::MouseInput::from_event(&event) {
+                        let size = terminal.size().map_err(|e| TuiError::io("reading the terminal size", e))?;
+                        mouse::handle_mouse(app, input, (size.width, size.height));
+                        redraw = true;
+                    }
                 }
                 Event::Resize(..) => redraw = true,
                 _ => {}

@@ -9,6 +9,8 @@
 //! type 25 N/mm       # characters typed into the editor (opened if closed)
 //! action next_tab    # an action by name
 //! select front.suspension.decoupled.heave_spring   # select a Setup row
+//! click 12 0         # a left click at column 12, row 0 (0-based)
+//! scroll down 10 5   # a wheel notch at column 10, row 5
 //! dump NAME          # write the screen
 //! assert-contains TEXT
 //! ```
@@ -21,6 +23,7 @@ use super::action::Action;
 use super::app::{App, handle_key, update};
 use super::error::TuiError;
 use super::keymap::Key;
+use super::mouse::{MouseInput, handle_mouse};
 use super::view::draw;
 
 /// One script command.
@@ -31,6 +34,7 @@ pub enum Command {
     Action(Action),
     Select(String),
     Tab(String),
+    Mouse(MouseInput),
     Dump(String),
     AssertContains(String),
 }
@@ -72,6 +76,7 @@ impl Script {
                 }
                 "select" => Command::Select(need("a setup field path")?),
                 "tab" => Command::Tab(need("a tab title")?),
+                "click" | "scroll" => Command::Mouse(parse_mouse(word, &rest).map_err(bad)?),
                 "dump" => {
                     let name = need("a name")?;
                     if name.contains(['/', '\\']) || name.starts_with('.') {
@@ -82,13 +87,29 @@ impl Script {
                 "assert-contains" => Command::AssertContains(need("the text to look for")?),
                 other => {
                     return Err(bad(format!(
-                        "unknown command {other:?}; commands: key, type, action, select, tab, dump, assert-contains, # comment"
+                        "unknown command {other:?}; commands: key, type, action, select, tab, click, scroll, dump, assert-contains, # comment"
                     )));
                 }
             };
             commands.push((line, command));
         }
         Ok(Script { file: file.to_string(), commands })
+    }
+}
+
+/// `click COLUMN ROW` or `scroll up|down COLUMN ROW` (0-based cells).
+fn parse_mouse(word: &str, rest: &str) -> Result<MouseInput, String> {
+    let parts: Vec<&str> = rest.split_whitespace().collect();
+    let cell = |c: &str, r: &str| -> Result<(u16, u16), String> {
+        let n = |s: &str| s.parse::<u16>().map_err(|_| format!("{s:?} is not a cell number (0-based, 0..65535)"));
+        Ok((n(c)?, n(r)?))
+    };
+    match (word, parts.as_slice()) {
+        ("click", [c, r]) => cell(c, r).map(|(column, row)| MouseInput::Click { column, row }),
+        ("scroll", ["up", c, r]) => cell(c, r).map(|(column, row)| MouseInput::ScrollUp { column, row }),
+        ("scroll", ["down", c, r]) => cell(c, r).map(|(column, row)| MouseInput::ScrollDown { column, row }),
+        ("click", _) => Err("`click` needs COLUMN ROW (0-based): click 12 0".into()),
+        _ => Err("`scroll` needs up|down COLUMN ROW (0-based): scroll down 10 5".into()),
     }
 }
 
@@ -158,6 +179,7 @@ pub fn run_script(
                     });
                 }
             }
+            Command::Mouse(input) => handle_mouse(app, *input, size),
             Command::Dump(_) | Command::AssertContains(_) => {}
         }
         app.model.worker.wait_idle();
@@ -196,6 +218,20 @@ mod tests {
         assert!(e.starts_with("s.txt:2: unknown action \"jump\""), "{e}");
         let e = Script::parse("dump\n", "s.txt").unwrap_err().to_string();
         assert!(e.contains("s.txt:1: `dump` needs a name"), "{e}");
+    }
+
+    #[test]
+    fn mouse_lines_parse_and_bad_ones_say_the_form() {
+        let s = Script::parse("click 12 0\nscroll down 3 4\nscroll up 0 1\n", "s").unwrap();
+        assert_eq!(s.commands[0].1, Command::Mouse(MouseInput::Click { column: 12, row: 0 }));
+        assert_eq!(s.commands[1].1, Command::Mouse(MouseInput::ScrollDown { column: 3, row: 4 }));
+        assert_eq!(s.commands[2].1, Command::Mouse(MouseInput::ScrollUp { column: 0, row: 1 }));
+        let e = Script::parse("click 1\n", "s.txt").unwrap_err().to_string();
+        assert!(e.starts_with("s.txt:1: `click` needs COLUMN ROW"), "{e}");
+        let e = Script::parse("\nscroll sideways 1 2\n", "s.txt").unwrap_err().to_string();
+        assert!(e.starts_with("s.txt:2: `scroll` needs up|down"), "{e}");
+        let e = Script::parse("click -1 2\n", "s.txt").unwrap_err().to_string();
+        assert!(e.contains("\"-1\" is not a cell number"), "{e}");
     }
 
     #[test]

@@ -62,6 +62,11 @@ impl SetupRow {
     }
 }
 
+/// True when `row`'s id contains `filter`, ignoring case (the `/` filter).
+pub fn matches(row: &SetupRow, filter: &str) -> bool {
+    row.id().to_lowercase().contains(&filter.to_lowercase())
+}
+
 /// The value of a row as shown and typed: `"20 N/mm"`, `"0.5"`, text.
 pub fn value_text(row: &SetupRow) -> String {
     match &row.value {

@@ -7,12 +7,24 @@ use ratatui::Frame;
 use ratatui::layout::{Constraint, Flex, Layout, Rect};
 use ratatui::style::{Color, Modifier, Style};
 use ratatui::text::{Line, Span};
-use ratatui::widgets::{Block, Borders, Clear, Paragraph, Row, Table, Tabs, Wrap};
+use ratatui::widgets::{Block, Borders, Clear, Paragraph, Row, Table, Wrap};
 
 use super::app::{App, EditTarget, Question};
+use super::{tab_bar, text};
 
 /// Smallest terminal the workbench draws in [columns, rows].
 pub const MIN_SIZE: (u16, u16) = (80, 24);
+
+/// The tab bar and the body of a screen `area`; `None` below the minimum
+/// size (where only a notice is drawn).
+pub fn regions(area: Rect) -> Option<(Rect, Rect)> {
+    if area.width < MIN_SIZE.0 || area.height < MIN_SIZE.1 {
+        return None;
+    }
+    let [bar, body, _] =
+        Layout::vertical([Constraint::Length(1), Constraint::Min(0), Constraint::Length(1)]).areas(area);
+    Some((bar, body))
+}
 
 /// Draw the app into the frame.
 pub fn draw(app: &App, frame: &mut Frame) {
@@ -33,20 +45,34 @@ pub fn draw(app: &App, frame: &mut Frame) {
     if app.model.show_help {
         draw_help(app, frame, body);
     }
+    if app.model.show_warnings {
+        draw_warnings(app, frame, body);
+    }
     if let Some(question) = app.model.question {
         draw_question(question, frame, body);
     }
 }
 
-fn draw_tab_bar(app: &App, frame: &mut Frame, area: Rect) {
-    let titles: Vec<String> = app
-        .tabs
+/// The tab titles as drawn (with the "computing" mark).
+fn tab_titles(app: &App) -> Vec<String> {
+    app.tabs
         .iter()
         .map(|t| {
             let computing = if app.model.worker.is_computing(t.title()) { " (computing)" } else { "" };
             format!("{}{computing}", t.title())
         })
-        .collect();
+        .collect()
+}
+
+/// The tab bar's layout at `width` columns (shared with the mouse's hit test).
+pub fn tab_bar_layout(app: &App, width: u16) -> tab_bar::BarLayout {
+    let lens: Vec<usize> = tab_titles(app).iter().map(|t| t.chars().count()).collect();
+    tab_bar::layout(&lens, app.active, width)
+}
+
+fn draw_tab_bar(app: &App, frame: &mut Frame, area: Rect) {
+    let titles = tab_titles(app);
+    let bar = tab_bar_layout(app, area.width);
     let model = &app.model;
     let file = model.path.as_ref().map_or_else(|| model.doc.file().to_string(), |p| p.display().to_string());
     let mut marks = Vec::new();
@@ -56,23 +82,38 @@ fn draw_tab_bar(app: &App, frame: &mut Frame, area: Rect) {
     if model.baseline.is_some() {
         marks.push("baseline set".to_string());
     }
-    let right = format!(
-        "{}  {file}{}  ? help ",
-        model.setup().car.name,
-        if marks.is_empty() { String::new() } else { format!(" [{}]", marks.join(", ")) }
-    );
-    // The tabs take the width they need (title plus padding each, and the
-    // dividers); the car and file name get what is left and are cut first.
-    let tabs_width: usize =
-        titles.iter().map(|t| t.chars().count() + 2).sum::<usize>() + titles.len().saturating_sub(1);
-    let [left_area, right_area] =
-        Layout::horizontal([Constraint::Length(tabs_width as u16), Constraint::Min(0)]).areas(area);
-    let tabs = Tabs::new(titles)
-        .select(app.active)
-        .highlight_style(Style::new().add_modifier(Modifier::REVERSED | Modifier::BOLD))
-        .divider("|");
-    frame.render_widget(tabs, left_area);
-    frame.render_widget(Paragraph::new(right).style(Style::new().fg(Color::Gray)), right_area);
+    let marks = if marks.is_empty() { String::new() } else { format!(" [{}]", marks.join(", ")) };
+    let mut spans = Vec::new();
+    if bar.hidden_left {
+        spans.push(Span::styled("‹ ", Style::new().fg(Color::Yellow)));
+    }
+    for (k, slot) in bar.slots.iter().enumerate() {
+        if k > 0 {
+            spans.push(Span::raw("|"));
+        }
+        let style = if slot.index == app.active {
+            Style::new().add_modifier(Modifier::REVERSED | Modifier::BOLD)
+        } else {
+            Style::new()
+        };
+        spans.push(Span::styled(format!(" {} ", titles[slot.index]), style));
+    }
+    if bar.hidden_right {
+        spans.push(Span::styled(" ›", Style::new().fg(Color::Yellow)));
+    }
+    // The car and file get what the tabs leave; the path is shortened from
+    // the left so its file name stays.
+    let room = area.width.saturating_sub(bar.used) as usize;
+    let fixed = format!("{}  ", model.setup().car.name);
+    let tail = format!("{marks}  ? help ");
+    let path_room = room.saturating_sub(fixed.chars().count() + tail.chars().count() + 2);
+    let right = if path_room >= 12 {
+        format!("  {fixed}{}{tail}", text::shorten_left(&file, path_room))
+    } else {
+        format!("  {}", text::shorten_left(&format!("{}{tail}", text::shorten_left(&file, 12)), room.saturating_sub(2)))
+    };
+    spans.push(Span::styled(right, Style::new().fg(Color::Gray)));
+    frame.render_widget(Paragraph::new(Line::from(spans)), area);
 }
 
 fn draw_status(app: &App, frame: &mut Frame, area: Rect) {
@@ -88,15 +129,25 @@ fn draw_status(app: &App, frame: &mut Frame, area: Rect) {
             EditTarget::SavePath => "save as (file path): ".to_string(),
             EditTarget::ExportFormat => "export sheet, format (md, html, csv, json): ".to_string(),
             EditTarget::ExportPath(format) => format!("export {} sheet to (file path): ", format.extension()),
+            EditTarget::Filter => "filter parameters by name: ".to_string(),
+            EditTarget::AddField => "add field (PATH = VALUE, e.g. front.sheet.caster = 7 deg): ".to_string(),
         };
-        Line::from(vec![
-            Span::styled(prompt, Style::new().fg(Color::Yellow)),
-            Span::raw(format!("{}_", editor.buffer)),
-            Span::styled("   enter apply, esc cancel", Style::new().fg(Color::Gray)),
-        ])
+        let hint = match editor.target {
+            EditTarget::Filter => "   enter keep, esc clear",
+            _ => "   enter apply, esc cancel",
+        };
+        let mut spans = vec![Span::styled(prompt, Style::new().fg(Color::Yellow))];
+        spans.extend(editor.spans());
+        spans.push(Span::styled(hint, Style::new().fg(Color::Gray)));
+        Line::from(spans)
     } else if let Some(message) = &model.message {
         let style = if message.error { Style::new().fg(Color::Red) } else { Style::new().fg(Color::Green) };
-        Line::from(Span::styled(message.text.clone(), style))
+        Line::from(warning_mark(app).into_iter().chain([Span::styled(message.text.clone(), style)]).collect::<Vec<_>>())
+    } else if let Some(mark) = warning_mark(app) {
+        Line::from(vec![
+            mark,
+            Span::styled("tab: next tab  enter: edit  ?: help  q: quit", Style::new().fg(Color::Gray)),
+        ])
     } else {
         Line::from(Span::styled(
             "tab: next tab  enter: edit  +/-: nudge  u: undo  b: baseline  ctrl-s: save  ?: help  q: quit",
@@ -106,6 +157,15 @@ fn draw_status(app: &App, frame: &mut Frame, area: Rect) {
     frame.render_widget(Paragraph::new(line), area);
 }
 
+/// `! N warning(s) (w shows them)` when the setup has warnings.
+fn warning_mark(app: &App) -> Option<Span<'static>> {
+    let n = app.model.warnings.len();
+    (n > 0).then(|| {
+        let s = if n == 1 { "" } else { "s" };
+        Span::styled(format!("! {n} warning{s} (w shows) "), Style::new().fg(Color::Black).bg(Color::Yellow))
+    })
+}
+
 fn centered(area: Rect, width: u16, height: u16) -> Rect {
     let [v] = Layout::vertical([Constraint::Length(height.min(area.height))]).flex(Flex::Center).areas(area);
     let [h] = Layout::horizontal([Constraint::Length(width.min(area.width))]).flex(Flex::Center).areas(v);
@@ -113,19 +173,48 @@ fn centered(area: Rect, width: u16, height: u16) -> Rect {
 }
 
 fn draw_help(app: &App, frame: &mut Frame, area: Rect) {
+    let width = area.width.min(110);
+    let keys_width = 22u16;
+    // Borders (2) and the table's column spacing (1).
+    let text_width = width.saturating_sub(keys_width + 3).max(10) as usize;
     let mut rows = Vec::new();
+    // Borders.
+    let mut height = 2u16;
     for (mode, lines) in app.keymap.help() {
         rows.push(Row::new([format!("[{}]", mode.name()), String::new()]).style(Style::new().fg(Color::Cyan)));
+        height += 1;
         for (keys, description) in lines {
-            rows.push(Row::new([keys, description]));
+            let wrapped = text::wrap(&description, text_width);
+            let lines = wrapped.len() as u16;
+            rows.push(Row::new([keys, wrapped.join("\n")]).height(lines));
+            height += lines;
         }
     }
-    let height = rows.len() as u16 + 2;
-    let help = Table::new(rows, [Constraint::Length(22), Constraint::Min(20)])
+    let help = Table::new(rows, [Constraint::Length(keys_width), Constraint::Min(10)])
         .block(Block::new().borders(Borders::ALL).title(" keys (any key closes) "));
-    let rect = centered(area, 96, height);
+    let rect = centered(area, width, height);
     frame.render_widget(Clear, rect);
     frame.render_widget(help, rect);
+}
+
+/// The setup's warnings in full, wrapped, in a popup.
+fn draw_warnings(app: &App, frame: &mut Frame, area: Rect) {
+    let width = area.width.min(110);
+    let inner = width.saturating_sub(4) as usize;
+    let mut lines: Vec<Line> = Vec::new();
+    if app.model.warnings.is_empty() {
+        lines.push(Line::from("no warnings"));
+    }
+    for w in &app.model.warnings {
+        for (k, piece) in text::wrap(w, inner.saturating_sub(2)).into_iter().enumerate() {
+            lines.push(Line::from(format!("{}{piece}", if k == 0 { "- " } else { "  " })));
+        }
+    }
+    let rect = centered(area, width, lines.len() as u16 + 2);
+    frame.render_widget(Clear, rect);
+    let block =
+        Block::new().borders(Borders::ALL).title(" warnings (any key closes) ").style(Style::new().fg(Color::Yellow));
+    frame.render_widget(Paragraph::new(lines).block(block), rect);
 }
 
 fn draw_question(question: Question, frame: &mut Frame, area: Rect) {

@@ -40,11 +40,11 @@ fn e_exports_the_sheet_asking_format_path_and_before_replacing() {
         "key enter",
         &format!("assert-contains sheet exported to {} (md)", md.display()),
         // a wrong format is refused and names what is allowed
+        // (the prefilled `html` is replaced by what is typed)
         "key e",
-        "key backspace",
         "type x",
         "key enter",
-        "assert-contains sheet not exported: format \"htmx\" is not md, html, csv or json",
+        "assert-contains sheet not exported: format \"x\" is not md, html, csv or json",
         // the same file again: asked, kept on n
         "key e",
         "key backspace",

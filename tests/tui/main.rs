@@ -10,4 +10,5 @@ mod screens;
 mod tabs;
 mod tabs_cli;
 mod tmux;
+mod tuning;
 mod update;

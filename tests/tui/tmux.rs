@@ -1,8 +1,12 @@
-//! Real-terminal smoke test: the binary under tmux at 120x40. Opens the
+//! Real-terminal smoke tests: the binary under tmux. At 120x40: opens the
 //! FSAE setup, switches to the Ride tab, checks the front frequency on
 //! screen, quits, and checks the terminal was restored (the alternate
-//! screen left, the shell's output visible) and the exit code is 0.
-//! Without tmux the test prints a skip notice (CI installs tmux).
+//! screen left, the shell's output visible) and the exit code is 0. At
+//! 80x24, the tuning loop: a mouse click (an SGR mouse report typed into
+//! the pane) selects a tab, every tab is reachable, `/` finds a field, a
+//! nudge changes the results panel on the same screen, and the export
+//! prompt takes a typed format. Without tmux the tests print a skip notice
+//! (CI installs tmux).
 
 use std::process::Command;
 use std::time::{Duration, Instant};
@@ -42,24 +46,32 @@ impl Drop for Tmux {
     }
 }
 
-#[test]
-fn workbench_runs_in_a_real_terminal_under_tmux() {
+/// The FSAE setup in a temporary folder and a tmux session running the
+/// workbench on it at `size`; `None` (with a notice) without tmux.
+fn session(size: (u16, u16), name: &str) -> Option<(Tmux, tempfile::TempDir)> {
     if Command::new("tmux").arg("-V").output().is_err() {
         eprintln!("SKIPPED tui_tmux: tmux is not installed; install tmux to run the real-terminal smoke test");
-        return;
+        return None;
     }
     let dir = tempfile::tempdir().unwrap();
     let setup = dir.path().join("fsae.toml");
     std::fs::copy(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("setups/fsae_2022.toml"), &setup).unwrap();
     let bin = env!("CARGO_BIN_EXE_setupbench");
-    let tmux = Tmux { socket: format!("setupbench-test-{}", std::process::id()) };
+    let tmux = Tmux { socket: format!("setupbench-test-{name}-{}", std::process::id()) };
     let command = format!(
         "XDG_CONFIG_HOME='{}' '{bin}' tui '{}'; echo \"setupbench exited with $?\"; sleep 60",
         dir.path().display(),
         setup.display()
     );
-    let out = tmux.run(&["new-session", "-d", "-s", "smoke", "-x", "120", "-y", "40", "sh", "-c", &command]);
+    let (x, y) = (size.0.to_string(), size.1.to_string());
+    let out = tmux.run(&["new-session", "-d", "-s", "smoke", "-x", &x, "-y", &y, "sh", "-c", &command]);
     assert!(out.status.success(), "tmux new-session: {}", String::from_utf8_lossy(&out.stderr));
+    Some((tmux, dir))
+}
+
+#[test]
+fn workbench_runs_in_a_real_terminal_under_tmux() {
+    let Some((tmux, _dir)) = session((120, 40), "smoke") else { return };
 
     tmux.wait_for("heave_spring");
     tmux.run(&["send-keys", "-t", "smoke", "Tab"]);
@@ -78,4 +90,49 @@ fn workbench_runs_in_a_real_terminal_under_tmux() {
     let screen = tmux.wait_for("setupbench exited with");
     assert!(screen.contains("setupbench exited with 0"), "{screen}");
     assert!(!screen.contains("ride: per axle"), "the TUI's screen is gone (alternate screen left):\n{screen}");
+}
+
+#[test]
+fn the_tuning_loop_works_at_80x24_under_tmux() {
+    let Some((tmux, _dir)) = session((80, 24), "tuning") else { return };
+    let keys = |k: &[&str]| {
+        let mut args = vec!["send-keys", "-t", "smoke"];
+        args.extend_from_slice(k);
+        tmux.run(&args);
+    };
+    let bar = |screen: &str| screen.lines().next().unwrap_or("").to_string();
+    let screen = tmux.wait_for(" results");
+    assert!(bar(&screen).contains(" ›"), "hidden tabs marked: {}", bar(&screen));
+    // A left click at column 8, row 0 (SGR reports are 1-based: 9;1), on
+    // ` Ride ` after ` Setup |`: press then release.
+    tmux.run(&["send-keys", "-t", "smoke", "-l", "\u{1b}[<0;9;1M\u{1b}[<0;9;1m"]);
+    tmux.wait_for("ride: per axle");
+    // Nine tabs on from Ride is Bridge, the last: shown, the bar scrolled.
+    for _ in 0..9 {
+        keys(&["Tab"]);
+    }
+    let screen = tmux.wait_for("‹ ");
+    assert!(bar(&screen).contains(" Bridge "), "{}", bar(&screen));
+    // `/` finds the roll spring; a nudge moves the panel's roll wheel rate
+    // from 15 / (2 * 0.5^2) = 30 to 15.5 / 0.5 = 31 N/mm on the same screen.
+    keys(&["/"]);
+    keys(&["-l", "roll_spr"]);
+    keys(&["Enter"]);
+    let screen = tmux.wait_for("filter \"roll_spr\"");
+    assert!(screen.contains("roll_spring") && !screen.contains("heave_spring"), "{screen}");
+    assert!(screen.lines().any(|l| l.contains("wheel rate roll") && l.contains("30.00")), "{screen}");
+    keys(&["+"]);
+    let screen = tmux.wait_for("roll_spring = 15.5 N/mm");
+    assert!(screen.lines().any(|l| l.contains("wheel rate roll") && l.contains("31.00")), "{screen}");
+    // The export prompt's `html` is replaced by the typed format.
+    keys(&["e"]);
+    keys(&["-l", "md"]);
+    let screen = tmux.wait_for("json): md_");
+    assert!(!screen.contains("htmlmd"), "{screen}");
+    keys(&["Escape"]);
+    keys(&["q"]);
+    tmux.wait_for("Quit without saving?");
+    keys(&["y"]);
+    let screen = tmux.wait_for("setupbench exited with");
+    assert!(screen.contains("setupbench exited with 0"), "{screen}");
 }

@@ -262,10 +262,8 @@ impl Tab for HandlingTab {
                 if l.rollover { "rollover".into() } else { "yes".into() },
             ]));
         }
-        let mut title = format!(" loads at {:.2} g ", self.params.ay_g);
-        if let Some(w) = now.warnings.first() {
-            title.push_str(&format!("(warning: {w}) "));
-        }
+        // Warnings are in the status line and the `w` popup, in full.
+        let title = format!(" loads at {:.2} g ", self.params.ay_g);
         let table = Table::new(rows, [Constraint::Length(30), Constraint::Length(16)])
             .block(Block::new().borders(Borders::ALL).title(title));
         frame.render_widget(table, loads_area);

@@ -43,6 +43,9 @@ pub trait Tab {
     /// Called after every change of the setup (and once at start), e.g. to
     /// submit a worker job for the new revision.
     fn setup_changed(&mut self, _model: &mut Model) {}
+    /// A click at (`column`, `row`) inside the tab's `area` (the body of
+    /// the screen, as passed to [`Tab::render`]); e.g. select the clicked row.
+    fn click(&mut self, _model: &mut Model, _area: Rect, _column: u16, _row: u16) {}
     /// Select the setup field `id` (dotted path) if this tab shows it.
     fn select_field(&mut self, _model: &Model, _id: &str) -> bool {
         false

@@ -147,6 +147,10 @@ impl ParamRow {
 
 /// Draw a parameter panel: the selected row reversed, a hint in the title.
 pub fn render_params(frame: &mut Frame, area: Rect, title: &str, rows: &[ParamRow], selected: usize) {
+    // The label column as wide as the longest label; a value that does not
+    // fit is shortened, a path from the left so its file name stays.
+    let label_w = rows.iter().map(|r| r.label.chars().count()).max().unwrap_or(0).max(16) as u16;
+    let value_w = area.width.saturating_sub(label_w + 3) as usize;
     let table_rows: Vec<Row> = rows
         .iter()
         .enumerate()
@@ -156,10 +160,15 @@ pub fn render_params(frame: &mut Frame, area: Rect, title: &str, rows: &[ParamRo
             } else {
                 Style::new()
             };
-            Row::new([r.label.clone(), r.value.clone()]).style(style)
+            let value = if r.value.contains('/') {
+                crate::tui::text::shorten_left(&r.value, value_w)
+            } else {
+                crate::tui::text::shorten_right(&r.value, value_w)
+            };
+            Row::new([r.label.clone(), value]).style(style)
         })
         .collect();
-    let table = Table::new(table_rows, [Constraint::Length(16), Constraint::Min(8)])
+    let table = Table::new(table_rows, [Constraint::Length(label_w), Constraint::Min(8)])
         .block(Block::new().borders(Borders::ALL).title(format!(" {title} (up/down select, +/- change) ")));
     frame.render_widget(table, area);
 }

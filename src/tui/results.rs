@@ -1,0 +1,339 @@
+//! The Setup tab's live results: the quantities an engineer watches while
+//! tuning, recomputed on every edit from the same library calls the CLI
+//! prints them from (`ride::ride_report` through `ride::quantities` as in
+//! `setupbench ride`, `dynamics::scenario::spectral_run` as in `setupbench
+//! response`, `kinematics::resolve` as in `setupbench kinematics`), with
+//! their change from the baseline. The panel follows the cursor: a damper
+//! field adds the damping ratios, a hardpoint the kinematic values it
+//! moves, a spring or mass field the rates and loads it changes.
+//!
+//! Ride heights and cross weight have no model yet: [`PENDING`] names their
+//! place in the panel; no number is shown for them.
+
+use super::tabs::run_params::{ParamSet, RunParams};
+use crate::dynamics::metrics::RideMetrics;
+use crate::dynamics::scenario::{RoadRun, spectral_run};
+use crate::kinematics::KinematicAxle;
+use crate::ride::RideReport;
+use crate::ride::quantities::{BandStatus, axle_quantities, car_quantities, label_with_unit};
+use crate::setup::{Setup, SetupOrigin};
+use crate::units::Dimension;
+
+/// The panel's placeholder for the quantities that wait for the static
+/// ride-height model: shown as a row without a value.
+pub const PENDING: &str = "ride heights, cross weight: no model yet";
+
+/// The run the panel's comfort and grip are computed on: the Response
+/// tab's default run (the thesis's chapter 3 run: full car on ISO 8608
+/// class B, geometric mean, at 60 km/h).
+pub fn scenario() -> RoadRun {
+    RunParams::new(ParamSet::Spectral).road_run()
+}
+
+/// Title of the scenario rows.
+pub const SCENARIO_TITLE: &str = "ISO B road, 60 km/h, full car";
+
+/// Everything the panel shows for one setup.
+#[derive(Debug, Clone)]
+pub struct Results {
+    /// The setup's ride report (as `setupbench ride`), or why not.
+    pub ride: Result<RideReport, String>,
+    /// Spectral ride metrics on [`scenario`] (as `setupbench response`), or why not.
+    pub scenario: Result<RideMetrics, String>,
+    /// Static kinematic values of the axles with hardpoints, or why not.
+    pub kinematics: Result<[Option<KinematicAxle>; 2], String>,
+    /// Targets of the setup (for the band marks).
+    pub targets: crate::setup::Targets,
+}
+
+impl Results {
+    /// Nothing computed yet.
+    pub fn empty() -> Results {
+        let none = || "not computed".to_string();
+        Results { ride: Err(none()), scenario: Err(none()), kinematics: Err(none()), targets: Default::default() }
+    }
+
+    /// Compute the results of `setup`, reusing its already computed `ride` report.
+    pub fn compute(setup: &Setup, ride: Result<RideReport, String>) -> Results {
+        let run = RunParams::new(ParamSet::Spectral);
+        let scenario = spectral_run(setup, run.model, true, &run.road_run()).map(|(_, m)| m).map_err(|e| e.to_string());
+        let kinematics = crate::kinematics::resolve(setup).map(|r| r.axles).map_err(|e| e.to_string());
+        Results { ride, scenario, kinematics, targets: setup.targets.clone() }
+    }
+}
+
+/// The warnings of a setup, in full: the kinematics' differences from typed
+/// values and the handling model's (a tyre rate far from its tyre file's),
+/// as `setupbench ride` and `setupbench ymd` print them.
+pub fn warnings(setup: &Setup, origin: &SetupOrigin) -> Vec<String> {
+    match crate::handling::HandlingCar::from_setup(setup, origin) {
+        Ok(car) => car.warnings,
+        Err(_) => crate::kinematics::resolve(setup).map(|r| r.warnings).unwrap_or_default(),
+    }
+}
+
+/// Which fields the cursor is on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Focus {
+    /// A damper field: damping ratios and critical damping.
+    Dampers,
+    /// A hardpoint: the kinematic values at the static position.
+    Hardpoints,
+    /// A spring, bar, motion ratio or tyre rate: rates and roll stiffness.
+    Springs,
+    /// A mass or geometry field: loads and masses.
+    Mass,
+    /// Anything else: the watched quantities only.
+    Other,
+}
+
+impl Focus {
+    /// The focus of the Setup row at dotted `path`.
+    pub fn of(path: &str) -> Focus {
+        if path.contains("hardpoints") {
+            Focus::Hardpoints
+        } else if path.contains("damper") {
+            Focus::Dampers
+        } else if path.contains("suspension") || path.contains("tyre_rate") || path.contains("bump_stop") {
+            Focus::Springs
+        } else if path.starts_with("mass") || path.starts_with("geometry") || path.starts_with("driver") {
+            Focus::Mass
+        } else {
+            Focus::Other
+        }
+    }
+
+    /// Heading of the focus block.
+    fn heading(self) -> &'static str {
+        match self {
+            Focus::Dampers => "dampers",
+            Focus::Hardpoints => "kinematics at static",
+            Focus::Springs => "springs",
+            Focus::Mass => "mass and loads",
+            Focus::Other => "",
+        }
+    }
+}
+
+/// One line of the panel.
+#[derive(Debug, Clone, PartialEq)]
+pub enum PanelRow {
+    /// A heading.
+    Heading(String),
+    /// A quantity: label with unit, front (or car) and rear values [SI].
+    Value {
+        /// Label with unit, `"sprung frequency [Hz]"`.
+        label: String,
+        /// Dimension of the values.
+        dimension: Dimension,
+        /// Front value, or the car's [SI].
+        front: f64,
+        /// Rear value; `None` for a car quantity [SI].
+        rear: Option<f64>,
+        /// Target status of front and rear.
+        status: [BandStatus; 2],
+    },
+    /// A quantity that cannot be shown, with the reason.
+    Missing(String),
+}
+
+impl PanelRow {
+    /// The label a row is matched by against the baseline.
+    pub fn label(&self) -> &str {
+        match self {
+            PanelRow::Heading(t) | PanelRow::Missing(t) => t,
+            PanelRow::Value { label, .. } => label,
+        }
+    }
+}
+
+const WATCHED_AXLE: [&str; 4] = ["sprung_frequency", "wheel_rate_heave", "wheel_rate_roll", "damping_ratio"];
+const WATCHED_CAR: [&str; 3] = ["roll_frequency", "roll_gradient_deg_per_g", "lltd_front"];
+
+fn focus_keys(focus: Focus) -> (&'static [&'static str], &'static [&'static str]) {
+    match focus {
+        Focus::Dampers => {
+            (&["damping_ratio_roll", "critical_damping", "critical_damping_at_damper"], &["roll_damping_ratio"])
+        }
+        Focus::Springs => (
+            &[
+                "motion_ratio_heave",
+                "motion_ratio_roll",
+                "wheel_rate_bump",
+                "ride_rate",
+                "roll_stiffness",
+                "spring_sag",
+            ],
+            &["heave_frequency", "pitch_frequency", "frequency_ratio", "roll_stiffness"],
+        ),
+        Focus::Mass => (
+            &["sprung_mass", "corner_load", "spring_sag", "tyre_deflection"],
+            &["sprung_mass", "heave_frequency", "pitch_frequency", "pitch_gradient_deg_per_g"],
+        ),
+        Focus::Hardpoints => (&["motion_ratio_heave", "motion_ratio_roll"], &[]),
+        Focus::Other => (&[], &[]),
+    }
+}
+
+fn ride_rows(r: &RideReport, targets: &crate::setup::Targets, axle: &[&str], car: &[&str], out: &mut Vec<PanelRow>) {
+    let axles = axle_quantities(r, targets);
+    for key in axle {
+        if let Some(q) = axles.iter().find(|q| q.key == *key) {
+            out.push(PanelRow::Value {
+                label: label_with_unit(q.label, q.dimension),
+                dimension: q.dimension,
+                front: q.front,
+                rear: Some(q.rear),
+                status: q.status,
+            });
+        }
+    }
+    let cars = car_quantities(r, targets);
+    for key in car {
+        if let Some(q) = cars.iter().find(|q| q.key == *key) {
+            out.push(PanelRow::Value {
+                label: label_with_unit(q.label, q.dimension),
+                dimension: q.dimension,
+                front: q.value,
+                rear: None,
+                status: [q.status, BandStatus::NoTarget],
+            });
+        }
+    }
+}
+
+fn scenario_rows(m: &RideMetrics, out: &mut Vec<PanelRow>) {
+    let value = |label: &str, dimension, front, rear| PanelRow::Value {
+        label: label_with_unit(label, dimension),
+        dimension,
+        front,
+        rear,
+        status: [BandStatus::NoTarget; 2],
+    };
+    out.push(value("comfort: Wk body accel RMS", Dimension::Acceleration, m.body_accel_weighted_rms, None));
+    // Front-left and rear-left corners (the full car's `fl`, `rl`).
+    let corner = |prefix: char| m.corners.iter().find(|c| c.name.starts_with(prefix));
+    if let (Some(f), Some(r)) = (corner('f'), corner('r')) {
+        out.push(value(
+            "grip: tyre load RMS/static",
+            Dimension::Fraction,
+            f.tyre_load_rms_ratio,
+            Some(r.tyre_load_rms_ratio),
+        ));
+        out.push(value("travel RMS", Dimension::Length, f.travel_rms, Some(r.travel_rms)));
+    }
+}
+
+fn kinematic_rows(axles: &[Option<KinematicAxle>; 2], out: &mut Vec<PanelRow>) {
+    let [Some(f), Some(r)] = axles else {
+        let one = |k: &Option<KinematicAxle>| k.as_ref().map(|_| ());
+        if one(&axles[0]).is_none() && one(&axles[1]).is_none() {
+            out.push(PanelRow::Missing("no hardpoints in this setup".into()));
+            return;
+        }
+        // One axle with hardpoints: show it with the other as NaN ("-").
+        let nan = |k: &Option<KinematicAxle>, get: fn(&KinematicAxle) -> f64| k.as_ref().map_or(f64::NAN, get);
+        kinematic_values(|get| (nan(&axles[0], get), nan(&axles[1], get)), out);
+        return;
+    };
+    kinematic_values(|get| (get(f), get(r)), out);
+}
+
+fn kinematic_values(pair: impl Fn(fn(&KinematicAxle) -> f64) -> (f64, f64), out: &mut Vec<PanelRow>) {
+    let rows: [(&str, Dimension, fn(&KinematicAxle) -> f64); 8] = [
+        ("roll centre height", Dimension::Length, |k| k.heave.rc_height),
+        ("camber gain in roll [deg/deg]", Dimension::Ratio, |k| k.camber_gain_roll),
+        ("motion ratio heave (kinematic)", Dimension::Ratio, |k| k.heave.motion_ratio),
+        ("anti-dive / anti-lift braking", Dimension::Fraction, |k| k.heave.anti_dive),
+        ("anti-lift / anti-squat drive", Dimension::Fraction, |k| k.heave.anti_squat),
+        ("caster", Dimension::Angle, |k| k.heave.caster),
+        ("kingpin inclination", Dimension::Angle, |k| k.heave.kpi),
+        ("scrub radius", Dimension::Length, |k| k.heave.scrub),
+    ];
+    for (label, dimension, get) in rows {
+        let (front, rear) = pair(get);
+        out.push(PanelRow::Value {
+            label: label_with_unit(label, dimension),
+            dimension,
+            front,
+            rear: Some(rear),
+            status: [BandStatus::NoTarget; 2],
+        });
+    }
+}
+
+/// The panel's lines for `results` with the cursor on `focus`: the
+/// watched quantities, the scenario's comfort and grip, the place of the
+/// ride heights, then the focus block.
+pub fn panel_rows(results: &Results, focus: Focus) -> Vec<PanelRow> {
+    let mut out = vec![PanelRow::Heading("watched".into())];
+    match &results.ride {
+        Ok(r) => ride_rows(r, &results.targets, &WATCHED_AXLE, &WATCHED_CAR, &mut out),
+        Err(e) => out.push(PanelRow::Missing(format!("ride: {e}"))),
+    }
+    out.push(PanelRow::Heading(SCENARIO_TITLE.into()));
+    match &results.scenario {
+        Ok(m) => scenario_rows(m, &mut out),
+        Err(e) => out.push(PanelRow::Missing(format!("scenario: {e}"))),
+    }
+    out.push(PanelRow::Missing(PENDING.into()));
+    if focus == Focus::Other {
+        return out;
+    }
+    out.push(PanelRow::Heading(focus.heading().into()));
+    let (axle, car) = focus_keys(focus);
+    if let Ok(r) = &results.ride {
+        ride_rows(r, &results.targets, axle, car, &mut out);
+    }
+    if focus == Focus::Hardpoints {
+        match &results.kinematics {
+            Ok(k) => kinematic_rows(k, &mut out),
+            Err(e) => out.push(PanelRow::Missing(e.clone())),
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ride::ride_report;
+    use crate::setup::parse_embedded_default;
+
+    #[test]
+    fn focus_follows_the_field_path() {
+        assert_eq!(Focus::of("front.dampers.heave.ls_bump"), Focus::Dampers);
+        assert_eq!(Focus::of("front.hardpoints.upper_front"), Focus::Hardpoints);
+        assert_eq!(Focus::of("front.suspension.decoupled.heave_spring"), Focus::Springs);
+        assert_eq!(Focus::of("mass.front_distribution"), Focus::Mass);
+        assert_eq!(Focus::of("car.name"), Focus::Other);
+    }
+
+    /// The embedded FSAE car: the panel's front sprung frequency is the
+    /// quarter car's by hand, and the damper focus adds the roll damping.
+    #[test]
+    fn panel_rows_carry_the_ride_report_values() {
+        let setup = parse_embedded_default().unwrap();
+        let results = Results::compute(&setup, ride_report(&setup).map_err(|e| e.to_string()));
+        let rows = panel_rows(&results, Focus::Dampers);
+        let front = |label: &str| {
+            rows.iter()
+                .find_map(|r| match r {
+                    PanelRow::Value { label: l, front, .. } if l == label => Some(*front),
+                    _ => None,
+                })
+                .unwrap_or_else(|| panic!("no row {label}: {rows:?}"))
+        };
+        // WR = 20 N/mm / (2 * 0.5^2) = 40 N/mm in series with the 100 N/mm
+        // tyre, on (208 - 43.15) kg * 43 % / 2 (docs/ride.md); the
+        // formula is exact, so only rounding of the inputs (1e-9) remains.
+        let rr: f64 = 40_000.0 * 100_000.0 / 140_000.0;
+        let f = (rr / ((208.0 - 43.15) * 0.43 / 2.0)).sqrt() / (2.0 * std::f64::consts::PI);
+        assert!((front("sprung frequency [Hz]") - f).abs() < 1e-9, "{}", front("sprung frequency [Hz]"));
+        assert!(rows.iter().any(|r| r.label() == "damping ratio roll"));
+        assert!(rows.iter().any(|r| r.label() == PENDING), "ride heights keep their place");
+        // The comfort value is the full car's Wk RMS: positive and finite on class B.
+        let comfort = front("comfort: Wk body accel RMS [g]");
+        assert!(comfort.is_finite() && comfort > 0.0, "{comfort}");
+    }
+}
