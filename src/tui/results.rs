@@ -239,8 +239,11 @@ fn kinematic_rows(axles: &[Option<KinematicAxle>; 2], out: &mut Vec<PanelRow>) {
     kinematic_values(|get| (get(f), get(r)), out);
 }
 
+/// A kinematic panel row: label, dimension, and the value of an axle.
+type KinematicRow = (&'static str, Dimension, fn(&KinematicAxle) -> f64);
+
 fn kinematic_values(pair: impl Fn(fn(&KinematicAxle) -> f64) -> (f64, f64), out: &mut Vec<PanelRow>) {
-    let rows: [(&str, Dimension, fn(&KinematicAxle) -> f64); 8] = [
+    let rows: [KinematicRow; 8] = [
         ("roll centre height", Dimension::Length, |k| k.heave.rc_height),
         ("camber gain in roll [deg/deg]", Dimension::Ratio, |k| k.camber_gain_roll),
         ("motion ratio heave (kinematic)", Dimension::Ratio, |k| k.heave.motion_ratio),

@@ -76,7 +76,7 @@ impl Script {
                 }
                 "select" => Command::Select(need("a setup field path")?),
                 "tab" => Command::Tab(need("a tab title")?),
-                "click" | "scroll" => Command::Mouse(parse_mouse(word, &rest).map_err(bad)?),
+                "click" | "scroll" => Command::Mouse(parse_mouse(word, rest).map_err(bad)?),
                 "dump" => {
                     let name = need("a name")?;
                     if name.contains(['/', '\\']) || name.starts_with('.') {

@@ -110,7 +110,8 @@ fn draw_tab_bar(app: &App, frame: &mut Frame, area: Rect) {
     let right = if path_room >= 12 {
         format!("  {fixed}{}{tail}", text::shorten_left(&file, path_room))
     } else {
-        format!("  {}", text::shorten_left(&format!("{}{tail}", text::shorten_left(&file, 12)), room.saturating_sub(2)))
+        // Little room: the file (its name last, so it stays) and the marks.
+        format!("  {}", text::shorten_left(&format!("{file}{marks}"), room.saturating_sub(2)))
     };
     spans.push(Span::styled(right, Style::new().fg(Color::Gray)));
     frame.render_widget(Paragraph::new(Line::from(spans)), area);

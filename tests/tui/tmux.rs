@@ -111,10 +111,11 @@ fn the_tuning_loop_works_at_80x24_under_tmux() {
     for _ in 0..9 {
         keys(&["Tab"]);
     }
-    let screen = tmux.wait_for("‹ ");
-    assert!(bar(&screen).contains(" Bridge "), "{}", bar(&screen));
-    // `/` finds the roll spring; a nudge moves the panel's roll wheel rate
-    // from 15 / (2 * 0.5^2) = 30 to 15.5 / 0.5 = 31 N/mm on the same screen.
+    let screen = tmux.wait_for(" Bridge ");
+    assert!(bar(&screen).starts_with("‹ ") && bar(&screen).contains(" Bridge "), "{}", bar(&screen));
+    // `/` finds the roll spring; a nudge (15 -> 15.2 N/mm, the 1-2-5 step
+    // nearest 2 %) moves the panel's roll wheel rate from 15 / (2 * 0.5^2)
+    // = 30 to 15.2 / 0.5 = 30.4 N/mm on the same screen.
     keys(&["/"]);
     keys(&["-l", "roll_spr"]);
     keys(&["Enter"]);
@@ -122,8 +123,8 @@ fn the_tuning_loop_works_at_80x24_under_tmux() {
     assert!(screen.contains("roll_spring") && !screen.contains("heave_spring"), "{screen}");
     assert!(screen.lines().any(|l| l.contains("wheel rate roll") && l.contains("30.00")), "{screen}");
     keys(&["+"]);
-    let screen = tmux.wait_for("roll_spring = 15.5 N/mm");
-    assert!(screen.lines().any(|l| l.contains("wheel rate roll") && l.contains("31.00")), "{screen}");
+    let screen = tmux.wait_for("roll_spring = 15.2 N/mm");
+    assert!(screen.lines().any(|l| l.contains("wheel rate roll") && l.contains("30.40")), "{screen}");
     // The export prompt's `html` is replaced by the typed format.
     keys(&["e"]);
     keys(&["-l", "md"]);

@@ -82,7 +82,8 @@ fn the_results_panel_changes_on_the_same_screen_after_a_nudge() {
     // the nudge to 20.5 N/mm (3 decimals: display rounding, 5e-4 Hz).
     let f0 = front_frequency(20_000.0);
     let f1 = front_frequency(20_500.0);
-    let row = |s: &str| line_with(s, "sprung frequency [Hz]").split('│').nth(2).unwrap_or("").to_string();
+    // The panel is the right-hand box: the text after the list's right border.
+    let row = |s: &str| line_with(s, "sprung frequency [Hz]").rsplit("││").next().unwrap_or("").to_string();
     assert!(row(before).contains(&format!("{f0:.3}")), "{f0:.3} in {}", row(before));
     assert!(row(after).contains(&format!("{f1:.3}")), "{f1:.3} in {}", row(after));
     // and the change from the baseline, in the same display rounding.
@@ -150,9 +151,10 @@ fn slash_finds_a_field_by_name() {
     let typing = &dumps[0].1;
     assert!(typing.contains("roll_spring") && !typing.contains("heave_spring"), "{typing}");
     assert!(typing.contains("filter parameters by name: roll_spr_"), "{typing}");
-    // The filtered list selects the match: a nudge edits it.
+    // The filtered list selects the match: a nudge edits it (15 N/mm: the
+    // 1-2-5 step nearest 2 % = 0.3 N/mm is 0.2 N/mm).
     let nudged = &dumps[1].1;
-    assert!(nudged.contains("front.suspension.decoupled.roll_spring = 15.5 N/mm"), "{nudged}");
+    assert!(nudged.contains("front.suspension.decoupled.roll_spring = 15.2 N/mm"), "{nudged}");
     // esc in the filter entry clears it.
     let dumps = play(&mut app, "key /\nkey esc\ndump all\n", (120, 40));
     assert!(dumps[0].1.contains("car") && dumps[0].1.contains("mass"), "{}", dumps[0].1);
