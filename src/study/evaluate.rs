@@ -71,13 +71,12 @@ fn lift_off(m: &RideMetrics) -> Option<String> {
     })
 }
 
+/// Each dynamic metric's value and standard error, and a lift-off reason.
+type Dynamic = (Vec<(Option<f64>, Option<f64>)>, Option<String>);
+
 /// Dynamic metric values of `setup` on `run` (mean and standard error in
 /// the time domain), or why the run failed; and a lift-off reason.
-fn dynamic(
-    setup: &Setup,
-    run: &RoadRun,
-    domain: Domain,
-) -> Result<(Vec<(Option<f64>, Option<f64>)>, Option<String>), String> {
+fn dynamic(setup: &Setup, run: &RoadRun, domain: Domain) -> Result<Dynamic, String> {
     match domain {
         Domain::Spectral => {
             let (_, m) = spectral_run(setup, ModelKind::Full, true, run).map_err(|e| e.to_string())?;

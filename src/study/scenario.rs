@@ -40,7 +40,7 @@ pub fn parse_inline(spec: &str) -> Result<Vec<StudyScenario>, StudyError> {
         .split(',')
         .map(|s| {
             let v = units::parse(s, Dimension::Velocity).map_err(|e| bad(format!("speed `{s}`: {e}")))?;
-            if !(v > 0.0) {
+            if v.is_nan() || v <= 0.0 {
                 return Err(bad(format!("speed `{s}` must be positive")));
             }
             let run = RoadRun { psd, band: FrequencyBand::ISO, speed: v, length: LENGTH, dx: DX, seed: 1 };
