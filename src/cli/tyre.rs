@@ -50,6 +50,12 @@ pub struct TyreArgs {
     /// Use alpha* = tan(alpha) and gamma* = sin(gamma) (Pacejka book form).
     #[arg(long)]
     pub alpha_star: bool,
+    /// Include turn slip (mfeval mode 1x2): the spin of --phit (or an --inputs phit column) and of camber.
+    #[arg(long)]
+    pub turn_slip: bool,
+    /// Turn slip phit [1/m] (1/R on a path of radius R, positive turning left): a value or start:stop:step; needs --turn-slip.
+    #[arg(long, allow_hyphen_values = true)]
+    pub phit: Option<String>,
     /// Output format.
     #[arg(long, value_enum, default_value_t = OutputFormat::Table)]
     pub format: OutputFormat,
@@ -63,22 +69,49 @@ impl From<TyreError> for CliError {
 
 /// The output columns appended to each point, in order (CSV header names).
 const OUTPUT_COLUMNS: [&str; 12] = ["Fx", "Fy", "Mz", "Mx", "My", "t", "Mzr", "mux", "muy", "Kya", "Kxk", "Re"];
-/// Input columns of `--inputs`.
+/// Input columns of `--inputs` (an optional `phit` column [1/m] adds turn slip).
 const INPUT_COLUMNS: [&str; 6] = ["Fz", "kappa", "alpha", "gamma", "Vx", "p"];
+/// Column naming the inputs the file's ranges clipped (`Fz;alpha`, empty if none).
+const LIMITED_COLUMN: &str = "limited";
 
 /// Run `setupbench tyre`.
 pub fn run(args: &TyreArgs, out: &mut dyn Write) -> Result<(), CliError> {
     let model = TyreModel::from_file(&args.file)?;
-    let options = EvalOptions { apply_limits: !args.no_limits, alpha_star: args.alpha_star };
-    let sweeping =
-        [&args.fz, &args.alpha_deg, &args.kappa, &args.gamma_deg, &args.vx, &args.pressure].iter().any(|a| a.is_some());
+    let options = EvalOptions { apply_limits: !args.no_limits, alpha_star: args.alpha_star, turn_slip: args.turn_slip };
+    let sweeping = [&args.fz, &args.alpha_deg, &args.kappa, &args.gamma_deg, &args.vx, &args.pressure, &args.phit]
+        .iter()
+        .any(|a| a.is_some());
     if args.info && (sweeping || args.inputs.is_some()) || (sweeping && args.inputs.is_some()) {
         return Err(CliError::bad("give one of --info, --inputs FILE or sweep flags (--fz, --alpha-deg, ...)"));
     }
-    match &args.inputs {
-        Some(path) => run_inputs(&model, path, args, &options, out),
-        None if sweeping => run_sweep(&model, args, &options, out),
-        None => write_info(&model.info(), args.format, out),
+    if args.phit.is_some() && !args.turn_slip {
+        return Err(CliError::bad(
+            "--phit needs --turn-slip (without it the evaluator ignores turn slip, mfeval mode 1x1)",
+        ));
+    }
+    if args.info {
+        return write_info(&model.info(), args.format, out);
+    }
+    warn_absent(&model);
+    let limited = match &args.inputs {
+        Some(path) => run_inputs(&model, path, args, &options, out)?,
+        None if sweeping => run_sweep(&model, args, &options, out)?,
+        None => return write_info(&model.info(), args.format, out),
+    };
+    if limited > 0 {
+        eprintln!(
+            "setupbench: warning: {}: {limited} point(s) had inputs outside the file's ranges and were evaluated at \
+             the range limits (see the `limited` column; --no-limits evaluates them as given)",
+            model.file
+        );
+    }
+    Ok(())
+}
+
+/// The file's defaulted coefficients, once, on stderr (the table of `--info` lists them too).
+fn warn_absent(model: &TyreModel) {
+    for w in model.warnings.iter().filter(|w| w.key == crate::tyre::model::ABSENT_COEFFICIENTS) {
+        eprintln!("setupbench: warning: {}: {}", model.file, w.message);
     }
 }
 
@@ -108,7 +141,7 @@ fn run_inputs(
     args: &TyreArgs,
     options: &EvalOptions,
     out: &mut dyn Write,
-) -> Result<(), CliError> {
+) -> Result<usize, CliError> {
     let file = path.display().to_string();
     let mut reader = csv::Reader::from_path(path).map_err(|e| CliError::bad(format!("{file}: cannot read: {e}")))?;
     let headers = reader.headers().map_err(|e| CliError::bad(format!("{file}: {e}")))?.clone();
@@ -122,9 +155,15 @@ fn run_inputs(
             ))
         })?;
     }
+    let phit_index = find("phit");
     // Columns echoed: all but those named like an output (they are recomputed).
     let kept: Vec<usize> = (0..headers.len())
-        .filter(|&i| !OUTPUT_COLUMNS.iter().chain(["omega"].iter()).any(|o| headers[i].trim().eq_ignore_ascii_case(o)))
+        .filter(|&i| {
+            !OUTPUT_COLUMNS
+                .iter()
+                .chain(["omega", LIMITED_COLUMN].iter())
+                .any(|o| headers[i].trim().eq_ignore_ascii_case(o))
+        })
         .collect();
     let mut rows = Vec::new();
     for (n, record) in reader.records().enumerate() {
@@ -150,20 +189,35 @@ fn run_inputs(
             gamma: v[3],
             vx: v[4],
             pressure: if v[5].is_nan() { None } else { Some(v[5]) },
+            phit: phit_cell(&record, phit_index, &file, line)?,
         };
         input.validate().map_err(|e| CliError::bad(format!("{file}:{line}: {e}")))?;
         let o = evaluate(model, &input, args.sae, options);
         let mut row: Vec<String> = kept.iter().map(|&i| record.get(i).unwrap_or("").to_string()).collect();
         row.extend(output_values(&o).iter().map(|&x| exact(x)));
+        row.push(o.limited.names());
         rows.push((input, o, row));
     }
+    let limited = rows.iter().filter(|(_, o, _)| o.limited.any()).count();
     let mut header: Vec<&str> = kept.iter().map(|&i| &headers[i]).collect();
     header.extend(OUTPUT_COLUMNS);
+    header.push(LIMITED_COLUMN);
     match args.format {
-        OutputFormat::Csv => write_csv(out, &header, rows.into_iter().map(|(_, _, r)| r)),
-        OutputFormat::Json => write_json(out, &points_json(model, args, options, rows.iter().map(|(i, o, _)| (i, o)))),
-        OutputFormat::Table => write_points_table(rows.iter().map(|(i, o, _)| (i, o)), model, out),
+        OutputFormat::Csv => write_csv(out, &header, rows.into_iter().map(|(_, _, r)| r))?,
+        OutputFormat::Json => write_json(out, &points_json(model, args, options, rows.iter().map(|(i, o, _)| (i, o))))?,
+        OutputFormat::Table => write_points_table(rows.iter().map(|(i, o, _)| (i, o)), model, out)?,
     }
+    Ok(limited)
+}
+
+/// The turn slip [1/m] of a row: its `phit` cell, 0 without the column or when empty.
+fn phit_cell(record: &csv::StringRecord, index: Option<usize>, file: &str, line: usize) -> Result<f64, CliError> {
+    let text = index.and_then(|i| record.get(i)).unwrap_or("").trim();
+    if text.is_empty() {
+        return Ok(0.0);
+    }
+    text.parse::<f64>()
+        .map_err(|_| CliError::bad(format!("{file}:{line}: column phit = {text:?} is not a number (turn slip, 1/m)")))
 }
 
 // ---------------------------------------------------------------- sweep
@@ -202,7 +256,12 @@ fn plain(t: &str) -> Result<f64, String> {
     t.parse::<f64>().ok().filter(|v| v.is_finite()).ok_or_else(|| format!("{t:?} is not a number"))
 }
 
-fn run_sweep(model: &TyreModel, args: &TyreArgs, options: &EvalOptions, out: &mut dyn Write) -> Result<(), CliError> {
+fn run_sweep(
+    model: &TyreModel,
+    args: &TyreArgs,
+    options: &EvalOptions,
+    out: &mut dyn Write,
+) -> Result<usize, CliError> {
     let c = &model.coefficients;
     let list = |flag: &str, text: &Option<String>, default: f64, one: &dyn Fn(&str) -> Result<f64, String>| match text {
         Some(t) => parse_range(flag, t, one),
@@ -217,7 +276,8 @@ fn run_sweep(model: &TyreModel, args: &TyreArgs, options: &EvalOptions, out: &mu
         Some(t) => parse_range("pressure", t, quantity(Dimension::Pressure, "kPa"))?.into_iter().map(Some).collect(),
         None => vec![None],
     };
-    let total = fzs.len() * alphas.len() * kappas.len() * gammas.len() * vxs.len() * pressures.len();
+    let phits = list("phit", &args.phit, 0.0, &plain)?;
+    let total = fzs.len() * alphas.len() * kappas.len() * gammas.len() * vxs.len() * pressures.len() * phits.len();
     if total > 1_000_000 {
         return Err(CliError::bad(format!("the sweep has {total} points; at most 1000000")));
     }
@@ -226,34 +286,41 @@ fn run_sweep(model: &TyreModel, args: &TyreArgs, options: &EvalOptions, out: &mu
         for &gamma in &gammas {
             for &pressure in &pressures {
                 for &vx in &vxs {
-                    for &kappa in &kappas {
-                        for &alpha in &alphas {
-                            let input = TyreInput { fz, kappa, alpha, gamma, vx, pressure };
-                            input.validate()?;
-                            points.push((input, evaluate(model, &input, args.sae, options)));
+                    for &phit in &phits {
+                        for &kappa in &kappas {
+                            for &alpha in &alphas {
+                                let input = TyreInput { fz, kappa, alpha, gamma, vx, pressure, phit };
+                                input.validate()?;
+                                points.push((input, evaluate(model, &input, args.sae, options)));
+                            }
                         }
                     }
                 }
             }
         }
     }
+    let limited = points.iter().filter(|(_, o)| o.limited.any()).count();
     match args.format {
-        OutputFormat::Table => write_points_table(points.iter().map(|(i, o)| (i, o)), model, out),
-        OutputFormat::Json => write_json(out, &points_json(model, args, options, points.iter().map(|(i, o)| (i, o)))),
+        OutputFormat::Table => write_points_table(points.iter().map(|(i, o)| (i, o)), model, out)?,
+        OutputFormat::Json => write_json(out, &points_json(model, args, options, points.iter().map(|(i, o)| (i, o))))?,
         OutputFormat::Csv => {
             let mut header: Vec<&str> = INPUT_COLUMNS.to_vec();
+            header.push("phit");
             header.extend(OUTPUT_COLUMNS);
-            header.push("omega");
+            header.extend(["omega", LIMITED_COLUMN]);
             let rows = points.iter().map(|(i, o)| {
                 let p = i.pressure.unwrap_or(model.coefficients.inflpres);
-                let mut r: Vec<String> = [i.fz, i.kappa, i.alpha, i.gamma, i.vx, p].iter().map(|&x| exact(x)).collect();
+                let mut r: Vec<String> =
+                    [i.fz, i.kappa, i.alpha, i.gamma, i.vx, p, i.phit].iter().map(|&x| exact(x)).collect();
                 r.extend(output_values(o).iter().map(|&x| exact(x)));
                 r.push(exact(o.omega));
+                r.push(o.limited.names());
                 r
             });
-            write_csv(out, &header, rows)
+            write_csv(out, &header, rows)?
         }
     }
+    Ok(limited)
 }
 
 // ---------------------------------------------------------------- output
@@ -266,6 +333,7 @@ struct PointJson {
     gamma: f64,
     vx: f64,
     p: f64,
+    phit: f64,
     fx: f64,
     fy: f64,
     mz: f64,
@@ -279,6 +347,7 @@ struct PointJson {
     kxk: f64,
     re: f64,
     omega: f64,
+    limited: Vec<&'static str>,
 }
 
 #[derive(Serialize)]
@@ -309,6 +378,7 @@ fn points_json<'a>(
                 gamma: i.gamma,
                 vx: i.vx,
                 p: i.pressure.unwrap_or(model.coefficients.inflpres),
+                phit: i.phit,
                 fx: o.fx,
                 fy: o.fy,
                 mz: o.mz,
@@ -322,6 +392,7 @@ fn points_json<'a>(
                 kxk: o.kxk,
                 re: o.re,
                 omega: o.omega,
+                limited: o.limited.list(),
             })
             .collect(),
     }
@@ -352,6 +423,7 @@ fn write_points_table<'a>(
         "Kxk [N]",
         "Re [mm]",
         "omega [rad/s]",
+        "limited",
     ]);
     for (i, o) in points {
         let p = i.pressure.unwrap_or(model.coefficients.inflpres);
@@ -375,6 +447,7 @@ fn write_points_table<'a>(
             fixed(o.kxk, 0),
             fixed(o.re * 1e3, 2),
             fixed(o.omega, 2),
+            o.limited.names(),
         ]);
     }
     out.write_all(t.render().as_bytes())?;
@@ -415,11 +488,18 @@ fn write_info(info: &TyreInfo, format: OutputFormat, out: &mut dyn Write) -> Res
         ("gamma range [deg]".into(), range_text(info.limits.gamma, DEG_PER_RAD, 2)),
         ("pressure range [kPa]".into(), range_text(info.limits.pressure, 1e-3, 1)),
         ("warnings".into(), info.warnings.len().to_string()),
+        ("defaulted coefficients".into(), info.defaulted.len().to_string()),
     ];
     let warnings: Vec<(String, String)> = info
         .warnings
         .iter()
+        .filter(|w| w.key != crate::tyre::model::ABSENT_COEFFICIENTS)
         .map(|w| (format!("warning line {}", w.line), format!("[{}] {}: {}", w.section, w.key, w.message)))
+        .chain(
+            info.defaulted
+                .iter()
+                .map(|d| (format!("default {}", d.key), format!("{} (absent; mfeval default)", d.value))),
+        )
         .collect();
     match format {
         OutputFormat::Csv => {

@@ -36,6 +36,9 @@ pub struct YmdArgs {
     /// Replace each axle's tyre by its cornering stiffness at the static load.
     #[arg(long)]
     pub linear_tyres: bool,
+    /// With --radius: evaluate the tyres with turn slip (each wheel turns at the car's yaw rate, mfeval mode 1x2).
+    #[arg(long, requires = "radius")]
+    pub turn_slip: bool,
     /// A second setup to compute on the same grid and compare.
     #[arg(long)]
     pub compare: Option<PathBuf>,
@@ -69,7 +72,9 @@ fn request(args: &YmdArgs) -> Result<YmdRequest, CliError> {
     };
     mode.validate().map_err(CliError::bad)?;
     let angles = |flag: &str, text: &str| parse_range(flag, text, quantity(Dimension::Angle, "deg"));
-    Ok(YmdRequest::new(mode, angles("beta-deg", &args.beta_deg)?, angles("delta-deg", &args.delta_deg)?))
+    let mut request = YmdRequest::new(mode, angles("beta-deg", &args.beta_deg)?, angles("delta-deg", &args.delta_deg)?);
+    request.settings.turn_slip = args.turn_slip;
+    Ok(request)
 }
 
 fn diagram(path: &std::path::Path, linear: bool, request: &YmdRequest) -> Result<(String, Ymd), CliError> {

@@ -84,12 +84,17 @@ pub struct SolverSettings {
     pub tolerance: f64,
     /// Iteration limit.
     pub max_iterations: usize,
+    /// Evaluate the tyres with turn slip: each wheel turns at the car's yaw
+    /// rate, phit = -r / V_wheel (`tyres::AxleTyre::forces_turning`).
+    /// Meant for constant-radius diagrams, where the path curvature is
+    /// fixed; off by default.
+    pub turn_slip: bool,
 }
 
 impl Default for SolverSettings {
-    /// 1e-9 m/s^2 (1e-10 g: far below any effect on N), 60 iterations.
+    /// 1e-9 m/s^2 (1e-10 g: far below any effect on N), 60 iterations, no turn slip.
     fn default() -> Self {
-        SolverSettings { tolerance: 1e-9, max_iterations: 60 }
+        SolverSettings { tolerance: 1e-9, max_iterations: 60, turn_slip: false }
     }
 }
 
@@ -198,7 +203,8 @@ impl<'a> Solver<'a> {
             let (sd, cd) = steer[i].sin_cos();
             let alpha = steer[i] - uy.atan2(ux);
             let v_heading = speed * (ux * cd + uy * sd);
-            let f = self.tyres[w.axle].forces(w.left, loads[i], alpha, camber[i], v_heading);
+            let yaw_rate = self.settings.turn_slip.then_some(r_per_v * speed);
+            let f = self.tyres[w.axle].forces_turning(w.left, loads[i], alpha, camber[i], v_heading, yaw_rate);
             let fx = f.fx * cd - f.fy * sd;
             let fy = f.fx * sd + f.fy * cd;
             out.fx += fx;

@@ -68,8 +68,15 @@ impl AxleTyre {
         match self {
             AxleTyre::Linear { .. } => self.clone(),
             AxleTyre::MagicFormula { model, .. } => {
-                let input =
-                    TyreInput { fz, kappa: 0.0, alpha: 0.0, gamma: 0.0, vx: model.coefficients.longvl, pressure: None };
+                let input = TyreInput {
+                    fz,
+                    kappa: 0.0,
+                    alpha: 0.0,
+                    gamma: 0.0,
+                    vx: model.coefficients.longvl,
+                    pressure: None,
+                    phit: 0.0,
+                };
                 // ISO-W Kya is dFy/dalpha_ISO < 0; in the handling convention the slope is -Kya.
                 AxleTyre::Linear { cornering_stiffness: -model.evaluate(&input, &EvalOptions::default()).kya }
             }
@@ -78,8 +85,24 @@ impl AxleTyre {
 
     /// Forces of a wheel on the `left` (else right) side at load `fz` [N],
     /// handling slip angle `alpha` [rad], camber `camber` [rad] (negative
-    /// top-in) and forward speed `vx` [m/s].
+    /// top-in) and forward speed `vx` [m/s], without turn slip.
     pub fn forces(&self, left: bool, fz: f64, alpha: f64, camber: f64, vx: f64) -> WheelForces {
+        self.forces_turning(left, fz, alpha, camber, vx, None)
+    }
+
+    /// As [`AxleTyre::forces`], with turn slip when `yaw_rate` [rad/s]
+    /// (positive turning left) is given: the wheel's path curvature is
+    /// phit = -yaw_rate / vx in ISO-W (mfeval's sign: a left turn is
+    /// negative), mirrored with the other inputs for the mirrored side.
+    pub fn forces_turning(
+        &self,
+        left: bool,
+        fz: f64,
+        alpha: f64,
+        camber: f64,
+        vx: f64,
+        yaw_rate: Option<f64>,
+    ) -> WheelForces {
         match self {
             AxleTyre::Linear { cornering_stiffness } => {
                 WheelForces { fx: 0.0, fy: cornering_stiffness * alpha, mz: 0.0 }
@@ -88,15 +111,18 @@ impl AxleTyre {
                 let (alpha_iso, gamma_iso) = (-alpha, if left { -camber } else { camber });
                 let mirrored = left == *right_handed;
                 let sign = if mirrored { -1.0 } else { 1.0 };
+                let vx = vx.max(2.0 * model.coefficients.vxlow);
                 let input = TyreInput {
                     fz: fz.max(0.0),
                     kappa: 0.0,
                     alpha: sign * alpha_iso,
                     gamma: sign * gamma_iso,
-                    vx: vx.max(2.0 * model.coefficients.vxlow),
+                    vx,
                     pressure: None,
+                    phit: yaw_rate.map_or(0.0, |r| -sign * r / vx),
                 };
-                let out = model.evaluate(&input, &EvalOptions::default());
+                let options = EvalOptions { turn_slip: yaw_rate.is_some(), ..EvalOptions::default() };
+                let out = model.evaluate(&input, &options);
                 WheelForces { fx: out.fx, fy: sign * out.fy, mz: sign * out.mz }
             }
         }
@@ -119,12 +145,21 @@ pub fn load_axle_tyre(
     origin: &SetupOrigin,
 ) -> Result<Option<AxleTyre>, HandlingError> {
     let Some(relative) = &axle.tyre_file else { return Ok(None) };
-    let model = read_tyre_file(origin, relative).map_err(|e| HandlingError::TyreFile {
+    let mut model = read_tyre_file(origin, relative).map_err(|e| HandlingError::TyreFile {
         field: format!("{field_prefix}.tyre_file"),
         path: e.path,
         reason: e.reason,
     })?;
+    apply_tyre_scaling(&mut model, axle);
     Ok(Some(AxleTyre::magic_formula(model)))
+}
+
+/// Multiply `model`'s scaling factors by the axle's `[tyre_scaling]`
+/// (validated by the setup loader: known keys, positive finite values).
+pub fn apply_tyre_scaling(model: &mut TyreModel, axle: &Axle) {
+    for (key, factor) in axle.tyre_scaling.iter().flatten() {
+        model.coefficients.scale(&key.to_ascii_uppercase(), factor.si());
+    }
 }
 
 #[cfg(test)]

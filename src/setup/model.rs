@@ -170,6 +170,13 @@ pub struct Axle {
     /// `tyre_rate` is not given (a given `tyre_rate` wins).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub tyre_file: Option<String>,
+    /// Multipliers of `tyre_file`'s Magic Formula scaling factors, keyed by
+    /// the factor's name in lower case (`lmux = 0.6`, `lmuy = 0.6`, any
+    /// `L*` factor the evaluator knows, `tyre::Coefficients::scaling_keys`):
+    /// the evaluator uses the file's factor times this one, wherever the
+    /// axle's tyre is used (handling, YMD, sheet, Tyre tab) [-].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tyre_scaling: Option<BTreeMap<String, Ratio>>,
     /// Static camber, camber gains and toe (handling); absent means zero.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub alignment: Option<Alignment>,
@@ -187,6 +194,17 @@ pub struct Axle {
     /// heights, corner weights...); printed on the sheet, used by no computation.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub sheet: Option<AxleSheet>,
+}
+
+impl Axle {
+    /// `[tyre_scaling]` as text, `LMUX x0.6, LMUY x0.6` (key order), or
+    /// `None` when the axle scales nothing: for the sheet and the Tyre tab.
+    pub fn tyre_scaling_text(&self) -> Option<String> {
+        let scaling = self.tyre_scaling.as_ref().filter(|m| !m.is_empty())?;
+        let parts: Vec<String> =
+            scaling.iter().map(|(k, v)| format!("{} x{}", k.to_ascii_uppercase(), v.si())).collect();
+        Some(parts.join(", "))
+    }
 }
 
 /// Where an axle's tyre rate came from.

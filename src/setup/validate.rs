@@ -218,7 +218,21 @@ fn check_sheet(c: &mut Checker, setup: &Setup) {
     }
 }
 
+/// `[axle.tyre_scaling]`: known `L*` factors, each a positive finite multiplier.
+fn check_tyre_scaling(c: &mut Checker, name: &str, axle: &Axle) {
+    for (key, factor) in axle.tyre_scaling.iter().flatten() {
+        let field = format!("{name}.tyre_scaling.{key}");
+        if !crate::tyre::Coefficients::scaling_keys().any(|k| k.eq_ignore_ascii_case(key)) {
+            let known: Vec<String> = crate::tyre::Coefficients::scaling_keys().map(str::to_ascii_lowercase).collect();
+            c.fail(&field, key.clone(), format!("is not a Magic Formula scaling factor; known: {}", known.join(", ")));
+        } else if !(factor.si().is_finite() && factor.si() > 0.0) {
+            c.fail(&field, factor.to_string(), "a tyre scaling factor must be a positive finite number");
+        }
+    }
+}
+
 fn check_axle(c: &mut Checker, name: &str, axle: &Axle, cg_height: f64) {
+    check_tyre_scaling(c, name, axle);
     let f = |key: &str| format!("{name}.{key}");
     c.positive(&f("track"), axle.track);
     c.positive(&f("unsprung_cg_height"), axle.unsprung_cg_height);

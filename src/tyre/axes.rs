@@ -54,7 +54,7 @@ mod tests {
 
     #[test]
     fn conversions_are_involutions() {
-        let i = TyreInput { fz: 4000.0, kappa: 0.05, alpha: 0.1, gamma: 0.02, vx: 20.0, pressure: None };
+        let i = TyreInput { fz: 4000.0, kappa: 0.05, alpha: 0.1, gamma: 0.02, vx: 20.0, pressure: None, phit: 0.0 };
         assert_eq!(input_from_sae(&input_to_sae(&i)), i);
         let o = model().evaluate(&i, &EvalOptions::default());
         assert_eq!(output_from_sae(&output_to_sae(&o)), o);
@@ -66,7 +66,7 @@ mod tests {
         // The road pushes it right: Fy_iso < 0, Fy_sae > 0 (y_sae points right),
         // and in SAE the same motion is a negative slip angle.
         let m = model();
-        let iso_in = TyreInput { fz: 4000.0, kappa: 0.0, alpha: 0.05, gamma: 0.0, vx: 20.0, pressure: None };
+        let iso_in = TyreInput { fz: 4000.0, kappa: 0.0, alpha: 0.05, gamma: 0.0, vx: 20.0, pressure: None, phit: 0.0 };
         let iso = m.evaluate(&iso_in, &EvalOptions::default());
         assert!(iso.fy < 0.0);
         let sae_in = input_to_sae(&iso_in);

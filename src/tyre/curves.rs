@@ -4,7 +4,7 @@
 //! [`TyreModel::evaluate`].
 
 use super::limits::InputLimits;
-use super::model::{TirWarning, TyreModel};
+use super::model::{DefaultedCoefficient, TirWarning, TyreModel};
 use super::vertical::VerticalStiffness;
 use super::{EvalOptions, TyreInput, TyreOutput};
 
@@ -65,19 +65,43 @@ fn curves(
 
 /// Lateral force Fy [N] against slip angle (`alphas` [rad]) at zero kappa, one curve per load [N].
 pub fn fy_alpha(model: &TyreModel, loads: &[f64], alphas: &[f64], cond: &CurveConditions) -> Vec<Curve> {
-    let at = |fz, alpha| TyreInput { fz, kappa: 0.0, alpha, gamma: cond.gamma, vx: cond.vx, pressure: cond.pressure };
+    let at = |fz, alpha| TyreInput {
+        fz,
+        kappa: 0.0,
+        alpha,
+        gamma: cond.gamma,
+        vx: cond.vx,
+        pressure: cond.pressure,
+        phit: 0.0,
+    };
     curves(model, loads, alphas, cond, at, |o| o.fy)
 }
 
 /// Longitudinal force Fx [N] against slip ratio (`kappas` [-]) at zero alpha, one curve per load [N].
 pub fn fx_kappa(model: &TyreModel, loads: &[f64], kappas: &[f64], cond: &CurveConditions) -> Vec<Curve> {
-    let at = |fz, kappa| TyreInput { fz, kappa, alpha: 0.0, gamma: cond.gamma, vx: cond.vx, pressure: cond.pressure };
+    let at = |fz, kappa| TyreInput {
+        fz,
+        kappa,
+        alpha: 0.0,
+        gamma: cond.gamma,
+        vx: cond.vx,
+        pressure: cond.pressure,
+        phit: 0.0,
+    };
     curves(model, loads, kappas, cond, at, |o| o.fx)
 }
 
 /// Aligning moment Mz [N m] against slip angle (`alphas` [rad]) at zero kappa, one curve per load [N].
 pub fn mz_alpha(model: &TyreModel, loads: &[f64], alphas: &[f64], cond: &CurveConditions) -> Vec<Curve> {
-    let at = |fz, alpha| TyreInput { fz, kappa: 0.0, alpha, gamma: cond.gamma, vx: cond.vx, pressure: cond.pressure };
+    let at = |fz, alpha| TyreInput {
+        fz,
+        kappa: 0.0,
+        alpha,
+        gamma: cond.gamma,
+        vx: cond.vx,
+        pressure: cond.pressure,
+        phit: 0.0,
+    };
     curves(model, loads, alphas, cond, at, |o| o.mz)
 }
 
@@ -99,7 +123,15 @@ pub fn friction_ellipse(
                 .iter()
                 .map(|&kappa| {
                     let o = model.evaluate(
-                        &TyreInput { fz, kappa, alpha, gamma: cond.gamma, vx: cond.vx, pressure: cond.pressure },
+                        &TyreInput {
+                            fz,
+                            kappa,
+                            alpha,
+                            gamma: cond.gamma,
+                            vx: cond.vx,
+                            pressure: cond.pressure,
+                            phit: 0.0,
+                        },
                         &cond.options,
                     );
                     (o.fx, o.fy)
@@ -140,8 +172,12 @@ pub struct TyreInfo {
     pub vxlow: f64,
     /// Input ranges (infinite where the file gives none; JSON null).
     pub limits: InputLimits,
+    /// Vertical stiffness and damping.
     pub vertical: VerticalStiffness,
+    /// Warnings raised while reading (unknown keys, absent coefficients).
     pub warnings: Vec<TirWarning>,
+    /// Coefficients the file omits and the value used for each (SI).
+    pub defaulted: Vec<DefaultedCoefficient>,
 }
 
 impl TyreModel {
@@ -168,6 +204,7 @@ impl TyreModel {
             limits: InputLimits::of(c),
             vertical: self.vertical_stiffness(),
             warnings: self.warnings.clone(),
+            defaulted: self.defaulted.clone(),
         }
     }
 }

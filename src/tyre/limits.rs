@@ -13,10 +13,60 @@
 //!   factor 1 - 0.5 (1 + cos(pi Vx / VXLOW)); alpha by (|Vx| + |Vsy|)/VXLOW
 //!   when that sum is below VXLOW, with Vsy = tan(alpha) Vx.
 //!
+//! - Turn slip (mfeval): phit is scaled by |Vx|/VXLOW below VXLOW, negated
+//!   for Vx < 0 and multiplied by cos(alpha) (after the low-speed alpha
+//!   reduction, before clipping).
+//!
 //! With limits off the inputs are used as given (a negative load is still
 //! taken as zero: a tyre cannot pull on the road).
+//!
+//! [`LimitedInputs`] records which inputs a range changed, so that a caller
+//! can say so rather than print a clipped value as if it were the input.
 
 use super::coefficients::Coefficients;
+use super::magic_formula::TyreInput;
+
+/// Which inputs of one point the file's ranges changed (limits on only).
+/// The low-speed reductions below VXLOW are part of the model, not limits,
+/// and are not flagged.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize)]
+pub struct LimitedInputs {
+    /// Load above FZMAX (forces at FZMAX) or below FZMIN (aligning moment at FZMIN).
+    pub fz: bool,
+    /// Slip ratio outside [KPUMIN, KPUMAX].
+    pub kappa: bool,
+    /// Slip angle outside [ALPMIN, ALPMAX].
+    pub alpha: bool,
+    /// Inclination outside [CAMMIN, CAMMAX].
+    pub gamma: bool,
+    /// Pressure outside [PRESMIN, PRESMAX].
+    pub pressure: bool,
+}
+
+impl LimitedInputs {
+    /// Whether any input was limited.
+    pub fn any(&self) -> bool {
+        self.fz || self.kappa || self.alpha || self.gamma || self.pressure
+    }
+
+    /// The limited inputs' names (`Fz`, `kappa`, `alpha`, `gamma`, `p`), in that order.
+    pub fn list(&self) -> Vec<&'static str> {
+        let flags = [
+            (self.fz, "Fz"),
+            (self.kappa, "kappa"),
+            (self.alpha, "alpha"),
+            (self.gamma, "gamma"),
+            (self.pressure, "p"),
+        ];
+        flags.iter().filter(|(on, _)| *on).map(|(_, name)| *name).collect()
+    }
+
+    /// The limited inputs' names joined by `;` (`Fz;alpha`), empty if none:
+    /// the `limited` column of the CLI's CSV.
+    pub fn names(&self) -> String {
+        self.list().join(";")
+    }
+}
 
 /// The input ranges of a property file, SI (+/- infinity where absent).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
@@ -73,20 +123,16 @@ pub(crate) struct OperatingPoint {
     pub pressure: f64,
     /// Smooth low-speed factor on shifts and aligning moment [-] (1 above VXLOW).
     pub reduction_smooth: f64,
+    /// Turn slip after the low-speed and cos(alpha) modifications [1/m].
+    pub phit: f64,
+    /// Which inputs the ranges changed.
+    pub limited: LimitedInputs,
 }
 
-/// Prepare an operating point. `pressure` is the inflation pressure [Pa].
-#[allow(clippy::too_many_arguments)]
-pub(crate) fn prepare(
-    c: &Coefficients,
-    apply_limits: bool,
-    fz: f64,
-    kappa: f64,
-    alpha: f64,
-    gamma: f64,
-    vx: f64,
-    pressure: f64,
-) -> OperatingPoint {
+/// Prepare an operating point from `input`; `pressure` is the inflation
+/// pressure [Pa] (the input's, or the file's INFLPRES).
+pub(crate) fn prepare(c: &Coefficients, apply_limits: bool, input: &TyreInput, pressure: f64) -> OperatingPoint {
+    let TyreInput { fz, kappa, alpha, gamma, vx, phit, .. } = *input;
     let fz_unclipped = fz.max(0.0);
     let mut op = OperatingPoint {
         fz: fz_unclipped,
@@ -101,6 +147,8 @@ pub(crate) fn prepare(
         vx,
         pressure,
         reduction_smooth: 1.0,
+        phit,
+        limited: LimitedInputs::default(),
     };
     if !apply_limits {
         return op;
@@ -110,15 +158,29 @@ pub(crate) fn prepare(
         let linear = (vx / vxlow).abs();
         op.reduction_smooth = 1.0 - 0.5 * (1.0 + (std::f64::consts::PI * vx / vxlow).cos());
         op.kappa *= linear;
+        op.phit *= linear;
+    }
+    if vx < 0.0 {
+        op.phit = -op.phit;
     }
     let speed_sum = vx.abs() + (alpha.tan() * vx).abs();
     if speed_sum < vxlow {
         op.alpha *= speed_sum / vxlow;
     }
-    op.alpha = op.alpha.clamp(c.alpmin, c.alpmax);
-    op.gamma = gamma.clamp(c.cammin, c.cammax);
-    op.kappa = op.kappa.clamp(c.kpumin, c.kpumax);
-    op.pressure = pressure.clamp(c.presmin, c.presmax);
+    op.phit *= op.alpha.cos();
+    let clip = |value: f64, low: f64, high: f64| (value.clamp(low, high), !(low..=high).contains(&value));
+    let (alpha, alpha_limited) = clip(op.alpha, c.alpmin, c.alpmax);
+    let (gamma, gamma_limited) = clip(gamma, c.cammin, c.cammax);
+    let (kappa, kappa_limited) = clip(op.kappa, c.kpumin, c.kpumax);
+    let (pressure, pressure_limited) = clip(pressure, c.presmin, c.presmax);
+    (op.alpha, op.gamma, op.kappa, op.pressure) = (alpha, gamma, kappa, pressure);
+    op.limited = LimitedInputs {
+        fz: fz_unclipped > c.fzmax || (fz_unclipped > 0.0 && fz_unclipped < c.fzmin),
+        kappa: kappa_limited,
+        alpha: alpha_limited,
+        gamma: gamma_limited,
+        pressure: pressure_limited,
+    };
     op.fz = fz_unclipped.min(c.fzmax);
     op.fz_mz = if fz_unclipped <= 0.0 { 0.0 } else { op.fz.max(c.fzmin) };
     op.fz_mx = if op.fz < c.fzmin { op.fz * (op.fz / c.fzmin).powi(2) } else { op.fz };
@@ -149,22 +211,28 @@ mod tests {
 
     #[test]
     fn inputs_outside_the_ranges_are_clipped() {
-        let op = prepare(&coefficients(), true, 3000.0, 2.0, -0.9, 0.3, 20.0, 2e5);
+        let op = prepare(&coefficients(), true, &TyreInput::new(3000.0, 2.0, -0.9, 0.3, 20.0), 2e5);
         assert_eq!((op.fz, op.kappa, op.alpha, op.gamma, op.pressure), (2000.0, 1.0, -0.5, 0.1, 1.5e5));
         assert_eq!(op.fz_unclipped, 3000.0);
         assert_eq!(op.kappa_unclipped, 2.0);
+        let all = LimitedInputs { fz: true, kappa: true, alpha: true, gamma: true, pressure: true };
+        assert_eq!(op.limited, all);
+        assert_eq!(op.limited.names(), "Fz;kappa;alpha;gamma;p");
+        let inside = prepare(&coefficients(), true, &TyreInput::new(1000.0, 0.1, 0.1, 0.0, 20.0), 1e5);
+        assert!(!inside.limited.any());
+        assert_eq!(inside.limited.names(), "");
     }
 
     #[test]
     fn limits_off_leaves_inputs_alone() {
-        let op = prepare(&coefficients(), false, 3000.0, 2.0, -0.9, 0.3, 0.2, 2e5);
+        let op = prepare(&coefficients(), false, &TyreInput::new(3000.0, 2.0, -0.9, 0.3, 0.2), 2e5);
         assert_eq!((op.fz, op.kappa, op.alpha, op.gamma, op.pressure), (3000.0, 2.0, -0.9, 0.3, 2e5));
         assert_eq!(op.reduction_smooth, 1.0);
     }
 
     #[test]
     fn low_load_uses_fzmin_for_the_aligning_moment() {
-        let op = prepare(&coefficients(), true, 50.0, 0.0, 0.0, 0.0, 20.0, 1e5);
+        let op = prepare(&coefficients(), true, &TyreInput::new(50.0, 0.0, 0.0, 0.0, 20.0), 1e5);
         assert_eq!(op.fz, 50.0);
         assert_eq!(op.fz_mz, 100.0);
         // (50/100)^2 and (50/100) scalings.
@@ -175,14 +243,14 @@ mod tests {
     #[test]
     fn low_speed_factors_are_zero_at_standstill_and_one_at_vxlow() {
         let c = coefficients();
-        let stand = prepare(&c, true, 1000.0, 0.1, 0.1, 0.0, 0.0, 1e5);
+        let stand = prepare(&c, true, &TyreInput::new(1000.0, 0.1, 0.1, 0.0, 0.0), 1e5);
         assert_eq!(stand.reduction_smooth, 0.0);
         assert_eq!(stand.kappa, 0.0);
         assert_eq!(stand.alpha, 0.0);
-        let at = prepare(&c, true, 1000.0, 0.1, 0.1, 0.0, 1.0, 1e5);
+        let at = prepare(&c, true, &TyreInput::new(1000.0, 0.1, 0.1, 0.0, 1.0), 1e5);
         assert!((at.reduction_smooth - 1.0).abs() < 1e-15);
         assert_eq!(at.kappa, 0.1);
-        let half = prepare(&c, true, 1000.0, 0.1, 0.0, 0.0, 0.5, 1e5);
+        let half = prepare(&c, true, &TyreInput::new(1000.0, 0.1, 0.0, 0.0, 0.5), 1e5);
         // 1 - 0.5 (1 + cos(pi/2)) = 0.5 exactly up to cos rounding.
         assert!((half.reduction_smooth - 0.5).abs() < 1e-15);
         assert_eq!(half.kappa, 0.05);

@@ -27,6 +27,7 @@ pub mod vertical;
 pub use coefficients::Coefficients;
 pub use error::TyreError;
 pub use limits::InputLimits;
+pub use limits::LimitedInputs;
 pub use magic_formula::{EvalOptions, TyreInput, TyreOutput};
-pub use model::{MfVersion, TirWarning, TyreModel};
+pub use model::{DefaultedCoefficient, MfVersion, TirWarning, TyreModel};
 pub use vertical::VerticalStiffness;

@@ -16,7 +16,9 @@ use std::collections::HashMap;
 use std::path::Path;
 
 use super::TyreError;
-use super::coefficients::{Coefficients, KNOWN_UNUSED_KEYS};
+use super::coefficients::{
+    Coefficients, KNOWN_UNUSED_KEYS, MF6_ONLY_KEYS, MF52_NEUTRAL, MF52_ONLY_KEYS, NOT_DEFAULTED_KEYS,
+};
 use super::tir_file::{self, TirDocument, TirValue};
 use super::tir_units::TirUnits;
 
@@ -53,12 +55,27 @@ impl MfVersion {
 /// Something in the file that is not an error but that the user should know.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct TirWarning {
-    /// 1-based line of the key.
+    /// 1-based line of the key (0 for a warning about the whole file).
     pub line: usize,
+    /// Section of the key, upper case ("" for the whole file).
     pub section: String,
+    /// The key the warning is about (`absent coefficients` for the defaults).
     pub key: String,
+    /// What is wrong and what was done about it.
     pub message: String,
 }
+
+/// A coefficient the file does not give, with the value used instead.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct DefaultedCoefficient {
+    /// Property-file key, upper case.
+    pub key: String,
+    /// Value used, SI (mfeval's default; `INFLPRES` takes `NOMPRES`).
+    pub value: f64,
+}
+
+/// Key of the one warning that lists the defaulted coefficients.
+pub const ABSENT_COEFFICIENTS: &str = "absent coefficients";
 
 /// A property file ready to evaluate.
 #[derive(Debug, Clone, PartialEq)]
@@ -76,8 +93,10 @@ pub struct TyreModel {
     pub coefficients: Coefficients,
     /// Unit factors of the file's `[UNITS]`.
     pub units: TirUnits,
-    /// Unknown keys and ignored settings.
+    /// Unknown keys, ignored settings and (one warning) the absent coefficients.
     pub warnings: Vec<TirWarning>,
+    /// Coefficients the file omits, with the value used, in key order.
+    pub defaulted: Vec<DefaultedCoefficient>,
     /// Every entry of the file, unknown keys included.
     pub document: TirDocument,
 }
@@ -154,8 +173,43 @@ impl TyreModel {
         let tyre_side = text_of(&document, "TYRESIDE");
         let version = detect_version(&document, &file, fittyp, property_file_format.as_deref())?;
         check_required(&document, &file, version, &coefficients)?;
-        if coefficients.inflpres == 0.0 && find(&document, "INFLPRES").is_none() {
+        let mut defaulted = Vec::new();
+        if find(&document, "INFLPRES").is_none() {
             coefficients.inflpres = coefficients.nompres;
+            if version.is_mf6() {
+                defaulted.push(DefaultedCoefficient { key: "INFLPRES".into(), value: coefficients.nompres });
+            }
+        }
+        for &(key, _) in Coefficients::KEYS {
+            let foreign = match version {
+                MfVersion::Mf52 => MF6_ONLY_KEYS.contains(&key),
+                MfVersion::Mf61 | MfVersion::Mf62 => MF52_ONLY_KEYS.contains(&key),
+            };
+            if seen.contains_key(key) || NOT_DEFAULTED_KEYS.contains(&key) {
+                continue;
+            }
+            if foreign {
+                if let (MfVersion::Mf52, Some(&(_, neutral))) = (version, MF52_NEUTRAL.iter().find(|(k, _)| *k == key))
+                {
+                    coefficients.set(key, neutral);
+                }
+                continue;
+            }
+            let value = coefficients.get(key).unwrap_or(0.0);
+            defaulted.push(DefaultedCoefficient { key: key.to_string(), value });
+        }
+        if !defaulted.is_empty() {
+            let list: Vec<String> = defaulted.iter().map(|d| format!("{} = {}", d.key, d.value)).collect();
+            warnings.push(TirWarning {
+                line: 0,
+                section: String::new(),
+                key: ABSENT_COEFFICIENTS.into(),
+                message: format!(
+                    "{} coefficients absent, mfeval's defaults used (SI): {}",
+                    defaulted.len(),
+                    list.join(", ")
+                ),
+            });
         }
         Ok(TyreModel {
             file,
@@ -166,6 +220,7 @@ impl TyreModel {
             coefficients,
             units,
             warnings,
+            defaulted,
             document,
         })
     }
@@ -271,15 +326,27 @@ mod tests {
 
     #[test]
     fn absent_coefficients_take_documented_defaults() {
-        let m = TyreModel::from_text(&minimal(""), "m.tir").unwrap();
+        let m = TyreModel::from_text(&minimal("RBX1 = 12\n"), "m.tir").unwrap();
         assert_eq!(m.version, MfVersion::Mf61);
+        // mfeval's defaults, as the issue quotes them.
         assert_eq!(m.coefficients.lmuy, 1.0);
         assert_eq!(m.coefficients.lmuv, 0.0);
         assert_eq!(m.coefficients.pky4, 2.0);
-        assert_eq!(m.coefficients.pcy1, 0.0);
-        assert_eq!(m.coefficients.fzmax, f64::INFINITY);
+        assert_eq!(m.coefficients.pcy1, 1.3);
+        assert_eq!((m.coefficients.rbx2, m.coefficients.rcx1), (15.0, 1.0));
+        assert_eq!((m.coefficients.rby1, m.coefficients.rby2, m.coefficients.rcy1), (10.0, 10.0, 1.0));
+        assert_eq!(m.coefficients.qsy1, 0.01);
+        assert_eq!(m.coefficients.fzmax, 10_000.0);
         assert_eq!(m.coefficients.inflpres, 2e5);
-        assert!(m.warnings.is_empty());
+        // Given keys are not defaulted; absent ones are listed once, required ones never.
+        assert_eq!(m.coefficients.rbx1, 12.0);
+        let keys: Vec<&str> = m.defaulted.iter().map(|d| d.key.as_str()).collect();
+        assert!(!keys.contains(&"RBX1") && !keys.contains(&"FNOMIN") && !keys.contains(&"PHY3"));
+        assert!(keys.contains(&"RBX2") && keys.contains(&"QSY1") && keys.contains(&"INFLPRES"));
+        assert_eq!(m.warnings.len(), 1);
+        assert_eq!(m.warnings[0].key, ABSENT_COEFFICIENTS);
+        assert!(m.warnings[0].message.contains("RBX2 = 15"), "{}", m.warnings[0].message);
+        assert!(m.warnings[0].message.starts_with(&format!("{} coefficients absent", keys.len())));
     }
 
     #[test]
@@ -314,7 +381,7 @@ mod tests {
     #[test]
     fn unknown_key_is_kept_and_warned() {
         let m = TyreModel::from_text(&minimal("MY_SPECIAL = 3\n"), "m.tir").unwrap();
-        assert_eq!(m.warnings.len(), 1);
+        assert_eq!(m.warnings.len(), 2, "the unknown key and the absent coefficients");
         assert_eq!(m.warnings[0].key, "MY_SPECIAL");
         assert_eq!(m.warnings[0].line, 11);
         assert!(m.document.get("VERTICAL", "MY_SPECIAL").is_some());

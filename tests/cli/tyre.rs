@@ -13,16 +13,18 @@ fn setupbench() -> Command {
     Command::cargo_bin("setupbench").unwrap()
 }
 
-/// Run `--inputs` on a reference CSV and compare each appended column with
-/// the reference's own column of that name. Tolerance: 1e-6 of the column's
-/// largest magnitude within the case (the acceptance criterion);
-/// the CSV output carries full f64 precision so printing adds nothing.
-fn inputs_reproduce_reference(tir: &str, reference: &str) {
+/// Run `--inputs` on a reference CSV (with the mode's flags) and compare each
+/// appended column in `compared` with the reference's own column of that
+/// name. Tolerance: 1e-6 of the column's largest magnitude within the case
+/// (the acceptance criterion); the CSV output carries full f64
+/// precision so printing adds nothing.
+fn inputs_reproduce_reference(tir: &str, reference: &str, flags: &[&str], compared: &[&str]) {
     let reference_path = root().join("tests/data").join(reference);
     let output = setupbench()
         .args(["tyre", root().join("tire_files").join(tir).to_str().unwrap(), "--inputs"])
         .arg(&reference_path)
         .args(["--format", "csv"])
+        .args(flags)
         .output()
         .unwrap();
     assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
@@ -30,7 +32,7 @@ fn inputs_reproduce_reference(tir: &str, reference: &str) {
     let got_header = got.headers().unwrap().clone();
     let expected_header = [
         "case", "Fz", "kappa", "alpha", "gamma", "phit", "Vx", "p", "Fx", "Fy", "Mz", "Mx", "My", "t", "Mzr", "mux",
-        "muy", "Kya", "Kxk", "Re",
+        "muy", "Kya", "Kxk", "Re", "limited",
     ];
     assert_eq!(got_header.iter().collect::<Vec<_>>(), expected_header);
     let mut want = csv::Reader::from_path(&reference_path).unwrap();
@@ -41,7 +43,7 @@ fn inputs_reproduce_reference(tir: &str, reference: &str) {
     let wcol = |name: &str| want_header.iter().position(|h| h == name).unwrap();
     let mut scale = std::collections::HashMap::new();
     for r in &want_rows {
-        for name in &expected_header[8..] {
+        for name in compared {
             let s = scale.entry((r[0].to_string(), *name)).or_insert(0.0_f64);
             *s = s.max(r[wcol(name)].parse::<f64>().unwrap().abs());
         }
@@ -52,6 +54,9 @@ fn inputs_reproduce_reference(tir: &str, reference: &str) {
                 assert_eq!(&g[i], &w[wcol(name)], "input column {name} echoed unchanged");
                 continue;
             }
+            if !compared.contains(name) {
+                continue;
+            }
             let (gv, wv): (f64, f64) = (g[i].parse().unwrap(), w[wcol(name)].parse().unwrap());
             let allowed = 1e-6 * scale[&(w[0].to_string(), *name)];
             assert!((gv - wv).abs() <= allowed, "{name}: got {gv}, reference {wv} (case {})", &w[0]);
@@ -59,14 +64,104 @@ fn inputs_reproduce_reference(tir: &str, reference: &str) {
     }
 }
 
+const ALL_OUTPUTS: [&str; 12] = ["Fx", "Fy", "Mz", "Mx", "My", "t", "Mzr", "mux", "muy", "Kya", "Kxk", "Re"];
+
 #[test]
 fn inputs_csv_reproduces_mfeval_fsae() {
-    inputs_reproduce_reference("FSAE_Defaults.tir", "reference_FSAE_Defaults_mode111.csv");
+    inputs_reproduce_reference("FSAE_Defaults.tir", "reference_FSAE_Defaults_mode111.csv", &[], &ALL_OUTPUTS);
 }
 
 #[test]
 fn inputs_csv_reproduces_mfeval_mf52() {
-    inputs_reproduce_reference("MagicFormula52_Parameters.tir", "reference_MagicFormula52_Parameters_mode111.csv");
+    let reference = "reference_MagicFormula52_Parameters_mode111.csv";
+    inputs_reproduce_reference("MagicFormula52_Parameters.tir", reference, &[], &ALL_OUTPUTS);
+}
+
+#[test]
+fn inputs_csv_reproduces_mfeval_mode_121_with_alpha_star() {
+    let reference = "reference_MagicFormula61_Parameters_mode121.csv";
+    inputs_reproduce_reference("MagicFormula61_Parameters.tir", reference, &["--alpha-star"], &ALL_OUTPUTS);
+}
+
+/// Mode 112: the `phit` column is read with --turn-slip; Fx and Fy are the
+/// reference (not Mz, t, Mzr: `tests/data/README.md`).
+#[test]
+fn inputs_csv_reproduces_mfeval_mode_112_turn_slip_fx_fy() {
+    let reference = "reference_MagicFormula61_Parameters_mode112_turnslip.csv";
+    let compared = ["Fx", "Fy", "Mx", "My", "t", "mux", "muy", "Kya", "Kxk", "Re"];
+    inputs_reproduce_reference("MagicFormula61_Parameters.tir", reference, &["--turn-slip"], &compared);
+}
+
+/// A load past FZMAX (2000 N in FSAE_Defaults) is evaluated at FZMAX, as
+/// mfeval does, and said so: a warning with the count and the `limited` column.
+#[test]
+fn loads_past_fzmax_are_flagged_and_warned() {
+    let file = root().join("tire_files/FSAE_Defaults.tir");
+    let run = |fz: &str| {
+        let out = setupbench()
+            .args(["tyre", file.to_str().unwrap(), "--fz", fz, "--alpha-deg", "3", "--format", "json"])
+            .output()
+            .unwrap();
+        assert!(out.status.success());
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        (v["points"][0].clone(), String::from_utf8(out.stderr).unwrap())
+    };
+    let (over, warning) = run("5000");
+    let (at, quiet) = run("2000");
+    assert_eq!(over["fz"], 5000.0);
+    assert_eq!(over["fy"], at["fy"]);
+    assert_eq!(over["limited"], serde_json::json!(["Fz"]));
+    assert_eq!(at["limited"], serde_json::json!([]));
+    assert!(warning.contains("1 point(s) had inputs outside the file's ranges"), "{warning}");
+    assert!(!quiet.contains("outside the file's ranges"), "{quiet}");
+    let csv = setupbench()
+        .args(["tyre", file.to_str().unwrap(), "--fz", "1000:5000:2000", "--format", "csv"])
+        .output()
+        .unwrap();
+    let text = String::from_utf8(csv.stdout).unwrap();
+    let mut lines = text.lines();
+    assert!(lines.next().unwrap().ends_with(",omega,limited"));
+    let flags: Vec<&str> = lines.map(|l| l.rsplit(',').next().unwrap()).collect();
+    assert_eq!(flags, ["", "Fz", "Fz"]);
+    assert!(String::from_utf8(csv.stderr).unwrap().contains("2 point(s)"));
+}
+
+/// The Sedan PAC2002 file lacks its combined-slip and rolling-resistance
+/// coefficients: `--info` lists each with mfeval's value, in the table and
+/// in JSON, and the warning count is no longer 0.
+#[test]
+fn info_lists_the_defaulted_coefficients() {
+    let file = root().join("tire_files/Sedan_Pac02Tire.tir");
+    let out = setupbench().args(["tyre", file.to_str().unwrap(), "--info"]).output().unwrap();
+    let table = String::from_utf8(out.stdout).unwrap();
+    assert!(table.contains("default RBX1") && table.contains("default QSY1"), "{table}");
+    let out = setupbench().args(["tyre", file.to_str().unwrap(), "--info", "--format", "json"]).output().unwrap();
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let defaulted = v["defaulted"].as_array().unwrap();
+    let value = |key: &str| defaulted.iter().find(|d| d["key"] == key).map(|d| d["value"].as_f64().unwrap());
+    assert_eq!((value("RBX1"), value("RBX2"), value("RCX1")), (Some(20.0), Some(15.0), Some(1.0)));
+    assert_eq!(
+        (value("RBY1"), value("RBY2"), value("RCY1"), value("QSY1")),
+        (Some(10.0), Some(10.0), Some(1.0), Some(0.01))
+    );
+    assert_eq!(v["warnings"].as_array().unwrap().len(), 1);
+    let sweep = setupbench().args(["tyre", file.to_str().unwrap(), "--fz", "4000"]).output().unwrap();
+    let stderr = String::from_utf8(sweep.stderr).unwrap();
+    assert_eq!(stderr.matches("mfeval's defaults used").count(), 1, "{stderr}");
+}
+
+#[test]
+fn phit_needs_turn_slip() {
+    let file = root().join("tire_files/MagicFormula61_Parameters.tir");
+    setupbench()
+        .args(["tyre", file.to_str().unwrap(), "--phit", "0.1"])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("--turn-slip"));
+    setupbench()
+        .args(["tyre", file.to_str().unwrap(), "--turn-slip", "--phit", "-0.1:0.1:0.1", "--alpha-deg", "4"])
+        .assert()
+        .success();
 }
 
 #[test]
@@ -92,7 +187,7 @@ fn info_json_is_si() {
     assert_eq!(v["unloaded_radius"], 0.344);
     assert_eq!(v["nominal_load"], 4850.0);
     assert_eq!(v["limits"]["fz"][1], 10125.0);
-    assert!(v["limits"]["pressure"][0].is_null(), "absent range is null");
+    assert!(v["limits"]["pressure"][0].is_null(), "an MF 5.2 file has no pressure range");
 }
 
 #[test]

@@ -139,8 +139,8 @@ fn symmetric_car_gives_an_antisymmetric_diagram() {
             let solver = Solver::new(&car, mode, SolverSettings::default()).unwrap();
             let p = solver.solve(beta, delta, 0.0);
             let q = solver.solve(-beta, -delta, 0.0);
-            // Past the rollover limit (about 2.1 g with this mu 3 tyre) the
-            // iteration still converges; the state is flagged on both sides.
+            // Past the rollover limit the iteration still converges; the
+            // state is flagged on both sides.
             prop_assert!(p.residual <= 1e-9 && q.residual <= 1e-9);
             prop_assert_eq!((p.converged, p.rollover), (q.converged, q.rollover));
             prop_assert!((p.ay + q.ay).abs() < 1e-8, "a_y {} {}", p.ay, q.ay);
@@ -178,4 +178,41 @@ fn stiffer_front_roll_springs_move_balance_towards_understeer() {
     }
     assert!(lltd[1] > lltd[0] && lltd[2] > lltd[1], "{lltd:?}");
     assert!(balances[1] < balances[0] && balances[2] < balances[1], "{balances:?}");
+}
+
+/// The shipped FSAE setup with its road-realistic tyre scaling (0.6 of the
+/// belt friction of FSAE_Defaults.tir, `setups/fsae_2022.toml`) on the CLI's
+/// default grid (15 m/s, beta -8..8 deg, delta -12..12 deg by 1 deg): the
+/// diagram converges at 95 % of its points or more and its maximum lateral
+/// acceleration is a Formula Student figure, 1.3 to 2.0 g (the acceptance
+/// band of the issue: FS cars without aero corner at about 1.4-1.8 g).
+#[test]
+fn fsae_setup_with_road_scaling_gives_a_plausible_diagram() {
+    let car = HandlingCar::from_setup(&fsae(), &SetupOrigin::Embedded).unwrap();
+    let degrees = |from: i32, to: i32| (from..=to).map(|d| (d as f64).to_radians()).collect::<Vec<_>>();
+    let request = YmdRequest::new(YmdMode::ConstantSpeed { speed: 15.0 }, degrees(-8, 8), degrees(-12, 12));
+    let ymd = yaw_moment_diagram(&car, &request).unwrap();
+    let g = setupbench::units::STANDARD_GRAVITY;
+    let max_ay = ymd.summary.max_ay.unwrap() / g;
+    eprintln!("FSAE YMD: converged {:.3}, max a_y {max_ay:.3} g", ymd.summary.converged_fraction);
+    assert!(ymd.summary.converged_fraction >= 0.95, "{}", ymd.summary.converged_fraction);
+    assert!((1.3..=2.0).contains(&max_ay), "{max_ay} g");
+}
+
+/// Turn slip in a constant-radius diagram: on a 15 m circle the wheels'
+/// spin (1/15 1/m) reduces the tyres' peak forces (zeta2 < 1), so the
+/// maximum lateral acceleration with turn slip does not exceed the one
+/// without, and at small slip the forces hardly change (zeta factors near 1).
+#[test]
+fn turn_slip_on_a_circle_does_not_raise_the_limit() {
+    let car = HandlingCar::from_setup(&fsae(), &SetupOrigin::Embedded).unwrap();
+    let degrees = |from: i32, to: i32| (from..=to).map(|d| (d as f64).to_radians()).collect::<Vec<_>>();
+    let mut request = YmdRequest::new(YmdMode::ConstantRadius { radius: 15.0 }, degrees(-6, 6), degrees(-8, 12));
+    let plain = yaw_moment_diagram(&car, &request).unwrap();
+    request.settings.turn_slip = true;
+    let spun = yaw_moment_diagram(&car, &request).unwrap();
+    let (a, b) = (plain.summary.max_ay.unwrap(), spun.summary.max_ay.unwrap());
+    eprintln!("constant radius 15 m: max a_y {a:.3} without, {b:.3} m/s^2 with turn slip");
+    assert!(b <= a * (1.0 + 1e-9), "{b} > {a}");
+    assert!(b > 0.8 * a, "turn slip of 1/15 1/m is a small effect: {b} {a}");
 }

@@ -6,6 +6,7 @@ use std::path::Path;
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
 use setupbench::tyre::curves::{self, CurveConditions, linspace};
+use setupbench::tyre::model::ABSENT_COEFFICIENTS;
 use setupbench::tyre::{EvalOptions, MfVersion, TyreInput, TyreModel};
 
 const FILES: [&str; 6] = [
@@ -26,17 +27,29 @@ fn model(name: &str) -> TyreModel {
 }
 
 fn point(fz: f64, kappa: f64, alpha: f64, gamma: f64, vx: f64) -> TyreInput {
-    TyreInput { fz, kappa, alpha, gamma, vx, pressure: None }
+    TyreInput { fz, kappa, alpha, gamma, vx, pressure: None, phit: 0.0 }
 }
 
 #[test]
-fn every_shipped_file_reads_without_warnings_and_with_its_version() {
+fn every_shipped_file_reads_with_its_version_and_only_the_absent_coefficient_warning() {
     let versions =
         [MfVersion::Mf61, MfVersion::Mf52, MfVersion::Mf61, MfVersion::Mf62, MfVersion::Mf61, MfVersion::Mf52];
     for (name, version) in FILES.iter().zip(versions) {
         let m = model(name);
         assert_eq!(m.version, version, "{name}");
-        assert!(m.warnings.is_empty(), "{name}: {:?}", m.warnings);
+        // LMUV is in none of the six files: each warns once, about absent coefficients only.
+        assert_eq!(m.warnings.len(), 1, "{name}: {:?}", m.warnings);
+        assert_eq!(m.warnings[0].key, ABSENT_COEFFICIENTS, "{name}");
+        assert!(m.defaulted.iter().any(|d| d.key == "LMUV" && d.value == 0.0), "{name}");
+        if name.starts_with("Sedan") {
+            let keys: Vec<&str> = m.defaulted.iter().map(|d| d.key.as_str()).collect();
+            for key in ["RBX1", "RBX2", "RCX1", "RBY1", "RBY2", "RCY1", "QSY1", "QSY3", "QSY4"] {
+                assert!(keys.contains(&key), "{name}: {key} not listed in {keys:?}");
+                assert!(m.warnings[0].message.contains(&format!("{key} = ")), "{name}: {key}");
+            }
+        } else if version.is_mf6() {
+            assert_eq!(m.defaulted.len(), 1, "{name}: {:?}", m.defaulted);
+        }
         let o = m.evaluate(&point(m.coefficients.fnomin, 0.05, 0.05, 0.01, 15.0), &EvalOptions::default());
         assert!(o.fx.is_finite() && o.fy.is_finite() && o.mz.is_finite(), "{name}: {o:?}");
     }
@@ -231,4 +244,131 @@ fn curves_have_one_series_per_load_and_the_ellipse_meets_the_pure_curve() {
     let info = m.info();
     assert_eq!(info.model_version, "MF6.1");
     assert_eq!(info.nominal_load, 1000.0);
+}
+
+/// The Sedan PAC2002 file has no combined-slip coefficients: with mfeval's
+/// defaults (RBX1 = 20, RBX2 = 15, RCX1 = 1, REX1 = REX2 = RHX1 = RBX3 = 0)
+/// the weight is Gxa = cos(atan(Bxa alpha)), Bxa = 20 cos(atan(15 kappa))
+/// (Pacejka 2012, 4.E51-4.E57 with those values), so the combined Fx is the
+/// pure Fx times that closed form. Likewise Gyk with RBY1 = RBY2 = 10,
+/// RCY1 = 1, RBY3 = RHY* = REY* = 0: Gyk = cos(atan(10 cos(atan(10 alpha)) kappa)),
+/// and RVY1..3 = 0 make SVyk = 0. Tolerance 1e-12 relative: the two paths
+/// differ only in rounding of a few operations.
+#[test]
+fn sedan_combined_slip_uses_mfevals_default_weights() {
+    let m = model("Sedan_Pac02Tire.tir");
+    let o = EvalOptions::default();
+    let fz = m.coefficients.fnomin;
+    for (kappa, alpha) in [(0.05, 0.05), (-0.1, 0.1), (0.2, -0.15), (0.02, 0.2)] {
+        let comb = m.evaluate(&point(fz, kappa, alpha, 0.0, 20.0), &o);
+        let gxa = (20.0 * (15.0 * kappa as f64).atan().cos() * alpha).atan().cos();
+        let gyk = (10.0 * (10.0 * alpha as f64).atan().cos() * kappa).atan().cos();
+        assert!((comb.fx - gxa * comb.fx0).abs() <= 1e-12 * comb.fx0.abs(), "{kappa} {alpha}: {comb:?}");
+        assert!((comb.fy - gyk * comb.fy0).abs() <= 1e-12 * comb.fy0.abs(), "{kappa} {alpha}: {comb:?}");
+        assert!(comb.fx.abs() < 0.9 * comb.fx0.abs(), "combined slip reduces Fx: {comb:?}");
+    }
+}
+
+/// Rolling resistance of the Sedan file with mfeval's QSY defaults (MF 5.2
+/// form): My = -R0 Fz LMY (QSY1 + QSY3 |Vx/V0| + QSY4 (Vx/V0)^4) with
+/// QSY1 = 0.01, QSY3 = 4e-4, QSY4 = 4e-5 and QSY2 = 0 (Fx plays no part).
+/// At Vx = LONGVL and kappa = 0 the near-lock interpolation is inactive.
+/// Tolerance 1e-12 relative (rounding only).
+#[test]
+fn sedan_rolling_resistance_uses_mfevals_defaults() {
+    let m = model("Sedan_Pac02Tire.tir");
+    let c = &m.coefficients;
+    let o = m.evaluate(&point(c.fnomin, 0.0, 0.0, 0.0, c.longvl), &EvalOptions::default());
+    let expected = -c.unloaded_radius * c.fnomin * c.lmy * (0.01 + 4e-4 + 4e-5);
+    assert!((o.my - expected).abs() <= 1e-12 * expected.abs(), "{} {expected}", o.my);
+}
+
+/// Loads past FZMAX are evaluated at FZMAX and flagged; inside the ranges
+/// nothing is flagged; with limits off nothing is clipped nor flagged.
+#[test]
+fn limited_inputs_are_flagged() {
+    let m = model("FSAE_Defaults.tir");
+    let fzmax = m.coefficients.fzmax;
+    let on = EvalOptions::default();
+    let over = m.evaluate(&point(5000.0, 0.05, 0.05, 0.0, 11.1), &on);
+    let at = m.evaluate(&point(fzmax, 0.05, 0.05, 0.0, 11.1), &on);
+    assert_eq!(over.fx, at.fx);
+    assert!(over.limited.fz && !over.limited.kappa && !over.limited.alpha);
+    assert_eq!(over.limited.names(), "Fz");
+    assert!(!at.limited.any());
+    let wide = m.evaluate(&point(800.0, 2.0, 2.0, 0.0, 11.1), &on);
+    assert_eq!(wide.limited.list(), vec!["kappa", "alpha"]);
+    let off = m.evaluate(&point(5000.0, 0.05, 0.05, 0.0, 11.1), &EvalOptions { apply_limits: false, ..on });
+    assert!(!off.limited.any());
+    assert_ne!(off.fx, at.fx);
+}
+
+/// Turn slip at zero spin is no turn slip: with phit = 0 and gamma = 0,
+/// phi = 0, every zeta is 1 (cos(atan(0))) and zeta4 - 1 = SHyp(0) - SVyg/Kya = 0,
+/// so the forces equal mode 111's exactly, on every shipped file.
+#[test]
+fn turn_slip_with_no_spin_is_the_plain_evaluation() {
+    let ts = EvalOptions { turn_slip: true, ..EvalOptions::default() };
+    for name in FILES {
+        let m = model(name);
+        for (kappa, alpha) in [(0.0, 0.1), (0.05, -0.05), (-0.1, 0.0)] {
+            let p = point(m.coefficients.fnomin, kappa, alpha, 0.0, m.coefficients.longvl);
+            let (a, b) = (m.evaluate(&p, &ts), m.evaluate(&p, &EvalOptions::default()));
+            assert_eq!((a.fx, a.fy, a.mx, a.my), (b.fx, b.fy, b.mx, b.my), "{name} {kappa} {alpha}");
+            assert!((a.mz - b.mz).abs() <= 1e-12 * b.mz.abs().max(1.0), "{name}: {} {}", a.mz, b.mz);
+        }
+    }
+}
+
+/// Turn slip on a file without lateral shifts (FSAE_Defaults: PHY*, PVY* = 0,
+/// mfeval's default turn-slip coefficients, all odd or even in phi as the
+/// book has them): Fy(-alpha, -phit) = -Fy(alpha, phit) and Fx(alpha, phit) =
+/// Fx(-alpha, -phit), at zero camber. Spin reduces the peak force: the peak
+/// of |Fy| over alpha at phit = 0.2 1/m is below the one at phit = 0 (zeta2 < 1).
+/// Tolerance 1e-9 relative (rounding of the mirrored evaluation).
+#[test]
+fn turn_slip_is_odd_in_spin_and_reduces_the_peak() {
+    let m = model("FSAE_Defaults.tir");
+    let ts = EvalOptions { turn_slip: true, ..EvalOptions::default() };
+    let fz = m.coefficients.fnomin;
+    let at = |alpha: f64, phit: f64| TyreInput { phit, ..point(fz, 0.05, alpha, 0.0, 11.1) };
+    for (alpha, phit) in [(0.05, 0.1), (-0.1, 0.05), (0.15, -0.2)] {
+        let (p, q) = (m.evaluate(&at(alpha, phit), &ts), m.evaluate(&at(-alpha, -phit), &ts));
+        assert!((p.fy + q.fy).abs() <= 1e-9 * p.fy.abs(), "{alpha} {phit}: {} {}", p.fy, q.fy);
+        assert!((p.fx - q.fx).abs() <= 1e-9 * p.fx.abs(), "{alpha} {phit}: {} {}", p.fx, q.fx);
+    }
+    // Peaks over alpha in -0.5..0.5 rad by 0.001 rad (the shift SHyp moves the curve, not its peak).
+    let peak =
+        |phit: f64| (-500..=500).map(|i| m.evaluate(&at(i as f64 * 1e-3, phit), &ts).fy.abs()).fold(0.0, f64::max);
+    let (plain, spun) = (peak(0.0), peak(0.2));
+    assert!(spun < plain, "{spun} {plain}");
+}
+
+/// Scaling LMUY by 0.6 scales the peak of the pure lateral force by 0.6:
+/// on a file without vertical shifts (FSAE_Defaults) the peak of
+/// Dy sin(Cy atan(...)) is Dy = muy Fz whatever By and Ey (4.E19), and muy
+/// is proportional to LMUY (4.E23). Peaks found on a 0.01 deg grid over
+/// 0..25 deg: the grid error of a peak is of order (step/width)^2, about
+/// 1e-7 relative, so the tolerance is 1e-5.
+#[test]
+fn lmuy_scaling_scales_the_lateral_peak() {
+    let base = model("FSAE_Defaults.tir");
+    let mut scaled = base.clone();
+    assert!(scaled.coefficients.scale("LMUY", 0.6));
+    assert!(!scaled.coefficients.scale("PDY1", 0.6), "only L* factors scale");
+    let peak = |m: &TyreModel| {
+        (0..2500)
+            .map(|i| {
+                let alpha = (i as f64 * 0.01).to_radians();
+                m.evaluate(
+                    &point(700.0, 0.0, alpha, 0.0, 11.1),
+                    &EvalOptions { apply_limits: false, ..EvalOptions::default() },
+                )
+                .fy
+                .abs()
+            })
+            .fold(0.0, f64::max)
+    };
+    let (p0, p1) = (peak(&base), peak(&scaled));
+    assert!((p1 / p0 - 0.6).abs() < 1e-5, "{p0} {p1}");
 }

@@ -21,7 +21,15 @@ fn script_visits_tyre_road_and_dampers_tabs() {
     let peak = linspace(-ALPHA_MAX, ALPHA_MAX, CURVE_POINTS)
         .into_iter()
         .map(|alpha| {
-            let input = TyreInput { fz, kappa: 0.0, alpha, gamma: 0.0, vx: tyre.coefficients.longvl, pressure: None };
+            let input = TyreInput {
+                fz,
+                kappa: 0.0,
+                alpha,
+                gamma: 0.0,
+                vx: tyre.coefficients.longvl,
+                pressure: None,
+                phit: 0.0,
+            };
             tyre.evaluate(&input, &EvalOptions::default()).fy.abs()
         })
         .fold(0.0, f64::max);

@@ -65,6 +65,9 @@ pub fn axles(setup: &Setup, analyses: &Analyses) -> Section {
         vec![Cell::optional(steering.map(|st| st.ackermann.si())), Cell::Absent],
     ));
     s.push(row("tyre_file", "tyre file", RowUnit::Text, &|a| Cell::text(a.tyre_file.as_deref())));
+    s.push(row("tyre_scaling", "tyre scaling (times the file's)", RowUnit::Text, &|a| {
+        Cell::text(a.tyre_scaling_text().as_deref())
+    }));
     s.push(row("tyre_rate", "tyre rate (ride)", dim(Dimension::Stiffness), &|a| Cell::number(a.tyre_rate.si())));
     s.push(Row::new(
         "tyre_file_vertical_rate",

@@ -195,6 +195,9 @@ pub struct TyreTab {
     selected: usize,
     /// Jobs submitted (the worker key's revision: increases with every job).
     jobs: u64,
+    /// The setup's `[front.tyre_scaling]` as applied to the shown file, if
+    /// the file is the setup's own and it scales anything.
+    scaling: Option<String>,
 }
 
 impl Default for TyreTab {
@@ -217,6 +220,7 @@ impl TyreTab {
             pressure: None,
             selected: 0,
             jobs: 0,
+            scaling: None,
         };
         tab.open(path);
         tab
@@ -226,6 +230,7 @@ impl TyreTab {
         let (shown, model) = load_tyre(path);
         self.path = path.to_path_buf();
         self.shown = shown;
+        self.scaling = None;
         self.model = model.map(Arc::new);
         if let Ok(m) = &self.model {
             self.load = m.coefficients.fnomin;
@@ -240,6 +245,16 @@ impl TyreTab {
     pub fn set_tyre_file(&mut self, model: &mut Model, path: &Path) {
         self.open(path);
         self.submit(model);
+    }
+
+    /// Scale the shown file's factors by the axle's `[tyre_scaling]` (as
+    /// the handling model does), and say so in the file panel.
+    fn apply_scaling(&mut self, axle: &crate::setup::Axle) {
+        let Some(text) = axle.tyre_scaling_text() else { return };
+        if let Ok(m) = &mut self.model {
+            crate::handling::tyres::apply_tyre_scaling(Arc::make_mut(m), axle);
+            self.scaling = Some(text);
+        }
     }
 
     /// The path of the tyre shown.
@@ -469,6 +484,7 @@ impl Tab for TyreTab {
                     None if path.exists() => self.open(&path),
                     None => {}
                 }
+                self.apply_scaling(&model.setup().front);
             }
             self.submit(model);
         }
@@ -483,7 +499,10 @@ impl Tab for TyreTab {
         render_params(frame, params_area, "tyre", &self.param_rows(), self.selected);
         let info_block = Block::new().borders(Borders::ALL).title(" file ");
         let info = match &self.model {
-            Ok(m) => info_lines(&m.info()),
+            Ok(m) => {
+                let scaling = self.scaling.as_ref().map(|t| format!("setup front scaling: {t}\n"));
+                scaling.unwrap_or_default() + &info_lines(&m.info())
+            }
             Err(e) => {
                 let text = format!("This tyre file cannot be used:\n{e}\n\n+/- on the file row picks another.");
                 let p = Paragraph::new(text).style(Style::new().fg(Color::Red)).wrap(Wrap { trim: false });

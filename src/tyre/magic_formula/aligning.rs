@@ -15,7 +15,8 @@
 //!           sgn 0 = 0 as in mfeval (a zero angle stays zero under longitudinal slip)
 //!           t = LFZO Dt cos(Ct atan(Bt at_eq - Et(...))) cos a'; Mzr = Dr cos(Cr atan(Br ar_eq))
 //!           s = R0 (SSZ1 + SSZ2 Fy / Fz0 + (SSZ3 + SSZ4 dfz) gamma) LS   (A56, Fz0 = FNOMIN)
-//!           MF 6.x: Mz = -t Fy' + Mzr + s Fx, Fy' = Gyk Fy0 at gamma = 0 (4.E71, 4.E74)
+//!           MF 6.x: Mz = -t Fy' + Mzr + s Fx, Fy' = Gyk Fy0 (4.E71, 4.E74) with Fy0 at gamma = 0
+//!           but Gyk at the actual camber (mfeval, matching TNO)
 //!           MF 5.2: Mz = -t (Fy - SVyk) + Mzr + s Fx
 //! The load is the aligning-moment load of [`crate::tyre::limits`] (not below FZMIN);
 //! t and Mzr are scaled by the low-speed factor.
@@ -36,6 +37,9 @@ pub(crate) struct Forces<'a> {
     pub svyk: f64,
     /// Longitudinal slip stiffness [N].
     pub kxk: f64,
+    /// Combined-slip weight Gyk of the lateral force [-].
+    pub gyk: f64,
+    /// Pure lateral slip results at the actual camber.
     pub fy_pure: &'a PureLateral,
 }
 
@@ -64,6 +68,10 @@ pub(crate) fn evaluate(
     let dfz_mz = dfz(fz, s.fz0_prime);
     let (a, g, gamma) = (s.alpha_star, s.gamma_star, op.gamma);
     let py = f.fy_pure;
+    // Turn slip (zeta0 = 0 on the camber term of Dr, zeta2, zeta5..zeta8; all 1 without).
+    let (zeta0, zeta5, zeta6) = s.spin.map_or((1.0, 1.0, 1.0), |spin| (0.0, spin.zeta5(c), spin.zeta6(c)));
+    let (zeta7, zeta8) =
+        s.spin.map_or((1.0, 1.0), |spin| spin.zeta7_zeta8(c, fz, s.fz0_prime, dfz(op.fz, s.fz0_prime), py.muy, f.gyk));
     let kya_prime = py.kya + EPSILON * sign(py.kya);
     let alpha_r = a + py.shy + py.svy / kya_prime;
     let alpha_t = a + c.qhz1 + c.qhz2 * dfz_mz + (c.qhz3 + c.qhz4 * dfz_mz) * g;
@@ -77,21 +85,25 @@ pub(crate) fn evaluate(
         * (1.0 + c.qdz3 * gamma + c.qdz4 * gamma * gamma)
         * fz
         * (c.unloaded_radius / s.fz0_prime)
-        * c.ltr;
+        * c.ltr
+        * zeta5;
     let et = ((c.qez1 + c.qez2 * dfz_mz + c.qez3 * dfz_mz * dfz_mz)
         * (1.0 + (c.qez4 + c.qez5 * g) * std::f64::consts::FRAC_2_PI * (bt * ct * alpha_t).atan()))
     .min(1.0);
-    let br = c.qbz9 * c.lky / s.lmuy_star + c.qbz10 * py.by * py.cy;
-    let cr = 1.0;
+    let br = (c.qbz9 * c.lky / s.lmuy_star + c.qbz10 * py.by * py.cy) * zeta6;
+    let cr = zeta7;
     let dr = fz
         * c.unloaded_radius
-        * ((c.qdz6 + c.qdz7 * dfz_mz) * c.lres
+        * ((c.qdz6 + c.qdz7 * dfz_mz) * c.lres * py.zeta2
             + ((c.qdz8 + c.qdz9 * dfz_mz) * (1.0 + c.ppz2 * s.dpi) + (c.qdz10 + c.qdz11 * dfz_mz) * g.abs())
                 * g
-                * c.lkzc)
+                * c.lkzc
+                * zeta0)
         * s.lmuy_star
         * sign_or_zero(op.vx)
-        * a.cos();
+        * a.cos()
+        + zeta8
+        - 1.0;
     let trail_at = |x: f64| dt * (ct * (bt * x - et * (bt * x - (bt * x).atan())).atan()).cos() * s.cos_alpha_prime;
 
     // Fy0 at zero camber, same load and slip (Fy0' of 4.E32 and 4.E74).
@@ -99,7 +111,9 @@ pub(crate) fn evaluate(
         MfVersion::Mf52 => *py,
         MfVersion::Mf61 | MfVersion::Mf62 => {
             let dfz_f = dfz(op.fz, s.fz0_prime);
-            lateral::pure(c, version, op.fz, dfz_f, a, 0.0, op.reduction_smooth, s)
+            // Without turn slip, as mfeval evaluates Fy0 at zero camber.
+            let no_spin = Shared { spin: None, ..*s };
+            lateral::pure(c, version, op.fz, dfz_f, a, 0.0, op.reduction_smooth, &no_spin)
                 .flipped_backwards(options.alpha_star, op.vx)
         }
     };
@@ -114,11 +128,7 @@ pub(crate) fn evaluate(
     let arm = c.unloaded_radius * (c.ssz1 + c.ssz2 * (f.fy / c.fnomin) + (c.ssz3 + c.ssz4 * dfz_mz) * gamma) * c.ls;
     let mz = match version {
         MfVersion::Mf52 => -trail * (f.fy - f.svyk) + mzr + arm * f.fx,
-        MfVersion::Mf61 | MfVersion::Mf62 => {
-            let dfz_f = dfz(op.fz, s.fz0_prime);
-            let gyk = lateral::combined_weight(c, op.kappa, a, 0.0, dfz_f);
-            -trail * gyk * fy0_no_camber.fy0 + mzr + arm * f.fx
-        }
+        MfVersion::Mf61 | MfVersion::Mf62 => -trail * f.gyk * fy0_no_camber.fy0 + mzr + arm * f.fx,
     };
     Aligning { mz, mz0, trail, mzr }
 }

@@ -2,6 +2,9 @@
 //! its camber terms) and the combined-slip weighting Gyk with the
 //! kappa-induced side force SVyk (4.E58-4.E67).
 //!
+//! With turn slip ([`super::turn_slip`]) Dy, SVy, SVyg carry zeta2, Kya zeta3, and
+//! the camber term of SHy (MF 6.x) becomes zeta4 - 1.
+//!
 //! Fy0 = Dy sin(Cy atan(By ay - Ey (By ay - atan(By ay)))) + SVy, ay = alpha* + SHy
 //! Kya = PKY1 Fz0' (1 + PPY1 dpi)(1 - PKY3 |g*|) sin(PKY4 atan(Fz/Fz0' / ((PKY2 + PKY5 g*^2)(1 + PPY2 dpi)))) LKY
 //! muy = (PDY1 + PDY2 dfz)(1 + PPY3 dpi + PPY4 dpi^2)(1 - PDY3 g*^2) LMUY*; Dy = muy Fz; Cy = PCY1 LCY
@@ -34,6 +37,8 @@ pub struct PureLateral {
     pub by: f64,
     /// Shape factor [-].
     pub cy: f64,
+    /// Turn-slip peak reduction zeta2 [-] (1 without turn slip), also on SVyk.
+    pub zeta2: f64,
 }
 
 impl PureLateral {
@@ -62,21 +67,29 @@ pub(crate) fn pure(
     let dpi = s.dpi;
     let g = gamma_star;
     let fz0p = s.fz0_prime;
-    let kya = c.pky1
-        * fz0p
-        * (1.0 + c.ppy1 * dpi)
-        * (1.0 - c.pky3 * g.abs())
-        * (c.pky4 * ((fz / fz0p) / ((c.pky2 + c.pky5 * g * g) * (1.0 + c.ppy2 * dpi))).atan()).sin()
-        * c.lky;
-    let svyg = fz * (c.pvy3 + c.pvy4 * dfz) * g * c.lkyc * s.lmuy_prime;
+    let (zeta2, zeta3) = s.spin.map_or((1.0, 1.0), |spin| (spin.zeta2(c, dfz), spin.zeta3(c)));
+    let stiffness = |g: f64| {
+        c.pky1
+            * fz0p
+            * (1.0 + c.ppy1 * dpi)
+            * (1.0 - c.pky3 * g.abs())
+            * (c.pky4 * ((fz / fz0p) / ((c.pky2 + c.pky5 * g * g) * (1.0 + c.ppy2 * dpi))).atan()).sin()
+            * zeta3
+            * c.lky
+    };
+    let kya = stiffness(g);
+    let svyg = fz * (c.pvy3 + c.pvy4 * dfz) * g * c.lkyc * s.lmuy_prime * zeta2;
     let shy = match version {
         MfVersion::Mf52 => (c.phy1 + c.phy2 * dfz) * c.lhy + c.phy3 * g * c.lkyc,
         MfVersion::Mf61 | MfVersion::Mf62 => {
             let kyg0 = fz * (c.pky6 + c.pky7 * dfz) * (1.0 + c.ppy5 * dpi) * c.lkyc;
-            (c.phy1 + c.phy2 * dfz) * c.lhy + (kyg0 * g - svyg) / (kya + EPSILON * sign(kya))
+            let camber = (kyg0 * g - svyg) / (kya + EPSILON * sign(kya));
+            // Turn slip: zeta0 = 0 drops the camber term, zeta4 - 1 replaces it (4.E27).
+            let spin = s.spin.map(|spin| spin.zeta4_minus_one(c, dfz, kyg0, kya, stiffness(0.0), svyg));
+            (c.phy1 + c.phy2 * dfz) * c.lhy + spin.unwrap_or(camber)
         }
     } * reduction;
-    let svy = (fz * (c.pvy1 + c.pvy2 * dfz) * c.lvy * s.lmuy_prime + svyg) * reduction;
+    let svy = (fz * (c.pvy1 + c.pvy2 * dfz) * c.lvy * s.lmuy_prime * zeta2 + svyg) * reduction;
     let alpha_y = alpha_star + shy;
     let cy = c.pcy1 * c.lcy;
     let muy = if fz == 0.0 {
@@ -84,12 +97,12 @@ pub(crate) fn pure(
     } else {
         (c.pdy1 + c.pdy2 * dfz) * (1.0 + c.ppy3 * dpi + c.ppy4 * dpi * dpi) * (1.0 - c.pdy3 * g * g) * s.lmuy_star
     };
-    let dy = muy * fz;
+    let dy = muy * fz * zeta2;
     let ey =
         ((c.pey1 + c.pey2 * dfz) * (1.0 + c.pey5 * g * g - (c.pey3 + c.pey4 * g) * sign(alpha_y)) * c.ley).min(1.0);
     let by = kya / (cy * dy + EPSILON * sign(dy));
     let fy0 = magic_sine(by, cy, dy, ey, alpha_y) + svy;
-    PureLateral { fy0, muy, kya, shy, svy, by, cy }
+    PureLateral { fy0, muy, kya, shy, svy, by, cy, zeta2 }
 }
 
 /// Combined-slip weighting Gyk of Fy0 by the longitudinal slip (4.E59).

@@ -17,12 +17,14 @@
 //! - My follows (A48) for MF 6.x and the MF 5.2 manual for MF 5.2;
 //! - low-speed and limit handling as in [`super::limits`].
 //!
-//! Turn slip (phi) is not modelled: the inputs are those of mfeval's modes
-//! without turn slip (phit = 0). Every division that can meet a zero uses
-//! the book's epsilon = 1e-6 guard (4.E6a).
+//! Turn slip (phi) enters through the zeta factors of [`turn_slip`] when
+//! [`EvalOptions::turn_slip`] is on (mfeval mode 1x2); otherwise every zeta
+//! is 1 (mode 1x1). Every division that can meet a zero uses the book's
+//! epsilon = 1e-6 guard (4.E6a).
 //!
 //! Module map: [`longitudinal`] Fx0, Gxa; [`lateral`] Fy0, Gyk, SVyk;
-//! [`aligning`] Mz0, Mz, t, Mzr; [`moments`] Mx, My; [`rolling_radius`] Re, omega.
+//! [`aligning`] Mz0, Mz, t, Mzr; [`moments`] Mx, My; [`rolling_radius`] Re, omega;
+//! [`turn_slip`] the zeta factors.
 
 #![allow(non_snake_case)]
 
@@ -31,8 +33,9 @@ pub mod lateral;
 pub mod longitudinal;
 pub mod moments;
 pub mod rolling_radius;
+pub mod turn_slip;
 
-use super::limits::{OperatingPoint, prepare};
+use super::limits::{LimitedInputs, OperatingPoint, prepare};
 use super::model::{MfVersion, TyreModel};
 use super::{Coefficients, TyreError};
 
@@ -54,13 +57,30 @@ pub struct TyreInput {
     pub vx: f64,
     /// Inflation pressure [Pa]; `None` uses the file's INFLPRES.
     pub pressure: Option<f64>,
+    /// Turn slip phi_t = -psi_dot / Vc [1/m] (1/R on a path of radius R;
+    /// positive turning left in ISO-W, as mfeval's phit); used only with
+    /// [`EvalOptions::turn_slip`].
+    #[serde(default)]
+    pub phit: f64,
 }
 
 impl TyreInput {
+    /// A point without turn slip and at the file's inflation pressure:
+    /// load [N], slip ratio [-], slip angle [rad], inclination [rad], speed [m/s].
+    pub fn new(fz: f64, kappa: f64, alpha: f64, gamma: f64, vx: f64) -> Self {
+        TyreInput { fz, kappa, alpha, gamma, vx, pressure: None, phit: 0.0 }
+    }
+
     /// Check every input is finite (and the pressure, if given, positive).
     pub fn validate(&self) -> Result<(), TyreError> {
-        let fields =
-            [("Fz", self.fz), ("kappa", self.kappa), ("alpha", self.alpha), ("gamma", self.gamma), ("Vx", self.vx)];
+        let fields = [
+            ("Fz", self.fz),
+            ("kappa", self.kappa),
+            ("alpha", self.alpha),
+            ("gamma", self.gamma),
+            ("Vx", self.vx),
+            ("phit", self.phit),
+        ];
         for (field, value) in fields {
             if !value.is_finite() {
                 return Err(TyreError::BadInput {
@@ -89,11 +109,15 @@ pub struct EvalOptions {
     /// Use alpha* = tan(alpha) sign(Vx) and gamma* = sin(gamma) (the book's
     /// form, 4.E3-4.E4) instead of alpha and gamma (TNO/mfeval, default off).
     pub alpha_star: bool,
+    /// Include turn slip (mfeval use mode 1x2; Pacejka 2012 section 4.3.3):
+    /// the input's `phit` and the camber spin reduce the forces through
+    /// zeta0..zeta8 ([`turn_slip`]). Off by default (mode 1x1, phit ignored).
+    pub turn_slip: bool,
 }
 
 impl Default for EvalOptions {
     fn default() -> Self {
-        EvalOptions { apply_limits: true, alpha_star: false }
+        EvalOptions { apply_limits: true, alpha_star: false, turn_slip: false }
     }
 }
 
@@ -134,6 +158,8 @@ pub struct TyreOutput {
     pub fy0: f64,
     /// Pure-slip aligning moment Mz0 [N m].
     pub mz0: f64,
+    /// Which inputs the file's ranges clipped (all false with limits off).
+    pub limited: LimitedInputs,
 }
 
 /// Quantities shared by all force and moment equations (4.E1-4.E8).
@@ -155,6 +181,8 @@ pub(crate) struct Shared {
     pub lmuy_prime: f64,
     /// cos(alpha'), alpha' = acos(Vx / Vc') (4.E6) [-].
     pub cos_alpha_prime: f64,
+    /// Spin with turn slip on; `None` makes every zeta 1.
+    pub spin: Option<turn_slip::Spin>,
 }
 
 /// Normalised load increment dfz (4.E2a) [-].
@@ -218,6 +246,7 @@ fn shared(c: &Coefficients, version: MfVersion, op: &OperatingPoint, options: &E
         lmux_prime: lmux_star,
         lmuy_prime: lmuy_star,
         cos_alpha_prime,
+        spin: None,
     }
 }
 
@@ -228,9 +257,13 @@ impl TyreModel {
     pub fn evaluate(&self, input: &TyreInput, options: &EvalOptions) -> TyreOutput {
         let c = &self.coefficients;
         let pressure = input.pressure.unwrap_or(c.inflpres);
-        let op = prepare(c, options.apply_limits, input.fz, input.kappa, input.alpha, input.gamma, input.vx, pressure);
-        let s = shared(c, self.version, &op, options);
+        let op = prepare(c, options.apply_limits, input, pressure);
+        let mut s = shared(c, self.version, &op, options);
         let dfz = dfz(op.fz, s.fz0_prime);
+        let radius = rolling_radius::effective(c, op.fz_unclipped, op.kappa_unclipped, op.vx, s.dpi);
+        if options.turn_slip {
+            s.spin = Some(turn_slip::spin(c, &op, radius.omega, dfz));
+        }
 
         let fx_pure = longitudinal::pure(c, &op, &s, dfz);
         let fy_pure = lateral::pure(c, self.version, op.fz, dfz, s.alpha_star, s.gamma_star, op.reduction_smooth, &s);
@@ -239,6 +272,7 @@ impl TyreModel {
         let fx = longitudinal::combined_weight(c, op.kappa, s.alpha_star, s.gamma_star, dfz) * fx_pure.fx0;
         let gyk = lateral::combined_weight(c, op.kappa, s.alpha_star, s.gamma_star, dfz);
         let svyk = lateral::kappa_induced_shift(c, fy_pure.muy, op.fz, dfz, op.kappa, s.alpha_star, s.gamma_star)
+            * fy_pure.zeta2
             * op.reduction_smooth;
         let fy = gyk * fy_pure.fy0 + svyk;
 
@@ -249,10 +283,9 @@ impl TyreModel {
             self.version,
             &op,
             &s,
-            &aligning::Forces { fx, fy, svyk, kxk: fx_pure.kxk, fy_pure: &fy_pure },
+            &aligning::Forces { fx, fy, svyk, kxk: fx_pure.kxk, gyk, fy_pure: &fy_pure },
             options,
         );
-        let radius = rolling_radius::effective(c, op.fz_unclipped, op.kappa_unclipped, op.vx, s.dpi);
         TyreOutput {
             fx,
             fy,
@@ -271,6 +304,7 @@ impl TyreModel {
             fx0: fx_pure.fx0,
             fy0: fy_pure.fy0,
             mz0: mz.mz0,
+            limited: op.limited,
         }
     }
 }
