@@ -14,7 +14,8 @@ fn model() -> TyreModel {
 
 fn single(c: &mut Criterion) {
     let m = model();
-    let input = TyreInput { fz: 4000.0, kappa: 0.05, alpha: 0.08, gamma: 0.02, vx: 16.6, pressure: Some(240_000.0) };
+    let input =
+        TyreInput { fz: 4000.0, kappa: 0.05, alpha: 0.08, gamma: 0.02, vx: 16.6, pressure: Some(240_000.0), phit: 0.0 };
     let options = EvalOptions::default();
     let mut group = c.benchmark_group("tyre");
     group.throughput(Throughput::Elements(1));
@@ -34,6 +35,7 @@ fn sweep(c: &mut Criterion) {
                 gamma: 0.0,
                 vx: 16.6,
                 pressure: None,
+                phit: 0.0,
             })
         })
         .collect();

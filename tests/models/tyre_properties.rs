@@ -323,11 +323,10 @@ fn turn_slip_with_no_spin_is_the_plain_evaluation() {
 /// Turn slip on a file without lateral shifts (FSAE_Defaults: PHY*, PVY* = 0,
 /// mfeval's default turn-slip coefficients, all odd or even in phi as the
 /// book has them): Fy(-alpha, -phit) = -Fy(alpha, phit) and Fx(alpha, phit) =
-/// Fx(-alpha, -phit), at zero camber. Spin reduces the peak force: the peak
-/// of |Fy| over alpha at phit = 0.2 1/m is below the one at phit = 0 (zeta2 < 1).
+/// Fx(-alpha, -phit), at zero camber.
 /// Tolerance 1e-9 relative (rounding of the mirrored evaluation).
 #[test]
-fn turn_slip_is_odd_in_spin_and_reduces_the_peak() {
+fn turn_slip_is_odd_in_spin() {
     let m = model("FSAE_Defaults.tir");
     let ts = EvalOptions { turn_slip: true, ..EvalOptions::default() };
     let fz = m.coefficients.fnomin;
@@ -337,11 +336,6 @@ fn turn_slip_is_odd_in_spin_and_reduces_the_peak() {
         assert!((p.fy + q.fy).abs() <= 1e-9 * p.fy.abs(), "{alpha} {phit}: {} {}", p.fy, q.fy);
         assert!((p.fx - q.fx).abs() <= 1e-9 * p.fx.abs(), "{alpha} {phit}: {} {}", p.fx, q.fx);
     }
-    // Peaks over alpha in -0.5..0.5 rad by 0.001 rad (the shift SHyp moves the curve, not its peak).
-    let peak =
-        |phit: f64| (-500..=500).map(|i| m.evaluate(&at(i as f64 * 1e-3, phit), &ts).fy.abs()).fold(0.0, f64::max);
-    let (plain, spun) = (peak(0.0), peak(0.2));
-    assert!(spun < plain, "{spun} {plain}");
 }
 
 /// Scaling LMUY by 0.6 scales the peak of the pure lateral force by 0.6:

@@ -34,9 +34,15 @@ fn road(app: &App) -> RoadView {
     app.model.worker.result::<RoadView>("Road").unwrap().1.clone()
 }
 
+/// The shipped FSAE setup's front tyre as the Tyre tab shows it: the file
+/// scaled by the setup's `[front.tyre_scaling]`.
 fn fsae_tyre() -> TyreModel {
-    TyreModel::from_file(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tire_files/FSAE_Defaults.tir"))
-        .unwrap()
+    let mut model =
+        TyreModel::from_file(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tire_files/FSAE_Defaults.tir"))
+            .unwrap();
+    let setup = setupbench::setup::parse_setup(EMBEDDED_DEFAULT, "t").unwrap();
+    setupbench::handling::tyres::apply_tyre_scaling(&mut model, &setup.front);
+    model
 }
 
 /// Largest |Fy| over the tab's slip-angle grid at load `fz` [N], camber
@@ -45,7 +51,7 @@ fn peak_fy(model: &TyreModel, fz: f64, gamma: f64, pressure: Option<f64>) -> f64
     linspace(-ALPHA_MAX, ALPHA_MAX, CURVE_POINTS)
         .into_iter()
         .map(|alpha| {
-            let input = TyreInput { fz, kappa: 0.0, alpha, gamma, vx: model.coefficients.longvl, pressure };
+            let input = TyreInput { fz, kappa: 0.0, alpha, gamma, vx: model.coefficients.longvl, pressure, phit: 0.0 };
             model.evaluate(&input, &EvalOptions::default()).fy.abs()
         })
         .fold(0.0, f64::max)

@@ -16,7 +16,10 @@ fn root() -> &'static std::path::Path {
 fn script_visits_tyre_road_and_dampers_tabs() {
     // Tyre: |Fy| peak over the tab's alpha grid at FNOMIN * 1.1 (one load
     // step), zero camber, INFLPRES, evaluated point by point.
-    let tyre = TyreModel::from_file(&root().join("tire_files/FSAE_Defaults.tir")).unwrap();
+    // The tab shows the setup's front tyre scaled by its [front.tyre_scaling].
+    let mut tyre = TyreModel::from_file(&root().join("tire_files/FSAE_Defaults.tir")).unwrap();
+    let setup = setupbench::setup::load_setup(&root().join("setups/fsae_2022.toml")).unwrap();
+    setupbench::handling::tyres::apply_tyre_scaling(&mut tyre, &setup.front);
     let fz = 1.1 * tyre.coefficients.fnomin;
     let peak = linspace(-ALPHA_MAX, ALPHA_MAX, CURVE_POINTS)
         .into_iter()
