@@ -51,6 +51,12 @@ pub struct TyreArgs {
     /// Use alpha* = tan(alpha) and gamma* = sin(gamma) (Pacejka book form).
     #[arg(long)]
     pub alpha_star: bool,
+    /// Include turn slip (mfeval mode 1x2): the spin of --phit (or an --inputs phit column) and of camber.
+    #[arg(long)]
+    pub turn_slip: bool,
+    /// Turn slip phit [1/m] (1/R on a path of radius R, positive turning left): a value or start:stop:step; needs --turn-slip.
+    #[arg(long, allow_hyphen_values = true)]
+    pub phit: Option<String>,
     /// Output format.
     #[arg(long, value_enum, default_value_t = OutputFormat::Table)]
     pub format: OutputFormat,
@@ -64,22 +70,49 @@ impl From<TyreError> for CliError {
 
 /// The output columns appended to each point, in order (CSV header names).
 const OUTPUT_COLUMNS: [&str; 12] = ["Fx", "Fy", "Mz", "Mx", "My", "t", "Mzr", "mux", "muy", "Kya", "Kxk", "Re"];
-/// Input columns of `--inputs`.
+/// Input columns of `--inputs` (an optional `phit` column [1/m] adds turn slip).
 const INPUT_COLUMNS: [&str; 6] = ["Fz", "kappa", "alpha", "gamma", "Vx", "p"];
+/// Column naming the inputs the file's ranges clipped (`Fz;alpha`, empty if none).
+const LIMITED_COLUMN: &str = "limited";
 
 /// Run `setupbench tyre`.
 pub fn run(args: &TyreArgs, out: &mut dyn Write) -> Result<(), CliError> {
     let model = TyreModel::from_file(&args.file)?;
-    let options = EvalOptions { apply_limits: !args.no_limits, alpha_star: args.alpha_star };
-    let sweeping =
-        [&args.fz, &args.alpha_deg, &args.kappa, &args.gamma_deg, &args.vx, &args.pressure].iter().any(|a| a.is_some());
+    let options = EvalOptions { apply_limits: !args.no_limits, alpha_star: args.alpha_star, turn_slip: args.turn_slip };
+    let sweeping = [&args.fz, &args.alpha_deg, &args.kappa, &args.gamma_deg, &args.vx, &args.pressure, &args.phit]
+        .iter()
+        .any(|a| a.is_some());
     if args.info && (sweeping || args.inputs.is_some()) || (sweeping && args.inputs.is_some()) {
         return Err(CliError::bad("give one of --info, --inputs FILE or sweep flags (--fz, --alpha-deg, ...)"));
     }
-    match &args.inputs {
-        Some(path) => run_inputs(&model, path, args, &options, out),
-        None if sweeping => run_sweep(&model, args, &options, out),
-        None => write_info(&model.info(), args.format, out),
+    if args.phit.is_some() && !args.turn_slip {
+        return Err(CliError::bad(
+            "--phit needs --turn-slip (without it the evaluator ignores turn slip, mfeval mode 1x1)",
+        ));
+    }
+    if args.info {
+        return write_info(&model.info(), args.format, out);
+    }
+    warn_absent(&model);
+    let limited = match &args.inputs {
+        Some(path) => run_inputs(&model, path, args, &options, out)?,
+        None if sweeping => run_sweep(&model, args, &options, out)?,
+        None => return write_info(&model.info(), args.format, out),
+    };
+    if limited > 0 {
+        eprintln!(
+            "setupbench: warning: {}: {limited} point(s) had inputs outside the file's ranges and were evaluated at \
+             the range limits (see the `limited` column; --no-limits evaluates them as given)",
+            model.file
+        );
+    }
+    Ok(())
+}
+
+/// The file's defaulted coefficients, once, on stderr (the table of `--info` lists them too).
+fn warn_absent(model: &TyreModel) {
+    for w in model.warnings.iter().filter(|w| w.key == crate::tyre::model::ABSENT_COEFFICIENTS) {
+        eprintln!("setupbench: warning: {}: {}", model.file, w.message);
     }
 }
 
@@ -120,6 +153,8 @@ const TASK_ROWS: usize = 1_024;
 struct InputColumns {
     /// Index of each of [`INPUT_COLUMNS`] in a record.
     index: [usize; 6],
+    /// Index of the optional `phit` column (turn slip [1/m]).
+    phit: Option<usize>,
     /// Columns echoed: all but those named like an output (they are recomputed).
     kept: Vec<usize>,
 }
@@ -138,10 +173,13 @@ impl InputColumns {
         }
         let kept = (0..headers.len())
             .filter(|&i| {
-                !OUTPUT_COLUMNS.iter().chain(["omega"].iter()).any(|o| headers[i].trim().eq_ignore_ascii_case(o))
+                !OUTPUT_COLUMNS
+                    .iter()
+                    .chain(["omega", LIMITED_COLUMN].iter())
+                    .any(|o| headers[i].trim().eq_ignore_ascii_case(o))
             })
             .collect();
-        Ok(InputColumns { index, kept })
+        Ok(InputColumns { index, phit: find("phit"), kept })
     }
 
     /// The operating point of one record (file line `line`), checked.
@@ -166,6 +204,7 @@ impl InputColumns {
             gamma: v[3],
             vx: v[4],
             pressure: if v[5].is_nan() { None } else { Some(v[5]) },
+            phit: phit_cell(record, self.phit, file, line)?,
         };
         input.validate().map_err(|e| CliError::bad(format!("{file}:{line}: {e}")))?;
         Ok(input)
@@ -231,7 +270,7 @@ fn run_inputs(
     args: &TyreArgs,
     options: &EvalOptions,
     out: &mut dyn Write,
-) -> Result<(), CliError> {
+) -> Result<usize, CliError> {
     let file = path.display().to_string();
     let mut reader = csv::Reader::from_path(path).map_err(|e| CliError::bad(format!("{file}: cannot read: {e}")))?;
     let headers = reader.headers().map_err(|e| CliError::bad(format!("{file}: {e}")))?.clone();
@@ -239,6 +278,7 @@ fn run_inputs(
     if args.format == OutputFormat::Csv {
         let mut header: Vec<&str> = columns.kept.iter().map(|&i| &headers[i]).collect();
         header.extend(OUTPUT_COLUMNS);
+        header.push(LIMITED_COLUMN);
         return stream_csv(model, &mut reader, &file, &columns, &header, args, options, out);
     }
     // JSON and the table need every point before the first line (one object, aligned columns).
@@ -264,10 +304,12 @@ fn run_inputs(
             Ok(())
         },
     )?;
+    let limited = points.iter().filter(|(_, o)| o.limited.any()).count();
     match args.format {
-        OutputFormat::Json => write_json(out, &points_json(model, args, options, points.iter().map(|(i, o)| (i, o)))),
-        _ => write_points_table(points.iter().map(|(i, o)| (i, o)), model, out),
+        OutputFormat::Json => write_json(out, &points_json(model, args, options, points.iter().map(|(i, o)| (i, o))))?,
+        _ => write_points_table(points.iter().map(|(i, o)| (i, o)), model, out)?,
     }
+    Ok(limited)
 }
 
 /// `--inputs` as CSV, streamed: each chunk is parsed, evaluated and
@@ -282,11 +324,13 @@ fn stream_csv(
     args: &TyreArgs,
     options: &EvalOptions,
     out: &mut dyn Write,
-) -> Result<(), CliError> {
+) -> Result<usize, CliError> {
     let mut writer = csv::Writer::from_writer(Vec::new());
     writer.write_record(header).map_err(|e| CliError::bad(format!("{file}: {e}")))?;
     out.write_all(&writer.into_inner().map_err(|e| CliError::bad(format!("{file}: {e}")))?)?;
-    let mut buffers: Vec<Vec<u8>> = vec![Vec::new(); CHUNK_ROWS / TASK_ROWS];
+    // Each task's rows as text and how many of them had limited inputs.
+    let mut buffers: Vec<(Vec<u8>, usize)> = vec![(Vec::new(), 0); CHUNK_ROWS / TASK_ROWS];
+    let mut limited = 0;
     pipeline(
         reader,
         file,
@@ -297,27 +341,30 @@ fn stream_csv(
                 .par_chunks(TASK_ROWS)
                 .zip(buffers.par_iter_mut())
                 .enumerate()
-                .map(|(task, (records, buffer))| {
+                .map(|(task, (records, (buffer, count)))| {
                     let first = first_line + task * TASK_ROWS;
-                    format_rows(model, records, first, file, columns, args, options, buffer)
+                    *count = format_rows(model, records, first, file, columns, args, options, buffer)?;
+                    Ok(())
                 })
                 .collect();
             done.into_iter().collect()
         },
         |buffers| {
-            for buffer in buffers.iter_mut() {
+            for (buffer, count) in buffers.iter_mut() {
                 out.write_all(buffer)?;
                 buffer.clear();
+                limited += std::mem::take(count);
             }
             Ok(())
         },
     )?;
     out.flush()?;
-    Ok(())
+    Ok(limited)
 }
 
 /// Evaluate `records` (the first on file line `first_line`) and write them
-/// as CSV rows into `buffer` (cleared first, its capacity reused).
+/// as CSV rows into `buffer` (cleared first, its capacity reused); the
+/// number of rows whose inputs the file's ranges limited.
 #[allow(clippy::too_many_arguments)]
 fn format_rows(
     model: &TyreModel,
@@ -328,11 +375,12 @@ fn format_rows(
     args: &TyreArgs,
     options: &EvalOptions,
     buffer: &mut Vec<u8>,
-) -> Result<(), CliError> {
+) -> Result<usize, CliError> {
     let csv_error = |e: csv::Error| CliError::bad(format!("{file}: {e}"));
     buffer.clear();
     let mut writer = csv::WriterBuilder::new().has_headers(false).from_writer(std::mem::take(buffer));
     let mut number = Vec::with_capacity(32);
+    let mut limited = 0;
     for (j, record) in records.iter().enumerate() {
         let input = columns.point(record, file, first_line + j)?;
         let o = evaluate(model, &input, args.sae, options);
@@ -344,10 +392,22 @@ fn format_rows(
             push_exact(&mut number, x);
             writer.write_field(&number).map_err(csv_error)?;
         }
+        writer.write_field(o.limited.names()).map_err(csv_error)?;
+        limited += usize::from(o.limited.any());
         writer.write_record(None::<&[u8]>).map_err(csv_error)?;
     }
     *buffer = writer.into_inner().map_err(|e| CliError::bad(format!("{file}: {e}")))?;
-    Ok(())
+    Ok(limited)
+}
+
+/// The turn slip [1/m] of a row: its `phit` cell, 0 without the column or when empty.
+fn phit_cell(record: &csv::StringRecord, index: Option<usize>, file: &str, line: usize) -> Result<f64, CliError> {
+    let text = index.and_then(|i| record.get(i)).unwrap_or("").trim();
+    if text.is_empty() {
+        return Ok(0.0);
+    }
+    text.parse::<f64>()
+        .map_err(|_| CliError::bad(format!("{file}:{line}: column phit = {text:?} is not a number (turn slip, 1/m)")))
 }
 
 // ---------------------------------------------------------------- sweep
@@ -386,7 +446,12 @@ fn plain(t: &str) -> Result<f64, String> {
     t.parse::<f64>().ok().filter(|v| v.is_finite()).ok_or_else(|| format!("{t:?} is not a number"))
 }
 
-fn run_sweep(model: &TyreModel, args: &TyreArgs, options: &EvalOptions, out: &mut dyn Write) -> Result<(), CliError> {
+fn run_sweep(
+    model: &TyreModel,
+    args: &TyreArgs,
+    options: &EvalOptions,
+    out: &mut dyn Write,
+) -> Result<usize, CliError> {
     let c = &model.coefficients;
     let list = |flag: &str, text: &Option<String>, default: f64, one: &dyn Fn(&str) -> Result<f64, String>| match text {
         Some(t) => parse_range(flag, t, one),
@@ -401,7 +466,8 @@ fn run_sweep(model: &TyreModel, args: &TyreArgs, options: &EvalOptions, out: &mu
         Some(t) => parse_range("pressure", t, quantity(Dimension::Pressure, "kPa"))?.into_iter().map(Some).collect(),
         None => vec![None],
     };
-    let total = fzs.len() * alphas.len() * kappas.len() * gammas.len() * vxs.len() * pressures.len();
+    let phits = list("phit", &args.phit, 0.0, &plain)?;
+    let total = fzs.len() * alphas.len() * kappas.len() * gammas.len() * vxs.len() * pressures.len() * phits.len();
     if total > 1_000_000 {
         return Err(CliError::bad(format!("the sweep has {total} points; at most 1000000")));
     }
@@ -410,34 +476,41 @@ fn run_sweep(model: &TyreModel, args: &TyreArgs, options: &EvalOptions, out: &mu
         for &gamma in &gammas {
             for &pressure in &pressures {
                 for &vx in &vxs {
-                    for &kappa in &kappas {
-                        for &alpha in &alphas {
-                            let input = TyreInput { fz, kappa, alpha, gamma, vx, pressure };
-                            input.validate()?;
-                            points.push((input, evaluate(model, &input, args.sae, options)));
+                    for &phit in &phits {
+                        for &kappa in &kappas {
+                            for &alpha in &alphas {
+                                let input = TyreInput { fz, kappa, alpha, gamma, vx, pressure, phit };
+                                input.validate()?;
+                                points.push((input, evaluate(model, &input, args.sae, options)));
+                            }
                         }
                     }
                 }
             }
         }
     }
+    let limited = points.iter().filter(|(_, o)| o.limited.any()).count();
     match args.format {
-        OutputFormat::Table => write_points_table(points.iter().map(|(i, o)| (i, o)), model, out),
-        OutputFormat::Json => write_json(out, &points_json(model, args, options, points.iter().map(|(i, o)| (i, o)))),
+        OutputFormat::Table => write_points_table(points.iter().map(|(i, o)| (i, o)), model, out)?,
+        OutputFormat::Json => write_json(out, &points_json(model, args, options, points.iter().map(|(i, o)| (i, o))))?,
         OutputFormat::Csv => {
             let mut header: Vec<&str> = INPUT_COLUMNS.to_vec();
+            header.push("phit");
             header.extend(OUTPUT_COLUMNS);
-            header.push("omega");
+            header.extend(["omega", LIMITED_COLUMN]);
             let rows = points.iter().map(|(i, o)| {
                 let p = i.pressure.unwrap_or(model.coefficients.inflpres);
-                let mut r: Vec<String> = [i.fz, i.kappa, i.alpha, i.gamma, i.vx, p].iter().map(|&x| exact(x)).collect();
+                let mut r: Vec<String> =
+                    [i.fz, i.kappa, i.alpha, i.gamma, i.vx, p, i.phit].iter().map(|&x| exact(x)).collect();
                 r.extend(output_values(o).iter().map(|&x| exact(x)));
                 r.push(exact(o.omega));
+                r.push(o.limited.names());
                 r
             });
-            write_csv(out, &header, rows)
+            write_csv(out, &header, rows)?
         }
     }
+    Ok(limited)
 }
 
 // ---------------------------------------------------------------- output
@@ -450,6 +523,7 @@ struct PointJson {
     gamma: f64,
     vx: f64,
     p: f64,
+    phit: f64,
     fx: f64,
     fy: f64,
     mz: f64,
@@ -463,6 +537,7 @@ struct PointJson {
     kxk: f64,
     re: f64,
     omega: f64,
+    limited: Vec<&'static str>,
 }
 
 #[derive(Serialize)]
@@ -493,6 +568,7 @@ fn points_json<'a>(
                 gamma: i.gamma,
                 vx: i.vx,
                 p: i.pressure.unwrap_or(model.coefficients.inflpres),
+                phit: i.phit,
                 fx: o.fx,
                 fy: o.fy,
                 mz: o.mz,
@@ -506,6 +582,7 @@ fn points_json<'a>(
                 kxk: o.kxk,
                 re: o.re,
                 omega: o.omega,
+                limited: o.limited.list(),
             })
             .collect(),
     }
@@ -536,6 +613,7 @@ fn write_points_table<'a>(
         "Kxk [N]",
         "Re [mm]",
         "omega [rad/s]",
+        "limited",
     ]);
     for (i, o) in points {
         let p = i.pressure.unwrap_or(model.coefficients.inflpres);
@@ -559,6 +637,7 @@ fn write_points_table<'a>(
             fixed(o.kxk, 0),
             fixed(o.re * 1e3, 2),
             fixed(o.omega, 2),
+            o.limited.names(),
         ]);
     }
     out.write_all(t.render().as_bytes())?;
@@ -599,11 +678,18 @@ fn write_info(info: &TyreInfo, format: OutputFormat, out: &mut dyn Write) -> Res
         ("gamma range [deg]".into(), range_text(info.limits.gamma, DEG_PER_RAD, 2)),
         ("pressure range [kPa]".into(), range_text(info.limits.pressure, 1e-3, 1)),
         ("warnings".into(), info.warnings.len().to_string()),
+        ("defaulted coefficients".into(), info.defaulted.len().to_string()),
     ];
     let warnings: Vec<(String, String)> = info
         .warnings
         .iter()
+        .filter(|w| w.key != crate::tyre::model::ABSENT_COEFFICIENTS)
         .map(|w| (format!("warning line {}", w.line), format!("[{}] {}: {}", w.section, w.key, w.message)))
+        .chain(
+            info.defaulted
+                .iter()
+                .map(|d| (format!("default {}", d.key), format!("{} (absent; mfeval default)", d.value))),
+        )
         .collect();
     match format {
         OutputFormat::Csv => {

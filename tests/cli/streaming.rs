@@ -56,7 +56,7 @@ fn expected_tyre_csv(model: &TyreModel, text: &str, sae: bool) -> Vec<u8> {
     writer
         .write_record([
             "label", "Fz", "kappa", "alpha", "gamma", "Vx", "p", "Fx", "Fy", "Mz", "Mx", "My", "t", "Mzr", "mux",
-            "muy", "Kya", "Kxk", "Re",
+            "muy", "Kya", "Kxk", "Re", "limited",
         ])
         .unwrap();
     for record in reader.records() {
@@ -69,6 +69,7 @@ fn expected_tyre_csv(model: &TyreModel, text: &str, sae: bool) -> Vec<u8> {
             gamma: v(4),
             vx: v(5),
             pressure: if r[6].is_empty() { None } else { Some(v(6)) },
+            phit: 0.0,
         };
         let o = if sae {
             axes::output_to_sae(&model.evaluate(&axes::input_from_sae(&input), &EvalOptions::default()))
@@ -79,6 +80,7 @@ fn expected_tyre_csv(model: &TyreModel, text: &str, sae: bool) -> Vec<u8> {
         for x in [o.fx, o.fy, o.mz, o.mx, o.my, o.trail, o.mzr, o.mux, o.muy, o.kya, o.kxk, o.re] {
             row.push(format!("{}", x + 0.0));
         }
+        row.push(o.limited.names());
         writer.write_record(&row).unwrap();
     }
     writer.into_inner().unwrap()
