@@ -1,5 +1,6 @@
 //! Speed of the ride-dynamics paths the optimiser and the TUI call: a full
-//! spectral evaluation and a full-car time simulation of 1 km at 60 km/h.
+//! spectral evaluation, a full-car time simulation of 1 km at 60 km/h, and
+//! the full car's damped (state-space) and undamped modes.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use setupbench::dynamics::ModelKind;
@@ -21,6 +22,11 @@ fn dynamics(c: &mut Criterion) {
     c.bench_function("full_car_spectral_1200_frequencies", |b| {
         b.iter(|| spectral_run(black_box(&setup), ModelKind::Full, true, &run).unwrap())
     });
+    let model = setupbench::dynamics::build_model(&setup, ModelKind::Full, true).unwrap();
+    c.bench_function("full_car_damped_modes", |b| {
+        b.iter(|| setupbench::dynamics::damped_modes::damped_modes(black_box(&model)))
+    });
+    c.bench_function("full_car_undamped_modes", |b| b.iter(|| setupbench::dynamics::modal::modes(black_box(&model))));
     let mut group = c.benchmark_group("time_domain");
     group.sample_size(10);
     group.bench_function("full_car_1km_60kmh", |b| {

@@ -3,7 +3,7 @@
 //! suspension kinematics from the setup's hardpoints (left corner of the
 //! axle). CSV columns `travel,camber,toe,caster,kpi,scrub,trail,
 //! track_change,spring_length,motion_ratio,rc_height,rc_lateral,anti_dive,
-//! anti_squat` in SI and radians, the anti- columns as fractions, the roll
+//! anti_squat,heave_motion_ratio,roll_motion_ratio` in SI and radians, the anti- columns as fractions, the roll
 //! sweep's travel the roll angle [rad]. `--loads` prints the member loads
 //! at the static position for that contact-patch force instead. A position
 //! the linkage cannot reach ends the sweep; the reason and where go to
@@ -20,7 +20,7 @@ use crate::kinematics::constraints::Inputs;
 use crate::kinematics::geometry::V3;
 use crate::kinematics::loads::{CornerLoads, corner_loads};
 use crate::kinematics::resolve::context;
-use crate::kinematics::{AxleKinematics, AxleOutputs, Limit, Sweep, SweepKind, sweep};
+use crate::kinematics::{AxleKinematics, AxleOutputs, Layout, Limit, Sweep, SweepKind, sweep};
 use crate::ride::rate_curve::{WheelRatePoint, wheel_rates_along};
 use crate::setup::load_setup;
 use crate::units::{self, DEG_PER_RAD, Dimension, round_significant};
@@ -69,7 +69,7 @@ pub struct KinematicsArgs {
 }
 
 /// The CSV header, as scripts rely on it.
-pub const CSV_COLUMNS: [&str; 14] = [
+pub const CSV_COLUMNS: [&str; 16] = [
     "travel",
     "camber",
     "toe",
@@ -84,6 +84,8 @@ pub const CSV_COLUMNS: [&str; 14] = [
     "rc_lateral",
     "anti_dive",
     "anti_squat",
+    "heave_motion_ratio",
+    "roll_motion_ratio",
 ];
 
 /// Parse `START:END:STEP`, each with a unit of `dimension` (default unit
@@ -198,7 +200,7 @@ pub fn run(args: &KinematicsArgs, out: &mut dyn Write) -> Result<(), CliError> {
         OutputFormat::Csv => write_csv(out, &CSV_COLUMNS, s.points.iter().map(csv_row)),
         OutputFormat::Table => {
             writeln!(out, "{}  ({}), {name} axle, left corner, {kind:?} sweep\n", setup.car.name, args.file.display())?;
-            out.write_all(table(&s, kind == SweepKind::Roll).render().as_bytes())?;
+            out.write_all(table(&s, k.layout).render().as_bytes())?;
             Ok(())
         }
     }
@@ -220,14 +222,35 @@ fn csv_row(o: &AxleOutputs) -> Vec<String> {
         o.rc_lateral,
         o.anti_dive,
         o.anti_squat,
+        o.heave_motion_ratio,
+        o.roll_motion_ratio,
     ]
     .iter()
     .map(|v| format!("{}", round_significant(*v, 12)))
     .collect()
 }
 
-/// The sweep as a table in engineering units.
-pub fn table(s: &Sweep, roll: bool) -> Table {
+/// Header of the sweep's motion-ratio column: which element, in which
+/// mode (the sweep's: a steer sweep reads the heave element in heave).
+fn motion_ratio_header(kind: SweepKind, layout: Layout) -> String {
+    let element = match (layout, kind) {
+        (Layout::Decoupled, SweepKind::Roll) => "roll element",
+        (Layout::Decoupled, _) => "heave element",
+        (Layout::Corner { .. }, _) => "spring",
+    };
+    let mode = match kind {
+        SweepKind::Bump => "one-wheel bump",
+        SweepKind::Heave | SweepKind::Steer => "heave",
+        SweepKind::Roll => "roll",
+    };
+    format!("MR {element}, {mode} [-]")
+}
+
+/// The sweep as a table in engineering units; `layout` names the element
+/// of the motion-ratio column.
+pub fn table(s: &Sweep, layout: Layout) -> Table {
+    let roll = s.kind == SweepKind::Roll;
+    let mr = motion_ratio_header(s.kind, layout);
     let mut t = Table::new([
         if roll { "roll [deg]" } else { "travel [mm]" },
         "camber [deg]",
@@ -238,7 +261,9 @@ pub fn table(s: &Sweep, roll: bool) -> Table {
         "trail [mm]",
         "track chg [mm]",
         "spring [mm]",
-        "MR [-]",
+        mr.as_str(),
+        "MR heave mode [-]",
+        "MR roll mode [-]",
         "RC h [mm]",
         "RC y [mm]",
         "anti-dive [%]",
@@ -259,6 +284,8 @@ pub fn table(s: &Sweep, roll: bool) -> Table {
             mm(o.track_change),
             mm(o.spring_length),
             fixed(o.motion_ratio, 4),
+            fixed(o.heave_motion_ratio, 4),
+            fixed(o.roll_motion_ratio, 4),
             mm(o.rc_height),
             mm(o.rc_lateral),
             // + 0.0 turns -0 (a zero share times a negative slope) into 0.

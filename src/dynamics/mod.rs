@@ -3,10 +3,13 @@
 //! and Lyapunov RMS on random roads, and Newmark time integration with
 //! nonlinear tyres and bump stops. See `docs/dynamics.md`.
 
+pub mod damped_modes;
 pub mod frf;
 pub mod lyapunov;
 pub mod metrics;
 pub mod modal;
+pub(crate) mod mode_blocks;
+pub(crate) mod mode_names;
 pub mod model;
 pub mod newmark;
 pub mod road_input;

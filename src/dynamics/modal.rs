@@ -1,85 +1,63 @@
-//! Modal analysis of a linear ride model.
+//! Undamped modes of a linear ride model: K phi = omega^2 M phi.
 //!
-//! Undamped modes from K phi = omega^2 M phi (M diagonal and positive, so
-//! solved as the symmetric problem M^-1/2 K M^-1/2, nalgebra
-//! `SymmetricEigen`); damping ratio of each mode from the modal projection
-//! zeta_i = phi_i^T C phi_i / (2 omega_i) with mass-normalised phi_i, exact
-//! for proportional (classical) damping and the usual first-order estimate
-//! otherwise. Modes are named by the DOF holding most of their kinetic
-//! energy: `heave`, `pitch`, `roll`, or for wheels `front_wheel_hop` /
-//! `front_wheel_tramp` (the axle's wheels in and out of phase) and
-//! `wheel_hop_fl` for a lone wheel.
+//! Solved per block of [`super::mode_blocks`] (the full car's symmetric and
+//! antisymmetric halves) as the symmetric problem L^-1 K L^-T y = omega^2 y
+//! with M = L L^T (Cholesky), phi = L^-T y (nalgebra `SymmetricEigen`).
+//! These are the modes of the conservative system; the damped modes of the
+//! same model, with their damping ratios, are [`super::damped_modes`].
+//! Names follow [`super::mode_names`].
 
-use nalgebra::{DMatrix, SymmetricEigen};
+use nalgebra::{Complex, DMatrix, DVector, SymmetricEigen};
 use serde::Serialize;
 
+use super::mode_blocks::{Block, blocks};
+use super::mode_names::{mode_name, number_repeats};
 use super::model::RideModel;
 
-/// One mode of the model.
+/// One undamped mode of the model.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Mode {
     /// Name, e.g. `heave`, `pitch`, `front_wheel_hop`.
     pub name: String,
     /// Undamped natural frequency [Hz].
     pub frequency: f64,
-    /// Modal damping ratio [-].
-    pub damping_ratio: f64,
     /// Mode shape by DOF, scaled so the largest entry is 1 [m or rad].
     pub shape: Vec<(String, f64)>,
 }
 
-/// The modes of `model`, lowest frequency first.
+/// Undamped eigenpairs (omega [rad/s], shape in model DOFs) of one block.
+fn block_modes(model: &RideModel, block: &Block) -> Vec<(f64, DVector<f64>)> {
+    let (m, k) = (block.project(&model.mass), block.project(&model.stiffness));
+    let Some(chol) = m.clone().cholesky() else { return Vec::new() };
+    let l_inv = chol.l().try_inverse().unwrap_or_else(|| DMatrix::zeros(m.nrows(), m.ncols()));
+    let eigen = SymmetricEigen::new(&l_inv * k * l_inv.transpose());
+    (0..m.nrows())
+        .map(|j| {
+            let phi = &block.basis * (l_inv.transpose() * eigen.eigenvectors.column(j));
+            (eigen.eigenvalues[j].max(0.0).sqrt(), phi)
+        })
+        .collect()
+}
+
+/// The undamped modes of `model`, lowest frequency first.
 pub fn modes(model: &RideModel) -> Vec<Mode> {
-    let n = model.n();
-    let inv_sqrt = DMatrix::from_fn(n, n, |i, j| if i == j { 1.0 / model.mass[(i, i)].sqrt() } else { 0.0 });
-    let eigen = SymmetricEigen::new(&inv_sqrt * &model.stiffness * &inv_sqrt);
-    let mut out: Vec<Mode> = (0..n)
-        .map(|k| {
-            let phi = &inv_sqrt * eigen.eigenvectors.column(k);
-            let omega = eigen.eigenvalues[k].max(0.0).sqrt();
-            let modal_damping = (phi.transpose() * &model.damping * &phi)[0];
-            let damping_ratio = if omega > 0.0 { modal_damping / (2.0 * omega) } else { 0.0 };
-            let energy: Vec<f64> = (0..n).map(|i| phi[i] * phi[i] * model.mass[(i, i)]).collect();
-            let largest = phi.iter().fold(0.0_f64, |a, v| if v.abs() > a.abs() { *v } else { a });
-            let shape = (0..n).map(|i| (model.dofs[i].to_string(), phi[i] / largest)).collect();
-            Mode {
-                name: name(model, &energy, &phi),
-                frequency: omega / (2.0 * std::f64::consts::PI),
-                damping_ratio,
-                shape,
-            }
+    let mut out: Vec<Mode> = blocks(model)
+        .iter()
+        .flat_map(|block| {
+            block_modes(model, block).into_iter().map(|(omega, phi)| {
+                let complex: Vec<Complex<f64>> = phi.iter().map(|v| Complex::new(*v, 0.0)).collect();
+                let largest = phi.iter().fold(0.0_f64, |a, v| if v.abs() > a.abs() { *v } else { a });
+                Mode {
+                    name: mode_name(model, &complex, block.parity),
+                    frequency: omega / (2.0 * std::f64::consts::PI),
+                    shape: (0..model.n()).map(|i| (model.dofs[i].to_string(), phi[i] / largest)).collect(),
+                }
+            })
         })
         .collect();
     out.sort_by(|a, b| a.frequency.total_cmp(&b.frequency));
+    number_repeats(out.iter_mut().map(|m| &mut m.name));
     out
-}
-
-fn name(model: &RideModel, energy: &[f64], phi: &nalgebra::DVector<f64>) -> String {
-    let total: f64 = energy.iter().sum();
-    let top = (0..energy.len()).max_by(|&a, &b| energy[a].total_cmp(&energy[b])).unwrap_or(0);
-    let dof = model.dofs[top];
-    if dof == "wheel" {
-        return "wheel_hop".to_string();
-    }
-    let Some(corner) = dof.strip_prefix("wheel_") else { return dof.to_string() };
-    let partner = match corner {
-        "fl" => Some("wheel_fr"),
-        "fr" => Some("wheel_fl"),
-        "rl" => Some("wheel_rr"),
-        "rr" => Some("wheel_rl"),
-        _ => None,
-    };
-    let axle = if corner.starts_with('f') { "front" } else { "rear" };
-    if let Some(p) = partner.and_then(|p| model.dofs.iter().position(|d| *d == p))
-        && energy[p] > 0.3 * total
-    {
-        let in_phase = phi[p] * phi[top] > 0.0;
-        return format!("{axle}_wheel_{}", if in_phase { "hop" } else { "tramp" });
-    }
-    match corner {
-        "front" | "rear" => format!("{corner}_wheel_hop"),
-        c => format!("wheel_hop_{c}"),
-    }
 }
 
 #[cfg(test)]
@@ -103,6 +81,7 @@ mod tests {
         let lo = ((b - disc) / (2.0 * ms * mu)).sqrt() / (2.0 * PI);
         let hi = ((b + disc) / (2.0 * ms * mu)).sqrt() / (2.0 * PI);
         let m = modes(&model);
+        // Symmetric eigensolver on a 2x2 of condition ~10: 1e-9 covers it.
         assert!((m[0].frequency - lo).abs() < 1e-9 * lo);
         assert!((m[1].frequency - hi).abs() < 1e-9 * hi);
         assert_eq!(m[0].name, "heave");
@@ -110,7 +89,8 @@ mod tests {
     }
 
     /// Decoupled limit: wheels locked by very stiff tyres; the body then
-    /// rolls on the roll wheel rates alone: omega^2 = sum WR_roll t^2 / 2 / I_x.
+    /// rolls about the roll axis on the roll wheel rates alone:
+    /// omega^2 = sum WR_roll t^2 / 2 / (I_x + m_s d^2), d the roll arm.
     #[test]
     fn full_car_roll_mode_on_rigid_tyres_matches_the_hand_formula() {
         let mut setup = parse_setup(EMBEDDED_DEFAULT, "t").unwrap();
@@ -120,20 +100,11 @@ mod tests {
         let model = build_model(&setup, ModelKind::Full, true).unwrap();
         let k_roll =
             report.front.wheel_rate_roll * 1.22f64.powi(2) / 2.0 + report.rear.wheel_rate_roll * 1.18f64.powi(2) / 2.0;
-        let expected = (k_roll / report.mass.roll_inertia).sqrt() / (2.0 * PI);
+        let d = report.load_transfer.roll_arm;
+        let inertia = report.mass.roll_inertia + report.sprung_mass * d * d;
+        let expected = (k_roll / inertia).sqrt() / (2.0 * PI);
         let roll = modes(&model).into_iter().find(|m| m.name == "roll").unwrap();
         // Rigid tyres of 1e12 N/m leave 1e-7 relative coupling to the wheels.
         assert!((roll.frequency - expected).abs() < 1e-6 * expected, "{} vs {expected}", roll.frequency);
-    }
-
-    #[test]
-    fn full_car_has_all_named_modes() {
-        let setup = parse_setup(EMBEDDED_DEFAULT, "t").unwrap();
-        let model = build_model(&setup, ModelKind::Full, true).unwrap();
-        let names: Vec<String> = modes(&model).into_iter().map(|m| m.name).collect();
-        for expected in ["heave", "pitch", "roll"] {
-            assert!(names.iter().any(|n| n == expected), "{names:?}");
-        }
-        assert_eq!(names.iter().filter(|n| n.contains("wheel")).count(), 4, "{names:?}");
     }
 }

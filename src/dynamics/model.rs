@@ -22,6 +22,17 @@
 //!   the time-domain integrator treats it as a nonlinear element; the linear
 //!   model assumes contact.
 //!
+//! The full car's body rolls about the roll axis, the line through the
+//! front and rear (kinematic, when the setup has hardpoints) roll centres:
+//! the links hold the body laterally at the roll centres, so a roll angle
+//! phi moves the sprung CG sideways by d phi, d = h_s - h_ra its height
+//! above the axis, and the roll inertia is taken about the axis,
+//! I_x + m_s d^2 (parallel axes; the same body as the roll frequency of
+//! `ride::load_transfer`). Vertical travel at the corners is y_i phi about
+//! any horizontal axis through the centre line, so K and C are unchanged;
+//! the gravity moment m_s g d phi of the raised CG is left out, as in the
+//! static roll gradient (eqs. 3.32-3.34).
+//!
 //! Half and quarter cars lump both wheels of an axle: the half car carries
 //! the axle heave rates (2 WR_heave, 2 c_heave, 2 k_t), the quarter car one
 //! corner of an axle in heave.
@@ -332,12 +343,20 @@ fn half(setup: &Setup, m: &MassBreakdown, sites: &[DamperSite]) -> Result<RideMo
     })
 }
 
+/// Sprung roll inertia about the roll axis, I_x + m_s d^2 with d the
+/// sprung CG height above the axis under it [kg m^2].
+fn roll_inertia_about_roll_axis(setup: &Setup, m: &MassBreakdown) -> f64 {
+    let rc = [setup.front.roll_centre_height.si(), setup.rear.roll_centre_height.si()];
+    let d = m.sprung_cg_height - crate::ride::load_transfer::roll_axis_height(m, rc);
+    m.roll_inertia + m.sprung * d * d
+}
+
 fn full(setup: &Setup, m: &MassBreakdown, sites: &[DamperSite]) -> Result<RideModel, ModelError> {
     let n = 7;
     let mut mass = DMatrix::zeros(n, n);
     mass[(0, 0)] = m.sprung;
     mass[(1, 1)] = m.pitch_inertia;
-    mass[(2, 2)] = m.roll_inertia;
+    mass[(2, 2)] = roll_inertia_about_roll_axis(setup, m);
     for (i, front) in [(3, true), (4, true), (5, false), (6, false)] {
         mass[(i, i)] = m.unsprung_corner(front);
     }

@@ -70,8 +70,13 @@ mod tests {
     /// ISO 2631-1:1997 Table 3 gives Wk at the one-third-octave centres
     /// (factor x 1000, rounded to 3 figures): 0.5 Hz 418, 1 Hz 482, 2 Hz 531,
     /// 4 Hz 967, 5 Hz 1039, 8 Hz 1036, 16 Hz 768, 31.5 Hz 405, 63 Hz 186.
-    /// The tabulated values are rounded and taken at nominal band centres:
-    /// agreement within 1.5 % is what the rounding allows.
+    /// Evaluated at the nominal band centres, as tabulated. Error budget:
+    /// the table is rounded to 0.001 (half a unit, 0.0005) and computed from
+    /// the filter parameters before their rounding to 2-3 figures in Annex
+    /// A (f5 = 2.37, Q4 = 0.63, ...), worth up to a few 1e-4 more; one unit
+    /// of the last place, 0.001 absolute, covers both (the largest
+    /// difference is 0.0007 at 16 Hz) and catches any typo in a digit of
+    /// the table.
     #[test]
     fn matches_the_standards_table() {
         for (f, table) in [
@@ -86,7 +91,7 @@ mod tests {
             (63.0, 0.186),
         ] {
             let got = wk(f).norm();
-            assert!((got - table).abs() < 0.015 * table, "{f} Hz: {got} vs {table}");
+            assert!((got - table).abs() < 1e-3, "{f} Hz: {got} vs {table}");
         }
     }
 

@@ -56,9 +56,12 @@ pub struct AxleRide {
     pub wheel_damping_heave: f64,
     /// Damping at the wheel in roll [N s/m].
     pub wheel_damping_roll: f64,
-    /// Damping ratio in heave [-].
+    /// Quarter-car damping ratio in heave, c_heave / (2 sqrt(K_R m_s)) (eq.
+    /// 3.15; not a modal damping ratio of the full car, see `modes`) [-].
+    #[serde(rename = "quarter_car_damping_ratio")]
     pub damping_ratio: f64,
-    /// Damping ratio in roll (quarter car on the roll ride rate) [-].
+    /// Quarter-car damping ratio in roll (on the roll ride rate) [-].
+    #[serde(rename = "quarter_car_damping_ratio_roll")]
     pub damping_ratio_roll: f64,
     /// Roll stiffness of the axle, springs, bar and tyres in series [N m/rad].
     pub roll_stiffness: f64,

@@ -51,7 +51,9 @@ pub struct LoadTransfer {
     pub roll_gradient_deg_per_g: f64,
     /// Sprung-body roll frequency about the roll axis [Hz].
     pub roll_frequency: f64,
-    /// Damping ratio of body roll (dampers only) [-].
+    /// Damping ratio of the body as a 1-DOF roll oscillator about the roll
+    /// axis, c_roll / (2 sqrt(K_phi I_roll axis)) (dampers only) [-].
+    #[serde(rename = "roll_axis_damping_ratio")]
     pub roll_damping_ratio: f64,
     /// Front share of the lateral load transfer [fraction].
     pub lltd_front: f64,
@@ -61,6 +63,13 @@ pub struct LoadTransfer {
     pub longitudinal_transfer: f64,
     /// Pitch angle per g of braking, nose down [deg/g].
     pub pitch_gradient_deg_per_g: f64,
+}
+
+/// Height of the roll axis under the sprung CG [m]: the line through the
+/// front and rear roll centres at `rc_height` [m] (eq. 3.31),
+/// h_ra = h_rf + (h_rr - h_rf) a_s / L.
+pub fn roll_axis_height(m: &MassBreakdown, rc_height: [f64; 2]) -> f64 {
+    rc_height[0] + (rc_height[1] - rc_height[0]) * m.sprung_cg_x / m.wheelbase
 }
 
 /// Roll and load transfer of a car with masses `m`, per-axle ride values,
@@ -73,7 +82,7 @@ pub fn load_transfer(
     rc_height: [f64; 2],
 ) -> LoadTransfer {
     let l = m.wheelbase;
-    let h_ra = rc_height[0] + (rc_height[1] - rc_height[0]) * m.sprung_cg_x / l;
+    let h_ra = roll_axis_height(m, rc_height);
     let d = m.sprung_cg_height - h_ra;
     let k_total = front.roll_stiffness + rear.roll_stiffness;
     let g = STANDARD_GRAVITY;

@@ -85,8 +85,14 @@ pub fn axle_quantities(r: &RideReport, targets: &Targets) -> Vec<AxleQuantity> {
             |a| a.critical_damping_at_damper,
             none,
         ),
-        row("damping_ratio", "damping ratio heave", Ratio, |a| a.damping_ratio, [zeta_band, zeta_band]),
-        row("damping_ratio_roll", "damping ratio roll", Ratio, |a| a.damping_ratio_roll, none),
+        row(
+            "quarter_car_damping_ratio",
+            "quarter-car damping ratio heave",
+            Ratio,
+            |a| a.damping_ratio,
+            [zeta_band, zeta_band],
+        ),
+        row("quarter_car_damping_ratio_roll", "quarter-car damping ratio roll", Ratio, |a| a.damping_ratio_roll, none),
         row("roll_stiffness", "roll stiffness", AngularStiffness, |a| a.roll_stiffness, none),
         row("corner_load", "static corner load", Force, |a| a.corner_load, none),
         row("spring_sag", "static spring sag at wheel", Length, |a| a.spring_sag, none),
@@ -129,7 +135,7 @@ pub fn car_quantities(r: &RideReport, targets: &Targets) -> Vec<CarQuantity> {
         row("pitch_frequency", "body pitch frequency", Frequency, r.pitch_frequency, None),
         row("frequency_ratio", "front/rear frequency ratio", Ratio, r.frequency_ratio, ratio_band),
         row("roll_frequency", "body roll frequency", Frequency, r.roll_frequency, None),
-        row("roll_damping_ratio", "body roll damping ratio", Ratio, r.roll_damping_ratio, None),
+        row("roll_axis_damping_ratio", "body roll damping ratio (1 DOF)", Ratio, r.roll_damping_ratio, None),
         row("roll_stiffness", "total roll stiffness", AngularStiffness, lt.roll_stiffness, None),
         row("roll_arm", "roll arm (CG above roll axis)", Length, lt.roll_arm, None),
         row("roll_gradient_deg_per_g", "roll gradient [deg/g]", Ratio, r.roll_gradient_deg_per_g, rg_band),
@@ -158,4 +164,32 @@ pub fn display_value(si: f64, dimension: Dimension, status: BandStatus) -> Strin
         format!("{v:.3}")
     };
     if status == BandStatus::Outside { format!("{text} !") } else { text }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::setup::{EMBEDDED_DEFAULT, parse_setup};
+
+    /// One label, one quantity: no key or label appears twice, and every
+    /// damping ratio says which definition it is (quarter car or 1 DOF), so
+    /// none reads like the modal ratio of `modes`.
+    #[test]
+    fn keys_and_labels_are_unique_and_damping_ratios_say_which() {
+        let setup = parse_setup(EMBEDDED_DEFAULT, "t").unwrap();
+        let r = crate::ride::ride_report(&setup).unwrap();
+        let axle = axle_quantities(&r, &setup.targets);
+        let car = car_quantities(&r, &setup.targets);
+        let mut keys: Vec<&str> = axle.iter().map(|q| q.key).chain(car.iter().map(|q| q.key)).collect();
+        let mut labels: Vec<&str> = axle.iter().map(|q| q.label).chain(car.iter().map(|q| q.label)).collect();
+        let n = keys.len();
+        keys.sort_unstable();
+        keys.dedup();
+        labels.sort_unstable();
+        labels.dedup();
+        assert_eq!((keys.len(), labels.len()), (n, n));
+        for label in labels.iter().filter(|l| l.contains("damping ratio")) {
+            assert!(label.contains("quarter-car") || label.contains("1 DOF"), "{label}");
+        }
+    }
 }

@@ -36,7 +36,9 @@ pub struct RideReport {
     pub frequency_ratio: f64,
     /// Body roll frequency [Hz].
     pub roll_frequency: f64,
-    /// Body roll damping ratio [-].
+    /// Damping ratio of the body as a 1-DOF roll oscillator about the roll
+    /// axis (dampers only, wheels held) [-].
+    #[serde(rename = "roll_axis_damping_ratio")]
     pub roll_damping_ratio: f64,
     /// Roll angle per g [deg/g].
     pub roll_gradient_deg_per_g: f64,

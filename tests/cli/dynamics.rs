@@ -85,15 +85,72 @@ fn thesis_scenario_runs() {
     assert!(runs.iter().all(|r| r["body_accel_rms"].as_f64().unwrap() > 0.0));
 }
 
+/// The `modes` JSON contract (docs/cli.md): damped modes with damped and
+/// undamped natural frequency, modal damping ratio, overdamped flag and
+/// complex shapes; undamped modes with frequency and signed shapes. The
+/// numbers are checked against closed forms in tests/models/modes.rs; here
+/// the keys and the relations between them: f_d = f_n sqrt(1 - zeta^2).
 #[test]
-fn modes_json_lists_named_modes() {
-    let j = json(&["modes", "setups/fsae_2022.toml", "--format", "json"]);
-    let names: Vec<&str> = j["modes"].as_array().unwrap().iter().map(|m| m["name"].as_str().unwrap()).collect();
-    for n in ["heave", "pitch", "roll"] {
-        assert!(names.contains(&n), "{names:?}");
+fn modes_json_has_the_damped_and_undamped_results() {
+    for file in ["setups/fsae_2022.toml", "setups/club_single_seater.toml"] {
+        let j = json(&["modes", file, "--format", "json"]);
+        let damped = j["modes"].as_array().unwrap();
+        let names: Vec<&str> = damped.iter().map(|m| m["name"].as_str().unwrap()).collect();
+        for n in ["heave", "pitch", "roll"] {
+            assert!(names.contains(&n), "{names:?}");
+        }
+        for m in damped {
+            let fn_ = m["undamped_natural_frequency"].as_f64().unwrap();
+            let zeta = m["damping_ratio"].as_f64().unwrap();
+            if m["overdamped"].as_bool().unwrap() {
+                assert!(m["frequency"].is_null() && zeta == 1.0, "{m}");
+            } else {
+                // Identity in double precision: 1e-12 relative.
+                let fd = m["frequency"].as_f64().unwrap();
+                assert!((fd - fn_ * (1.0 - zeta * zeta).sqrt()).abs() < 1e-12 * fn_, "{m}");
+            }
+            for dof in ["heave", "pitch", "roll", "wheel_fl", "wheel_fr", "wheel_rl", "wheel_rr"] {
+                let e = &m["shape"][dof];
+                assert!(e["magnitude"].as_f64().unwrap() <= 1.0 + 1e-12, "{m}");
+                assert!(e["phase"].as_f64().unwrap().abs() <= std::f64::consts::PI, "{m}");
+            }
+        }
+        let undamped = j["undamped_modes"].as_array().unwrap();
+        assert_eq!(undamped.len(), 7);
+        for m in undamped {
+            assert!(m["name"].is_string() && m["frequency"].as_f64().unwrap() > 0.0 && m["shape"]["heave"].is_number());
+            assert!(m.get("damping_ratio").is_none(), "an undamped mode has no damping ratio: {m}");
+        }
     }
-    assert!(j["modes"][0]["frequency"].is_number() && j["modes"][0]["damping_ratio"].is_number());
-    assert!(j["modes"][0]["shape"]["heave"].is_number());
+    // The club car has overdamped roots; each is reported with no frequency.
+    let j = json(&["modes", "setups/club_single_seater.toml", "--format", "json"]);
+    assert!(j["modes"].as_array().unwrap().iter().any(|m| m["overdamped"].as_bool().unwrap()));
+}
+
+/// Table and CSV say which damping ratio they show and which frequency.
+#[test]
+fn modes_table_and_csv_label_their_quantities() {
+    let table = String::from_utf8(
+        bin().args(["modes", "setups/fsae_2022.toml"]).assert().success().get_output().stdout.clone(),
+    )
+    .unwrap();
+    for label in ["damped frequency [Hz]", "undamped natural frequency [Hz]", "modal damping ratio", "undamped mode"] {
+        assert!(table.contains(label), "{label}: {table}");
+    }
+    let csv = String::from_utf8(
+        bin()
+            .args(["modes", "setups/fsae_2022.toml", "--format", "csv"])
+            .assert()
+            .success()
+            .get_output()
+            .stdout
+            .clone(),
+    )
+    .unwrap();
+    assert!(csv.starts_with(
+        "result,name,frequency,undamped_natural_frequency,damping_ratio,overdamped,heave_magnitude,heave_phase,"
+    ));
+    assert_eq!(csv.lines().filter(|l| l.starts_with("undamped,")).count(), 7);
 }
 
 #[test]

@@ -196,3 +196,23 @@ fn ymd_without_tyre_files_and_bad_flags_exit_2() {
     bin().args(["ymd", "setups/fsae_2022.toml", "--speed", "10", "--radius", "10"]).assert().code(2);
     bin().args(["loads", "setups/fsae_2022.toml", "--ay", "1.5 N"]).assert().code(2);
 }
+
+/// The yaw-moment derivatives are in one unit, N m/deg, in the `ymd`
+/// table and on the printed sheet (JSON and sheet CSV stay SI, N m/rad):
+/// the same SI value from `ymd --format json`, converted by pi / 180, within
+/// each table's printed rounding (0.05 N m/deg at 1 decimal, 0.005 at 2).
+#[test]
+fn yaw_moment_derivatives_are_n_m_per_deg_in_every_table() {
+    let file = "setups/club_single_seater.toml";
+    let si = json(&["ymd", file, "--format", "json"])["stability"]["origin"].as_f64().unwrap();
+    let per_deg = si * std::f64::consts::PI / 180.0;
+    let table = String::from_utf8(stdout(&["ymd", file])).unwrap();
+    let line = table.lines().find(|l| l.starts_with("stability at origin [N m/deg]")).expect("ymd table row");
+    let printed: f64 = line.split_whitespace().last().unwrap().parse().unwrap();
+    assert!((printed - per_deg).abs() <= 0.05 + 1e-9, "ymd table {printed} vs {per_deg}");
+    let md = String::from_utf8(stdout(&["sheet", file, "--format", "md"])).unwrap();
+    let row = md.lines().find(|l| l.contains("stability dN/dbeta at origin")).expect("sheet row");
+    assert!(row.contains("[N m/deg]"), "{row}");
+    let cell: f64 = row.trim_end_matches('|').rsplit('|').next().unwrap().trim().parse().unwrap();
+    assert!((cell - per_deg).abs() <= 0.005 * per_deg.abs().max(1.0), "sheet {cell} vs {per_deg}");
+}

@@ -13,7 +13,7 @@ fn bin() -> Command {
 }
 
 const FSAE: &str = "setups/fsae_2022.toml";
-const COLUMNS: &str = "travel,camber,toe,caster,kpi,scrub,trail,track_change,spring_length,motion_ratio,rc_height,rc_lateral,anti_dive,anti_squat";
+const COLUMNS: &str = "travel,camber,toe,caster,kpi,scrub,trail,track_change,spring_length,motion_ratio,rc_height,rc_lateral,anti_dive,anti_squat,heave_motion_ratio,roll_motion_ratio";
 
 fn stdout(args: &[&str]) -> String {
     let out = bin().args(args).assert().success().get_output().stdout.clone();
@@ -40,6 +40,26 @@ fn csv_has_the_issue_columns_and_the_static_values_of_the_file() {
     // Track change is zero at static and the heave element shortens in bump.
     assert_eq!(stat[7], 0.0);
     assert!(rows[40][8] < stat[8] && rows[20][8] > stat[8]);
+}
+
+/// The sweep's motion ratio is the heave element's in one-wheel bump: with
+/// installation g = (1, 1) / (2 MR_h) (docs/ride.md) that is 1 / g_L =
+/// 2 MR_h = 1.0 for the file's MR_h = 0.5, while the heave- and roll-mode
+/// ratios are the file's 0.5 and 0.5. The table header names element and mode.
+#[test]
+fn motion_ratio_column_names_its_element_and_mode_beside_the_mode_ratios() {
+    let rows = csv_rows(&stdout(&["kinematics", FSAE, "--sweep", "bump", "--format", "csv"]));
+    let stat = &rows[30];
+    // The linkage reproduces the file's ratios to its design accuracy (1e-9, as above).
+    assert!((stat[9] - 1.0).abs() < 1e-9, "bump MR {}", stat[9]);
+    assert!((stat[14] - 0.5).abs() < 1e-9, "heave MR {}", stat[14]);
+    assert!((stat[15] - 0.5).abs() < 1e-9, "roll MR {}", stat[15]);
+    let table = stdout(&["kinematics", FSAE, "--sweep", "bump"]);
+    for header in ["MR heave element, one-wheel bump [-]", "MR heave mode [-]", "MR roll mode [-]"] {
+        assert!(table.contains(header), "{header}");
+    }
+    let roll = stdout(&["kinematics", FSAE, "--sweep", "roll"]);
+    assert!(roll.contains("MR roll element, roll [-]"));
 }
 
 #[test]

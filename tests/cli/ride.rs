@@ -53,7 +53,8 @@ fn every_shipped_setup_checks_and_reports_in_all_formats() {
                 "sprung_frequency",
                 "unsprung_frequency",
                 "critical_damping",
-                "damping_ratio",
+                "quarter_car_damping_ratio",
+                "quarter_car_damping_ratio_roll",
                 "roll_stiffness",
             ] {
                 assert!(json[axle][key].is_number(), "{}: {axle}.{key}", file.display());

@@ -49,13 +49,37 @@ fn close(a: f64, b: f64, what: &str) {
     assert!((a - b).abs() <= 1e-11 * b.abs().max(1e-300), "{what}: sheet {a} vs computed {b}");
 }
 
+/// The CSV with every number rounded to 9 significant digits. The sheet
+/// writes 12; FFT (Welch PSD), iterative (Newmark, YMD trim, kinematics
+/// Newton) and summed results move in the 11th-12th digit when the order of
+/// floating-point sums changes, which is not a change of the result. At 9
+/// digits the golden pins what the analyses guarantee (their own tests hold
+/// them to 1e-9 relative or tighter), and
+/// `csv_values_are_the_analyses_own_outputs` checks every value numerically.
+fn nine_digits(text: &str) -> String {
+    let mut reader = csv::ReaderBuilder::new().has_headers(false).from_reader(text.as_bytes());
+    let mut writer = csv::Writer::from_writer(Vec::new());
+    for record in reader.records() {
+        let record = record.unwrap();
+        let cells: Vec<String> = record
+            .iter()
+            .map(|cell| match cell.parse::<f64>() {
+                Ok(v) if v.is_finite() => format!("{}", setupbench::units::round_significant(v, 9)),
+                _ => cell.to_string(),
+            })
+            .collect();
+        writer.write_record(&cells).unwrap();
+    }
+    String::from_utf8(writer.into_inner().unwrap()).unwrap()
+}
+
 #[test]
 fn golden_markdown_and_csv_sheets_of_the_shipped_setups() {
     for name in SETUPS {
         let file = path(name);
         let f = file.to_str().unwrap();
         insta::assert_snapshot!(format!("sheet_md_{name}"), sheet(&[f, "--format", "md"]));
-        insta::assert_snapshot!(format!("sheet_csv_{name}"), sheet(&[f, "--format", "csv"]));
+        insta::assert_snapshot!(format!("sheet_csv_{name}"), nine_digits(&sheet(&[f, "--format", "csv"])));
     }
 }
 

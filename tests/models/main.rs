@@ -5,6 +5,7 @@ mod bridge;
 mod dynamics;
 mod dynamics_road;
 mod handling;
+mod modes;
 mod optimise_time_domain;
 mod road_psd;
 mod tyre_properties;

@@ -60,7 +60,7 @@ pub fn dampers(setup: &Setup, a: &Analyses) -> Vec<Section> {
     ));
 
     let modes: Vec<&str> = a.readouts.iter().map(|r| r.mode.as_str()).collect();
-    let mut z = Section::new("damping_ratios", "Effective damping ratios", &modes);
+    let mut z = Section::new("damping_ratios", "Effective damping ratios (1 DOF per mode, as ride)", &modes);
     let ratio = |key: &str, label: &str, f: &dyn Fn(&crate::damper::ModeRatios) -> f64| {
         Row::new(key, label, dim(Dimension::Ratio), a.readouts.iter().map(|r| Cell::number(f(r))).collect())
     };

@@ -1,4 +1,6 @@
 //! Handling: the key figures of the yaw moment diagram (`handling::ymd`).
+//! Stability and control derivatives are N m/rad in CSV/JSON and N m/deg
+//! on paper, as in the `ymd` table and the TUI.
 
 use crate::sheet::analyses::{Handling, YMD_SPEED};
 use crate::sheet::model::{Cell, Row, RowUnit, Section};
@@ -20,10 +22,16 @@ pub fn handling(h: &Handling) -> Section {
         s.balance_at_max_ay
     }));
     s.push(one("trim_ay", "trim lateral acceleration", dim(Dimension::Acceleration), &|s| s.trim_ay));
-    s.push(one("stability_origin", "stability dN/dbeta at origin", RowUnit::Fixed("N m/rad"), &|s| s.stability.origin));
-    s.push(one("control_origin", "control dN/ddelta at origin", RowUnit::Fixed("N m/rad"), &|s| s.control.origin));
-    s.push(one("stability_trim", "stability dN/dbeta at trim", RowUnit::Fixed("N m/rad"), &|s| s.stability.trim));
-    s.push(one("control_trim", "control dN/ddelta at trim", RowUnit::Fixed("N m/rad"), &|s| s.control.trim));
+    s.push(one("stability_origin", "stability dN/dbeta at origin", dim(Dimension::AngularStiffness), &|s| {
+        s.stability.origin
+    }));
+    s.push(one("control_origin", "control dN/ddelta at origin", dim(Dimension::AngularStiffness), &|s| {
+        s.control.origin
+    }));
+    s.push(one("stability_trim", "stability dN/dbeta at trim", dim(Dimension::AngularStiffness), &|s| {
+        s.stability.trim
+    }));
+    s.push(one("control_trim", "control dN/ddelta at trim", dim(Dimension::AngularStiffness), &|s| s.control.trim));
     s.push(one("converged_fraction", "converged points", dim(Dimension::Fraction), &|s| Some(s.converged_fraction)));
     s.note = Some(match h {
         Handling::Diagram(_) => {

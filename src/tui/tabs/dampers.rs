@@ -251,7 +251,7 @@ fn render_readouts(view: &DamperView, frame: &mut Frame, area: Rect) {
         Constraint::Min(7),
     ];
     let table = Table::new(rows, widths).header(header).block(
-        Block::new().borders(Borders::ALL).title(" damping ratios of the setup (c_crit N s/m; pitch N m s/rad) "),
+        Block::new().borders(Borders::ALL).title(" 1-DOF damping ratios of the setup (c_crit N s/m; pitch N m s/rad) "),
     );
     frame.render_widget(table, area);
 }

@@ -221,6 +221,8 @@ impl Tab for HandlingTab {
         let s = &now.summary;
         let b = base.map(|b| &b.summary);
         let g = 1.0 / STANDARD_GRAVITY;
+        // Yaw-moment derivatives in N m/deg, as in the `ymd` table and the sheet.
+        let per_deg = 1.0 / crate::units::DEG_PER_RAD;
         let srow =
             |name: &str, v: String, bv: Option<String>| Row::new(vec![name.to_string(), v, bv.unwrap_or_default()]);
         let summary = vec![
@@ -228,12 +230,20 @@ impl Tab for HandlingTab {
             srow("N at max a_y [N m]", opt(s.balance_at_max_ay, 1.0, 1), b.map(|b| opt(b.balance_at_max_ay, 1.0, 1))),
             srow("trim a_y [g]", opt(s.trim_ay, g, 3), b.map(|b| opt(b.trim_ay, g, 3))),
             srow(
-                "stability origin [N m/rad]",
-                opt(s.stability.origin, 1.0, 0),
-                b.map(|b| opt(b.stability.origin, 1.0, 0)),
+                "stability origin [N m/deg]",
+                opt(s.stability.origin, per_deg, 1),
+                b.map(|b| opt(b.stability.origin, per_deg, 1)),
             ),
-            srow("control origin [N m/rad]", opt(s.control.origin, 1.0, 0), b.map(|b| opt(b.control.origin, 1.0, 0))),
-            srow("stability trim [N m/rad]", opt(s.stability.trim, 1.0, 0), b.map(|b| opt(b.stability.trim, 1.0, 0))),
+            srow(
+                "control origin [N m/deg]",
+                opt(s.control.origin, per_deg, 1),
+                b.map(|b| opt(b.control.origin, per_deg, 1)),
+            ),
+            srow(
+                "stability trim [N m/deg]",
+                opt(s.stability.trim, per_deg, 1),
+                b.map(|b| opt(b.stability.trim, per_deg, 1)),
+            ),
             srow(
                 "converged [%]",
                 format!("{:.1}", s.converged_fraction * 100.0),

@@ -13,9 +13,9 @@ use ratatui::widgets::{Axis, Block, Borders, Chart, Dataset, GraphType, Row, Tab
 use super::Tab;
 use super::run_params::{ParamSet, RunPair, RunParams, finished_run, metric_rows, submit_run};
 use crate::dynamics::ModelKind;
+use crate::dynamics::damped_modes::{DampedMode, damped_modes};
 use crate::dynamics::frf::road_gain_curves;
 use crate::dynamics::metrics::RideMetrics;
-use crate::dynamics::modal::{Mode, modes};
 use crate::dynamics::scenario::{RoadRun, spectral_run};
 use crate::dynamics::spectral::log_grid;
 use crate::setup::Setup;
@@ -33,7 +33,8 @@ pub struct ResponseResult {
     pub body_gain: Vec<f64>,
     /// Front-left (or front) tyre load per road elevation [N/m].
     pub tyre_gain: Vec<f64>,
-    pub modes: Vec<Mode>,
+    /// Damped modes of the model (state-space eigenvalues).
+    pub modes: Vec<DampedMode>,
     pub metrics: RideMetrics,
 }
 
@@ -52,7 +53,7 @@ pub fn compute(setup: &Setup, kind: ModelKind, run: &RoadRun) -> Result<Response
         body_gain: find("body_accel"),
         tyre_gain: find("tyre_load_"),
         frequency,
-        modes: modes(&model),
+        modes: damped_modes(&model),
         metrics,
     })
 }
@@ -154,12 +155,15 @@ impl Tab for ResponseTab {
         let mode_rows: Vec<Row> = now
             .modes
             .iter()
-            .map(|m| Row::new(vec![m.name.clone(), format!("{:.2}", m.frequency), format!("{:.3}", m.damping_ratio)]))
+            .map(|m| {
+                let f = m.frequency.map_or_else(|| "overdamp".to_string(), |f| format!("{f:.2}"));
+                Row::new(vec![m.name.clone(), f, format!("{:.3}", m.damping_ratio)])
+            })
             .collect();
         let widths = [Constraint::Length(18), Constraint::Length(9), Constraint::Length(8)];
         let modes_table = Table::new(mode_rows, widths)
-            .header(Row::new(vec!["mode", "f [Hz]", "zeta"]).style(Style::new().fg(Color::Cyan)))
-            .block(Block::new().borders(Borders::ALL).title(" modes "));
+            .header(Row::new(vec!["mode", "f_d [Hz]", "zeta"]).style(Style::new().fg(Color::Cyan)))
+            .block(Block::new().borders(Borders::ALL).title(" damped modes, modal zeta "));
         frame.render_widget(modes_table, modes_area);
         let widths = [Constraint::Length(28), Constraint::Length(9), Constraint::Length(9)];
         let title =
