@@ -171,7 +171,7 @@ mod tests {
     use super::*;
     use crate::setup::{EMBEDDED_DEFAULT, parse_setup};
 
-    /// One label, one quantity: no key or label appears twice, and every
+    /// One label, one quantity: no key or label appears twice in a table, and every
     /// damping ratio says which definition it is (quarter car or 1 DOF), so
     /// none reads like the modal ratio of `modes`.
     #[test]
@@ -180,14 +180,16 @@ mod tests {
         let r = crate::ride::ride_report(&setup).unwrap();
         let axle = axle_quantities(&r, &setup.targets);
         let car = car_quantities(&r, &setup.targets);
-        let mut keys: Vec<&str> = axle.iter().map(|q| q.key).chain(car.iter().map(|q| q.key)).collect();
-        let mut labels: Vec<&str> = axle.iter().map(|q| q.label).chain(car.iter().map(|q| q.label)).collect();
-        let n = keys.len();
-        keys.sort_unstable();
-        keys.dedup();
-        labels.sort_unstable();
-        labels.dedup();
-        assert_eq!((keys.len(), labels.len()), (n, n));
+        // Keys and labels are scoped by table (the CSV `section`): unique in each.
+        let unique = |mut v: Vec<&str>| {
+            let n = v.len();
+            v.sort_unstable();
+            v.dedup();
+            v.len() == n
+        };
+        assert!(unique(axle.iter().map(|q| q.key).collect()) && unique(axle.iter().map(|q| q.label).collect()));
+        assert!(unique(car.iter().map(|q| q.key).collect()) && unique(car.iter().map(|q| q.label).collect()));
+        let labels: Vec<&str> = axle.iter().map(|q| q.label).chain(car.iter().map(|q| q.label)).collect();
         for label in labels.iter().filter(|l| l.contains("damping ratio")) {
             assert!(label.contains("quarter-car") || label.contains("1 DOF"), "{label}");
         }

@@ -67,7 +67,8 @@ fn polynomial_roots(coefficients: &[f64]) -> Vec<C64> {
                     denominator *= z[i] - z[j];
                 }
             }
-            z[i] -= p(z[i]) / denominator;
+            let step = p(z[i]) / denominator;
+            z[i] -= step;
         }
     }
     z
@@ -82,7 +83,7 @@ fn same_roots(a: &[C64], b: &[C64], rel: f64) -> bool {
 /// critical damping, -w (zeta +- sqrt(zeta^2 - 1)) above.
 #[test]
 fn one_dof_roots_match_the_closed_form() {
-    let (m, k) = (2.0, 800.0);
+    let (m, k) = (2.0_f64, 800.0_f64);
     let w = (k / m).sqrt();
     for zeta in [0.05, 0.5, 0.99] {
         let list = damped_modes(&oscillator(m, 2.0 * zeta * w * m, k));
