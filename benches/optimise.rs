@@ -2,11 +2,14 @@
 //! damper, class C at 60 km/h, with the setup's targets: three passes of the
 //! lower damping-ratio linearisation), and the full-car SQP with six
 //! variables (both heave springs, heave and roll dampers; class C at
-//! 60 km/h, the setup's targets, 3-sigma travel in 25 mm).
+//! 60 km/h, the setup's targets, 3-sigma travel in 25 mm), with analytic
+//! gradients; and a 9-point comfort/grip Pareto front of the same problem
+//! (each point warm-started from its neighbour).
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use setupbench::dynamics::lyapunov::road_velocity_psd;
 use setupbench::dynamics::scenario::RoadRun;
+use setupbench::optimise::pareto::pareto_front;
 use setupbench::optimise::sqp::SqpOptions;
 use setupbench::optimise::{
     DesignVariable, FullCarProblem, Limits, ObjectiveWeights, Scenario, SetupRun, Variable, Weights, optimise,
@@ -55,6 +58,9 @@ fn bench(c: &mut Criterion) {
     group.sample_size(10);
     group.bench_function("sqp_fsae_six_variables", |b| {
         b.iter(|| optimise(black_box(&problem), &SqpOptions::default(), &mut |_, _, _| {}).unwrap())
+    });
+    group.bench_function("pareto_fsae_six_variables_nine_points", |b| {
+        b.iter(|| pareto_front(black_box(&problem), 9, &SqpOptions::default(), &mut |_, _, _, _| {}).unwrap())
     });
     group.finish();
 }

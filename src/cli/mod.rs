@@ -67,7 +67,7 @@ pub enum Command {
     Ymd(ymd::YmdArgs),
     /// Wheel loads, load transfer by path, roll and pitch at a steady acceleration.
     Loads(loads::LoadsArgs),
-    /// Choose springs and dampers against a w = 2 road (quarter-car conic program on Clarabel).
+    /// Choose springs and dampers for comfort, grip and travel on random roads (full-car SQP; --pareto for the trade-off).
     #[command(visible_alias = "optimize")]
     Optimise(optimise::OptimiseArgs),
     /// Vehicle–bridge interaction: a vehicle crossing a simply supported bridge.

@@ -29,14 +29,26 @@ pub struct OptimiseArgs {
     /// Design variables, comma separated, each `NAME`, `NAME=LOW..HIGH` or `NAME=LOW..HIGH@STEP`
     /// (with units, e.g. `front_heave_spring=10N/mm..60N/mm@2.5N/mm`; STEP: catalogue step).
     /// NAME: front_/rear_ + heave_spring, roll_spring, heave_damper, roll_damper (decoupled) or
-    /// spring, bar, damper (corner). Method conic: one axle's heave spring and/or damper.
-    #[arg(long, required = true)]
-    pub vars: String,
+    /// spring, bar, damper (corner). Default (sqp): every spring, bar and damper of the layout,
+    /// 1/4 to 4 times today's values. Method conic: one axle's heave spring and/or damper (required).
+    #[arg(long)]
+    pub vars: Option<String>,
     /// A road at a speed with a weight: `class=C,speed=60km/h,weight=1` (ISO 8608 class at its
     /// geometric mean) or `gd=32e-6,w=2.5,speed=60km/h` (Gd(n0) [m^3], waviness w, default 2),
     /// or a scenario file (`setups/scenarios/*.toml`). Repeat for several; conic: one, w = 2.
-    #[arg(long, default_value = "class=C,speed=60km/h")]
+    /// Default: class C at 60 km/h.
+    #[arg(long)]
     pub scenario: Vec<String>,
+    /// Keep the continuous optimum: no rounding to the default steps (springs 25 lbf/in,
+    /// dampers and bars 2 %); a `@STEP` in --vars still rounds that variable.
+    #[arg(long)]
+    pub continuous: bool,
+    /// Solve N weightings of comfort against grip and report the trade-off front (sqp).
+    #[arg(long, value_name = "N")]
+    pub pareto: Option<usize>,
+    /// Check the gain in the time domain on this many fresh 2 km roads per scenario (sqp; 0: no check).
+    #[arg(long, value_name = "SEEDS", default_value_t = 3)]
+    pub verify: usize,
     /// Method: `sqp` (full car, trust-region SQP on Clarabel QPs) or `conic` (quarter car, one SOCP).
     #[arg(long, value_enum, default_value_t = Method::Sqp)]
     pub method: Method,
@@ -46,7 +58,8 @@ pub struct OptimiseArgs {
     /// Objective weights on the mean squares of (body accel / g), (tyre load / static), (travel / available).
     #[arg(long, default_value = "comfort=1,grip=1,travel=0.2")]
     pub weights: String,
-    /// Available suspension travel (static to bump); the bump-stop gap when absent.
+    /// Available suspension travel (static to bump) of both axles; else each axle's
+    /// `available_travel`, else its bump-stop gap.
     #[arg(long)]
     pub travel: Option<String>,
     /// Standard deviations of travel that must fit the available travel.
@@ -215,8 +228,16 @@ pub fn run(args: &OptimiseArgs, out: &mut dyn Write) -> Result<(), CliError> {
 fn run_conic(args: &OptimiseArgs, out: &mut dyn Write) -> Result<(), CliError> {
     let doc = SetupDocument::load(&args.file)?;
     let setup = doc.setup().clone();
-    let vars = parse_vars(&args.vars)?;
-    let [scenario] = args.scenario.as_slice() else {
+    let Some(var_text) = args.vars.as_deref() else {
+        return Err(CliError::bad(
+            "--method conic: give --vars with one axle's heave spring and/or damper, e.g. \
+             --vars front_heave_spring,front_heave_damper",
+        ));
+    };
+    let vars = parse_vars(var_text)?;
+    let default_scenario = ["class=C,speed=60km/h".to_string()];
+    let scenarios = if args.scenario.is_empty() { &default_scenario[..] } else { args.scenario.as_slice() };
+    let [scenario] = scenarios else {
         return Err(CliError::bad(format!(
             "--scenario: the conic method takes exactly one scenario; got {}",
             args.scenario.len()
@@ -225,7 +246,23 @@ fn run_conic(args: &OptimiseArgs, out: &mut dyn Write) -> Result<(), CliError> {
     let (class, v) = parse_scenario(scenario)?;
     let psd = RoadPsd::from_class(class, ClassLevel::GeometricMean, 2.0)?;
     let g_v = road_velocity_psd(psd.gd_n0, N0, v);
-    let available_travel = travel_arg(args)?;
+    let front = vars.first().is_some_and(|v| v.name.starts_with("front_"));
+    let axle_travel = {
+        let (f, r) = crate::optimise::posing::bump_stop_travel(&setup);
+        if front { f } else { r }
+    };
+    let available_travel = match travel_arg(args)?.or(axle_travel) {
+        Some(t) => Some(t),
+        None => {
+            return Err(CliError::bad(format!(
+                "{}: the {} axle has no available_travel and no bump stop, so the travel constraint has no \
+                 limit; give --travel (e.g. --travel 25mm) or set {}.available_travel",
+                args.file.display(),
+                if front { "front" } else { "rear" },
+                if front { "front" } else { "rear" }
+            )));
+        }
+    };
     let run = SetupRun {
         velocity_psd: g_v,
         weights: parse_weights(&args.weights)?,

@@ -12,18 +12,30 @@ use super::format::{OutputFormat, Table, write_csv, write_json};
 use super::optimise::{OptimiseArgs, pairs, parse_weights, travel_arg};
 use super::road::parse_class;
 use super::vehicle_args::speed;
-use crate::optimise::catalogue::CatalogueOutcome;
+use crate::optimise::catalogue::{CatalogueOutcome, SIGNIFICANT_DIGITS, Step};
 use crate::optimise::objective::ScenarioMetrics;
-use crate::optimise::posing::{bump_stop_travel, file_scenarios, road_scenario};
+use crate::optimise::pareto::{ParetoPoint, pareto_front};
+use crate::optimise::posing::{bump_stop_travel, default_step, default_variables, file_scenarios, road_scenario};
+use crate::optimise::quarter_car_conic::BoundKind;
 use crate::optimise::quarter_car_conic::SolveStatus;
 use crate::optimise::sqp::SqpOptions;
+use crate::optimise::verify::{ScenarioCheck, verify};
 use crate::optimise::{FullCarOutcome, FullCarProblem, Limits, ObjectiveWeights, Scenario, Variable, optimise};
 use crate::road::{ClassLevel, RoadPsd};
 use crate::setup::{Setup, SetupDocument};
-use crate::units::{self, Dimension};
+use crate::units::{self, DEG_PER_RAD, Dimension, STANDARD_GRAVITY};
 
-/// `NAME[=LOW..HIGH[@STEP]]`, comma separated.
-fn parse_vars(text: &str) -> Result<Vec<Variable>, CliError> {
+/// `NAME[=LOW..HIGH[@STEP]]`, comma separated; without `--vars`, every
+/// element of the layout. Variables without `@STEP` get their default step
+/// (`posing::default_step`) unless `--continuous`.
+fn parse_vars(text: Option<&str>, setup: &Setup, continuous: bool) -> Result<Vec<Variable>, CliError> {
+    let Some(text) = text else {
+        let mut vars = default_variables(setup);
+        if continuous {
+            vars.iter_mut().for_each(|v| v.step = None);
+        }
+        return Ok(vars);
+    };
     text.split(',')
         .map(|item| {
             let (name, spec) = match item.split_once('=') {
@@ -49,7 +61,11 @@ fn parse_vars(text: &str) -> Result<Vec<Variable>, CliError> {
                     (Some((parse(lo)?, parse(hi)?)), step)
                 }
             };
-            Ok(Variable::new(name, bounds, step)?)
+            let mut v = Variable::new(name, bounds, step)?;
+            if v.step.is_none() && !continuous {
+                v.step = Some(default_step(v.element));
+            }
+            Ok(v)
         })
         .collect()
 }
@@ -96,7 +112,7 @@ fn parse_scenarios(text: &str, index: usize) -> Result<Vec<Scenario>, CliError> 
     Ok(vec![road_scenario(psd, class, v, weight, name, index)])
 }
 
-/// Available travel per axle: `--travel`, else each axle's bump-stop gap.
+/// Available travel per axle: `--travel`, else each axle's `available_travel`, else its bump-stop gap.
 fn available_travel(args: &OptimiseArgs, setup: &Setup) -> Result<(f64, f64), CliError> {
     if let Some(t) = travel_arg(args)? {
         return Ok((t, t));
@@ -106,8 +122,10 @@ fn available_travel(args: &OptimiseArgs, setup: &Setup) -> Result<(f64, f64), Cl
         let gap = if front { gaps.0 } else { gaps.1 };
         gap.ok_or_else(|| {
             CliError::bad(format!(
-                "{}: the {} axle has no bump stop; give the available travel with --travel (e.g. --travel 25mm)",
+                "{}: the {} axle has no available_travel and no bump stop; give {}.available_travel in the \
+                 setup or --travel (e.g. --travel 25mm)",
                 args.file.display(),
+                if front { "front" } else { "rear" },
                 if front { "front" } else { "rear" }
             ))
         })
@@ -122,6 +140,9 @@ fn problem(args: &OptimiseArgs, setup: &Setup) -> Result<FullCarProblem, CliErro
     for (i, text) in args.scenario.iter().enumerate() {
         scenarios.extend(parse_scenarios(text, i)?);
     }
+    if scenarios.is_empty() {
+        scenarios.extend(parse_scenarios("class=C,speed=60km/h", 0)?);
+    }
     let max_static_sag = args
         .max_sag
         .as_deref()
@@ -132,7 +153,7 @@ fn problem(args: &OptimiseArgs, setup: &Setup) -> Result<FullCarProblem, CliErro
     }
     Ok(FullCarProblem {
         baseline: setup.clone(),
-        variables: parse_vars(&args.vars)?,
+        variables: parse_vars(args.vars.as_deref(), setup, args.continuous)?,
         scenarios,
         weights: ObjectiveWeights { comfort: w.comfort, grip: w.road_holding, travel: w.travel },
         limits: Limits {
@@ -153,17 +174,10 @@ fn status_name(outcome: &FullCarOutcome) -> &'static str {
     }
 }
 
-/// The values to use: the catalogue point when steps were given, else the continuous optimum.
-fn chosen(outcome: &FullCarOutcome) -> Option<(Vec<f64>, f64)> {
-    match &outcome.catalogue {
-        Some(c) => c.chosen().map(|(v, j)| (v.to_vec(), j)),
-        None => outcome.after.clone().zip(outcome.evaluation_after.as_ref().map(|e| e.objective)),
-    }
-}
-
 fn metrics_json(m: &ScenarioMetrics) -> Value {
     json!({
         "objective": m.objective,
+        "terms": m.terms,
         "body_accel_weighted_rms": m.body_accel_weighted_rms,
         "tyre_load_ratio_front": m.tyre_load_ratio.0,
         "tyre_load_ratio_rear": m.tyre_load_ratio.1,
@@ -173,12 +187,21 @@ fn metrics_json(m: &ScenarioMetrics) -> Value {
     })
 }
 
+fn bound_name(kind: Option<BoundKind>) -> Option<&'static str> {
+    kind.map(|k| if k == BoundKind::Min { "min" } else { "max" })
+}
+
+fn step_json(step: Option<Step>) -> Value {
+    match step {
+        Some(Step::Multiple(s)) => json!({"multiple": s}),
+        Some(Step::Ratio(r)) => json!({"ratio": r}),
+        None => Value::Null,
+    }
+}
+
 fn report_json(problem: &FullCarProblem, outcome: &FullCarOutcome, options: &SqpOptions) -> Value {
-    let pick = chosen(outcome);
-    let after_eval = match &outcome.catalogue {
-        Some(_) => outcome.evaluation_catalogue.as_ref(),
-        None => outcome.evaluation_after.as_ref(),
-    };
+    let pick = outcome.chosen();
+    let after_eval = outcome.evaluation_chosen();
     let bounds = problem.bounds().unwrap_or_default();
     let mut variables = Map::new();
     for (i, v) in problem.variables.iter().enumerate() {
@@ -188,8 +211,10 @@ fn report_json(problem: &FullCarProblem, outcome: &FullCarOutcome, options: &Sqp
                 "before": outcome.before[i],
                 "after": pick.as_ref().map(|(x, _)| x[i]),
                 "continuous": outcome.after.as_ref().map(|x| x[i]),
+                "moved": pick.as_ref().map(|(x, _)| x[i] != outcome.before[i]),
                 "bounds": bounds.get(i).map(|(lo, hi)| [*lo, *hi]),
-                "step": v.step,
+                "at_bound": bound_name(outcome.on_bound.get(i).copied().flatten()),
+                "step": step_json(v.step),
                 "setup_path": v.setup_path(),
             }),
         );
@@ -218,6 +243,7 @@ fn report_json(problem: &FullCarProblem, outcome: &FullCarOutcome, options: &Sqp
             })
         })
         .collect();
+    let continuous = outcome.evaluation_after.as_ref().map(|e| e.objective);
     json!({
         "status": status_name(outcome),
         "method": "full_car_sqp",
@@ -227,9 +253,12 @@ fn report_json(problem: &FullCarProblem, outcome: &FullCarOutcome, options: &Sqp
         "kkt_residual": outcome.kkt_residual,
         "kkt_tolerance": options.kkt_tolerance,
         "evaluations": outcome.evaluations,
+        "gradient_evaluations": outcome.gradient_evaluations,
         "objective_before": outcome.evaluation_before.objective,
         "objective_after": pick.as_ref().map(|(_, j)| *j),
-        "objective_continuous": outcome.evaluation_after.as_ref().map(|e| e.objective),
+        "objective_continuous": continuous,
+        "rounding_cost": pick.as_ref().zip(continuous).map(|((_, j), c)| j - c),
+        "limited_by": outcome.limiting,
         "variables": variables,
         "constraints": constraints,
         "conflicting_constraints": outcome.conflicting,
@@ -238,47 +267,245 @@ fn report_json(problem: &FullCarProblem, outcome: &FullCarOutcome, options: &Sqp
     })
 }
 
+/// Display unit and factor (display = SI x factor) of a constraint's quantity.
+fn constraint_unit(name: &str) -> (&'static str, f64) {
+    if name.starts_with("ride_frequency") {
+        ("Hz", 1.0)
+    } else if name.starts_with("roll_gradient") {
+        ("deg/g", DEG_PER_RAD * STANDARD_GRAVITY)
+    } else if name.starts_with("lltd") {
+        ("%", 100.0)
+    } else if name.starts_with("static_sag") || name.starts_with("travel") {
+        ("mm", 1e3)
+    } else {
+        ("-", 1.0)
+    }
+}
+
 fn write_table(out: &mut dyn Write, problem: &FullCarProblem, outcome: &FullCarOutcome) -> Result<(), CliError> {
     writeln!(
         out,
-        "status: {} (SQP {:?}, {} iterations, Clarabel {}, KKT residual {:.2e})",
+        "status: {} (SQP {:?}, {} iterations, Clarabel {}, KKT residual {:.2e}; {} evaluations, {} with gradient)",
         status_name(outcome),
         outcome.sqp_status,
         outcome.iterations,
         outcome.clarabel_status,
-        outcome.kkt_residual
+        outcome.kkt_residual,
+        outcome.evaluations,
+        outcome.gradient_evaluations
     )?;
     if !outcome.conflicting.is_empty() {
         writeln!(out, "conflicting constraints: {}", outcome.conflicting.join(", "))?;
     }
-    let pick = chosen(outcome);
-    let mut table = Table::new(["variable", "before", "after"]);
+    if let Some(name) = &outcome.limiting {
+        writeln!(out, "limited by: {name}")?;
+    }
+    let pick = outcome.chosen();
+    let mut table = Table::new(["variable", "before", "continuous", "after", "step", "at bound"]);
+    let show = |x: Option<f64>, dim| x.map_or_else(|| "-".to_string(), |x| units::format_display(x, dim));
     for (i, v) in problem.variables.iter().enumerate() {
         let dim = v.element.dimension();
+        let after = pick.as_ref().map(|(x, _)| x[i]);
+        let moved = after.is_some_and(|a| a != outcome.before[i]);
         table.row([
             v.name.clone(),
             units::format_display(outcome.before[i], dim),
-            pick.as_ref().map_or_else(|| "-".to_string(), |(x, _)| units::format_display(x[i], dim)),
+            show(outcome.after.as_ref().map(|x| x[i]), dim),
+            if after.is_some() && !moved { "(unchanged)".to_string() } else { show(after, dim) },
+            match v.step {
+                Some(Step::Multiple(s)) => units::format_display(units::round_significant(s, 4), dim),
+                Some(Step::Ratio(r)) => format!("{} %", r * 100.0),
+                None => "-".to_string(),
+            },
+            bound_name(outcome.on_bound.get(i).copied().flatten()).unwrap_or("").to_string(),
         ]);
     }
+    let objective = |x: Option<f64>| x.map_or_else(|| "-".to_string(), |j| format!("{j:.6}"));
+    let continuous = outcome.evaluation_after.as_ref().map(|e| e.objective);
     table.row([
         "objective".to_string(),
-        format!("{:.6}", outcome.evaluation_before.objective),
-        pick.as_ref().map_or_else(|| "-".to_string(), |(_, j)| format!("{j:.6}")),
+        objective(Some(outcome.evaluation_before.objective)),
+        objective(continuous),
+        objective(pick.as_ref().map(|(_, j)| *j)),
+        String::new(),
+        String::new(),
     ]);
     write!(out, "{}", table.render())?;
-    let mut t = Table::new(["constraint", "value", "bound", "active"]);
+    if let (Some((_, j)), Some(c)) = (&pick, continuous) {
+        writeln!(out, "rounding to the steps costs {:.6} ({:.2} % of the continuous gain)", j - c, {
+            let gain = outcome.evaluation_before.objective - c;
+            if gain > 0.0 { 100.0 * (j - c) / gain } else { 0.0 }
+        })?;
+    }
+    let mut t = Table::new(["constraint [unit]", "value", "bound", "active"]);
     for c in outcome.constraints.iter().filter(|c| c.posed) {
-        t.row([c.name.clone(), format!("{:.6}", c.value), format!("{:.6}", c.bound), c.active.to_string()]);
+        let (unit, factor) = constraint_unit(&c.name);
+        t.row([
+            format!("{} [{unit}]", c.name),
+            format!("{:.4}", c.value * factor),
+            format!("{:.4}", c.bound * factor),
+            if c.active { "* active".to_string() } else { String::new() },
+        ]);
     }
     write!(out, "{}", t.render())?;
     Ok(())
+}
+
+fn write_verification(out: &mut dyn Write, checks: &[ScenarioCheck]) -> Result<(), CliError> {
+    for c in checks {
+        writeln!(out, "time-domain check, {} ({} roads of {} km):", c.scenario, c.seeds.len(), c.length / 1e3)?;
+        let mut t = Table::new(["metric", "predicted change", "simulated change", "std error", "agrees"]);
+        for m in &c.metrics {
+            t.row([
+                m.name.clone(),
+                format!("{:.4e}", m.predicted),
+                format!("{:.4e}", m.simulated),
+                format!("{:.1e}", m.standard_error),
+                if m.agrees { "yes".to_string() } else { format!("NO ({:.1} %)", 100.0 * m.disagreement) },
+            ]);
+        }
+        write!(out, "{}", t.render())?;
+    }
+    Ok(())
+}
+
+fn warn_disagreements(checks: &[ScenarioCheck]) {
+    for c in checks {
+        for m in c.metrics.iter().filter(|m| !m.agrees) {
+            eprintln!(
+                "optimise: warning: {} {}: the time domain changes it by {:.4e} +- {:.1e}, the prediction says {:.4e} \
+                 ({:.1} % apart; a wheel lifting off leaves the linear model)",
+                c.scenario,
+                m.name,
+                m.simulated,
+                m.standard_error,
+                m.predicted,
+                100.0 * m.disagreement
+            );
+        }
+    }
+}
+
+/// Write the chosen values: a variable that stayed at its baseline is left
+/// untouched, the others get at most 4 significant digits.
+fn write_setup(
+    args: &OptimiseArgs,
+    doc: &SetupDocument,
+    problem: &FullCarProblem,
+    values: &[f64],
+    before: &[f64],
+) -> Result<(), CliError> {
+    let Some(path) = &args.out else { return Ok(()) };
+    let mut tuned = doc.clone();
+    for ((v, x), b) in problem.variables.iter().zip(values).zip(before) {
+        if x != b {
+            tuned.set_quantity(
+                &v.setup_path(),
+                units::round_significant(*x, SIGNIFICANT_DIGITS),
+                v.element.dimension(),
+            )?;
+        }
+    }
+    tuned.save(path, args.overwrite)?;
+    Ok(())
+}
+
+fn pareto_json(problem: &FullCarProblem, front: &[ParetoPoint]) -> Value {
+    let names = |values: Option<&[f64]>| -> Value {
+        values.map_or(Value::Null, |x| {
+            Value::Object(problem.variables.iter().zip(x).map(|(v, x)| (v.name.clone(), json!(x))).collect())
+        })
+    };
+    let points: Vec<Value> = front
+        .iter()
+        .map(|p| {
+            json!({
+                "status": status_name(&p.outcome),
+                "weights": p.weights,
+                "terms": p.terms,
+                "variables": names(p.outcome.after.as_deref()),
+                "catalogue_variables": names(p.outcome.chosen().as_ref().map(|(x, _)| x.as_slice())),
+                "dominated": p.dominated,
+                "limited_by": p.outcome.limiting,
+                "iterations": p.outcome.iterations,
+                "evaluations": p.outcome.evaluations,
+                "gradient_evaluations": p.outcome.gradient_evaluations,
+            })
+        })
+        .collect();
+    json!({ "method": "full_car_sqp", "pareto": points })
+}
+
+fn run_pareto(args: &OptimiseArgs, problem: &FullCarProblem, n: usize, out: &mut dyn Write) -> Result<(), CliError> {
+    let quiet = args.format == OutputFormat::Json;
+    let start = Instant::now();
+    let mut progress = |point: usize, iteration: usize, _: f64, _: f64| {
+        if !quiet && start.elapsed().as_secs_f64() > 1.0 && iteration == 1 {
+            eprintln!("optimise: pareto point {} of {n}", point + 1);
+        }
+    };
+    let front = pareto_front(problem, n, &SqpOptions::default(), &mut progress)?;
+    let mut header = vec![
+        "point".to_string(),
+        "status".into(),
+        "grip weight share".into(),
+        "comfort".into(),
+        "grip".into(),
+        "travel".into(),
+    ];
+    header.extend(problem.variables.iter().map(|v| v.name.clone()));
+    let rows: Vec<Vec<String>> = front
+        .iter()
+        .enumerate()
+        .map(|(k, p)| {
+            let t = (k as f64 + 0.5) / n as f64;
+            let mut row = vec![(k + 1).to_string(), status_name(&p.outcome).to_string(), format!("{t:.3}")];
+            row.extend([p.terms.map(|t| t.comfort), p.terms.map(|t| t.grip), p.terms.map(|t| t.travel)].map(|x| {
+                x.map_or_else(String::new, |x| {
+                    if args.format == OutputFormat::Csv { x.to_string() } else { format!("{x:.4e}") }
+                })
+            }));
+            for (i, v) in problem.variables.iter().enumerate() {
+                let x = p.outcome.after.as_ref().map(|x| x[i]);
+                row.push(x.map_or_else(String::new, |x| match args.format {
+                    OutputFormat::Csv => x.to_string(),
+                    _ => units::format_display(units::round_significant(x, 4), v.element.dimension()),
+                }));
+            }
+            row
+        })
+        .collect();
+    match args.format {
+        OutputFormat::Json => write_json(out, &pareto_json(problem, &front)),
+        OutputFormat::Csv => {
+            let header: Vec<&str> = header.iter().map(String::as_str).collect();
+            write_csv(out, &header, rows.into_iter())
+        }
+        OutputFormat::Table => {
+            writeln!(
+                out,
+                "comfort vs grip, {n} weightings (terms: mean squares, lower is better; travel held by its constraint)"
+            )?;
+            let mut t = Table::new(header);
+            for r in rows {
+                t.row(r);
+            }
+            write!(out, "{}", t.render())?;
+            Ok(())
+        }
+    }
 }
 
 /// Run the full-car optimisation.
 pub fn run(args: &OptimiseArgs, out: &mut dyn Write) -> Result<(), CliError> {
     let doc = SetupDocument::load(&args.file)?;
     let problem = problem(args, doc.setup())?;
+    if let Some(n) = args.pareto {
+        if n == 0 {
+            return Err(CliError::bad("--pareto 0: give the number of weightings, at least 1"));
+        }
+        return run_pareto(args, &problem, n, out);
+    }
     let options = SqpOptions::default();
     let start = Instant::now();
     let quiet = args.format == OutputFormat::Json;
@@ -290,26 +517,40 @@ pub fn run(args: &OptimiseArgs, out: &mut dyn Write) -> Result<(), CliError> {
         }
     };
     let outcome = optimise(&problem, &options, &mut progress)?;
-    if let (Some(path), Some((values, _))) = (&args.out, chosen(&outcome)) {
-        let mut tuned = doc.clone();
-        for (v, x) in problem.variables.iter().zip(&values) {
-            tuned.set_quantity(&v.setup_path(), *x, v.element.dimension())?;
+    let checks = match (outcome.chosen(), outcome.evaluation_chosen()) {
+        (Some((values, _)), Some(predicted)) if args.verify > 0 => {
+            write_setup(args, &doc, &problem, &values, &outcome.before)?;
+            let checks = verify(&problem, &values, &outcome.evaluation_before, predicted, args.verify)?;
+            warn_disagreements(&checks);
+            checks
         }
-        tuned.save(path, args.overwrite)?;
-    }
+        (Some((values, _)), _) => {
+            write_setup(args, &doc, &problem, &values, &outcome.before)?;
+            Vec::new()
+        }
+        _ => Vec::new(),
+    };
     match args.format {
-        OutputFormat::Json => write_json(out, &report_json(&problem, &outcome, &options)),
+        OutputFormat::Json => {
+            let mut report = report_json(&problem, &outcome, &options);
+            report["verify"] = json!(checks);
+            write_json(out, &report)
+        }
         OutputFormat::Csv => {
-            let pick = chosen(&outcome);
+            let pick = outcome.chosen();
             write_csv(
                 out,
-                &["variable", "before", "after"],
+                &["variable", "before", "continuous", "after"],
                 problem.variables.iter().enumerate().map(|(i, v)| {
                     let after = pick.as_ref().map(|(x, _)| x[i].to_string()).unwrap_or_default();
-                    vec![v.name.clone(), outcome.before[i].to_string(), after]
+                    let continuous = outcome.after.as_ref().map(|x| x[i].to_string()).unwrap_or_default();
+                    vec![v.name.clone(), outcome.before[i].to_string(), continuous, after]
                 }),
             )
         }
-        OutputFormat::Table => write_table(out, &problem, &outcome),
+        OutputFormat::Table => {
+            write_table(out, &problem, &outcome)?;
+            write_verification(out, &checks)
+        }
     }
 }

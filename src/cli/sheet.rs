@@ -44,6 +44,30 @@ pub struct SheetArgs {
     /// Replace OUT if it exists.
     #[arg(long)]
     pub force: bool,
+    /// The JSON of `optimise FILE --pareto N --format json`: the sheet plots its
+    /// comfort/grip front (HTML; Markdown lists the plot's caption only).
+    #[arg(long, value_name = "FRONT.json")]
+    pub pareto: Option<PathBuf>,
+}
+
+/// The (comfort, grip) terms of the solved points of an `optimise --pareto`
+/// JSON file, in weight order.
+fn pareto_points(path: &Path) -> Result<Vec<(f64, f64)>, CliError> {
+    let bad = |why: String| CliError::bad(format!("--pareto {}: {why}", path.display()));
+    let text = std::fs::read_to_string(path).map_err(|e| bad(e.to_string()))?;
+    let json: serde_json::Value = serde_json::from_str(&text).map_err(|e| bad(format!("not JSON: {e}")))?;
+    let points = json["pareto"].as_array().ok_or_else(|| {
+        bad("no `pareto` list; write it with `setupbench optimise FILE --pareto N --format json`".into())
+    })?;
+    let solved: Vec<(f64, f64)> = points
+        .iter()
+        .filter(|p| p["status"] == "solved")
+        .filter_map(|p| Some((p["terms"]["comfort"].as_f64()?, p["terms"]["grip"].as_f64()?)))
+        .collect();
+    if solved.is_empty() {
+        return Err(bad("no solved point with `terms.comfort` and `terms.grip`".into()));
+    }
+    Ok(solved)
 }
 
 /// A sheet error as the CLI reports it, naming the setup file `path`.
@@ -75,7 +99,19 @@ pub fn run(args: &SheetArgs, out: &mut dyn Write) -> Result<(), CliError> {
         // Refuse before computing anything.
         return Err(CliError::bad(SheetError::Exists { path: path.display().to_string() }.to_string()));
     }
-    let sheet = sheet_of_file(&args.file)?;
+    let mut sheet = sheet_of_file(&args.file)?;
+    if let Some(path) = &args.pareto {
+        let points = pareto_points(path)?;
+        sheet.plots.push(crate::sheet::model::Plot {
+            key: "pareto_front".into(),
+            caption: format!(
+                "Comfort / road-holding trade-off of the optimiser ({}, {} points; lower is better)",
+                path.display(),
+                points.len()
+            ),
+            svg: crate::sheet::plots::pareto_front(&points).map_err(|e| sheet_error(&args.file, e))?,
+        });
+    }
     let other = args.compare.as_deref().map(sheet_of_file).transpose()?;
     let bytes = render(sheet, other, args.format).map_err(|e| sheet_error(&args.file, e))?;
     match &args.output {

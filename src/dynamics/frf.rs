@@ -42,13 +42,26 @@ impl Output {
 /// if the dynamic stiffness is singular (an undamped resonance hit exactly).
 pub fn displacement_response(model: &RideModel, frequency: f64) -> Option<DMatrix<Complex<f64>>> {
     let w = 2.0 * std::f64::consts::PI * frequency;
-    let n = model.n();
-    let dynamic = DMatrix::from_fn(n, n, |i, j| {
-        Complex::new(model.stiffness[(i, j)] - w * w * model.mass[(i, j)], w * model.damping[(i, j)])
-    });
-    let (kr, cr) = (model.input_stiffness(), model.input_damping());
-    let rhs = DMatrix::from_fn(n, model.corners.len(), |i, j| Complex::new(kr[(i, j)], w * cr[(i, j)]));
-    dynamic.lu().solve(&rhs)
+    let dynamic = dynamic_stiffness(&model.mass, &model.damping, &model.stiffness, w);
+    dynamic.lu().solve(&input_forcing(&model.input_stiffness(), &model.input_damping(), w))
+}
+
+/// Dynamic stiffness A = K - omega^2 M + i omega C at `w` [rad/s] (also of
+/// matrix derivatives: A is linear in M, C, K).
+pub fn dynamic_stiffness(
+    mass: &DMatrix<f64>,
+    damping: &DMatrix<f64>,
+    stiffness: &DMatrix<f64>,
+    w: f64,
+) -> DMatrix<Complex<f64>> {
+    DMatrix::from_fn(mass.nrows(), mass.ncols(), |i, j| {
+        Complex::new(stiffness[(i, j)] - w * w * mass[(i, j)], w * damping[(i, j)])
+    })
+}
+
+/// Road forcing B = K_r + i omega C_r at `w` [rad/s] (n x inputs).
+pub fn input_forcing(kr: &DMatrix<f64>, cr: &DMatrix<f64>, w: f64) -> DMatrix<Complex<f64>> {
+    DMatrix::from_fn(kr.nrows(), kr.ncols(), |i, j| Complex::new(kr[(i, j)], w * cr[(i, j)]))
 }
 
 /// The FRF row of `output` over the road inputs at `frequency` [Hz].

@@ -42,7 +42,9 @@ pub fn mean_track(setup: &Setup) -> f64 {
     (setup.front.track.si() + setup.rear.track.si()) / 2.0
 }
 
-fn spectrum(setup: &Setup, kind: ModelKind, psd: RoadPsd) -> Result<PsdRoad, RoadError> {
+/// The two-track road spectrum of a run: isotropic coherence between the
+/// tracks for the full car, none for the one-track models.
+pub fn spectrum(setup: &Setup, kind: ModelKind, psd: RoadPsd) -> Result<PsdRoad, RoadError> {
     let coherence = match kind {
         ModelKind::Full => Some(IsotropicCoherence::new(mean_track(setup), psd.w)?),
         _ => None,

@@ -80,7 +80,7 @@ pub fn input_cross_spectrum(
 }
 
 /// PSD of an output with FRF row `h` under input cross-spectrum `s`.
-fn output_psd(h: &[Complex<f64>], s: &[Vec<Complex<f64>>]) -> f64 {
+pub(crate) fn output_psd(h: &[Complex<f64>], s: &[Vec<Complex<f64>>]) -> f64 {
     let mut total = Complex::new(0.0, 0.0);
     for (i, hi) in h.iter().enumerate() {
         for (j, hj) in h.iter().enumerate() {

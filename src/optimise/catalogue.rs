@@ -1,29 +1,113 @@
 //! Discrete catalogues: springs come in steps and damper clicks are
-//! discrete. The continuous optimum is rounded to the nearest catalogue
-//! value of each stepped variable; if that point violates a constraint (or a
-//! bound), every combination of the neighbouring values below and above
-//! (2^k points for k stepped variables) is evaluated and the feasible one of
-//! least objective kept; if none is feasible the box widens by a step each
-//! side ((2r)^k points at reach r, up to r = 3 and 1000 points in all).
+//! discrete. Each stepped variable has a [`Step`]: multiples of a catalogue
+//! step (springs: 25 lbf/in where nothing else is given) or geometric steps
+//! about the baseline (dampers: 2 %). The continuous optimum is rounded to
+//! the nearest catalogue value of each stepped variable, except that a
+//! variable within half a step of its baseline keeps the baseline exactly
+//! (it did not move: the file keeps what it had); catalogue values carry at
+//! most 4 significant digits, so the point evaluated is the point written.
+//! If that point violates a constraint (or a bound), every combination of
+//! the neighbouring values below and above (2^k points for k stepped
+//! variables, the baseline among them where it lies between) is evaluated
+//! and the feasible one of least objective kept; if none is feasible the box
+//! widens by a step each side (up to 3 steps and 1000 points in all).
 //! Variables without a step keep their continuous value.
 
 use super::OptimiseError;
+use crate::units::round_significant;
 
 /// Widest search: catalogue values up to this many steps beyond floor/ceil [-].
 const MAX_REACH: i64 = 3;
 /// Most points the neighbour search evaluates [-].
 const MAX_POINTS: usize = 1000;
+/// Significant digits of a catalogue value (what the setup file gets) [-].
+pub const SIGNIFICANT_DIGITS: i32 = 4;
+
+/// The catalogue of one variable.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+#[serde(tag = "kind", content = "size", rename_all = "snake_case")]
+pub enum Step {
+    /// Multiples of a step [N/m or N s/m] (a spring catalogue).
+    Multiple(f64),
+    /// Geometric steps about the baseline, baseline (1 + r)^k, r given [-]
+    /// (damper adjusters, whose clicks change the force by a ratio).
+    Ratio(f64),
+}
+
+impl Step {
+    /// Continuous grid index of `x` [-] (`base`: the baseline value).
+    fn index(&self, x: f64, base: f64) -> f64 {
+        match *self {
+            Step::Multiple(s) => x / s,
+            Step::Ratio(r) => (x / base).ln() / (1.0 + r).ln(),
+        }
+    }
+
+    /// Catalogue value at grid index `k`, to [`SIGNIFICANT_DIGITS`].
+    fn value(&self, k: f64, base: f64) -> f64 {
+        let v = match *self {
+            Step::Multiple(s) => k * s,
+            Step::Ratio(r) => base * (1.0 + r).powf(k),
+        };
+        if k == 0.0 && matches!(self, Step::Ratio(_)) { base } else { round_significant(v, SIGNIFICANT_DIGITS) }
+    }
+
+    /// The value `x` is rounded to: the baseline when within half a step of
+    /// it, else the nearest catalogue value.
+    pub fn nearest(&self, x: f64, base: f64) -> f64 {
+        if (self.index(x, base) - self.index(base, base)).abs() < 0.5 {
+            base
+        } else {
+            self.value(self.index(x, base).round(), base)
+        }
+    }
+
+    /// Catalogue values from `reach - 1` steps below floor(x) to `reach - 1`
+    /// above ceil(x), with the baseline where it lies in that range.
+    fn candidates(&self, x: f64, base: f64, reach: i64) -> Vec<f64> {
+        let floor = self.index(x, base).floor();
+        let mut out: Vec<f64> = (-reach + 1..=reach).map(|o| self.value(floor + o as f64, base)).collect();
+        let b = self.index(base, base);
+        if b >= floor - (reach - 1) as f64 && b <= floor + reach as f64 && !out.contains(&base) {
+            out.push(base);
+        }
+        out
+    }
+
+    /// Size of one step at `x`, in the variable's unit.
+    pub fn size_at(&self, x: f64) -> f64 {
+        match *self {
+            Step::Multiple(s) => s,
+            Step::Ratio(r) => r * x,
+        }
+    }
+}
 
 /// The outcome of rounding to the catalogue.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum CatalogueOutcome {
     /// The nearest catalogue point is feasible.
-    Nearest { values: Vec<f64>, objective: f64 },
+    Nearest {
+        /// Variable values [SI].
+        values: Vec<f64>,
+        /// Objective there [-].
+        objective: f64,
+    },
     /// The nearest was not; this neighbour is the best feasible one.
-    Neighbour { values: Vec<f64>, objective: f64, checked: usize },
+    Neighbour {
+        /// Variable values [SI].
+        values: Vec<f64>,
+        /// Objective there [-].
+        objective: f64,
+        /// Points evaluated.
+        checked: usize,
+    },
     /// No neighbouring catalogue point is feasible.
-    Infeasible { checked: usize },
+    Infeasible {
+        /// Points evaluated.
+        checked: usize,
+    },
 }
 
 impl CatalogueOutcome {
@@ -41,17 +125,20 @@ impl CatalogueOutcome {
 /// Objective and feasibility of a candidate point.
 pub type CheckPoint<'a> = dyn Fn(&[f64]) -> Result<(f64, bool), OptimiseError> + 'a;
 
-/// Round `optimum` [SI] to multiples of `steps` (None: continuous) within
-/// `bounds`; `evaluate` gives (objective, feasible) at a point.
+/// Round `optimum` [SI] to the catalogues `steps` (None: continuous) about
+/// the baseline `base` [SI] within `bounds`; `evaluate` gives (objective,
+/// feasible) at a point.
 pub fn round_to_catalogue(
     optimum: &[f64],
-    steps: &[Option<f64>],
+    base: &[f64],
+    steps: &[Option<Step>],
     bounds: &[(f64, f64)],
     evaluate: &CheckPoint,
 ) -> Result<CatalogueOutcome, OptimiseError> {
     let in_bounds =
         |v: &[f64]| v.iter().zip(bounds).all(|(x, (lo, hi))| *x >= lo * (1.0 - 1e-12) && *x <= hi * (1.0 + 1e-12));
-    let nearest: Vec<f64> = optimum.iter().zip(steps).map(|(x, s)| s.map_or(*x, |s| (x / s).round() * s)).collect();
+    let nearest: Vec<f64> =
+        optimum.iter().zip(steps).zip(base).map(|((x, s), b)| s.map_or(*x, |s| s.nearest(*x, *b))).collect();
     if in_bounds(&nearest) {
         let (objective, feasible) = evaluate(&nearest)?;
         if feasible {
@@ -63,17 +150,18 @@ pub fn round_to_catalogue(
     let mut checked = 0;
     let mut seen = vec![nearest.clone()];
     for reach in 1..=MAX_REACH {
-        let width = 2 * reach as usize;
-        let points = width.checked_pow(stepped.len() as u32).filter(|p| checked + p <= MAX_POINTS);
+        let lists: Vec<Vec<f64>> = stepped
+            .iter()
+            .map(|&i| steps[i].map_or_else(Vec::new, |s| s.candidates(optimum[i], base[i], reach)))
+            .collect();
+        let points = lists.iter().try_fold(1usize, |a, l| a.checked_mul(l.len())).filter(|p| checked + p <= MAX_POINTS);
         let Some(points) = points else { break };
         for index in 0..points {
             let mut point = optimum.to_vec();
             let mut rest = index;
-            for &i in &stepped {
-                let s = steps[i].unwrap_or(1.0);
-                let offset = (rest % width) as i64 - reach + 1;
-                rest /= width;
-                point[i] = ((optimum[i] / s).floor() + offset as f64) * s;
+            for (&i, list) in stepped.iter().zip(&lists) {
+                point[i] = list[rest % list.len()];
+                rest /= list.len();
             }
             if !in_bounds(&point) || seen.contains(&point) {
                 continue;
@@ -109,13 +197,31 @@ mod tests {
             let f = (v[0] - 1.26).powi(2) + (v[1] - 2.74).powi(2);
             Ok((f, v[0] + v[1] >= 4.1 - 1e-12))
         };
-        let out =
-            round_to_catalogue(&[1.26, 2.74], &[Some(0.1), Some(0.1)], &[(0.0, 10.0), (0.0, 10.0)], &eval).unwrap();
+        let (base, step) = ([5.0, 5.0], Some(Step::Multiple(0.1)));
+        let out = round_to_catalogue(&[1.26, 2.74], &base, &[step, step], &[(0.0, 10.0), (0.0, 10.0)], &eval).unwrap();
         let CatalogueOutcome::Neighbour { values, checked, .. } = out else { panic!("{out:?}") };
         assert!((values[0] - 1.3).abs() < 1e-12 && (values[1] - 2.8).abs() < 1e-12, "{values:?}");
         assert_eq!(checked, 3);
-        let ok = round_to_catalogue(&[1.26, 2.94], &[Some(0.1), None], &[(0.0, 10.0), (0.0, 10.0)], &eval).unwrap();
+        let ok = round_to_catalogue(&[1.26, 2.94], &base, &[step, None], &[(0.0, 10.0), (0.0, 10.0)], &eval).unwrap();
         let (values, _) = ok.chosen().unwrap();
         assert!((values[0] - 1.3).abs() < 1e-12 && values[1] == 2.94, "{values:?}");
+    }
+
+    /// A variable within half a step of its baseline keeps the baseline
+    /// (multiples: 20 N/mm baseline, 4.378 N/mm steps, optimum 21.5 N/mm is
+    /// 0.34 steps away); beyond half a step it goes to the nearest multiple
+    /// (23 N/mm -> 5 x 4.378 = 21.89 N/mm, 4 digits). Ratio steps of 2 %
+    /// from 500: 511 is 1.10 steps -> 500 x 1.02 = 510.
+    #[test]
+    fn unmoved_variables_keep_their_baseline_and_values_have_four_digits() {
+        // Decimal rounding by a power of ten is exact to one ulp.
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b.abs();
+        let spring = Step::Multiple(4378.2);
+        assert_eq!(spring.nearest(21.5e3, 20e3), 20e3);
+        assert!(close(spring.nearest(23e3, 20e3), 21890.0));
+        let damper = Step::Ratio(0.02);
+        assert_eq!(damper.nearest(504.0, 500.0), 500.0);
+        assert!(close(damper.nearest(511.0, 500.0), 510.0));
+        assert!(close(damper.nearest(489.9, 500.0), 490.2));
     }
 }

@@ -16,7 +16,8 @@
 
 use super::OptimiseError;
 use super::catalogue::{CatalogueOutcome, round_to_catalogue};
-use super::objective::{Evaluation, OBJECTIVE_POINTS, evaluate};
+use super::gradient::Linearisation;
+use super::objective::{Evaluation, OBJECTIVE_POINTS, evaluate, evaluate_with_gradient};
 use super::problem::FullCarProblem;
 use super::quarter_car_conic::{BoundKind, SolveStatus};
 use super::sqp::{self, SqpOptions, SqpStatus};
@@ -30,6 +31,7 @@ pub struct ConstraintReport {
     pub value: f64,
     /// Bound [same unit].
     pub bound: f64,
+    /// Minimum or maximum.
     pub kind: BoundKind,
     /// Within 1e-5 (relative) of the bound, or with a positive multiplier.
     pub active: bool,
@@ -42,19 +44,29 @@ pub struct ConstraintReport {
 /// What the full-car optimisation found.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct FullCarOutcome {
+    /// Solved, infeasible or not solved.
     pub status: SolveStatus,
+    /// How the SQP ended.
     pub sqp_status: SqpStatus,
+    /// SQP iterations.
     pub iterations: usize,
     /// Clarabel's status of the last QP subproblem.
     pub clarabel_status: String,
     /// Lagrangian-gradient residual at the end [scaled].
     pub kkt_residual: f64,
+    /// Objective/constraint evaluations (values only): SQP trial points,
+    /// the baseline and the catalogue search.
     pub evaluations: usize,
+    /// Evaluations with the analytic gradient (one per accepted SQP point,
+    /// and one at the baseline to find the posed constraints).
+    pub gradient_evaluations: usize,
     /// Variable values at the baseline [SI].
     pub before: Vec<f64>,
     /// Continuous optimum [SI]; `None` unless solved.
     pub after: Option<Vec<f64>>,
+    /// Objective, metrics and constraints at the baseline.
     pub evaluation_before: Evaluation,
+    /// The same at the continuous optimum (`None` unless solved).
     pub evaluation_after: Option<Evaluation>,
     /// Constraints at the optimum (or at the last point when not solved).
     pub constraints: Vec<ConstraintReport>,
@@ -64,14 +76,52 @@ pub struct FullCarOutcome {
     pub catalogue: Option<CatalogueOutcome>,
     /// Evaluation at the catalogue point, when one was found.
     pub evaluation_catalogue: Option<Evaluation>,
+    /// Per variable: the bound the continuous optimum sits on (within
+    /// 1e-6 relative), if any.
+    pub on_bound: Vec<Option<BoundKind>>,
+    /// The posed constraint or variable bound (`NAME_min`/`NAME_max`) with
+    /// the largest multiplier at the optimum: what limits the result.
+    pub limiting: Option<String>,
+}
+
+impl FullCarOutcome {
+    /// The values to use [SI] and their objective: the catalogue point when
+    /// any variable has a step, else the continuous optimum.
+    pub fn chosen(&self) -> Option<(Vec<f64>, f64)> {
+        match &self.catalogue {
+            Some(c) => c.chosen().map(|(v, j)| (v.to_vec(), j)),
+            None => self.after.clone().zip(self.evaluation_after.as_ref().map(|e| e.objective)),
+        }
+    }
+
+    /// Evaluation at the chosen values.
+    pub fn evaluation_chosen(&self) -> Option<&Evaluation> {
+        match &self.catalogue {
+            Some(_) => self.evaluation_catalogue.as_ref(),
+            None => self.evaluation_after.as_ref(),
+        }
+    }
 }
 
 /// Relative closeness to a bound that counts as active [-].
 const ACTIVE_TOLERANCE: f64 = 1e-5;
 
-/// Solve `problem`; `progress(iteration, objective / objective_before, violation)`.
+/// Solve `problem` from its baseline; `progress(iteration, objective /
+/// objective_before, violation)`.
 pub fn optimise(
     problem: &FullCarProblem,
+    options: &SqpOptions,
+    progress: &mut dyn FnMut(usize, f64, f64),
+) -> Result<FullCarOutcome, OptimiseError> {
+    optimise_from(problem, None, options, progress)
+}
+
+/// Solve `problem` starting from `start` [SI] (a warm start, e.g. a
+/// neighbour's optimum) or from the baseline when `None`. Scaling, posed
+/// constraints and the reported `before` stay those of the baseline.
+pub fn optimise_from(
+    problem: &FullCarProblem,
+    start: Option<&[f64]>,
     options: &SqpOptions,
     progress: &mut dyn FnMut(usize, f64, f64),
 ) -> Result<FullCarOutcome, OptimiseError> {
@@ -83,24 +133,29 @@ pub fn optimise(
     let base = problem.baseline_values()?;
     let bounds = problem.bounds()?;
     let points = OBJECTIVE_POINTS;
-    let before = evaluate(problem, &base, points)?;
+    let (before, gradient) = evaluate_with_gradient(problem, &base, points)?;
     let j0 = before.objective;
     if !(j0.is_finite() && j0 > 0.0) {
         return Err(OptimiseError::BadParameter { name: "objective at the baseline".into(), value: j0 });
     }
-    // Which constraints the variables move.
+    // Which constraints the variables move: a change of more than 1e-9
+    // (relative) when a variable is raised by 10 %, to first order.
     let g0: Vec<f64> = before.constraints.iter().map(|c| c.scaled()).collect();
-    let mut posed = vec![false; g0.len()];
-    for i in 0..base.len() {
-        let mut v = base.clone();
-        v[i] *= 1.1;
-        let e = evaluate(problem, &v, points)?;
-        for (k, c) in e.constraints.iter().enumerate() {
-            if (c.scaled() - g0[k]).abs() > 1e-9 * (1.0 + g0[k].abs()) {
-                posed[k] = true;
-            }
-        }
-        if e.objective == j0 {
+    let scaled_derivative = |c: &super::objective::ConstraintValue| -> f64 {
+        let sign = if c.kind == BoundKind::Max { 1.0 } else { -1.0 };
+        sign / c.bound.abs().max(1e-12)
+    };
+    let posed: Vec<bool> = before
+        .constraints
+        .iter()
+        .zip(&gradient.constraints)
+        .zip(&g0)
+        .map(|((c, row), g)| {
+            row.iter().zip(&base).any(|(d, b)| (0.1 * d * b * scaled_derivative(c)).abs() > 1e-9 * (1.0 + g.abs()))
+        })
+        .collect();
+    for (i, d) in gradient.objective.iter().enumerate() {
+        if *d == 0.0 {
             return Err(OptimiseError::UnsupportedVariable {
                 name: problem.variables[i].name.clone(),
                 reason: "it does not change the objective (a [dampers] curve overrides the linear coefficient?)".into(),
@@ -116,8 +171,21 @@ pub fn optimise(
         out.extend(posed_index.iter().map(|&k| e.constraints[k].scaled()));
         Ok(out)
     };
+    // d(J / J0)/dx_i = b_i dJ/dv_i / J0; d g_k / dx_i = b_i (+-1 / |bound|) d value_k / dv_i.
+    let scaled_linearise = |x: &[f64]| -> Result<Linearisation, OptimiseError> {
+        let (e, g) = evaluate_with_gradient(problem, &unscale(x), points)?;
+        let mut values = vec![e.objective / j0];
+        values.extend(posed_index.iter().map(|&k| e.constraints[k].scaled()));
+        let mut jacobian = vec![g.objective.iter().zip(&base).map(|(d, b)| d * b / j0).collect::<Vec<f64>>()];
+        for &k in &posed_index {
+            let s = scaled_derivative(&e.constraints[k]);
+            jacobian.push(g.constraints[k].iter().zip(&base).map(|(d, b)| s * d * b).collect());
+        }
+        Ok(Linearisation { values, jacobian })
+    };
     let scaled_bounds: Vec<(f64, f64)> = bounds.iter().zip(&base).map(|((lo, hi), b)| (lo / b, hi / b)).collect();
-    let outcome = sqp::solve(&scaled_eval, &scale(&base), &scaled_bounds, options, progress)?;
+    let x0 = scale(start.unwrap_or(&base));
+    let outcome = sqp::solve(&scaled_eval, Some(&scaled_linearise), &x0, &scaled_bounds, options, progress)?;
     let values = unscale(&outcome.x);
     let at_end = evaluate(problem, &values, points)?;
     let mut multipliers = vec![0.0; posed.len()];
@@ -160,26 +228,58 @@ pub fn optimise(
         }
     }
     let solved = status == SolveStatus::Solved;
-    let steps: Vec<Option<f64>> = problem.variables.iter().map(|v| v.step).collect();
+    let steps: Vec<_> = problem.variables.iter().map(|v| v.step).collect();
     let catalogue = if solved && steps.iter().any(Option::is_some) {
         let check = |v: &[f64]| -> Result<(f64, bool), OptimiseError> {
             let e = evaluate(problem, v, points)?;
             let feasible = posed_index.iter().all(|&k| e.constraints[k].scaled() <= options.feasibility_tolerance);
             Ok((e.objective, feasible))
         };
-        Some(round_to_catalogue(&values, &steps, &bounds, &check)?)
+        Some(round_to_catalogue(&values, &base, &steps, &bounds, &check)?)
     } else {
         None
     };
     let evaluation_catalogue =
         catalogue.as_ref().and_then(|c| c.chosen()).map(|(v, _)| evaluate(problem, v, points)).transpose()?;
+    let catalogue_evaluations = match &catalogue {
+        Some(CatalogueOutcome::Nearest { .. }) => 2,
+        Some(CatalogueOutcome::Neighbour { checked, .. }) => checked + 2,
+        Some(CatalogueOutcome::Infeasible { checked }) => checked + 1,
+        None => 0,
+    };
+    let on_bound: Vec<Option<BoundKind>> = values
+        .iter()
+        .zip(&bounds)
+        .map(|(v, (lo, hi))| {
+            if (v - lo).abs() <= 1e-6 * lo.abs() {
+                Some(BoundKind::Min)
+            } else if (v - hi).abs() <= 1e-6 * hi.abs() {
+                Some(BoundKind::Max)
+            } else {
+                None
+            }
+        })
+        .collect();
+    let mut limits: Vec<(f64, String)> =
+        constraints.iter().filter(|c| c.posed).map(|c| (c.multiplier, c.name.clone())).collect();
+    for (v, (lo, hi)) in problem.variables.iter().zip(&outcome.bound_multipliers) {
+        limits.push((*lo, format!("{}_min", v.name)));
+        limits.push((*hi, format!("{}_max", v.name)));
+    }
+    let limiting = limits
+        .into_iter()
+        .filter(|(m, _)| *m > 1e-6)
+        .max_by(|a, b| a.0.total_cmp(&b.0))
+        .filter(|_| solved)
+        .map(|(_, name)| name);
     Ok(FullCarOutcome {
         status,
         sqp_status: outcome.status,
         iterations: outcome.iterations,
         clarabel_status: outcome.clarabel_status,
         kkt_residual: outcome.kkt_residual,
-        evaluations: outcome.evaluations + base.len() + 1,
+        evaluations: outcome.evaluations + 1 + catalogue_evaluations,
+        gradient_evaluations: outcome.gradient_evaluations + 1,
         before: base,
         after: solved.then(|| values.clone()),
         evaluation_before: before,
@@ -188,5 +288,7 @@ pub fn optimise(
         conflicting,
         catalogue,
         evaluation_catalogue,
+        on_bound,
+        limiting,
     })
 }

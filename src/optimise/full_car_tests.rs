@@ -100,7 +100,7 @@ fn sqp_reaches_the_conic_optimum_on_the_quarter_car() {
         Ok(out)
     };
     let bounds = [(5e3 / k0, 6e4 / k0), (100.0 / c0, 5000.0 / c0)];
-    let out = sqp::solve(&f, &[1.0, 1.0], &bounds, &SqpOptions::default(), &mut |_, _, _| {}).unwrap();
+    let out = sqp::solve(&f, None, &[1.0, 1.0], &bounds, &SqpOptions::default(), &mut |_, _, _| {}).unwrap();
     assert_eq!(out.status, SqpStatus::Solved, "{out:?}");
     let (k, c) = (out.x[0] * k0, out.x[1] * c0);
     assert!((k - conic_opt.rate).abs() < 1e-3 * conic_opt.rate, "{k} vs {}", conic_opt.rate);
@@ -249,4 +249,75 @@ fn an_infeasible_set_is_reported_with_its_constraints_named() {
     assert!(out.after.is_none() && out.evaluation_after.is_none());
     assert!(out.conflicting.contains(&"ride_frequency_front_max".to_string()), "{:?}", out.conflicting);
     assert!(out.conflicting.contains(&"front_heave_spring_min".to_string()), "{:?}", out.conflicting);
+}
+
+/// The analytic gradient (dH/dp = -A^-1 dA/dp H on the grid, chain rule to
+/// the objective and the travel constraints; `spectral_gradient`) against
+/// central differences of the values: agreement within 1e-6 of the largest
+/// component (central differences with h = 1e-5 relative carry ~1e-9
+/// truncation and round-off: far inside), and a Taylor test of the
+/// analytic gradient itself: the remainder f(x + t d) - f(x) - t grad.d
+/// falls as t^2 (ratio 4 +- 0.5 on halving t) only if the gradient is right.
+#[test]
+fn the_analytic_gradient_matches_central_differences_and_passes_the_taylor_test() {
+    use super::objective::evaluate_with_gradient;
+    let mut problem = fsae_problem(&SIX, WEIGHTS);
+    problem.variables.push(Variable::new("front_roll_spring", None, None).unwrap());
+    let base = problem.baseline_values().unwrap();
+    let x: Vec<f64> = base.iter().enumerate().map(|(i, b)| b * (1.0 + 0.1 * i as f64)).collect();
+    let (e, g) = evaluate_with_gradient(&problem, &x, OBJECTIVE_POINTS).unwrap();
+    let plain = evaluate(&problem, &x, OBJECTIVE_POINTS).unwrap();
+    assert!((e.objective - plain.objective).abs() <= 1e-12 * plain.objective);
+    let values = |v: &[f64]| -> Vec<f64> {
+        let e = evaluate(&problem, v, OBJECTIVE_POINTS).unwrap();
+        std::iter::once(e.objective).chain(e.constraints.iter().map(|c| c.value)).collect()
+    };
+    let analytic: Vec<Vec<f64>> = std::iter::once(g.objective.clone()).chain(g.constraints.iter().cloned()).collect();
+    for i in 0..x.len() {
+        let h = 1e-5 * x[i];
+        let (mut p, mut m) = (x.clone(), x.clone());
+        p[i] += h;
+        m[i] -= h;
+        let (vp, vm) = (values(&p), values(&m));
+        for (k, row) in analytic.iter().enumerate() {
+            let fd = (vp[k] - vm[k]) / (2.0 * h);
+            let scale = row.iter().zip(&x).fold(0.0_f64, |a, (d, xi)| a.max((d * xi).abs()));
+            assert!(((row[i] - fd) * x[i]).abs() <= 1e-6 * scale.max(1e-300), "row {k} var {i}: {} vs {fd}", row[i]);
+        }
+    }
+    let d: Vec<f64> = [0.3, -0.2, 0.5, 0.1, -0.4, 0.25, 0.35].iter().zip(&x).map(|(a, b)| a * b).collect();
+    let slope: f64 = g.objective.iter().zip(&d).map(|(a, b)| a * b).sum();
+    let remainder = |t: f64| {
+        let xt: Vec<f64> = x.iter().zip(&d).map(|(a, b)| a + t * b).collect();
+        (evaluate(&problem, &xt, OBJECTIVE_POINTS).unwrap().objective - e.objective - t * slope).abs()
+    };
+    for t in [0.04, 0.02, 0.01] {
+        let ratio = remainder(t) / remainder(t / 2.0);
+        assert!((3.5..4.5).contains(&ratio), "t {t}: ratio {ratio}");
+    }
+}
+
+/// The comfort/grip front of the FSAE car with every element free (eight
+/// variables): every point solved, none dominated, and along the weights
+/// (grip share rising) comfort never improves and grip never worsens
+/// (weighted-sum minima; a slack of 1e-6 relative covers the KKT tolerance).
+#[test]
+fn the_pareto_front_is_solved_and_monotone() {
+    let setup = parse_setup(EMBEDDED_DEFAULT, "fsae").unwrap();
+    let mut problem = fsae_problem(&[], WEIGHTS);
+    problem.variables =
+        super::posing::default_variables(&setup).into_iter().map(|v| Variable { step: None, ..v }).collect();
+    let front = super::pareto::pareto_front(&problem, 5, &SqpOptions::default(), &mut |_, _, _, _| {}).unwrap();
+    assert_eq!(front.len(), 5);
+    for p in &front {
+        assert_eq!(p.outcome.status, SolveStatus::Solved, "{:?}", p.outcome.sqp_status);
+        assert!(!p.dominated);
+    }
+    for w in front.windows(2) {
+        let (a, b) = (w[0].terms.unwrap(), w[1].terms.unwrap());
+        assert!(b.comfort >= a.comfort * (1.0 - 1e-6), "{a:?} -> {b:?}");
+        assert!(b.grip <= a.grip * (1.0 + 1e-6), "{a:?} -> {b:?}");
+    }
+    let (first, last) = (front[0].terms.unwrap(), front[4].terms.unwrap());
+    assert!(last.comfort > first.comfort && last.grip < first.grip, "{first:?} {last:?}");
 }

@@ -22,11 +22,13 @@
 //! LLTD, n-sigma travel per axle and scenario, static spring sag (max).
 
 use super::OptimiseError;
-use super::problem::{FullCarProblem, Limits, Scenario};
+use super::problem::{FullCarProblem, Limits, ObjectiveWeights, Scenario};
 use super::quarter_car_conic::BoundKind;
+use super::spectral_gradient::{mean_squares_with_gradient, model_derivatives};
 use crate::dynamics::ModelKind;
 use crate::dynamics::metrics::RideMetrics;
-use crate::dynamics::scenario::spectral_run_with_points;
+use crate::dynamics::scenario::{spectral_run_with_points, spectrum};
+use crate::dynamics::spectral::{SpectralOptions, normal_cdf};
 use crate::ride::ride_report;
 use crate::setup::{Band, Setup};
 use crate::units::{DEG_PER_RAD, Dim, STANDARD_GRAVITY};
@@ -39,6 +41,7 @@ pub const OBJECTIVE_POINTS: usize = 400;
 /// The metrics of one scenario.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct ScenarioMetrics {
+    /// Scenario name.
     pub name: String,
     /// Weight [-].
     pub weight: f64,
@@ -54,6 +57,8 @@ pub struct ScenarioMetrics {
     pub lift_off_fraction: f64,
     /// J_s of this scenario [-].
     pub objective: f64,
+    /// The unweighted terms of J_s [-].
+    pub terms: ObjectiveTerms,
 }
 
 /// A constraint's value at a point.
@@ -65,6 +70,7 @@ pub struct ConstraintValue {
     pub value: f64,
     /// Bound [same unit].
     pub bound: f64,
+    /// Whether `bound` is a minimum or a maximum.
     pub kind: BoundKind,
 }
 
@@ -85,15 +91,82 @@ impl ConstraintValue {
 pub struct Evaluation {
     /// J [-].
     pub objective: f64,
+    /// Metrics per scenario, in the problem's order.
     pub scenarios: Vec<ScenarioMetrics>,
+    /// Every constraint: static ones first, then travel per scenario.
     pub constraints: Vec<ConstraintValue>,
 }
 
-/// Mean over an axle's two corners of a corner quantity's square.
-fn axle_mean_square(m: &RideMetrics, front: bool, f: impl Fn(&crate::dynamics::metrics::CornerMetrics) -> f64) -> f64 {
-    let prefix = if front { 'f' } else { 'r' };
-    let corners: Vec<f64> = m.corners.iter().filter(|c| c.name.starts_with(prefix)).map(|c| f(c).powi(2)).collect();
-    corners.iter().sum::<f64>() / corners.len().max(1) as f64
+/// The mean squares the objective is linear in (or their derivatives with
+/// respect to one variable): spectral (`spectral_gradient`) or from a run's
+/// metrics ([`MeanSquares::of`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct MeanSquares {
+    /// Wk-weighted body acceleration a_w^2 [m^2/s^4].
+    pub weighted_accel: f64,
+    /// Per corner: (sigma_F / F_static)^2 [-].
+    pub tyre_load_ratio: Vec<f64>,
+    /// Per corner: suspension travel sigma_s^2 [m^2].
+    pub travel: Vec<f64>,
+    /// Per corner: whether it is a front corner.
+    pub fronts: Vec<bool>,
+}
+
+impl MeanSquares {
+    /// The mean squares of a run's metrics (spectral or time domain).
+    pub fn of(m: &RideMetrics) -> MeanSquares {
+        MeanSquares {
+            weighted_accel: m.body_accel_weighted_rms.powi(2),
+            tyre_load_ratio: m.corners.iter().map(|c| c.tyre_load_rms_ratio.powi(2)).collect(),
+            travel: m.corners.iter().map(|c| c.travel_rms.powi(2)).collect(),
+            fronts: m.corners.iter().map(|c| c.name.starts_with('f')).collect(),
+        }
+    }
+
+    /// Mean of a per-corner quantity over an axle's corners.
+    pub fn axle_mean(&self, values: &[f64], front: bool) -> f64 {
+        let axle: Vec<f64> = values.iter().zip(&self.fronts).filter(|(_, f)| **f == front).map(|(v, _)| *v).collect();
+        axle.iter().sum::<f64>() / axle.len().max(1) as f64
+    }
+
+    /// The unweighted objective terms (linear in the mean squares, so this
+    /// maps derivatives of mean squares to derivatives of the terms).
+    pub fn terms(&self, available_travel: (f64, f64)) -> ObjectiveTerms {
+        let grip = [true, false].map(|front| self.axle_mean(&self.tyre_load_ratio, front));
+        let travel = [true, false].map(|front| self.axle_mean(&self.travel, front));
+        ObjectiveTerms {
+            comfort: self.weighted_accel / STANDARD_GRAVITY.powi(2),
+            grip: 0.5 * (grip[0] + grip[1]),
+            travel: 0.5 * (travel[0] / available_travel.0.powi(2) + travel[1] / available_travel.1.powi(2)),
+        }
+    }
+}
+
+/// The three unweighted mean-square terms of the objective, lower is better [-]:
+/// comfort (a_w / g)^2, grip 1/2 sum_axles (sigma_F / F_static)^2, travel
+/// 1/2 sum_axles (sigma_s / s_available)^2.
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
+pub struct ObjectiveTerms {
+    /// (a_w / g)^2 [-].
+    pub comfort: f64,
+    /// Mean over the axles of (sigma_F / F_static)^2 [-].
+    pub grip: f64,
+    /// Mean over the axles of (sigma_s / s_available)^2 [-].
+    pub travel: f64,
+}
+
+impl ObjectiveTerms {
+    /// The weighted sum w_c comfort + w_g grip + w_t travel [-].
+    pub fn weighted(&self, w: &ObjectiveWeights) -> f64 {
+        w.comfort * self.comfort + w.grip * self.grip + w.travel * self.travel
+    }
+
+    /// The scenario-weighted mean of per-scenario terms.
+    pub fn mean(scenarios: &[ScenarioMetrics]) -> ObjectiveTerms {
+        let total: f64 = scenarios.iter().map(|s| s.weight).sum();
+        let sum = |f: fn(&ObjectiveTerms) -> f64| scenarios.iter().map(|s| s.weight * f(&s.terms)).sum::<f64>() / total;
+        ObjectiveTerms { comfort: sum(|t| t.comfort), grip: sum(|t| t.grip), travel: sum(|t| t.travel) }
+    }
 }
 
 fn band_si<D: Dim>(b: &Option<Band<D>>) -> Option<(f64, f64)> {
@@ -103,21 +176,28 @@ fn band_si<D: Dim>(b: &Option<Band<D>>) -> Option<(f64, f64)> {
 /// The objective terms of one scenario from its ride metrics (spectral, or
 /// a time-domain run's: the same formula serves the check in the time domain).
 pub fn scenario_metrics(problem: &FullCarProblem, scenario: &Scenario, m: &RideMetrics) -> ScenarioMetrics {
-    let w = problem.weights;
-    let available = problem.limits.available_travel;
-    let grip = [true, false].map(|front| axle_mean_square(m, front, |c| c.tyre_load_rms_ratio));
-    let travel = [true, false].map(|front| axle_mean_square(m, front, |c| c.travel_rms));
-    let comfort = (m.body_accel_weighted_rms / STANDARD_GRAVITY).powi(2);
-    let travel_use = 0.5 * (travel[0] / available.0.powi(2) + travel[1] / available.1.powi(2));
-    let objective = w.comfort * comfort + w.grip * 0.5 * (grip[0] + grip[1]) + w.travel * travel_use;
+    let lift_off = m.corners.iter().fold(0.0_f64, |a, c| a.max(c.lift_off_fraction));
+    metrics_of(problem, scenario, &MeanSquares::of(m), lift_off)
+}
+
+/// A scenario's metrics from its mean squares and lift-off share [-].
+pub(crate) fn metrics_of(
+    problem: &FullCarProblem,
+    scenario: &Scenario,
+    ms: &MeanSquares,
+    lift_off_fraction: f64,
+) -> ScenarioMetrics {
+    let terms = ms.terms(problem.limits.available_travel);
+    let axle = |v: &[f64]| (ms.axle_mean(v, true).sqrt(), ms.axle_mean(v, false).sqrt());
     ScenarioMetrics {
         name: scenario.name.clone(),
         weight: scenario.weight,
-        body_accel_weighted_rms: m.body_accel_weighted_rms,
-        tyre_load_ratio: (grip[0].sqrt(), grip[1].sqrt()),
-        travel_rms: (travel[0].sqrt(), travel[1].sqrt()),
-        lift_off_fraction: m.corners.iter().fold(0.0, |a, c| a.max(c.lift_off_fraction)),
-        objective,
+        body_accel_weighted_rms: ms.weighted_accel.sqrt(),
+        tyre_load_ratio: axle(&ms.tyre_load_ratio),
+        travel_rms: axle(&ms.travel),
+        lift_off_fraction,
+        objective: terms.weighted(&problem.weights),
+        terms,
     }
 }
 
@@ -127,29 +207,41 @@ pub fn weighted_objective(scenarios: &[ScenarioMetrics]) -> f64 {
     scenarios.iter().map(|s| s.weight * s.objective).sum::<f64>() / total_weight
 }
 
+/// The n-sigma travel constraints of a scenario, front and rear.
+fn travel_constraints(problem: &FullCarProblem, metrics: &ScenarioMetrics) -> [ConstraintValue; 2] {
+    let Limits { available_travel, travel_sigmas, .. } = problem.limits;
+    let c = |axle: &str, rms: f64, available: f64| ConstraintValue {
+        name: format!("travel_{axle}[{}]", metrics.name),
+        value: travel_sigmas * rms,
+        bound: available,
+        kind: BoundKind::Max,
+    };
+    [c("front", metrics.travel_rms.0, available_travel.0), c("rear", metrics.travel_rms.1, available_travel.1)]
+}
+
 /// Evaluate `setup` (the problem's baseline with the variables set) on the problem's scenarios.
 pub fn evaluate_setup(problem: &FullCarProblem, setup: &Setup, points: usize) -> Result<Evaluation, OptimiseError> {
-    let Limits { available_travel, travel_sigmas, max_static_sag } = problem.limits;
     let mut scenarios = Vec::new();
-    let mut travel_constraints = Vec::new();
+    let mut travel = Vec::new();
     for s in &problem.scenarios {
         let (_, m) = spectral_run_with_points(setup, ModelKind::Full, true, &s.run, points)
             .map_err(|e| OptimiseError::Road { reason: e.to_string() })?;
         let metrics = scenario_metrics(problem, s, &m);
-        for (axle, rms, available) in
-            [("front", metrics.travel_rms.0, available_travel.0), ("rear", metrics.travel_rms.1, available_travel.1)]
-        {
-            travel_constraints.push(ConstraintValue {
-                name: format!("travel_{axle}[{}]", s.name),
-                value: travel_sigmas * rms,
-                bound: available,
-                kind: BoundKind::Max,
-            });
-        }
+        travel.extend(travel_constraints(problem, &metrics));
         scenarios.push(metrics);
     }
     let objective = weighted_objective(&scenarios);
+    let mut constraints = static_constraints(problem, setup)?;
+    constraints.extend(travel);
+    Ok(Evaluation { objective, scenarios, constraints })
+}
 
+/// The constraints from the static ride report (targets and sag), in the
+/// order of [`Evaluation::constraints`] (the travel constraints follow them).
+pub(crate) fn static_constraints(
+    problem: &FullCarProblem,
+    setup: &Setup,
+) -> Result<Vec<ConstraintValue>, OptimiseError> {
     let report =
         ride_report(setup).map_err(|_| OptimiseError::Model(crate::dynamics::model::ModelError::UnresolvedMass))?;
     let t = &setup.targets;
@@ -177,7 +269,7 @@ pub fn evaluate_setup(problem: &FullCarProblem, setup: &Setup, points: usize) ->
             kind: BoundKind::Max,
         });
     }
-    if let Some(sag) = max_static_sag {
+    if let Some(sag) = problem.limits.max_static_sag {
         for (axle, a) in [("front", &report.front), ("rear", &report.rear)] {
             constraints.push(ConstraintValue {
                 name: format!("static_sag_{axle}"),
@@ -187,8 +279,85 @@ pub fn evaluate_setup(problem: &FullCarProblem, setup: &Setup, points: usize) ->
             });
         }
     }
-    constraints.extend(travel_constraints);
-    Ok(Evaluation { objective, scenarios, constraints })
+    Ok(constraints)
+}
+
+/// Derivatives of the objective and of every constraint's value with respect
+/// to each variable, at one point [per SI unit of the variable].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Gradient {
+    /// dJ / dv_i.
+    pub objective: Vec<f64>,
+    /// d value_k / dv_i, in the order of [`Evaluation::constraints`].
+    pub constraints: Vec<Vec<f64>>,
+}
+
+/// Relative step of the central differences of the static constraints
+/// (ride report: closed forms, microseconds each): truncation ~ h^2 = 1e-10
+/// relative, round-off ~ eps / h = 2e-11 [-].
+const STATIC_STEP: f64 = 1e-5;
+
+/// The evaluation at `values` [SI] and its gradient: the spectral objective
+/// and travel constraints analytically (`spectral_gradient`), the static
+/// constraints (ride report) by central differences of their closed forms.
+pub fn evaluate_with_gradient(
+    problem: &FullCarProblem,
+    values: &[f64],
+    points: usize,
+) -> Result<(Evaluation, Gradient), OptimiseError> {
+    let n = values.len();
+    let setup = problem.setup_at(values);
+    let setup_at = |v: &[f64]| problem.setup_at(v);
+    let (model, derivatives) = model_derivatives(&setup_at, values)?;
+    let road_error = |e: crate::road::RoadError| OptimiseError::Road { reason: e.to_string() };
+    let (mut scenarios, mut travel) = (Vec::new(), Vec::new());
+    let mut objective_gradient = vec![0.0; n];
+    let mut travel_gradient = Vec::new();
+    let total_weight: f64 = problem.scenarios.iter().map(|s| s.weight).sum();
+    let Limits { available_travel, travel_sigmas, .. } = problem.limits;
+    for s in &problem.scenarios {
+        let road = spectrum(&setup, ModelKind::Full, s.run.psd).map_err(road_error)?;
+        let options = SpectralOptions { speed: s.run.speed, band: (s.run.band.n_min, s.run.band.n_max), points };
+        let (ms, dms) = mean_squares_with_gradient(&model, &derivatives, &road, &options);
+        let lift_off = ms.tyre_load_ratio.iter().fold(0.0_f64, |a, r2| {
+            let r = r2.sqrt();
+            a.max(if r > 0.0 { normal_cdf(-0.9 / r) } else { 0.0 })
+        });
+        let metrics = metrics_of(problem, s, &ms, lift_off);
+        for (g, d) in objective_gradient.iter_mut().zip(&dms) {
+            *g += s.weight * d.terms(available_travel).weighted(&problem.weights) / total_weight;
+        }
+        // value = n sqrt(mean travel^2): d value = n d(mean) / (2 sqrt(mean)).
+        for front in [true, false] {
+            let mean = ms.axle_mean(&ms.travel, front);
+            travel_gradient.push(
+                dms.iter().map(|d| travel_sigmas * d.axle_mean(&d.travel, front) / (2.0 * mean.sqrt())).collect(),
+            );
+        }
+        travel.extend(travel_constraints(problem, &metrics));
+        scenarios.push(metrics);
+    }
+    let objective = weighted_objective(&scenarios);
+    let mut constraints = static_constraints(problem, &setup)?;
+    let mut gradient = vec![vec![0.0; n]; constraints.len()];
+    let mut probe = values.to_vec();
+    for i in 0..n {
+        let h = STATIC_STEP * values[i].abs().max(1e-9);
+        probe[i] = values[i] + h;
+        let plus = static_constraints(problem, &problem.setup_at(&probe))?;
+        probe[i] = values[i] - h;
+        let minus = static_constraints(problem, &problem.setup_at(&probe))?;
+        probe[i] = values[i];
+        for (row, (p, m)) in gradient.iter_mut().zip(plus.iter().zip(&minus)) {
+            row[i] = (p.value - m.value) / (2.0 * h);
+        }
+    }
+    constraints.extend(travel);
+    gradient.extend(travel_gradient);
+    Ok((
+        Evaluation { objective, scenarios, constraints },
+        Gradient { objective: objective_gradient, constraints: gradient },
+    ))
 }
 
 /// Evaluate the problem at variable `values` [SI].

@@ -2,7 +2,8 @@
 //! (`cli::optimise_full_car`) and the TUI Optimise tab share, so both pose
 //! the same problem from the same choices.
 
-use super::problem::{Scenario, Variable};
+use super::catalogue::Step;
+use super::problem::{Element, Scenario, Variable};
 use crate::dynamics::scenario::RoadRun;
 use crate::dynamics::scenario_file::parse_scenario;
 use crate::road::{FrequencyBand, RoadClass, RoadPsd};
@@ -45,11 +46,43 @@ pub fn file_scenarios(text: &str, file: &str) -> Result<Vec<Scenario>, String> {
     Ok(runs.into_iter().map(|r| Scenario { name: r.name, weight: r.weight, run: r.run }).collect())
 }
 
-/// Each axle's bump-stop gap [m] (front, rear), the default available
-/// travel; `None` for an axle without a bump stop.
+/// Each axle's available travel [m] (front, rear), the default of the
+/// travel constraint: the axle's `available_travel`, else its bump-stop gap;
+/// `None` for an axle with neither.
 pub fn bump_stop_travel(setup: &Setup) -> (Option<f64>, Option<f64>) {
-    let gap = |axle: &crate::setup::Axle| axle.bump_stop.as_ref().map(|b| b.gap.si());
+    let gap = |axle: &crate::setup::Axle| {
+        axle.available_travel.map(|t| t.si()).or_else(|| axle.bump_stop.as_ref().map(|b| b.gap.si()))
+    };
     (gap(&setup.front), gap(&setup.rear))
+}
+
+/// Default spring catalogue step: 25 lbf/in (race springs are sold in
+/// these steps), 4378.17 N/m [N/m].
+pub const SPRING_STEP: f64 = 25.0 * 4.448_221_615_260_5 / 0.0254;
+
+/// Default damper (and bar) step: 2 % of the force per adjuster click [-].
+pub const RATIO_STEP: f64 = 0.02;
+
+/// The default catalogue of an element: springs in multiples of
+/// [`SPRING_STEP`] (setups carry no spring catalogue of their own), dampers
+/// in [`RATIO_STEP`] steps about the baseline (setups carry no click map;
+/// `damper --clicks` fits one from dyno data), bars likewise in 2 % steps
+/// (blade or arm positions, not bought in steps).
+pub fn default_step(element: Element) -> Step {
+    match element {
+        Element::HeaveSpring | Element::RollSpring | Element::Spring => Step::Multiple(SPRING_STEP),
+        _ => Step::Ratio(RATIO_STEP),
+    }
+}
+
+/// Every element of the setup's layout as a variable, with the default
+/// bounds (1/4 to 4 times the baseline) and its default step.
+pub fn default_variables(setup: &Setup) -> Vec<Variable> {
+    layout_variables(setup)
+        .iter()
+        .filter_map(|name| Variable::new(name, None, None).ok())
+        .map(|v| Variable { step: Some(default_step(v.element)), ..v })
+        .collect()
 }
 
 #[cfg(test)]

@@ -10,6 +10,7 @@
 //! no effect on any spectral quantity and is not offered as a variable.
 
 use super::OptimiseError;
+use super::catalogue::Step;
 use crate::dynamics::scenario::RoadRun;
 use crate::setup::{Setup, Suspension};
 use crate::units::{Damping, Dimension, Stiffness};
@@ -72,19 +73,23 @@ pub fn variable_names() -> Vec<String> {
 pub struct Variable {
     /// `front_heave_spring`, `rear_bar`, ...
     pub name: String,
+    /// Front axle (else rear).
     pub front: bool,
+    /// Which element of the axle.
     pub element: Element,
     /// Bounds on the element [N/m or N s/m]; `None`: 1/4 to 4 times the baseline.
     pub bounds: Option<(f64, f64)>,
-    /// Catalogue step [N/m or N s/m]: the element comes in multiples of it.
-    pub step: Option<f64>,
+    /// Catalogue of the element (multiples of a step, or ratio steps about
+    /// the baseline); `None`: continuous.
+    pub step: Option<Step>,
 }
 
 /// Default range of a free element about its baseline [-].
 pub const DEFAULT_RANGE: (f64, f64) = (0.25, 4.0);
 
 impl Variable {
-    /// A variable by name (see [`variable_names`]) with optional bounds and step [SI].
+    /// A variable by name (see [`variable_names`]) with optional bounds and
+    /// a step the element comes in multiples of [SI].
     pub fn new(name: &str, bounds: Option<(f64, f64)>, step: Option<f64>) -> Result<Variable, OptimiseError> {
         let unknown =
             || OptimiseError::UnknownVariable { name: name.to_string(), allowed: variable_names().join(", ") };
@@ -106,7 +111,7 @@ impl Variable {
         {
             return Err(OptimiseError::BadParameter { name: format!("{name} catalogue step"), value: s });
         }
-        Ok(Variable { name: name.to_string(), front, element, bounds, step })
+        Ok(Variable { name: name.to_string(), front, element, bounds, step: step.map(Step::Multiple) })
     }
 
     /// Dotted path of the element in the setup file.
@@ -165,6 +170,7 @@ impl Variable {
 /// One weighted road at a speed.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Scenario {
+    /// Scenario name (`class C 60 km/h`, a file's road name).
     pub name: String,
     /// Weight in the objective [-] (normalised by the sum of weights).
     pub weight: f64,
@@ -200,9 +206,13 @@ pub struct Limits {
 pub struct FullCarProblem {
     /// The setup at the start (the baseline).
     pub baseline: Setup,
+    /// The free elements.
     pub variables: Vec<Variable>,
+    /// The roads at their speeds, weighted.
     pub scenarios: Vec<Scenario>,
+    /// Weights of the objective's terms.
     pub weights: ObjectiveWeights,
+    /// Limits beyond the setup's targets.
     pub limits: Limits,
 }
 

@@ -32,6 +32,10 @@ use super::gradient::{Linearisation, VectorFunction, central_jacobian};
 /// Objective and constraints (g <= 0) at x, in one vector: `[f, g_1, ..]`.
 pub type Evaluate<'a> = VectorFunction<'a>;
 
+/// Values `[f, g..]` and their Jacobian at x (analytic where the caller has
+/// derivatives; the SQP differences `Evaluate` centrally otherwise).
+pub type Linearise<'a> = dyn Fn(&[f64]) -> Result<Linearisation, OptimiseError> + 'a;
+
 /// Tolerances and limits of the SQP.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SqpOptions {
@@ -97,8 +101,10 @@ pub struct SqpOutcome {
     pub kkt_residual: f64,
     /// Largest violation max(0, g) at `x` [scaled].
     pub violation: f64,
-    /// Objective/constraint evaluations.
+    /// Objective/constraint evaluations (values only; central differences count here).
     pub evaluations: usize,
+    /// Linearisations by the caller's `Linearise` (values and analytic Jacobian).
+    pub gradient_evaluations: usize,
 }
 
 struct QpSolution {
@@ -255,10 +261,12 @@ fn bfgs_update(b: &mut [Vec<f64>], s: &[f64], y: &[f64]) {
     }
 }
 
-/// Run the SQP from `x0` within `bounds` (scaled). `progress(iteration,
-/// objective, violation)` is called once per iteration.
+/// Run the SQP from `x0` within `bounds` (scaled), with the Jacobians of
+/// `linearise` (or central differences of `evaluate` when `None`).
+/// `progress(iteration, objective, violation)` is called once per iteration.
 pub fn solve(
     evaluate: &Evaluate,
+    linearise: Option<&Linearise>,
     x0: &[f64],
     bounds: &[(f64, f64)],
     options: &SqpOptions,
@@ -270,9 +278,28 @@ pub fn solve(
         counter.set(counter.get() + 1);
         evaluate(x)
     };
+    let gradients = std::cell::Cell::new(0usize);
+    let linearised = |x: &[f64], values: Option<Vec<f64>>| -> Result<Linearisation, OptimiseError> {
+        match linearise {
+            Some(l) => {
+                gradients.set(gradients.get() + 1);
+                let mut lin = l(x)?;
+                if let Some(v) = values {
+                    lin.values = v;
+                }
+                Ok(lin)
+            }
+            None => {
+                let values = match values {
+                    Some(v) => v,
+                    None => counted(x)?,
+                };
+                central_jacobian(&counted, x, values, options.fd_step)
+            }
+        }
+    };
     let mut x: Vec<f64> = x0.iter().zip(bounds).map(|(v, (lo, hi))| v.clamp(*lo, *hi)).collect();
-    let values = counted(&x)?;
-    let mut lin = central_jacobian(&counted, &x, values, options.fd_step)?;
+    let mut lin = linearised(&x, None)?;
     let m = lin.values.len() - 1;
     let mut hessian: Vec<Vec<f64>> = (0..n).map(|i| (0..n).map(|j| if i == j { 1.0 } else { 0.0 }).collect()).collect();
     let mut radius = options.initial_radius;
@@ -289,6 +316,7 @@ pub fn solve(
         kkt_residual: kkt,
         violation: violation(&lin.values),
         evaluations: counter.get(),
+        gradient_evaluations: gradients.get(),
     };
     for iteration in 1..=options.max_iterations {
         let qp = solve_qp(&lin, &hessian, &x, bounds, radius, options.elastic_penalty)?;
@@ -346,7 +374,7 @@ pub fn solve(
         };
         if ratio >= 0.1 {
             let old_grad = lagrangian_gradient(&lin, &qp.lambda);
-            let new_lin = central_jacobian(&counted, &trial, trial_values, options.fd_step)?;
+            let new_lin = linearised(&trial, Some(trial_values))?;
             let new_grad = lagrangian_gradient(&new_lin, &qp.lambda);
             let s: Vec<f64> = trial.iter().zip(&x).map(|(a, b)| a - b).collect();
             let y: Vec<f64> = new_grad.iter().zip(&old_grad).map(|(a, b)| a - b).collect();

@@ -165,6 +165,11 @@ pub struct Axle {
     /// Bump stop, if fitted.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub bump_stop: Option<BumpStop>,
+    /// Suspension travel available in bump from static ride height, at the
+    /// wheel [m]: what the optimiser's n-sigma travel must fit (the bump-stop
+    /// gap when absent).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub available_travel: Option<Length>,
     /// Tyre property file (`.tir`) of the axle's tyres, relative to the
     /// setup file's folder: the handling tyre, and the ride's tyre rate when
     /// `tyre_rate` is not given (a given `tyre_rate` wins).

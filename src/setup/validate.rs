@@ -271,6 +271,9 @@ fn check_axle(c: &mut Checker, name: &str, axle: &Axle, cg_height: f64) {
             }
         }
     }
+    if let Some(travel) = axle.available_travel {
+        c.positive(&f("available_travel"), travel);
+    }
     if let Some(stop) = &axle.bump_stop {
         c.non_negative(&f("bump_stop.gap"), stop.gap);
         c.positive(&f("bump_stop.rate"), stop.rate);

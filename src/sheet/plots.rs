@@ -5,8 +5,10 @@
 //! - transmissibility: the front and rear quarter cars' body-over-road
 //!   displacement gain against frequency (log axis), 0.5-30 Hz;
 //! - yaw moment diagram: lines of constant steer and of constant body slip
-//!   in the (a_y [g], N [N m]) plane, broken where a point did not converge.
+//!   in the (a_y [g], N [N m]) plane, broken where a point did not converge;
+//! - with `sheet --pareto FRONT.json`: the optimiser's comfort/grip front.
 
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
 use super::SheetError;
@@ -154,6 +156,56 @@ pub fn transmissibility(curves: &[Transmissibility]) -> Result<String, SheetErro
     Ok(svg)
 }
 
+/// A linear x-y plot over `x` and `y` (ranges) with the sheet's mesh and
+/// axis labels; `draw` adds the series.
+fn linear_plot(
+    x: (f64, f64),
+    y: (f64, f64),
+    descriptions: (&str, &str),
+    y_label_area: u32,
+    draw: impl FnOnce(
+        &mut ChartContext<'_, SVGBackend<'_>, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+    ) -> Result<(), SheetError>,
+) -> Result<String, SheetError> {
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
+        root.fill(&WHITE).map_err(failed)?;
+        let mut chart = ChartBuilder::on(&root)
+            .margin(10)
+            .x_label_area_size(36)
+            .y_label_area_size(y_label_area)
+            .build_cartesian_2d(x.0..x.1, y.0..y.1)
+            .map_err(failed)?;
+        chart
+            .configure_mesh()
+            .label_style(("sans-serif", 15))
+            .axis_desc_style(("sans-serif", 16))
+            .light_line_style(RGBColor(235, 235, 235))
+            .x_desc(descriptions.0)
+            .y_desc(descriptions.1)
+            .draw()
+            .map_err(failed)?;
+        draw(&mut chart)?;
+        root.present().map_err(failed)?;
+    }
+    Ok(svg)
+}
+
+/// The comfort / road-holding trade-off of `optimise --pareto`: each solved
+/// point's grip term against its comfort term (unweighted mean squares,
+/// lower is better, both [-]), joined in weight order.
+pub fn pareto_front(points: &[(f64, f64)]) -> Result<String, SheetError> {
+    let x = bounds(points.iter().map(|p| p.0));
+    let y = bounds(points.iter().map(|p| p.1));
+    linear_plot(x, y, ("comfort (a_w / g)^2", "grip (sigma_F / F_static)^2"), 72, |chart| {
+        let colour = COLOURS[0];
+        chart.draw_series(LineSeries::new(points.iter().copied(), colour.stroke_width(2))).map_err(failed)?;
+        chart.draw_series(points.iter().map(|p| Circle::new(*p, 4, colour.filled()))).map_err(failed)?;
+        Ok(())
+    })
+}
+
 /// The yaw moment diagram in (a_y [g], N [N m]).
 pub fn yaw_moment_diagram(ymd: &Ymd) -> Result<String, SheetError> {
     let in_g = |segments: Vec<Vec<(f64, f64)>>| -> Vec<Vec<(f64, f64)>> {
@@ -162,33 +214,14 @@ pub fn yaw_moment_diagram(ymd: &Ymd) -> Result<String, SheetError> {
     let delta: Vec<_> = in_g(ymd.lines_constant_delta().iter().flat_map(|l| l.segments()).collect());
     let beta: Vec<_> = in_g(ymd.lines_constant_beta().iter().flat_map(|l| l.segments()).collect());
     let all = || delta.iter().chain(&beta).flatten();
-    let (x_lo, x_hi) = bounds(all().map(|p| p.0));
-    let (y_lo, y_hi) = bounds(all().map(|p| p.1));
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
-        root.fill(&WHITE).map_err(failed)?;
-        let mut chart = ChartBuilder::on(&root)
-            .margin(10)
-            .x_label_area_size(36)
-            .y_label_area_size(64)
-            .build_cartesian_2d(x_lo..x_hi, y_lo..y_hi)
-            .map_err(failed)?;
-        chart
-            .configure_mesh()
-            .label_style(("sans-serif", 15))
-            .axis_desc_style(("sans-serif", 16))
-            .light_line_style(RGBColor(235, 235, 235))
-            .x_desc("lateral acceleration [g]")
-            .y_desc("yaw moment [N m]")
-            .draw()
-            .map_err(failed)?;
+    let x = bounds(all().map(|p| p.0));
+    let y = bounds(all().map(|p| p.1));
+    linear_plot(x, y, ("lateral acceleration [g]", "yaw moment [N m]"), 64, |chart| {
         for (lines, colour) in [(&delta, COLOURS[0]), (&beta, COLOURS[1])] {
             for segment in lines.iter() {
                 chart.draw_series(LineSeries::new(segment.iter().copied(), colour.stroke_width(1))).map_err(failed)?;
             }
         }
-        root.present().map_err(failed)?;
-    }
-    Ok(svg)
+        Ok(())
+    })
 }

@@ -72,6 +72,12 @@ pub enum Action {
     AcceptOptimisation,
     /// Optimise tab: drop the result, leaving the setup unchanged.
     DiscardOptimisation,
+    /// Optimise tab: solve the comfort/grip trade-off front (on the worker).
+    RunPareto,
+    /// Optimise tab: choose the next point of the front (more grip).
+    NextParetoPoint,
+    /// Optimise tab: choose the previous point of the front (more comfort).
+    PrevParetoPoint,
 }
 
 impl Action {

@@ -6,6 +6,7 @@ mod dynamics;
 mod dynamics_road;
 mod handling;
 mod optimise_time_domain;
+mod optimise_verify;
 mod road_psd;
 mod tyre_properties;
 mod tyre_reference;

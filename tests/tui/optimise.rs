@@ -4,6 +4,7 @@
 //! the original text, discard and refusals leave the setup unchanged.
 
 use setupbench::dynamics::scenario::RoadRun;
+use setupbench::optimise::pareto::pareto_front;
 use setupbench::optimise::sqp::SqpOptions;
 use setupbench::optimise::{FullCarProblem, Limits, ObjectiveWeights, Scenario, SolveStatus, Variable, optimise};
 use setupbench::road::{ClassLevel, FrequencyBand, RoadClass, RoadPsd};
@@ -137,5 +138,32 @@ fn a_result_that_is_not_solved_is_refused() {
     update(&mut app, Action::AcceptOptimisation);
     let message = app.model.message.clone().unwrap();
     assert!(message.error && message.text.contains("not Solved"), "{message:?}");
+    assert_eq!(app.model.doc.text(), original);
+}
+
+/// `P` solves the comfort/grip front; `]` chooses the next point; `a`
+/// writes exactly that point's values (the front computed directly on the
+/// hand-posed problem) as one undoable step.
+#[test]
+fn a_point_of_the_front_is_accepted_as_one_undoable_step() {
+    let mut app = app();
+    let original = app.model.doc.text();
+    let front =
+        pareto_front(&hand_problem(app.model.setup()), 7, &SqpOptions::default(), &mut |_, _, _, _| {}).unwrap();
+    update(&mut app, Action::RunPareto);
+    app.model.worker.wait_idle();
+    update(&mut app, Action::Home);
+    update(&mut app, Action::NextParetoPoint); // from the middle (index 3) to index 4
+    let screen = render_text(&app, 160, 50);
+    assert!(screen.contains("point 5 of 7") && screen.contains("grip vs comfort"), "{screen}");
+    update(&mut app, Action::AcceptOptimisation);
+    assert_eq!(app.model.undo_depth(), 1, "one undoable step");
+    let after = front[4].outcome.after.clone().unwrap();
+    // 10 significant digits in the file: 1e-9 relative.
+    for (name, x) in FREE.iter().zip(&after) {
+        let got = Variable::new(name, None, None).unwrap().get(app.model.setup()).unwrap();
+        assert!((got - x).abs() <= 1e-9 * x.abs(), "{name}: setup {got} vs front {x}");
+    }
+    update(&mut app, Action::Undo);
     assert_eq!(app.model.doc.text(), original);
 }

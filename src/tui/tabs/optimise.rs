@@ -7,18 +7,25 @@
 //! (variables, objective, per-scenario metrics, constraints with active
 //! marks, SQP and Clarabel status) and the body-acceleration FRF before vs
 //! after. `a` accepts a solved result as one undoable edit, `x` discards it.
+//! `P` solves the comfort/grip trade-off front instead (`optimise::pareto`,
+//! [`PARETO_POINTS`] weightings); `[` / `]` choose a point, whose result the
+//! table shows and `a` accepts (one undoable edit); the plot shows the front
+//! with the chosen point.
 
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::{Color, Style};
+use ratatui::symbols::Marker;
 use ratatui::text::Line;
-use ratatui::widgets::{Block, Borders, Paragraph, Row, Table, Wrap};
+use ratatui::text::Span;
+use ratatui::widgets::{Axis, Block, Borders, Chart, Dataset, GraphType, Paragraph, Row, Table, Wrap};
 
 use super::Tab;
 use super::cursor::move_cursor;
 use super::plot::{ParamRow, render_params};
 use super::response::{self, Curve, ResponseResult, chart, log_points};
 use crate::dynamics::ModelKind;
+use crate::optimise::pareto::{ParetoPoint, pareto_front};
 use crate::optimise::posing::{bump_stop_travel, file_scenarios, layout_variables, road_scenario};
 use crate::optimise::sqp::SqpOptions;
 use crate::optimise::{FullCarOutcome, FullCarProblem, Limits, ObjectiveWeights, SolveStatus, Variable, optimise};
@@ -38,6 +45,8 @@ const BOUND_FACTORS: [f64; 5] = [2.0, 3.0, 4.0, 6.0, 10.0];
 const FALLBACK_TRAVEL: f64 = 0.025;
 /// Standard deviations of travel that must fit (the CLI's default) [-].
 const TRAVEL_SIGMAS: f64 = 3.0;
+/// Weightings of the tab's trade-off front [-].
+pub const PARETO_POINTS: usize = 7;
 
 /// Which road the problem is posed on.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -130,6 +139,19 @@ pub struct OptimiseRun {
     pub outcome: Result<FullCarOutcome, String>,
     /// Full-car response on the first scenario's speed, before and after (solved runs only).
     pub frf: Option<(ResponseResult, ResponseResult)>,
+    /// The trade-off front of a `P` run (empty for a single run).
+    pub front: Vec<ParetoPoint>,
+}
+
+/// Solve the comfort/grip front of `problem` in [`PARETO_POINTS`] weightings.
+pub fn run_pareto(id: u64, problem: FullCarProblem) -> OptimiseRun {
+    match pareto_front(&problem, PARETO_POINTS, &SqpOptions::default(), &mut |_, _, _, _| {}) {
+        Ok(front) => {
+            let outcome = Ok(front[front.len() / 2].outcome.clone());
+            OptimiseRun { id, problem, outcome, frf: None, front }
+        }
+        Err(e) => OptimiseRun { id, problem, outcome: Err(e.to_string()), frf: None, front: Vec::new() },
+    }
 }
 
 /// Solve `problem` and, when solved, compute the FRF before and after.
@@ -143,7 +165,7 @@ pub fn run(id: u64, problem: FullCarProblem) -> OptimiseRun {
         }
         _ => None,
     };
-    OptimiseRun { id, problem, outcome, frf }
+    OptimiseRun { id, problem, outcome, frf, front: Vec::new() }
 }
 
 /// The Optimise tab.
@@ -156,6 +178,8 @@ pub struct OptimiseTab {
     last_run: u64,
     /// Id of the run to show; `None` after accept or discard.
     shown: Option<u64>,
+    /// The chosen point of a front.
+    point: usize,
 }
 
 impl OptimiseTab {
@@ -188,7 +212,7 @@ impl OptimiseTab {
         let (tf, tr) = c.available_travel(model.setup());
         let source = match (c.travel, bump_stop_travel(model.setup())) {
             (Some(_), _) => "",
-            (None, (Some(_), Some(_))) => " (bump stops)",
+            (None, (Some(_), Some(_))) => " (setup)",
             (None, _) => " (default)",
         };
         rows.push(ParamRow::new("travel", format!("{:.0}/{:.0} mm{source}", tf * 1e3, tr * 1e3)));
@@ -240,18 +264,31 @@ impl OptimiseTab {
         model.worker.result::<OptimiseRun>(TITLE).filter(|(_, r)| r.id == id)
     }
 
-    fn submit(&mut self, model: &mut Model) {
+    /// The outcome the table shows and `a` accepts: the chosen point of a
+    /// front, else the run's own.
+    fn shown_outcome<'a>(&self, run: &'a OptimiseRun) -> Result<&'a FullCarOutcome, &'a str> {
+        match run.front.get(self.point.min(run.front.len().saturating_sub(1))) {
+            Some(p) => Ok(&p.outcome),
+            None => run.outcome.as_ref().map_err(String::as_str),
+        }
+    }
+
+    fn submit(&mut self, model: &mut Model, front: bool) {
         let Some(c) = &self.choices else { return };
         match c.problem(model.setup()) {
             Ok(problem) => {
                 self.last_run += 1;
                 self.shown = Some(self.last_run);
+                self.point = PARETO_POINTS / 2;
                 let id = self.last_run;
-                model.worker.submit(
-                    JobKey { tab: TITLE, revision: model.revision },
-                    Box::new(move || Box::new(run(id, problem))),
-                );
-                model.info(format!("optimisation run {id} submitted to the worker"));
+                let job: crate::tui::worker::Job = if front {
+                    Box::new(move || Box::new(run_pareto(id, problem)))
+                } else {
+                    Box::new(move || Box::new(run(id, problem)))
+                };
+                model.worker.submit(JobKey { tab: TITLE, revision: model.revision }, job);
+                let what = if front { "trade-off front" } else { "optimisation" };
+                model.info(format!("{what} run {id} submitted to the worker"));
             }
             Err(e) => model.refuse(format!("not run: {e}"), None),
         }
@@ -266,7 +303,7 @@ impl OptimiseTab {
             model.refuse("not applied: the setup changed since this run; run again (r)", None);
             return;
         }
-        let outcome = match &run.outcome {
+        let outcome = match self.shown_outcome(run) {
             Ok(o) => o,
             Err(e) => {
                 model.refuse(format!("not applied: the run failed: {e}"), None);
@@ -290,16 +327,21 @@ impl OptimiseTab {
 
 /// The run's status (first line: the verdict and what the user can do;
 /// then the SQP and Clarabel details), green only when it can be accepted.
-fn status_text(run: &OptimiseRun, stale: bool) -> Paragraph<'static> {
-    let ok = matches!(&run.outcome, Ok(o) if o.status == SolveStatus::Solved);
-    let verdict = match &run.outcome {
+fn status_text(
+    outcome: Result<&FullCarOutcome, &str>,
+    stale: bool,
+    front: Option<(usize, usize)>,
+) -> Paragraph<'static> {
+    let ok = matches!(outcome, Ok(o) if o.status == SolveStatus::Solved);
+    let point = front.map_or_else(String::new, |(k, n)| format!("point {} of {n} ([ ] choose), ", k + 1));
+    let verdict = match outcome {
         Ok(o) if stale => format!("{:?}, but the setup changed since this run: run again (r)", o.status),
-        Ok(o) if ok => format!("{:?}: a accept, x discard", o.status),
+        Ok(o) if ok => format!("{point}{:?}: a accept, x discard", o.status),
         Ok(o) => format!("{:?}, not Solved: cannot accept (x discard)", o.status),
         Err(e) => format!("cannot optimise: {e}"),
     };
     let mut lines = vec![Line::styled(verdict, Style::new().fg(if ok && !stale { Color::Green } else { Color::Red }))];
-    if let Ok(o) = &run.outcome {
+    if let Ok(o) = outcome {
         let mut details = format!(
             "SQP {:?}, Clarabel {}, {} iterations, {} evaluations, KKT residual {:.1e}",
             o.sqp_status, o.clarabel_status, o.iterations, o.evaluations, o.kkt_residual
@@ -380,6 +422,42 @@ fn result_rows(run: &OptimiseRun, o: &FullCarOutcome) -> Vec<Row<'static>> {
     rows
 }
 
+/// A front's solved points in (comfort, grip) terms, and the chosen point `k`'s.
+fn front_points(front: &[ParetoPoint], k: usize) -> (Vec<(f64, f64)>, Vec<(f64, f64)>) {
+    let points = front.iter().filter_map(|p| p.terms.map(|t| (t.comfort, t.grip))).collect();
+    let chosen = front.get(k).and_then(|p| p.terms).map(|t| vec![(t.comfort, t.grip)]).unwrap_or_default();
+    (points, chosen)
+}
+
+/// The front (`points`) with the `chosen` point marked.
+fn front_chart<'a>(points: &'a [(f64, f64)], chosen: &'a [(f64, f64)]) -> Chart<'a> {
+    let (x0, x1) = super::plot::range(points.iter().map(|p| p.0));
+    let (y0, y1) = super::plot::range(points.iter().map(|p| p.1));
+    let pad = |a: f64, b: f64| {
+        let d = ((b - a) * 0.05).max(1e-12 * b.abs().max(1e-12));
+        [a - d, b + d]
+    };
+    let label = |v: f64| Span::raw(format!("{v:.3e}"));
+    let datasets = vec![
+        Dataset::default()
+            .name("front")
+            .marker(Marker::Braille)
+            .graph_type(GraphType::Line)
+            .style(Style::new().fg(Color::Cyan))
+            .data(points),
+        Dataset::default()
+            .name("chosen")
+            .marker(Marker::Block)
+            .graph_type(GraphType::Scatter)
+            .style(Style::new().fg(Color::Yellow))
+            .data(chosen),
+    ];
+    Chart::new(datasets)
+        .block(Block::new().borders(Borders::ALL).title(" grip vs comfort (mean squares, lower is better) "))
+        .x_axis(Axis::default().bounds(pad(x0, x1)).labels(vec![label(x0), label(x1)]))
+        .y_axis(Axis::default().bounds(pad(y0, y1)).labels(vec![label(y0), label(y1)]))
+}
+
 impl Tab for OptimiseTab {
     fn title(&self) -> &'static str {
         TITLE
@@ -401,7 +479,17 @@ impl Tab for OptimiseTab {
         }
         match action {
             Action::NudgeUp | Action::NudgeDown => self.nudge(model, *action == Action::NudgeUp),
-            Action::RunOptimisation => self.submit(model),
+            Action::RunOptimisation => self.submit(model, false),
+            Action::RunPareto => self.submit(model, true),
+            Action::NextParetoPoint | Action::PrevParetoPoint => {
+                let n = self.shown_run(model).map_or(0, |(_, r)| r.front.len());
+                if n == 0 {
+                    model.info("no trade-off front: press P to solve one");
+                } else {
+                    let up = *action == Action::NextParetoPoint;
+                    self.point = if up { (self.point + 1).min(n - 1) } else { self.point.saturating_sub(1) };
+                }
+            }
             Action::AcceptOptimisation => self.accept(model),
             Action::DiscardOptimisation => match self.shown.take() {
                 Some(_) => model.info("optimiser result discarded; the setup is unchanged"),
@@ -429,13 +517,18 @@ impl Tab for OptimiseTab {
             return;
         };
         let [status, table_area] = Layout::vertical([Constraint::Length(3), Constraint::Min(8)]).areas(right);
-        frame.render_widget(status_text(run, revision != model.revision), status);
-        let Ok(outcome) = &run.outcome else { return };
+        let front = (!run.front.is_empty()).then(|| (self.point.min(run.front.len() - 1), run.front.len()));
+        frame.render_widget(status_text(self.shown_outcome(run), revision != model.revision, front), status);
+        let Ok(outcome) = self.shown_outcome(run) else { return };
         let widths = [Constraint::Length(36), Constraint::Length(14), Constraint::Length(14)];
         let table = Table::new(result_rows(run, outcome), widths)
             .header(Row::new(vec!["", "before", "after"]).style(Style::new().fg(Color::Cyan)))
             .block(Block::new().borders(Borders::ALL).title(" before / after "));
         frame.render_widget(table, table_area);
+        if let Some((k, _)) = front {
+            let (points, chosen) = front_points(&run.front, k);
+            frame.render_widget(front_chart(&points, &chosen), plot);
+        }
         if let Some((before, after)) = &run.frf {
             let curves: Vec<Curve> = vec![
                 (log_points(&before.frequency, &before.body_gain), Color::DarkGray, "before"),
