@@ -164,6 +164,15 @@ fn problem(args: &OptimiseArgs, setup: &Setup) -> Result<FullCarProblem, CliErro
     })
 }
 
+fn solve_status_name(status: SolveStatus) -> &'static str {
+    match status {
+        SolveStatus::Solved => "solved",
+        SolveStatus::Infeasible => "infeasible",
+        SolveStatus::Unbounded => "unbounded",
+        SolveStatus::NotSolved => "not_solved",
+    }
+}
+
 fn status_name(outcome: &FullCarOutcome) -> &'static str {
     match (outcome.status, &outcome.catalogue) {
         (SolveStatus::Solved, Some(CatalogueOutcome::Infeasible { .. })) => "catalogue_infeasible",
@@ -420,7 +429,8 @@ fn pareto_json(problem: &FullCarProblem, front: &[ParetoPoint]) -> Value {
         .iter()
         .map(|p| {
             json!({
-                "status": status_name(&p.outcome),
+                // The front is the continuous one: its status is the solve's.
+                "status": solve_status_name(p.outcome.status),
                 "weights": p.weights,
                 "terms": p.terms,
                 "variables": names(p.outcome.after.as_deref()),
@@ -459,7 +469,7 @@ fn run_pareto(args: &OptimiseArgs, problem: &FullCarProblem, n: usize, out: &mut
         .enumerate()
         .map(|(k, p)| {
             let t = (k as f64 + 0.5) / n as f64;
-            let mut row = vec![(k + 1).to_string(), status_name(&p.outcome).to_string(), format!("{t:.3}")];
+            let mut row = vec![(k + 1).to_string(), solve_status_name(p.outcome.status).to_string(), format!("{t:.3}")];
             row.extend([p.terms.map(|t| t.comfort), p.terms.map(|t| t.grip), p.terms.map(|t| t.travel)].map(|x| {
                 x.map_or_else(String::new, |x| {
                     if args.format == OutputFormat::Csv { x.to_string() } else { format!("{x:.4e}") }

@@ -10,7 +10,9 @@
 //! the neighbouring values below and above (2^k points for k stepped
 //! variables, the baseline among them where it lies between) is evaluated
 //! and the feasible one of least objective kept; if none is feasible the box
-//! widens by a step each side (up to 3 steps and 1000 points in all).
+//! widens by a step each side (up to 3 steps and 1000 points in all). If
+//! still none is (`full_car`): the springs are rounded and held, the other
+//! variables solved again and rounded to their steps.
 //! Variables without a step keep their continuous value.
 
 use super::OptimiseError;

@@ -106,6 +106,45 @@ impl FullCarOutcome {
 /// Relative closeness to a bound that counts as active [-].
 const ACTIVE_TOLERANCE: f64 = 1e-5;
 
+/// When no neighbouring catalogue point is feasible (coarse spring steps
+/// move the ride frequencies, and the dampers must follow them further than
+/// one of their own steps): round the springs (multiple steps) to their
+/// catalogue, hold them there, and solve again for the other variables,
+/// which are then rounded to their own steps. `None` if that fails too.
+fn round_coarse_then_resolve(
+    problem: &FullCarProblem,
+    values: &[f64],
+    base: &[f64],
+    options: &SqpOptions,
+) -> Result<Option<CatalogueOutcome>, OptimiseError> {
+    use super::catalogue::Step;
+    let n = values.len();
+    let coarse: Vec<usize> = (0..n).filter(|&i| matches!(problem.variables[i].step, Some(Step::Multiple(_)))).collect();
+    if coarse.is_empty() || coarse.len() == n {
+        return Ok(None);
+    }
+    let mut point = values.to_vec();
+    let mut held = problem.baseline.clone();
+    for &i in &coarse {
+        if let Some(step) = problem.variables[i].step {
+            point[i] = step.nearest(values[i], base[i]);
+            problem.variables[i].set(&mut held, point[i]);
+        }
+    }
+    let rest: Vec<usize> = (0..n).filter(|i| !coarse.contains(i)).collect();
+    let sub = FullCarProblem {
+        baseline: held,
+        variables: rest.iter().map(|&i| problem.variables[i].clone()).collect(),
+        ..problem.clone()
+    };
+    let out = optimise(&sub, options, &mut |_, _, _| {})?;
+    let Some((sub_values, objective)) = out.chosen() else { return Ok(None) };
+    for (&i, x) in rest.iter().zip(sub_values) {
+        point[i] = x;
+    }
+    Ok(Some(CatalogueOutcome::Neighbour { values: point, objective, checked: out.evaluations }))
+}
+
 /// Solve `problem` from its baseline; `progress(iteration, objective /
 /// objective_before, violation)`.
 pub fn optimise(
@@ -235,7 +274,13 @@ pub fn optimise_from(
             let feasible = posed_index.iter().all(|&k| e.constraints[k].scaled() <= options.feasibility_tolerance);
             Ok((e.objective, feasible))
         };
-        Some(round_to_catalogue(&values, &base, &steps, &bounds, &check)?)
+        match round_to_catalogue(&values, &base, &steps, &bounds, &check)? {
+            CatalogueOutcome::Infeasible { checked } => Some(
+                round_coarse_then_resolve(problem, &values, &base, options)?
+                    .unwrap_or(CatalogueOutcome::Infeasible { checked }),
+            ),
+            found => Some(found),
+        }
     } else {
         None
     };

@@ -6,7 +6,8 @@
 //! w_grip = t_k / G_0, with C_0, G_0 the baseline's comfort and grip terms
 //! (so both terms are O(1) and the points spread along the front instead of
 //! bunching where one term dominates). Each point starts from its
-//! neighbour's optimum (warm start, comfort end first). For exact minima of
+//! neighbour's optimum (warm start, comfort end first); a point that is not
+//! solved is tried again from its grip-side neighbour's optimum. For exact minima of
 //! a weighted sum of two terms, comfort never improves as t grows and grip
 //! never worsens (add the two optimality inequalities of points k and k+1),
 //! so a solved front is monotone; `dominated` flags a point another point
@@ -65,6 +66,18 @@ pub fn pareto_front(
         }
         let terms = outcome.evaluation_after.as_ref().map(|e| ObjectiveTerms::mean(&e.scenarios));
         front.push(ParetoPoint { weights, terms, dominated: false, outcome });
+    }
+    // A point that failed (from its comfort-side neighbour or, first, from
+    // the baseline) is solved again from its grip-side neighbour's optimum.
+    for k in (0..points.saturating_sub(1)).rev() {
+        if front[k].outcome.status == SolveStatus::Solved || front[k + 1].outcome.status != SolveStatus::Solved {
+            continue;
+        }
+        let posed = FullCarProblem { weights: front[k].weights, ..problem.clone() };
+        let start = front[k + 1].outcome.after.clone();
+        let outcome = optimise_from(&posed, start.as_deref(), options, &mut |i, j, v| progress(k, i, j, v))?;
+        front[k].terms = outcome.evaluation_after.as_ref().map(|e| ObjectiveTerms::mean(&e.scenarios));
+        front[k].outcome = outcome;
     }
     let terms: Vec<Option<ObjectiveTerms>> = front.iter().map(|p| p.terms).collect();
     for (i, p) in front.iter_mut().enumerate() {
