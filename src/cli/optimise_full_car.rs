@@ -489,7 +489,7 @@ fn run_pareto(args: &OptimiseArgs, problem: &FullCarProblem, n: usize, out: &mut
         OutputFormat::Json => write_json(out, &pareto_json(problem, &front)),
         OutputFormat::Csv => {
             let header: Vec<&str> = header.iter().map(String::as_str).collect();
-            write_csv(out, &header, rows.into_iter())
+            write_csv(out, &header, rows)
         }
         OutputFormat::Table => {
             writeln!(

@@ -422,8 +422,11 @@ fn result_rows(run: &OptimiseRun, o: &FullCarOutcome) -> Vec<Row<'static>> {
     rows
 }
 
+/// Points (comfort, grip) of a front [-].
+type FrontPoints = Vec<(f64, f64)>;
+
 /// A front's solved points in (comfort, grip) terms, and the chosen point `k`'s.
-fn front_points(front: &[ParetoPoint], k: usize) -> (Vec<(f64, f64)>, Vec<(f64, f64)>) {
+fn front_points(front: &[ParetoPoint], k: usize) -> (FrontPoints, FrontPoints) {
     let points = front.iter().filter_map(|p| p.terms.map(|t| (t.comfort, t.grip))).collect();
     let chosen = front.get(k).and_then(|p| p.terms).map(|t| vec![(t.comfort, t.grip)]).unwrap_or_default();
     (points, chosen)
