@@ -5,7 +5,8 @@
 //! - transmissibility: the front and rear quarter cars' body-over-road
 //!   displacement gain against frequency (log axis), 0.5-30 Hz;
 //! - yaw moment diagram: lines of constant steer and of constant body slip
-//!   in the (a_y [g], N [N m]) plane, broken where a point did not converge.
+//!   in the (a_y [g], N [N m]) plane, broken where a point did not converge;
+//! - with `sheet --pareto FRONT.json`: the optimiser's comfort/grip front.
 
 use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
 use plotters::prelude::*;
@@ -179,6 +180,21 @@ pub fn transmissibility(curves: &[Transmissibility]) -> Result<String, SheetErro
             let points = c.frequency.iter().copied().zip(c.gain.iter().copied()).filter(|(_, g)| g.is_finite());
             labelled_line(chart, points, COLOURS[i % COLOURS.len()], c.axle.to_string())?;
         }
+        Ok(())
+    })
+}
+
+/// The comfort / road-holding trade-off of `optimise --pareto`: each solved
+/// point's grip term against its comfort term (unweighted mean squares,
+/// lower is better, both [-]), joined in weight order.
+pub fn pareto_front(points: &[(f64, f64)]) -> Result<String, SheetError> {
+    let (x_lo, x_hi) = bounds(points.iter().map(|p| p.0));
+    let (y_lo, y_hi) = bounds(points.iter().map(|p| p.1));
+    let axes = Axes { x: "comfort (a_w / g)^2", y: "grip (sigma_F / F_static)^2", y_labels: 72, legend: false };
+    chart_svg(x_lo..x_hi, y_lo..y_hi, axes, |chart| {
+        let colour = COLOURS[0];
+        chart.draw_series(LineSeries::new(points.iter().copied(), colour.stroke_width(2))).map_err(failed)?;
+        chart.draw_series(points.iter().map(|p| Circle::new(*p, 4, colour.filled()))).map_err(failed)?;
         Ok(())
     })
 }

@@ -8,6 +8,7 @@ mod dynamics_road;
 mod handling;
 mod modes;
 mod optimise_time_domain;
+mod optimise_verify;
 mod road_psd;
 mod study;
 mod time_domain_fast;
