@@ -151,7 +151,7 @@ impl Accumulator {
                 allowed: "sample spacing must be a positive distance in m".into(),
             });
         }
-        if segment_len < MIN_SEGMENT_LEN || segment_len % 2 != 0 {
+        if segment_len < MIN_SEGMENT_LEN || !segment_len.is_multiple_of(2) {
             return Err(RoadError::InvalidParameter {
                 name: "segment_len",
                 value: segment_len as f64,

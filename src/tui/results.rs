@@ -16,7 +16,7 @@ use crate::dynamics::scenario::{RoadRun, spectral_run};
 use crate::kinematics::{KinematicAxle, Resolved};
 use crate::ride::RideReport;
 use crate::ride::quantities::{BandStatus, axle_quantities, car_quantities, label_with_unit};
-use crate::setup::{Setup, SetupOrigin};
+use crate::setup::SetupOrigin;
 use crate::units::Dimension;
 
 /// The panel's placeholder for the quantities that wait for the static

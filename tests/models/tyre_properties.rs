@@ -261,8 +261,8 @@ fn sedan_combined_slip_uses_mfevals_default_weights() {
     let fz = m.coefficients.fnomin;
     for (kappa, alpha) in [(0.05, 0.05), (-0.1, 0.1), (0.2, -0.15), (0.02, 0.2)] {
         let comb = m.evaluate(&point(fz, kappa, alpha, 0.0, 20.0), &o);
-        let gxa = (20.0 * (15.0 * kappa as f64).atan().cos() * alpha).atan().cos();
-        let gyk = (10.0 * (10.0 * alpha as f64).atan().cos() * kappa).atan().cos();
+        let gxa = (20.0 * (15.0_f64 * kappa).atan().cos() * alpha).atan().cos();
+        let gyk = (10.0 * (10.0_f64 * alpha).atan().cos() * kappa).atan().cos();
         assert!((comb.fx - gxa * comb.fx0).abs() <= 1e-12 * comb.fx0.abs(), "{kappa} {alpha}: {comb:?}");
         assert!((comb.fy - gyk * comb.fy0).abs() <= 1e-12 * comb.fy0.abs(), "{kappa} {alpha}: {comb:?}");
         assert!(comb.fx.abs() < 0.9 * comb.fx0.abs(), "combined slip reduces Fx: {comb:?}");

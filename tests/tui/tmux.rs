@@ -49,10 +49,7 @@ impl Drop for Tmux {
 /// The FSAE setup in a temporary folder and a tmux session running the
 /// workbench on it at `size`; `None` (with a notice) without tmux.
 fn session(size: (u16, u16), name: &str) -> Option<(Tmux, tempfile::TempDir)> {
-    if crate::tools::required_tool(&["tmux"], "the real-terminal smoke tests need it (apt-get install tmux)").is_none()
-    {
-        return None;
-    }
+    crate::tools::required_tool(&["tmux"], "the real-terminal smoke tests need it (apt-get install tmux)")?;
     let dir = tempfile::tempdir().unwrap();
     let setup = dir.path().join("fsae.toml");
     std::fs::copy(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("setups/fsae_2022.toml"), &setup).unwrap();
