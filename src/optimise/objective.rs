@@ -257,10 +257,10 @@ pub(crate) fn static_constraints(
     band("ride_frequency_rear", report.rear.sprung_frequency, band_si(&t.ride_frequency_rear));
     band("frequency_ratio", report.frequency_ratio, band_si(&t.frequency_ratio));
     let zeta = band_si(&t.damping_ratio);
-    band("damping_ratio_heave_front", report.front.damping_ratio, zeta);
-    band("damping_ratio_heave_rear", report.rear.damping_ratio, zeta);
-    band("damping_ratio_roll_front", report.front.damping_ratio_roll, zeta);
-    band("damping_ratio_roll_rear", report.rear.damping_ratio_roll, zeta);
+    band("quarter_car_damping_ratio_heave_front", report.front.damping_ratio, zeta);
+    band("quarter_car_damping_ratio_heave_rear", report.rear.damping_ratio, zeta);
+    band("quarter_car_damping_ratio_roll_front", report.front.damping_ratio_roll, zeta);
+    band("quarter_car_damping_ratio_roll_rear", report.rear.damping_ratio_roll, zeta);
     band("lltd_front", report.lltd_front, band_si(&t.lltd_front));
     if let Some(b) = &t.roll_gradient {
         constraints.push(ConstraintValue {

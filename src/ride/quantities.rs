@@ -66,7 +66,7 @@ pub fn axle_quantities(r: &RideReport, targets: &Targets) -> Vec<AxleQuantity> {
     };
     let none = [None, None];
     let mut rows = vec![
-        row("sprung_mass", "sprung mass", Mass, |a| a.sprung_mass, none),
+        row("sprung_mass", "axle sprung mass", Mass, |a| a.sprung_mass, none),
         row("unsprung_mass", "unsprung mass", Mass, |a| a.unsprung_mass, none),
         row("motion_ratio_heave", "motion ratio heave", Ratio, |a| a.motion_ratio_heave, none),
         row("motion_ratio_roll", "motion ratio roll", Ratio, |a| a.motion_ratio_roll, none),
@@ -130,7 +130,7 @@ pub fn car_quantities(r: &RideReport, targets: &Targets) -> Vec<CarQuantity> {
     };
     let lt = &r.load_transfer;
     vec![
-        row("sprung_mass", "sprung mass", Mass, r.sprung_mass, None),
+        row("sprung_mass", "total sprung mass", Mass, r.sprung_mass, None),
         row("heave_frequency", "body heave frequency", Frequency, r.heave_frequency, None),
         row("pitch_frequency", "body pitch frequency", Frequency, r.pitch_frequency, None),
         row("frequency_ratio", "front/rear frequency ratio", Ratio, r.frequency_ratio, ratio_band),

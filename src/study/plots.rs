@@ -167,6 +167,13 @@ mod tests {
         let svg = contour(&[1.0, 2.0, 3.0], &[10.0, 20.0], &values, "a", "b").unwrap();
         assert!(svg.starts_with("<svg") && svg.matches("<rect").count() >= 6);
         let svg = tornado(&[("a".into(), 0.5), ("b".into(), -0.2)], "elasticity").unwrap();
-        assert!(svg.contains(">a<") && svg.contains(">b<"));
+        // Each name is the content of a `<text>` element (plotters may put
+        // white space around it).
+        let texts: Vec<&str> = svg
+            .split("<text")
+            .skip(1)
+            .filter_map(|t| t.split_once('>').map(|(_, rest)| rest.split("</text>").next().unwrap_or("").trim()))
+            .collect();
+        assert!(texts.contains(&"a") && texts.contains(&"b"), "{texts:?}");
     }
 }

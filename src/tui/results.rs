@@ -160,13 +160,13 @@ impl PanelRow {
     }
 }
 
-const WATCHED_AXLE: [&str; 4] = ["sprung_frequency", "wheel_rate_heave", "wheel_rate_roll", "damping_ratio"];
+const WATCHED_AXLE: [&str; 4] = ["sprung_frequency", "wheel_rate_heave", "wheel_rate_roll", "quarter_car_damping_ratio"];
 const WATCHED_CAR: [&str; 3] = ["roll_frequency", "roll_gradient_deg_per_g", "lltd_front"];
 
 fn focus_keys(focus: Focus) -> (&'static [&'static str], &'static [&'static str]) {
     match focus {
         Focus::Dampers => {
-            (&["damping_ratio_roll", "critical_damping", "critical_damping_at_damper"], &["roll_damping_ratio"])
+            (&["quarter_car_damping_ratio_roll", "critical_damping", "critical_damping_at_damper"], &["roll_axis_damping_ratio"])
         }
         Focus::Springs => (
             &[
@@ -347,7 +347,7 @@ mod tests {
         let rr: f64 = 40_000.0 * 100_000.0 / 140_000.0;
         let f = (rr / ((208.0 - 43.15) * 0.43 / 2.0)).sqrt() / (2.0 * std::f64::consts::PI);
         assert!((front("sprung frequency [Hz]") - f).abs() < 1e-9, "{}", front("sprung frequency [Hz]"));
-        assert!(rows.iter().any(|r| r.label() == "damping ratio roll"));
+        assert!(rows.iter().any(|r| r.label() == "quarter-car damping ratio roll"));
         assert!(rows.iter().any(|r| r.label() == PENDING), "ride heights keep their place");
         // The comfort value is the full car's Wk RMS: positive and finite on class B.
         let comfort = front("comfort: Wk body accel RMS [g]");

@@ -206,15 +206,21 @@ fn optimize_with_no_other_argument_works_on_every_shipped_setup() {
 /// 0.03 of a 2 % step) or untouched; values carry at most 4 digits.
 #[test]
 fn the_written_setup_passes_check_with_its_values_on_their_steps() {
+    // The written setup keeps the original's relative `../tire_files/...`
+    // path, and `check` reads the tyre files: lay the folder out as the
+    // repository does (the path rewriting on write is issue 17).
     let dir = tempfile::tempdir().unwrap();
-    let out_path = dir.path().join("OPT.toml");
+    std::fs::create_dir_all(dir.path().join("setups")).unwrap();
+    std::fs::create_dir_all(dir.path().join("tire_files")).unwrap();
+    std::fs::copy("tire_files/FSAE_Defaults.tir", dir.path().join("tire_files/FSAE_Defaults.tir")).unwrap();
+    let out_path = dir.path().join("setups/OPT.toml");
     let (json, output) = sqp(&["--verify", "0", "--out", out_path.to_str().unwrap()]);
     assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
     assert_eq!(json["status"], "solved");
     let vars = json["variables"].as_object().unwrap();
     assert_eq!(vars.len(), 8, "every element of the decoupled layout");
     let check = Command::cargo_bin("setupbench").unwrap().args(["check", out_path.to_str().unwrap()]).output().unwrap();
-    assert!(check.status.success(), "{}", String::from_utf8_lossy(&check.stdout));
+    assert!(check.status.success(), "{}", String::from_utf8_lossy(&check.stderr));
     let text = std::fs::read_to_string(&out_path).unwrap();
     let original = std::fs::read_to_string("setups/fsae_2022.toml").unwrap();
     for (name, v) in vars {

@@ -104,7 +104,7 @@ fn the_panel_follows_the_cursor_to_dampers_and_hardpoints() {
         "select front.suspension.decoupled.heave_damper\ndump damper\nselect front.hardpoints.upper_front[2]\ndump point\n",
         (200, 50),
     );
-    assert!(dumps[0].1.contains("damping ratio roll") && dumps[0].1.contains("critical damping at damper"));
+    assert!(dumps[0].1.contains("quarter-car damping ratio roll") && dumps[0].1.contains("critical damping at damper"));
     let point = &dumps[1].1;
     assert!(point.contains("kinematics at static") && point.contains("roll centre height [mm]"), "{point}");
 }
