@@ -160,14 +160,16 @@ impl PanelRow {
     }
 }
 
-const WATCHED_AXLE: [&str; 4] = ["sprung_frequency", "wheel_rate_heave", "wheel_rate_roll", "quarter_car_damping_ratio"];
+const WATCHED_AXLE: [&str; 4] =
+    ["sprung_frequency", "wheel_rate_heave", "wheel_rate_roll", "quarter_car_damping_ratio"];
 const WATCHED_CAR: [&str; 3] = ["roll_frequency", "roll_gradient_deg_per_g", "lltd_front"];
 
 fn focus_keys(focus: Focus) -> (&'static [&'static str], &'static [&'static str]) {
     match focus {
-        Focus::Dampers => {
-            (&["quarter_car_damping_ratio_roll", "critical_damping", "critical_damping_at_damper"], &["roll_axis_damping_ratio"])
-        }
+        Focus::Dampers => (
+            &["quarter_car_damping_ratio_roll", "critical_damping", "critical_damping_at_damper"],
+            &["roll_axis_damping_ratio"],
+        ),
         Focus::Springs => (
             &[
                 "motion_ratio_heave",

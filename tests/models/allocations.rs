@@ -23,6 +23,7 @@ fn a_magic_formula_point_does_not_allocate() {
                 gamma: 0.05 - 0.1 * s,
                 vx: 1.0 + 30.0 * s,
                 pressure: if j % 2 == 0 { None } else { Some(2e5 + 5e4 * s) },
+                phit: 0.0,
             }
         })
         .collect();
