@@ -8,7 +8,7 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use setupbench::dynamics::ModelKind;
 use setupbench::dynamics::build_model;
 use setupbench::dynamics::road_input::ProfileRoad;
-use setupbench::dynamics::scenario::{RoadRun, road_profile, spectral_run, time_run};
+use setupbench::dynamics::scenario::{RoadRun, RunGrid, SPECTRAL_POINTS, road_profile, spectral_run, time_run};
 use setupbench::dynamics::time_domain::{TimeOptions, simulate, simulate_newton};
 use setupbench::road::{ClassLevel, FrequencyBand, RoadClass, RoadPsd};
 use setupbench::setup::{EMBEDDED_DEFAULT, parse_setup};
@@ -28,6 +28,12 @@ fn dynamics(c: &mut Criterion) {
     };
     c.bench_function("full_car_spectral_1200_frequencies", |b| {
         b.iter(|| spectral_run(black_box(&resolved), ModelKind::Full, true, &run).unwrap())
+    });
+    // The same run with the road already sampled on the grid (a study's
+    // points, the optimiser's iterates, the TUI's edits): the car's side only.
+    let grid = RunGrid::new(&resolved, ModelKind::Full, &run, SPECTRAL_POINTS).unwrap();
+    c.bench_function("full_car_spectral_1200_frequencies_road_sampled", |b| {
+        b.iter(|| grid.spectral_run(black_box(&resolved), true).unwrap())
     });
     let model =
         setupbench::dynamics::build_model(&setupbench::kinematics::resolve(&setup).unwrap(), ModelKind::Full, true)

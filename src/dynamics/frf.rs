@@ -64,41 +64,108 @@ pub fn input_forcing(kr: &DMatrix<f64>, cr: &DMatrix<f64>, w: f64) -> DMatrix<Co
     DMatrix::from_fn(kr.nrows(), kr.ncols(), |i, j| Complex::new(kr[(i, j)], w * cr[(i, j)]))
 }
 
-/// The FRF row of `output` over the road inputs at `frequency` [Hz].
+/// The FRF row of `output` over the road inputs at `frequency` [Hz]
+/// (zeros for an output the model does not have).
 pub fn output_response(
     model: &RideModel,
     output: Output,
     frequency: f64,
     x: &DMatrix<Complex<f64>>,
 ) -> Vec<Complex<f64>> {
-    let w = 2.0 * std::f64::consts::PI * frequency;
-    let dof = |name: &str| model.dofs.iter().position(|d| *d == name);
-    let inputs = model.corners.len();
-    match output {
-        Output::BodyAcceleration | Output::PitchAcceleration | Output::RollAcceleration => {
-            let name = match output {
-                Output::BodyAcceleration => "heave",
-                Output::PitchAcceleration => "pitch",
-                _ => "roll",
-            };
-            match dof(name) {
-                Some(i) => (0..inputs).map(|j| x[(i, j)] * (-w * w)).collect(),
-                None => vec![Complex::new(0.0, 0.0); inputs],
+    let mut row = vec![Complex::new(0.0, 0.0); model.corners.len()];
+    if let Some(map) = OutputMap::of(model, output) {
+        map.row_into(2.0 * std::f64::consts::PI * frequency, x, &mut row);
+    }
+    row
+}
+
+/// How an output's FRF scales with frequency (see [`OutputMap`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum OutputScale {
+    /// Displacement to acceleration: -omega^2.
+    Acceleration,
+    /// A displacement itself: 1.
+    Unit,
+    /// Tyre load: k_t + i omega c_t [N/m].
+    Tyre { rate: f64, damping: f64 },
+}
+
+/// An output as an affine map of the displacement response X (n x inputs):
+///
+///   h_j = s(omega) (c . X[:, j] + [j = direct]),
+///
+/// the form every [`Output`] has: an acceleration is c = e_dof,
+/// s = -omega^2; a travel is c = the corner's travel row, s = 1; a dynamic
+/// tyre load (k_t + i omega c_t)(r_i - z_u) is c = -e_wheel, direct = the
+/// corner's own input, s = k_t + i omega c_t. Its linear part (without the
+/// direct term) maps a derivative dX to dh.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct OutputMap {
+    /// Nonzero entries of c: (DOF index, coefficient) [output unit per DOF unit].
+    terms: Vec<(usize, f64)>,
+    /// The input that reaches the output directly (tyre load), if any.
+    direct: Option<usize>,
+    scale: OutputScale,
+}
+
+impl OutputMap {
+    /// The map of `output`, or `None` if `model` has no such output.
+    pub(crate) fn of(model: &RideModel, output: Output) -> Option<OutputMap> {
+        if !output.exists_in(model) {
+            return None;
+        }
+        let dof = |name: &str| model.dofs.iter().position(|d| *d == name);
+        let map = match output {
+            Output::BodyAcceleration | Output::PitchAcceleration | Output::RollAcceleration => {
+                let name = match output {
+                    Output::BodyAcceleration => "heave",
+                    Output::PitchAcceleration => "pitch",
+                    _ => "roll",
+                };
+                OutputMap { terms: vec![(dof(name)?, 1.0)], direct: None, scale: OutputScale::Acceleration }
             }
+            Output::Travel(c) => OutputMap {
+                terms: model.corners[c].travel.iter().copied().enumerate().filter(|(_, t)| *t != 0.0).collect(),
+                direct: None,
+                scale: OutputScale::Unit,
+            },
+            Output::TyreLoad(c) => {
+                let corner = &model.corners[c];
+                OutputMap {
+                    terms: vec![(corner.wheel_dof, -1.0)],
+                    direct: Some(c),
+                    scale: OutputScale::Tyre { rate: corner.tyre_rate, damping: corner.tyre_damping },
+                }
+            }
+        };
+        Some(map)
+    }
+
+    /// h = s (c . X + direct) into `row` (one entry per input) at `w` [rad/s].
+    pub(crate) fn row_into(&self, w: f64, x: &DMatrix<Complex<f64>>, row: &mut [Complex<f64>]) {
+        self.apply(w, x, self.direct, row);
+    }
+
+    /// The linear part dh = s (c . dX) into `row`, at `w` [rad/s].
+    pub(crate) fn linear_row_into(&self, w: f64, dx: &DMatrix<Complex<f64>>, row: &mut [Complex<f64>]) {
+        self.apply(w, dx, None, row);
+    }
+
+    fn apply(&self, w: f64, x: &DMatrix<Complex<f64>>, direct: Option<usize>, row: &mut [Complex<f64>]) {
+        let n = x.nrows();
+        for (h, column) in row.iter_mut().zip(x.as_slice().chunks_exact(n)) {
+            *h = self.terms.iter().map(|&(i, c)| column[i] * c).sum();
         }
-        Output::Travel(c) => {
-            let t = &model.corners[c].travel;
-            (0..inputs).map(|j| (0..model.n()).map(|i| x[(i, j)] * t[i]).sum()).collect()
+        if let Some(j) = direct {
+            row[j] += Complex::new(1.0, 0.0);
         }
-        Output::TyreLoad(c) => {
-            let corner = &model.corners[c];
-            let stiffness = Complex::new(corner.tyre_rate, w * corner.tyre_damping);
-            (0..inputs)
-                .map(|j| {
-                    let road = if j == c { 1.0 } else { 0.0 };
-                    (Complex::new(road, 0.0) - x[(corner.wheel_dof, j)]) * stiffness
-                })
-                .collect()
+        match self.scale {
+            OutputScale::Acceleration => row.iter_mut().for_each(|h| *h *= -w * w),
+            OutputScale::Unit => {}
+            OutputScale::Tyre { rate, damping } => {
+                let s = Complex::new(rate, w * damping);
+                row.iter_mut().for_each(|h| *h *= s);
+            }
         }
     }
 }

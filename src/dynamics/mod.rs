@@ -4,6 +4,7 @@
 //! nonlinear tyres and bump stops. See `docs/dynamics.md`.
 
 pub mod damped_modes;
+pub(crate) mod frequency_solver;
 pub mod frf;
 pub mod lyapunov;
 pub mod metrics;
@@ -17,6 +18,7 @@ pub mod road_input;
 pub mod scenario;
 pub mod scenario_file;
 pub mod spectral;
+pub mod spectral_grid;
 pub mod time_domain;
 pub mod wk;
 

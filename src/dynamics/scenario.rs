@@ -5,7 +5,8 @@
 use super::metrics::RideMetrics;
 use super::model::{ModelError, ModelKind, RideModel, build_model};
 use super::road_input::{ProfileRoad, PsdRoad};
-use super::spectral::{SpectralOptions, spectral_response};
+use super::spectral::{SpectralOptions, spectral_response_on, spectral_responses_on};
+use super::spectral_grid::SpectralGrid;
 use super::time_domain::{SimulationError, TimeHistory, TimeOptions, metrics, simulate};
 use crate::kinematics::Resolved;
 use crate::road::{FrequencyBand, IsotropicCoherence, Method, Profile, RoadError, RoadPsd, RoadSpec, Tracks, generate};
@@ -75,11 +76,69 @@ pub fn spectral_run_with_points(
     run: &RoadRun,
     points: usize,
 ) -> Result<(RideModel, RideMetrics), RunError> {
-    let model = build_model(setup, kind, front_axle)?;
-    let road = spectrum(setup, kind, run.psd)?;
-    let options = SpectralOptions { speed: run.speed, band: (run.band.n_min, run.band.n_max), points };
-    let metrics = spectral_response(&model, &road, &options);
-    Ok((model, metrics))
+    RunGrid::new(setup, kind, run, points)?.spectral_run(setup, front_axle)
+}
+
+/// A run's road sampled on its frequency grid ([`SpectralGrid`]), kept to
+/// evaluate many setups on the same road and speed: a study's points, the
+/// optimiser's iterates, the TUI's edits. The grid depends on the car only
+/// through the mean track (the coherence between the wheel paths of the
+/// full car), so a setup with another mean track gets a freshly sampled
+/// grid, never a stale one.
+#[derive(Debug, Clone)]
+pub struct RunGrid {
+    kind: ModelKind,
+    psd: RoadPsd,
+    options: SpectralOptions,
+    /// Mean track the coherence was sampled for [m] (full car only).
+    track: Option<f64>,
+    grid: SpectralGrid,
+}
+
+impl RunGrid {
+    /// The grid of `run` on `points` frequencies for `setup`'s mean track.
+    pub fn new(setup: &Setup, kind: ModelKind, run: &RoadRun, points: usize) -> Result<RunGrid, RoadError> {
+        let options = SpectralOptions { speed: run.speed, band: (run.band.n_min, run.band.n_max), points };
+        let track = (kind == ModelKind::Full).then(|| mean_track(setup));
+        let grid = SpectralGrid::new(&spectrum(setup, kind, run.psd)?, &options);
+        Ok(RunGrid { kind, psd: run.psd, options, track, grid })
+    }
+
+    /// The sampled grid.
+    pub fn grid(&self) -> &SpectralGrid {
+        &self.grid
+    }
+
+    /// The grid for `setup`: this one when its mean track is the one sampled
+    /// for, else a fresh one.
+    pub fn for_setup(&self, setup: &Setup) -> Result<std::borrow::Cow<'_, SpectralGrid>, RoadError> {
+        let track = (self.kind == ModelKind::Full).then(|| mean_track(setup));
+        if track == self.track {
+            return Ok(std::borrow::Cow::Borrowed(&self.grid));
+        }
+        Ok(std::borrow::Cow::Owned(SpectralGrid::new(&spectrum(setup, self.kind, self.psd)?, &self.options)))
+    }
+
+    /// Spectral RMS estimates of `setup` on this run (the model of the
+    /// grid's kind).
+    pub fn spectral_run(&self, setup: &Resolved, front_axle: bool) -> Result<(RideModel, RideMetrics), RunError> {
+        let model = build_model(setup, self.kind, front_axle)?;
+        let metrics = spectral_response_on(&model, self.for_setup(setup)?.as_ref());
+        Ok((model, metrics))
+    }
+}
+
+/// Spectral RMS estimates of `setup` on each of `runs`, all of one model
+/// kind: one model, and one solve of it per frequency for the runs that
+/// share their frequencies (several road classes at one speed); each
+/// result equals that run's [`RunGrid::spectral_run`].
+pub fn spectral_runs(runs: &[&RunGrid], setup: &Resolved, front_axle: bool) -> Result<Vec<RideMetrics>, RunError> {
+    let Some(first) = runs.first() else { return Ok(Vec::new()) };
+    debug_assert!(runs.iter().all(|r| r.kind == first.kind), "spectral_runs takes runs of one model kind");
+    let model = build_model(setup, first.kind, front_axle)?;
+    let grids = runs.iter().map(|r| r.for_setup(setup)).collect::<Result<Vec<_>, _>>()?;
+    let grids: Vec<&SpectralGrid> = grids.iter().map(|g| g.as_ref()).collect();
+    Ok(spectral_responses_on(&model, &grids))
 }
 
 /// The generated road of a run (two tracks for the full car).
@@ -122,4 +181,63 @@ pub fn time_run_on_profile(
     let history = simulate(&model, &road, &options)?;
     let m = metrics(&model, &history, warmup);
     Ok((model, history, m))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::road::{ClassLevel, RoadClass};
+    use crate::setup::{EMBEDDED_DEFAULT, parse_setup};
+    use crate::units::Length;
+
+    fn run() -> RoadRun {
+        RoadRun {
+            psd: RoadPsd::from_class(RoadClass::C, ClassLevel::GeometricMean, 2.0).unwrap(),
+            band: FrequencyBand { n_min: 0.011, n_max: 2.83 },
+            speed: 60.0 / 3.6,
+            length: 100.0,
+            dx: 0.05,
+            seed: 1,
+        }
+    }
+
+    /// A grid sampled for one car never serves a car with another mean
+    /// track stale: the wider car's roll response on it equals a fresh run
+    /// of the wider car, and differs from the narrow car's (the coherence
+    /// between wheel paths falls with their spacing, so roll grows).
+    #[test]
+    fn a_grid_resamples_for_another_track() {
+        let narrow = crate::kinematics::resolve(&parse_setup(EMBEDDED_DEFAULT, "t").unwrap()).unwrap();
+        let wide = narrow
+            .edited(|s| {
+                s.front.track = Length::new(s.front.track.si() + 0.3);
+                s.rear.track = Length::new(s.rear.track.si() + 0.3);
+            })
+            .unwrap();
+        let grid = RunGrid::new(&narrow, ModelKind::Full, &run(), 300).unwrap();
+        let on_grid = grid.spectral_run(&wide, true).unwrap().1;
+        let fresh = spectral_run_with_points(&wide, ModelKind::Full, true, &run(), 300).unwrap().1;
+        assert_eq!(on_grid, fresh);
+        let narrow_roll = grid.spectral_run(&narrow, true).unwrap().1.roll_accel_rms;
+        assert!(on_grid.roll_accel_rms != narrow_roll);
+    }
+
+    /// Runs that share their frequencies (classes B and D at one speed)
+    /// share the car's solves and give exactly the separate runs' numbers;
+    /// a run at another speed (its own frequencies) too. Class D is 16
+    /// times class B's PSD (ISO 8608: a factor 4 per class), so each RMS is
+    /// 4 times B's up to round-off.
+    #[test]
+    fn shared_frequencies_give_the_separate_runs() {
+        let setup = crate::kinematics::resolve(&parse_setup(EMBEDDED_DEFAULT, "t").unwrap()).unwrap();
+        let class = |c| RoadRun { psd: RoadPsd::from_class(c, ClassLevel::GeometricMean, 2.0).unwrap(), ..run() };
+        let runs = [class(RoadClass::B), class(RoadClass::D), RoadRun { speed: 25.0, ..class(RoadClass::B) }];
+        let grids: Vec<RunGrid> = runs.iter().map(|r| RunGrid::new(&setup, ModelKind::Full, r, 300).unwrap()).collect();
+        let shared = spectral_runs(&grids.iter().collect::<Vec<_>>(), &setup, true).unwrap();
+        for (grid, metrics) in grids.iter().zip(&shared) {
+            assert_eq!(&grid.spectral_run(&setup, true).unwrap().1, metrics);
+        }
+        let ratio = shared[1].body_accel_weighted_rms / shared[0].body_accel_weighted_rms;
+        assert!((ratio - 4.0).abs() < 1e-12, "{ratio}");
+    }
 }

@@ -17,13 +17,16 @@
 //! its PSD by |Wk(f)|^2 (ISO 2631-1). The lift-off share is estimated for a
 //! Gaussian tyre load: P(F_dyn < -0.9 F_static) = Phi(-0.9 / r) with r the
 //! RMS dynamic load over static.
+//!
+//! The road's side of this (grid, weights, G, coherence, Wk) is sampled once
+//! per road and speed (`spectral_grid`); the car's side is one complex LU
+//! per frequency (`frequency_solver`), into buffers reused across frequencies.
 
-use nalgebra::Complex;
-
-use super::frf::{Output, displacement_response, output_response};
+use super::frequency_solver::FrequencySolver;
+use super::frf::Output;
 use super::metrics::{CornerMetrics, RideMetrics};
-use super::model::{RideModel, Track};
-use super::wk::wk;
+use super::model::RideModel;
+use super::spectral_grid::{InputSpectrum, SpectralGrid};
 
 /// Two road tracks with a common spectrum and a coherence between them.
 pub trait TwoTrackSpectrum {
@@ -51,45 +54,6 @@ pub fn log_grid(lo: f64, hi: f64, points: usize) -> Vec<f64> {
     (0..points).map(|i| (a + (b - a) * i as f64 / (points - 1) as f64).exp()).collect()
 }
 
-/// Cross-spectral matrix of the road inputs of `model` at `frequency` [Hz].
-pub fn input_cross_spectrum(
-    model: &RideModel,
-    road: &dyn TwoTrackSpectrum,
-    speed: f64,
-    frequency: f64,
-) -> Vec<Vec<Complex<f64>>> {
-    let n = frequency / speed;
-    let g = road.elevation_psd(n) / speed;
-    let coherence = road.coherence(n).clamp(0.0, 1.0).sqrt();
-    let w = 2.0 * std::f64::consts::PI * frequency;
-    let corners = &model.corners;
-    corners
-        .iter()
-        .map(|a| {
-            corners
-                .iter()
-                .map(|b| {
-                    let same = a.track == b.track || a.track == Track::Centre || b.track == Track::Centre;
-                    let c = if same { 1.0 } else { coherence };
-                    let delay = (a.behind_front_axle - b.behind_front_axle) / speed;
-                    Complex::from_polar(g * c, -w * delay)
-                })
-                .collect()
-        })
-        .collect()
-}
-
-/// PSD of an output with FRF row `h` under input cross-spectrum `s`.
-pub(crate) fn output_psd(h: &[Complex<f64>], s: &[Vec<Complex<f64>>]) -> f64 {
-    let mut total = Complex::new(0.0, 0.0);
-    for (i, hi) in h.iter().enumerate() {
-        for (j, hj) in h.iter().enumerate() {
-            total += hi * s[i][j] * hj.conj();
-        }
-    }
-    total.re.max(0.0)
-}
-
 /// Standard normal CDF Phi(x) (Abramowitz & Stegun 7.1.26 erfc, |error| < 1.5e-7).
 pub fn normal_cdf(x: f64) -> f64 {
     let z = x.abs() / 2f64.sqrt();
@@ -102,30 +66,80 @@ pub fn normal_cdf(x: f64) -> f64 {
 
 /// Spectral RMS of `model` on `road` with `options`.
 pub fn spectral_response(model: &RideModel, road: &dyn TwoTrackSpectrum, options: &SpectralOptions) -> RideMetrics {
-    let freqs = log_grid(options.band.0 * options.speed, options.band.1 * options.speed, options.points);
-    let nc = model.corners.len();
+    spectral_response_on(model, &SpectralGrid::new(road, options))
+}
+
+/// The outputs the spectral RMS integrates, in [`mean_squares`]' order:
+/// body vertical, pitch and roll acceleration, each corner's travel, each
+/// corner's dynamic tyre load.
+pub(crate) fn spectral_outputs(corners: usize) -> Vec<Output> {
     let mut outputs = vec![Output::BodyAcceleration, Output::PitchAcceleration, Output::RollAcceleration];
-    outputs.extend((0..nc).map(Output::Travel));
-    outputs.extend((0..nc).map(Output::TyreLoad));
-    // psd[k][o]: PSD of output o at frequency k; one extra column for Wk.
-    let psd: Vec<Vec<f64>> = freqs
-        .iter()
-        .map(|&f| {
-            let Some(x) = displacement_response(model, f) else { return vec![0.0; outputs.len() + 1] };
-            let s = input_cross_spectrum(model, road, options.speed, f);
-            let mut row: Vec<f64> = outputs
-                .iter()
-                .map(|&o| if o.exists_in(model) { output_psd(&output_response(model, o, f, &x), &s) } else { 0.0 })
-                .collect();
-            row.push(row[0] * wk(f).norm_sqr());
-            row
-        })
-        .collect();
-    let rms = |o: usize| {
-        let area: f64 =
-            freqs.windows(2).enumerate().map(|(k, w)| 0.5 * (psd[k][o] + psd[k + 1][o]) * (w[1] - w[0])).sum();
-        area.sqrt()
-    };
+    outputs.extend((0..corners).map(Output::Travel));
+    outputs.extend((0..corners).map(Output::TyreLoad));
+    outputs
+}
+
+/// Mean squares (variances) of `model`'s [`spectral_outputs`] on each of
+/// `grids`, and last the Wk-weighted body acceleration's: the trapezoid sum
+/// of each output's PSD (zero for an output the model lacks). Grids on the
+/// same frequencies (roads of several classes at one speed and band) share
+/// one solve of the car per frequency: the FRF depends on the frequency,
+/// not on the road, so each grid's sums are exactly what a pass of its own
+/// would give.
+pub(crate) fn mean_squares(model: &RideModel, grids: &[&SpectralGrid]) -> Vec<Vec<f64>> {
+    let outputs = spectral_outputs(model.corners.len());
+    let mut sums = vec![vec![0.0; outputs.len() + 1]; grids.len()];
+    let mut done = vec![false; grids.len()];
+    for first in 0..grids.len() {
+        if done[first] {
+            continue;
+        }
+        let group: Vec<usize> =
+            (first..grids.len()).filter(|&g| grids[g].frequencies == grids[first].frequencies).collect();
+        let mut spectra: Vec<InputSpectrum> =
+            group.iter().map(|&g| InputSpectrum::new(model, grids[g].speed)).collect();
+        let mut solver = FrequencySolver::new(model, &outputs);
+        for (k, &f) in grids[first].frequencies.iter().enumerate() {
+            if !solver.solve(f) {
+                continue;
+            }
+            for (&g, spectrum) in group.iter().zip(spectra.iter_mut()) {
+                let (grid, sums) = (grids[g], &mut sums[g]);
+                spectrum.set_frequency(grid, k);
+                let weight = grid.weights[k];
+                let body = spectrum.psd(solver.row(0));
+                sums[0] += weight * body;
+                sums[outputs.len()] += weight * grid.wk_squared[k] * body;
+                for (o, sum) in sums[..outputs.len()].iter_mut().enumerate().skip(1) {
+                    if solver.has_output(o) {
+                        *sum += weight * spectrum.psd(solver.row(o));
+                    }
+                }
+            }
+        }
+        for g in group {
+            done[g] = true;
+        }
+    }
+    sums
+}
+
+/// Spectral RMS of `model` on each road sampled on `grids` (one solve of
+/// the car per frequency for grids on the same frequencies).
+pub fn spectral_responses_on(model: &RideModel, grids: &[&SpectralGrid]) -> Vec<RideMetrics> {
+    mean_squares(model, grids).iter().map(|sums| metrics_of(model, sums)).collect()
+}
+
+/// Spectral RMS of `model` on a road sampled on `grid` (the grid's road
+/// and speed).
+pub fn spectral_response_on(model: &RideModel, grid: &SpectralGrid) -> RideMetrics {
+    metrics_of(model, &mean_squares(model, &[grid])[0])
+}
+
+/// The RMS metrics from [`mean_squares`]' sums of one grid.
+fn metrics_of(model: &RideModel, sums: &[f64]) -> RideMetrics {
+    let nc = model.corners.len();
+    let rms = |o: usize| sums[o].sqrt();
     let corners = model
         .corners
         .iter()
@@ -146,7 +160,7 @@ pub fn spectral_response(model: &RideModel, road: &dyn TwoTrackSpectrum, options
     RideMetrics {
         body_accel_rms: rms(0),
         body_accel_peak: None,
-        body_accel_weighted_rms: rms(outputs.len()),
+        body_accel_weighted_rms: rms(sums.len() - 1),
         pitch_accel_rms: rms(1),
         roll_accel_rms: rms(2),
         corners,

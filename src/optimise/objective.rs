@@ -29,6 +29,7 @@ use crate::dynamics::ModelKind;
 use crate::dynamics::metrics::RideMetrics;
 use crate::dynamics::scenario::{spectral_run_with_points, spectrum};
 use crate::dynamics::spectral::{SpectralOptions, normal_cdf};
+use crate::dynamics::spectral_grid::SpectralGrid;
 use crate::kinematics::Resolved;
 use crate::ride::ride_report;
 use crate::setup::Band;
@@ -319,7 +320,7 @@ pub fn evaluate_with_gradient(
     for s in &problem.scenarios {
         let road = spectrum(&setup, ModelKind::Full, s.run.psd).map_err(road_error)?;
         let options = SpectralOptions { speed: s.run.speed, band: (s.run.band.n_min, s.run.band.n_max), points };
-        let (ms, dms) = mean_squares_with_gradient(&model, &derivatives, &road, &options);
+        let (ms, dms) = mean_squares_with_gradient(&model, &derivatives, &SpectralGrid::new(&road, &options));
         let lift_off = ms.tyre_load_ratio.iter().fold(0.0_f64, |a, r2| {
             let r = r2.sqrt();
             a.max(if r > 0.0 { normal_cdf(-0.9 / r) } else { 0.0 })

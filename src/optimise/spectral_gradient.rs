@@ -28,10 +28,10 @@ use nalgebra::{Complex, DMatrix};
 
 use super::OptimiseError;
 use super::objective::MeanSquares;
-use crate::dynamics::frf::{Output, dynamic_stiffness, input_forcing, output_response};
+use crate::dynamics::frequency_solver::FrequencySolver;
+use crate::dynamics::frf::Output;
 use crate::dynamics::model::{ModelKind, RideModel, build_model};
-use crate::dynamics::spectral::{SpectralOptions, TwoTrackSpectrum, input_cross_spectrum, log_grid, output_psd};
-use crate::dynamics::wk::wk;
+use crate::dynamics::spectral_grid::{InputSpectrum, SpectralGrid};
 use crate::kinematics::Resolved;
 
 /// Derivatives of a model's matrices with respect to one parameter [SI per unit parameter].
@@ -78,71 +78,58 @@ pub(crate) fn model_derivatives(
     Ok((model, derivatives))
 }
 
-/// Trapezoid weights of a grid: sum_k w_k p_k = sum_k (p_k + p_k+1)/2 (f_k+1 - f_k).
-fn trapezoid_weights(f: &[f64]) -> Vec<f64> {
-    let n = f.len();
-    (0..n)
-        .map(|k| {
-            let left = if k > 0 { f[k] - f[k - 1] } else { 0.0 };
-            let right = if k + 1 < n { f[k + 1] - f[k] } else { 0.0 };
-            0.5 * (left + right)
-        })
-        .collect()
-}
-
-/// 2 Re(dh S h^H): derivative of the PSD h S h^H along dh.
-fn psd_derivative(h: &[Complex<f64>], dh: &[Complex<f64>], s: &[Vec<Complex<f64>>]) -> f64 {
-    let mut total = Complex::new(0.0, 0.0);
-    for (i, di) in dh.iter().enumerate() {
-        for (j, hj) in h.iter().enumerate() {
-            total += di * s[i][j] * hj.conj();
-        }
-    }
-    2.0 * total.re
-}
-
-/// The objective's mean squares of `model` on `road` and their derivatives
-/// with respect to each parameter of `derivatives` (same grid and
-/// quadrature as `dynamics::spectral::spectral_response`).
+/// The objective's mean squares of `model` on the road sampled on `grid`
+/// and their derivatives with respect to each parameter of `derivatives`
+/// (same grid, quadrature and outputs as `dynamics::spectral::mean_squares`).
 pub(crate) fn mean_squares_with_gradient(
     model: &RideModel,
     derivatives: &[ModelDerivative],
-    road: &dyn TwoTrackSpectrum,
-    options: &SpectralOptions,
+    grid: &SpectralGrid,
 ) -> (MeanSquares, Vec<MeanSquares>) {
-    let freqs = log_grid(options.band.0 * options.speed, options.band.1 * options.speed, options.points);
-    let weights = trapezoid_weights(&freqs);
     let nc = model.corners.len();
     let mut outputs = vec![Output::BodyAcceleration];
     outputs.extend((0..nc).map(Output::Travel));
     outputs.extend((0..nc).map(Output::TyreLoad));
-    let (kr, cr) = (model.input_stiffness(), model.input_damping());
-    let zero = DMatrix::<Complex<f64>>::zeros(model.n(), nc);
+    let mut solver = FrequencySolver::new(model, &outputs);
+    let mut spectrum = InputSpectrum::new(model, grid.speed);
     // sums[o] and dsums[p][o]: quadrature of output o's PSD (Wk-weighted for o = 0).
     let mut sums = vec![0.0; outputs.len()];
     let mut dsums = vec![vec![0.0; outputs.len()]; derivatives.len()];
-    for (&f, &weight) in freqs.iter().zip(&weights) {
-        let w = 2.0 * std::f64::consts::PI * f;
-        let lu = dynamic_stiffness(&model.mass, &model.damping, &model.stiffness, w).lu();
-        let Some(x) = lu.solve(&input_forcing(&kr, &cr, w)) else { continue };
-        let s = input_cross_spectrum(model, road, options.speed, f);
-        let wk2 = wk(f).norm_sqr();
-        let rows: Vec<Vec<Complex<f64>>> = outputs.iter().map(|&o| output_response(model, o, f, &x)).collect();
-        let offsets: Vec<Vec<Complex<f64>>> = outputs.iter().map(|&o| output_response(model, o, f, &zero)).collect();
-        for (o, row) in rows.iter().enumerate() {
-            let scale = if o == 0 { wk2 } else { 1.0 };
-            sums[o] += weight * scale * output_psd(row, &s);
+    let n = model.n();
+    // dX/dp for each parameter at the current frequency, and whether it solved.
+    let mut dxs = vec![DMatrix::<Complex<f64>>::zeros(n, nc); derivatives.len()];
+    let mut solved = vec![false; derivatives.len()];
+    let mut drow = vec![Complex::new(0.0, 0.0); nc];
+    for (k, &f) in grid.frequencies.iter().enumerate() {
+        if !solver.solve(f) {
+            continue;
         }
-        for (d, dsum) in derivatives.iter().zip(dsums.iter_mut()) {
-            let da = dynamic_stiffness(&d.mass, &d.damping, &d.stiffness, w);
-            let rhs = input_forcing(&d.input_stiffness, &d.input_damping, w) - da * &x;
-            let Some(dx) = lu.solve(&rhs) else { continue };
-            for (o, (row, offset)) in rows.iter().zip(&offsets).enumerate() {
-                // The linear part of the affine output map applied to dX.
-                let drow: Vec<Complex<f64>> =
-                    output_response(model, outputs[o], f, &dx).iter().zip(offset).map(|(a, b)| a - b).collect();
-                let scale = if o == 0 { wk2 } else { 1.0 };
-                dsum[o] += weight * scale * psd_derivative(row, &drow, &s);
+        spectrum.set_frequency(grid, k);
+        let w = solver.angular_frequency();
+        let x = solver.displacement();
+        for ((d, dx), ok) in derivatives.iter().zip(dxs.iter_mut()).zip(solved.iter_mut()) {
+            // dB/dp - (dA/dp) X, then dX = A^-1 of it with the same factors.
+            for j in 0..nc {
+                for i in 0..n {
+                    let mut rhs = Complex::new(d.input_stiffness[(i, j)], w * d.input_damping[(i, j)]);
+                    for l in 0..n {
+                        let da = Complex::new(d.stiffness[(i, l)] - w * w * d.mass[(i, l)], w * d.damping[(i, l)]);
+                        rhs -= da * x[(l, j)];
+                    }
+                    dx[(i, j)] = rhs;
+                }
+            }
+            *ok = solver.solve_more(dx);
+        }
+        let weight = grid.weights[k];
+        for o in 0..outputs.len() {
+            let scale = weight * if o == 0 { grid.wk_squared[k] } else { 1.0 };
+            sums[o] += scale * spectrum.psd(solver.row(o));
+            for ((dx, ok), dsum) in dxs.iter().zip(&solved).zip(dsums.iter_mut()) {
+                if *ok {
+                    solver.linear_row_into(o, dx, &mut drow);
+                    dsum[o] += scale * spectrum.psd_derivative(&drow);
+                }
             }
         }
     }

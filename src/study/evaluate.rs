@@ -17,7 +17,7 @@ use super::parameter::apply;
 use super::plan::Study;
 use crate::dynamics::ModelKind;
 use crate::dynamics::metrics::RideMetrics;
-use crate::dynamics::scenario::{RoadRun, spectral_run, time_run};
+use crate::dynamics::scenario::{RoadRun, RunGrid, spectral_run, spectral_runs, time_run};
 use crate::kinematics::Resolved;
 use crate::ride::ride_report;
 
@@ -74,12 +74,41 @@ fn lift_off(m: &RideMetrics) -> Option<String> {
 /// Each dynamic metric's value and standard error, and a lift-off reason.
 type Dynamic = (Vec<(Option<f64>, Option<f64>)>, Option<String>);
 
+/// The full car's spectral metrics of `setup` on the study's scenarios
+/// `scenarios`, computed together on their sampled roads
+/// (`dynamics::scenario::spectral_runs`: one solve of the car per frequency
+/// for scenarios at one speed); a scenario whose road could not be sampled
+/// runs alone and reports the road's error.
+fn spectral_metrics(study: &Study, setup: &Resolved, scenarios: &[usize]) -> Vec<Result<RideMetrics, String>> {
+    let sampled: Vec<&RunGrid> = scenarios.iter().filter_map(|&s| study.grids[s].as_ref()).collect();
+    let mut shared: std::vec::IntoIter<Result<RideMetrics, String>> = match spectral_runs(&sampled, setup, true) {
+        Ok(all) => all.into_iter().map(Ok).collect::<Vec<_>>().into_iter(),
+        Err(e) => vec![Err(e.to_string()); sampled.len()].into_iter(),
+    };
+    scenarios
+        .iter()
+        .map(|&s| match study.grids[s] {
+            Some(_) => shared.next().unwrap_or_else(|| Err("no spectral result".into())),
+            None => spectral_run(setup, ModelKind::Full, true, &study.scenarios[s].run)
+                .map(|(_, m)| m)
+                .map_err(|e| e.to_string()),
+        })
+        .collect()
+}
+
 /// Dynamic metric values of `setup` on `run` (mean and standard error in
 /// the time domain), or why the run failed; and a lift-off reason.
-fn dynamic(setup: &Resolved, run: &RoadRun, domain: Domain) -> Result<Dynamic, String> {
+/// `spectral` is the run's spectral result, computed with the point's other
+/// scenarios ([`spectral_metrics`]).
+fn dynamic(
+    setup: &Resolved,
+    run: &RoadRun,
+    spectral: Option<Result<RideMetrics, String>>,
+    domain: Domain,
+) -> Result<Dynamic, String> {
     match domain {
         Domain::Spectral => {
-            let (_, m) = spectral_run(setup, ModelKind::Full, true, run).map_err(|e| e.to_string())?;
+            let m = spectral.unwrap_or_else(|| Err("no spectral result".into()))?;
             Ok((dynamic_values(&m).into_iter().map(|v| (v, None)).collect(), lift_off(&m)))
         }
         Domain::Time { seeds } => {
@@ -138,10 +167,17 @@ pub(crate) fn evaluate_values(study: &Study, point: usize, values: Vec<f64>, sce
         Err(e) => return infeasible(e.to_string()),
     };
     let time = matches!(study.domain, Domain::Time { .. });
+    let mut spectral = match study.domain {
+        Domain::Spectral if study.has_dynamic_metrics() => spectral_metrics(study, &setup, scenarios),
+        _ => Vec::new(),
+    }
+    .into_iter();
     scenarios
         .iter()
         .map(|&s| {
-            let run = study.has_dynamic_metrics().then(|| dynamic(&setup, &study.scenarios[s].run, study.domain));
+            let run = study
+                .has_dynamic_metrics()
+                .then(|| dynamic(&setup, &study.scenarios[s].run, spectral.next(), study.domain));
             let (dynamics, mut reason) = match run {
                 Some(Ok((d, r))) => (d, r),
                 Some(Err(e)) => (Vec::new(), Some(e)),

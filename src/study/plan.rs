@@ -7,6 +7,8 @@ use super::metric::{Domain, Metric, select};
 use super::parameter::{Parameter, setup_tree};
 use super::scenario::StudyScenario;
 use super::{StudyError, hash};
+use crate::dynamics::ModelKind;
+use crate::dynamics::scenario::{RunGrid, SPECTRAL_POINTS};
 use crate::kinematics::Resolved;
 use crate::ride::ride_report;
 use crate::setup::Setup;
@@ -35,6 +37,10 @@ pub struct Study {
     pub metrics: Vec<Metric>,
     /// Spectral or time domain.
     pub domain: Domain,
+    /// Each scenario's road sampled on the spectral grid once, for `base`'s
+    /// mean track (`None` where the road cannot be sampled: its points then
+    /// report the road's error).
+    pub(crate) grids: Vec<Option<RunGrid>>,
 }
 
 impl Study {
@@ -122,7 +128,9 @@ impl Study {
                 latin_hypercube(&ranges, samples, seed)
             }
         };
-        Ok(Study { base, tree, start, parameters, ranges, design, lhs, scenarios, metrics, domain })
+        let grids =
+            scenarios.iter().map(|s| RunGrid::new(&base, ModelKind::Full, &s.run, SPECTRAL_POINTS).ok()).collect();
+        Ok(Study { base, tree, start, parameters, ranges, design, lhs, scenarios, metrics, domain, grids })
     }
 
     /// Number of points of the design.
