@@ -14,7 +14,7 @@ use super::tyres::{AxleTyre, load_axle_tyre};
 use crate::kinematics::Resolved;
 use crate::ride::{AxleTransfer, mass_breakdown, ride_report};
 
-use crate::setup::SetupOrigin;
+use crate::setup::{Setup, SetupOrigin};
 
 /// Front-left, front-right, rear-left, rear-right: the order of every
 /// per-wheel array.
@@ -162,21 +162,7 @@ impl HandlingCar {
                 toe: al.toe.si(),
             })
         });
-        let mut warnings = Vec::new();
-        for (i, (name, axle)) in [("front", &setup.front), ("rear", &setup.rear)].into_iter().enumerate() {
-            if let Some(file_rate) = tyres[i].as_ref().and_then(AxleTyre::vertical_rate) {
-                let rate = axle.tyre_rate.si();
-                if ((rate - file_rate) / file_rate).abs() > TYRE_RATE_WARNING {
-                    warnings.push(format!(
-                        "{name}.tyre_rate = {:.1} N/mm differs from the tyre file's VERTICAL_STIFFNESS {:.1} N/mm \
-                         by {:.0} %: ride and load transfer use tyre_rate",
-                        rate / 1e3,
-                        file_rate / 1e3,
-                        100.0 * (rate - file_rate) / file_rate
-                    ));
-                }
-            }
-        }
+        let warnings = tyre_rate_warnings(setup, &tyres);
         let anti = setup.anti_geometry.map(|g| AntiSi {
             front_slope: g.front_ic_height.si() / g.front_ic_length.si(),
             rear_slope: g.rear_ic_height.si() / g.rear_ic_length.si(),
@@ -233,4 +219,26 @@ impl HandlingCar {
             reason: "the yaw moment diagram needs a tyre property file (.tir) on both axles".into(),
         })
     }
+}
+
+/// The warnings a setup's typed tyre rates earn against its tyre files: an
+/// axle whose `tyre_rate` differs from its `.tir`'s `VERTICAL_STIFFNESS` by
+/// more than 10 % (`TYRE_RATE_WARNING`) is named with both rates.
+pub fn tyre_rate_warnings(setup: &Setup, tyres: &[Option<AxleTyre>; 2]) -> Vec<String> {
+    let mut warnings = Vec::new();
+    for (i, (name, axle)) in [("front", &setup.front), ("rear", &setup.rear)].into_iter().enumerate() {
+        if let Some(file_rate) = tyres[i].as_ref().and_then(AxleTyre::vertical_rate) {
+            let rate = axle.tyre_rate.si();
+            if ((rate - file_rate) / file_rate).abs() > TYRE_RATE_WARNING {
+                warnings.push(format!(
+                    "{name}.tyre_rate = {:.1} N/mm differs from the tyre file's VERTICAL_STIFFNESS {:.1} N/mm \
+                     by {:.0} %: ride and load transfer use tyre_rate",
+                    rate / 1e3,
+                    file_rate / 1e3,
+                    100.0 * (rate - file_rate) / file_rate
+                ));
+            }
+        }
+    }
+    warnings
 }

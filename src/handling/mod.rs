@@ -20,11 +20,11 @@ pub mod tyres;
 pub mod wheel_angles;
 pub mod ymd;
 
-pub use car::{HandlingCar, WHEEL_NAMES};
+pub use car::{HandlingCar, WHEEL_NAMES, tyre_rate_warnings};
 pub use error::HandlingError;
 pub use loads::{AntiShares, LoadState};
 pub use steady_state::{Derivatives, Solver, SolverSettings, SteadyState, YmdMode};
-pub use tyres::{AxleTyre, WheelForces};
+pub use tyres::{AxleTyre, LoadedTyres, WheelForces};
 pub use ymd::{
     DiagramLine, KeyPoint, Ymd, YmdComparison, YmdPoint, YmdRequest, YmdSummary, compare, yaw_moment_diagram,
 };

@@ -31,7 +31,7 @@
 use std::sync::Arc;
 
 use super::HandlingError;
-use crate::setup::{Axle, SetupOrigin, read_tyre_file};
+use crate::setup::{Axle, Setup, SetupOrigin, read_tyre_file};
 use crate::tyre::{EvalOptions, TyreInput, TyreModel};
 
 /// Forces and moment of one wheel in its own frame (x along its heading,
@@ -152,6 +152,58 @@ pub fn load_axle_tyre(
     })?;
     apply_tyre_scaling(&mut model, axle);
     Ok(Some(AxleTyre::magic_formula(model)))
+}
+
+/// What an axle pair's loaded tyres depend on: where the setup lives (its
+/// relative paths), each axle's `tyre_file` and `[tyre_scaling]`.
+#[derive(Debug, Clone, PartialEq)]
+struct TyreInputs {
+    origin: SetupOrigin,
+    files: [Option<String>; 2],
+    scaling: [Option<std::collections::BTreeMap<String, crate::units::Ratio>>; 2],
+}
+
+impl TyreInputs {
+    fn of(setup: &Setup, origin: &SetupOrigin) -> TyreInputs {
+        let axles = [&setup.front, &setup.rear];
+        TyreInputs {
+            origin: origin.clone(),
+            files: axles.map(|a| a.tyre_file.clone()),
+            scaling: axles.map(|a| a.tyre_scaling.clone()),
+        }
+    }
+}
+
+/// The front and rear tyres of a setup read from their files, kept until
+/// the setup's tyre inputs (origin, `tyre_file`, `[tyre_scaling]`) change:
+/// an editor reads each `.tir` once per change of file, not once per edit.
+#[derive(Debug, Clone)]
+pub struct LoadedTyres {
+    inputs: TyreInputs,
+    tyres: Result<[Option<AxleTyre>; 2], HandlingError>,
+}
+
+impl LoadedTyres {
+    /// Read the tyres of `setup` (from `origin`'s folder).
+    pub fn load(setup: &Setup, origin: &SetupOrigin) -> LoadedTyres {
+        let tyres = load_axle_tyre(&setup.front, "front", origin)
+            .and_then(|front| Ok([front, load_axle_tyre(&setup.rear, "rear", origin)?]));
+        LoadedTyres { inputs: TyreInputs::of(setup, origin), tyres }
+    }
+
+    /// The tyres for `setup`: these when its tyre inputs are unchanged,
+    /// else read again.
+    pub fn refresh(&mut self, setup: &Setup, origin: &SetupOrigin) {
+        if self.inputs != TyreInputs::of(setup, origin) {
+            *self = LoadedTyres::load(setup, origin);
+        }
+    }
+
+    /// The front and rear tyres (`None` for an axle without `tyre_file`),
+    /// or why a file could not be read.
+    pub fn tyres(&self) -> Result<&[Option<AxleTyre>; 2], &HandlingError> {
+        self.tyres.as_ref()
+    }
 }
 
 /// Multiply `model`'s scaling factors by the axle's `[tyre_scaling]`

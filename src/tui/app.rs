@@ -17,6 +17,8 @@ use super::setup_rows::edit_message;
 use super::setup_rows::{self, SetupRow, parse_typed, setup_rows};
 use super::tabs::{Tab, registry};
 use super::worker::Worker;
+use crate::dynamics::scenario::RunGrid;
+use crate::handling::LoadedTyres;
 use crate::kinematics::Resolved;
 use crate::ride::{RideReport, ride_report};
 use crate::setup::SetupOrigin;
@@ -85,6 +87,10 @@ pub struct Model {
     pub warnings: Vec<String>,
     /// The Setup tab's results panel of the current setup.
     pub results: Results,
+    /// The panel scenario's road on its frequency grid, sampled once.
+    scenario_grid: Option<RunGrid>,
+    /// The setup's tyres, read again only when a tyre file or scaling changes.
+    tyres: Option<LoadedTyres>,
     /// The Setup tab's name filter (empty: all rows).
     pub filter: String,
     /// Optional fields and sections the setup could add (`+` rows).
@@ -118,6 +124,8 @@ impl Model {
             show_warnings: false,
             warnings: Vec::new(),
             results: Results::empty(),
+            scenario_grid: None,
+            tyres: None,
             filter: String::new(),
             addable: Vec::new(),
             worker: Worker::new(),
@@ -193,8 +201,17 @@ impl Model {
             let present: Vec<String> = self.rows.iter().map(|r| r.path.clone()).collect();
             self.addable = optional::addable(&self.doc, &present);
         }
-        self.results = Results::compute(&self.resolved, self.ride.clone());
-        self.warnings = results::warnings(&self.resolved, &self.origin());
+        let origin = self.origin();
+        let setup = self.doc.setup();
+        match &mut self.tyres {
+            Some(tyres) => tyres.refresh(setup, &origin),
+            None => self.tyres = Some(LoadedTyres::load(setup, &origin)),
+        }
+        if self.scenario_grid.is_none() {
+            self.scenario_grid = results::scenario_grid(setup);
+        }
+        self.results = Results::compute(&self.resolved, self.ride.clone(), self.scenario_grid.as_ref());
+        self.warnings = results::warnings(&self.resolved, self.tyres.as_ref());
     }
 
     /// Add the absent optional field or section `path` (a `+` row) with
@@ -386,24 +403,46 @@ impl Model {
 }
 
 /// The workbench: model, tabs and key bindings.
+///
+/// Only the shown tab recomputes when the setup or the baseline changes;
+/// the others are marked stale and recompute when they are shown
+/// ([`App::show_tab`]), so a keystroke costs one tab's job, not every tab's.
 pub struct App {
     pub model: Model,
     pub tabs: Vec<Box<dyn Tab>>,
-    /// Index of the shown tab.
+    /// Index of the shown tab (change it through [`App::show_tab`]).
     pub active: usize,
     pub keymap: Keymap,
     /// Set when the user has quit.
     pub should_quit: bool,
+    /// Tabs whose results are older than the setup or the baseline.
+    stale: Vec<bool>,
 }
 
 impl App {
     /// A workbench on `doc`, saving to `path` (none for the embedded default).
     pub fn new(doc: SetupDocument, path: Option<PathBuf>, keymap: Keymap) -> App {
-        let mut app = App { model: Model::new(doc, path), tabs: registry(), active: 0, keymap, should_quit: false };
-        for tab in &mut app.tabs {
-            tab.setup_changed(&mut app.model);
-        }
+        let tabs = registry();
+        let stale = vec![true; tabs.len()];
+        let mut app = App { model: Model::new(doc, path), tabs, active: 0, keymap, should_quit: false, stale };
+        app.show_tab(0);
         app
+    }
+
+    /// Show tab `i`, recomputing it first if the setup or the baseline
+    /// changed since it last did.
+    pub fn show_tab(&mut self, i: usize) {
+        self.active = i;
+        if std::mem::take(&mut self.stale[i]) {
+            self.tabs[i].setup_changed(&mut self.model);
+        }
+    }
+
+    /// The setup or the baseline changed: the shown tab recomputes now,
+    /// the others when next shown.
+    fn setup_changed(&mut self) {
+        self.stale.fill(true);
+        self.show_tab(self.active);
     }
 
     /// The input mode keys are looked up in.
@@ -426,7 +465,7 @@ impl App {
     pub fn select_row(&mut self, id: &str) -> bool {
         for (i, tab) in self.tabs.iter_mut().enumerate() {
             if tab.select_field(&self.model, id) {
-                self.active = i;
+                self.show_tab(i);
                 return true;
             }
         }
@@ -437,7 +476,7 @@ impl App {
     pub fn select_tab(&mut self, title: &str) -> bool {
         match self.tabs.iter().position(|t| t.title().eq_ignore_ascii_case(title)) {
             Some(i) => {
-                self.active = i;
+                self.show_tab(i);
                 true
             }
             None => false,
@@ -474,9 +513,7 @@ pub fn update(app: &mut App, action: Action) {
     apply(app, action);
     app.model.worker.poll();
     if app.model.revision != revision || app.model.baseline_generation != generation {
-        for tab in &mut app.tabs {
-            tab.setup_changed(&mut app.model);
-        }
+        app.setup_changed();
     }
 }
 
@@ -514,8 +551,8 @@ fn apply(app: &mut App, action: Action) {
     match action {
         Action::Quit if model.is_dirty() => model.question = Some(Question::QuitUnsaved),
         Action::Quit => app.should_quit = true,
-        Action::NextTab => app.active = (app.active + 1) % app.tabs.len(),
-        Action::PrevTab => app.active = (app.active + app.tabs.len() - 1) % app.tabs.len(),
+        Action::NextTab => app.show_tab((app.active + 1) % app.tabs.len()),
+        Action::PrevTab => app.show_tab((app.active + app.tabs.len() - 1) % app.tabs.len()),
         Action::Undo => model.undo(),
         Action::Redo => model.redo(),
         Action::MarkBaseline => {
@@ -544,7 +581,7 @@ fn apply(app: &mut App, action: Action) {
         }
         Action::Filter => {
             if let Some(i) = app.tabs.iter().position(|t| t.title() == "Setup") {
-                app.active = i;
+                app.show_tab(i);
             }
             app.model.editor = Some(Editor::prefilled(EditTarget::Filter, app.model.filter.clone()));
         }

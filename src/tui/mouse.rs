@@ -57,7 +57,7 @@ pub fn handle_mouse(app: &mut App, input: MouseInput, size: (u16, u16)) {
     match input {
         MouseInput::Click { column, row } if row == bar.y => {
             if let Some(i) = view::tab_bar_layout(app, bar.width).hit(column) {
-                app.active = i;
+                app.show_tab(i);
             }
         }
         MouseInput::Click { column, row } => {

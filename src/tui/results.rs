@@ -12,11 +12,12 @@
 
 use super::tabs::run_params::{ParamSet, RunParams};
 use crate::dynamics::metrics::RideMetrics;
-use crate::dynamics::scenario::{RoadRun, spectral_run};
+use crate::dynamics::scenario::{RoadRun, RunGrid, SPECTRAL_POINTS, spectral_run};
+use crate::handling::{LoadedTyres, tyre_rate_warnings};
 use crate::kinematics::{KinematicAxle, Resolved};
 use crate::ride::RideReport;
 use crate::ride::quantities::{BandStatus, axle_quantities, car_quantities, label_with_unit};
-use crate::setup::SetupOrigin;
+use crate::setup::Setup;
 use crate::units::Dimension;
 
 /// The panel's placeholder for the quantities that wait for the static
@@ -55,7 +56,13 @@ impl Results {
 
     /// Compute the results of the resolved `setup` (or why it does not
     /// resolve), reusing its already computed `ride` report.
-    pub fn compute(setup: &Result<Resolved, String>, ride: Result<RideReport, String>) -> Results {
+    /// `grid` is [`scenario`]'s road sampled once ([`scenario_grid`]); without
+    /// it the road is sampled for this call.
+    pub fn compute(
+        setup: &Result<Resolved, String>,
+        ride: Result<RideReport, String>,
+        grid: Option<&RunGrid>,
+    ) -> Results {
         let Ok(setup) = setup else {
             return Results {
                 ride,
@@ -65,19 +72,38 @@ impl Results {
             };
         };
         let run = RunParams::new(ParamSet::Spectral);
-        let scenario = spectral_run(setup, run.model, true, &run.road_run()).map(|(_, m)| m).map_err(|e| e.to_string());
+        let scenario = match grid {
+            Some(grid) => grid.spectral_run(setup, true),
+            None => spectral_run(setup, run.model, true, &run.road_run()),
+        }
+        .map(|(_, m)| m)
+        .map_err(|e| e.to_string());
         let kinematics = Ok([setup.kinematics(0).cloned(), setup.kinematics(1).cloned()]);
         Results { ride, scenario, kinematics, targets: setup.targets.clone() }
     }
 }
 
+/// [`scenario`]'s road on the spectral grid for `setup`'s mean track, or
+/// `None` if the road cannot be sampled (the panel then shows the error).
+pub fn scenario_grid(setup: &Setup) -> Option<RunGrid> {
+    let run = RunParams::new(ParamSet::Spectral);
+    RunGrid::new(setup, run.model, &run.road_run(), SPECTRAL_POINTS).ok()
+}
+
 /// The warnings of a setup, in full: the kinematics' differences from typed
-/// values and the handling model's (a tyre rate far from its tyre file's),
-/// as `setupbench ride` and `setupbench ymd` print them.
-pub fn warnings(setup: &Result<Resolved, String>, origin: &SetupOrigin) -> Vec<String> {
+/// values and the tyre rates far from their tyre files'
+/// (`handling::tyre_rate_warnings`, as `setupbench ride` and `setupbench
+/// ymd` print them), or why a tyre file cannot be read; `tyres` are the
+/// setup's loaded tyres.
+pub fn warnings(setup: &Result<Resolved, String>, tyres: Option<&LoadedTyres>) -> Vec<String> {
     let Ok(setup) = setup else { return Vec::new() };
-    let tyres = crate::handling::HandlingCar::from_setup(setup, origin).map(|car| car.warnings).unwrap_or_default();
-    setup.warnings().iter().cloned().chain(tyres).collect()
+    let tyre_warnings = match tyres.map(LoadedTyres::tyres) {
+        Some(Ok(tyres)) => tyre_rate_warnings(setup, tyres),
+        // The Tyre and Handling tabs will refuse the setup for this.
+        Some(Err(e)) => vec![e.to_string()],
+        None => Vec::new(),
+    };
+    setup.warnings().iter().cloned().chain(tyre_warnings).collect()
 }
 
 /// Why a setup did not resolve.
@@ -333,7 +359,8 @@ mod tests {
     fn panel_rows_carry_the_ride_report_values() {
         let setup = parse_embedded_default().unwrap();
         let resolved = crate::kinematics::resolve(&setup).map_err(|e| e.to_string());
-        let results = Results::compute(&resolved, ride_report(resolved.as_ref().unwrap()).map_err(|e| e.to_string()));
+        let results =
+            Results::compute(&resolved, ride_report(resolved.as_ref().unwrap()).map_err(|e| e.to_string()), None);
         let rows = panel_rows(&results, Focus::Dampers);
         let front = |label: &str| {
             rows.iter()

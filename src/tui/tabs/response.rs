@@ -149,12 +149,28 @@ impl Tab for ResponseTab {
         frame.render_widget(chart("body acceleration / road", "1/s^2", &body), top);
         frame.render_widget(chart("front tyre load / road", "N/m", &tyre), bottom);
 
-        let [params, modes_area, metrics_area] =
-            Layout::vertical([Constraint::Length(5), Constraint::Length(10), Constraint::Min(5)]).areas(right);
+        // Every mode gets a row (a full car has seven, more when a pair is
+        // overdamped); the metrics keep at least 5 lines, and a list the
+        // window cannot hold says how many it shows.
+        let (params_height, metrics_min) = (5, 5);
+        let room = right.height.saturating_sub(params_height + metrics_min).saturating_sub(3) as usize;
+        let shown = now.modes.len().min(room);
+        let [params, modes_area, metrics_area] = Layout::vertical([
+            Constraint::Length(params_height),
+            Constraint::Length(shown as u16 + 3),
+            Constraint::Min(metrics_min),
+        ])
+        .areas(right);
         self.params.render(frame, params);
+        let modes_title = if shown < now.modes.len() {
+            format!(" damped modes, modal zeta ({shown} of {}: taller window for all) ", now.modes.len())
+        } else {
+            " damped modes, modal zeta ".to_string()
+        };
         let mode_rows: Vec<Row> = now
             .modes
             .iter()
+            .take(shown)
             .map(|m| {
                 let f = m.frequency.map_or_else(|| "overdamp".to_string(), |f| format!("{f:.2}"));
                 Row::new(vec![m.name.clone(), f, format!("{:.3}", m.damping_ratio)])
@@ -163,7 +179,7 @@ impl Tab for ResponseTab {
         let widths = [Constraint::Length(18), Constraint::Length(9), Constraint::Length(8)];
         let modes_table = Table::new(mode_rows, widths)
             .header(Row::new(vec!["mode", "f_d [Hz]", "zeta"]).style(Style::new().fg(Color::Cyan)))
-            .block(Block::new().borders(Borders::ALL).title(" damped modes, modal zeta "));
+            .block(Block::new().borders(Borders::ALL).title(modes_title));
         frame.render_widget(modes_table, modes_area);
         let widths = [Constraint::Length(28), Constraint::Length(9), Constraint::Length(9)];
         let title =
