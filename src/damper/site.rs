@@ -54,7 +54,8 @@ pub struct DamperSite {
     pub critical_damping_roll: Option<f64>,
     /// The setup's linear damper coefficient [N s/m].
     pub linear_damper: f64,
-    /// The damper's curve from the setup's `dampers` section, if given.
+    /// The damper's curve from the setup's `dampers` section, if it gives
+    /// one (an entry with only a click map leaves the damper linear).
     pub setup_curve: Option<DamperCurve>,
 }
 
@@ -125,8 +126,10 @@ pub fn curve_of_spec(spec: &DamperSpec) -> Result<DamperCurve, DamperError> {
     Ok(DamperCurve::Piecewise(PiecewiseCurve::new(bump, rebound, spec.gas_force.map_or(0.0, |g| g.si()))?))
 }
 
+/// The curve of an entry that gives one; `None` for none, or for an entry
+/// with only clicks and a click map (the damper is then linear).
 fn spec_curve(spec: Option<&DamperSpec>) -> Result<Option<DamperCurve>, DamperError> {
-    spec.map(curve_of_spec).transpose()
+    spec.filter(|s| s.has_curve()).map(curve_of_spec).transpose()
 }
 
 fn axle_sites(axle: &Axle, front: bool, ride: &AxleRide) -> Result<Vec<DamperSite>, DamperError> {
@@ -209,6 +212,8 @@ mod tests {
         let sites = damper_sites(&crate::kinematics::resolve(&setup).unwrap()).unwrap();
         let names: Vec<&str> = sites.iter().map(|s| s.name.as_str()).collect();
         assert_eq!(names, ["front_heave", "front_roll", "rear_heave", "rear_roll"]);
+        // The file's damper entries hold click maps only: the dampers stay linear.
+        assert!(sites.iter().all(|s| s.setup_curve.is_none() && s.spec(&setup).is_some_and(|d| d.click_map.is_some())));
         for s in &sites {
             assert!((s.damper_to_wheel - 2.0).abs() < 1e-12, "{}", s.name); // exact: 1/(2 x 0.5^2)
             // one wheel at 1 m/s: damper at 1/MR = 2 m/s; two wheels share the damper's power

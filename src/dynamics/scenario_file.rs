@@ -1,6 +1,8 @@
 //! Scenario files: named roads at speeds with weights, e.g. the thesis's
 //! chapter 3 runs (`setups/scenarios/thesis_chapter3.toml`). Used by
-//! `simulate --scenario` and by the optimiser.
+//! `simulate --scenario` and by the optimiser. Each `[[road]]` is a
+//! [`RoadEntry`] (`setup::scenario`: keys and checks), the vocabulary a
+//! setup's own `[scenario]` uses too ([`own_scenario`]).
 //!
 //! ```toml
 //! speed = "60 km/h"          # default for every road
@@ -15,6 +17,8 @@ use serde::Deserialize;
 
 use super::scenario::RoadRun;
 use crate::road::{ClassLevel, FrequencyBand, RoadClass, RoadPsd};
+use crate::setup::Setup;
+use crate::setup::scenario::{RoadEntry, RoadEntryError};
 use crate::setup::source::SourceMap;
 use crate::units::{Length, Velocity};
 
@@ -24,18 +28,6 @@ struct ScenarioFile {
     speed: Option<Velocity>,
     length: Option<Length>,
     road: Vec<RoadEntry>,
-}
-
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct RoadEntry {
-    name: String,
-    class: Option<String>,
-    gd_n0: Option<f64>,
-    gd_omega0: Option<f64>,
-    w: Option<f64>,
-    speed: Option<Velocity>,
-    weight: Option<f64>,
 }
 
 /// One named, weighted run of a scenario.
@@ -56,6 +48,65 @@ pub struct ScenarioError {
     pub reason: String,
 }
 
+/// Road length of a run when none is given (the time-domain check's) [m].
+pub const DEFAULT_LENGTH: f64 = 500.0;
+
+/// A road `psd` at `speed` [m/s] with `weight` [-], as the `index`-th run of
+/// a scenario (its seed is `1 + index`; road length [`DEFAULT_LENGTH`], 5 cm
+/// samples). `label` names it; `None`: `class C 60 km/h` (from `class`) or
+/// `Gd 3.200e-5 m^3 w 2 60 km/h`.
+pub fn road_run(
+    psd: RoadPsd,
+    class: Option<RoadClass>,
+    speed: f64,
+    weight: f64,
+    label: Option<String>,
+    index: usize,
+) -> NamedRun {
+    let name = label.unwrap_or_else(|| {
+        let road =
+            class.map_or_else(|| format!("Gd {:.3e} m^3 w {}", psd.gd_n0, psd.w), |c| format!("class {}", c.letter()));
+        format!("{road} {:.0} km/h", speed * 3.6)
+    });
+    let run =
+        RoadRun { psd, band: FrequencyBand::ISO, speed, length: DEFAULT_LENGTH, dx: 0.05, seed: 1 + index as u64 };
+    NamedRun { name, weight, run }
+}
+
+/// The run of one road entry: its PSD, its speed (else `default_speed`
+/// [m/s]), its weight, `length` [m]; the `index`-th run (seed `1 + index`).
+pub fn entry_run(
+    entry: &RoadEntry,
+    default_speed: Option<f64>,
+    length: f64,
+    index: usize,
+) -> Result<NamedRun, RoadEntryError> {
+    let (psd, speed, weight) = (entry.psd()?, entry.speed_or(default_speed)?, entry.weight()?);
+    let run = RoadRun { psd, band: FrequencyBand::ISO, speed, length, dx: 0.05, seed: 1 + index as u64 };
+    Ok(NamedRun { name: entry.name.clone(), weight, run })
+}
+
+/// Class C (geometric mean, w = 2) at 60 km/h: the road of a setup that
+/// names none.
+pub fn default_run() -> NamedRun {
+    // The class's geometric mean with w = 2 is a valid PSD by construction.
+    let psd =
+        RoadPsd::from_class(RoadClass::C, ClassLevel::GeometricMean, 2.0).unwrap_or(RoadPsd { gd_n0: 256e-6, w: 2.0 });
+    road_run(psd, Some(RoadClass::C), 60.0 / 3.6, 1.0, None, 0)
+}
+
+/// The car's own road: the setup's `[scenario]` (weight 1 unless given),
+/// else [`default_run`] (class C at 60 km/h). The optimiser's default road;
+/// the one function others (sheets, the TUI) read it through. The loader
+/// validates `[scenario]` with the same checks, so a loaded setup's road
+/// always converts.
+pub fn own_scenario(setup: &Setup) -> Result<NamedRun, RoadEntryError> {
+    match &setup.scenario {
+        Some(entry) => entry_run(entry, None, DEFAULT_LENGTH, 0),
+        None => Ok(default_run()),
+    }
+}
+
 /// Parse a scenario file's `text`; `file` names it in errors.
 pub fn parse_scenario(text: &str, file: &str) -> Result<Vec<NamedRun>, ScenarioError> {
     let map = SourceMap::new(text);
@@ -68,38 +119,14 @@ pub fn parse_scenario(text: &str, file: &str) -> Result<Vec<NamedRun>, ScenarioE
         return Err(fail(1, "a scenario needs at least one [[road]]".into()));
     }
     let default_speed = parsed.speed.map(|v| v.si());
-    let length = parsed.length.map_or(500.0, |l| l.si());
+    let length = parsed.length.map_or(DEFAULT_LENGTH, |l| l.si());
     parsed
         .road
         .iter()
         .enumerate()
         .map(|(i, r)| {
             let line = map.line_of_path(&format!("road[{i}].name")).unwrap_or(1);
-            let w = r.w.unwrap_or(2.0);
-            let psd = match (&r.class, r.gd_n0, r.gd_omega0) {
-                (Some(c), None, None) => {
-                    let class = c.chars().next().filter(|_| c.len() == 1).and_then(RoadClass::from_letter);
-                    let class =
-                        class.ok_or_else(|| fail(line, format!("road {:?}: class {c:?} is not A..H", r.name)))?;
-                    RoadPsd::from_class(class, ClassLevel::GeometricMean, w)
-                }
-                (None, Some(g), None) => RoadPsd::new(g, w),
-                (None, None, Some(g)) => RoadPsd::from_omega_form(g, w),
-                _ => return Err(fail(line, format!("road {:?}: give exactly one of class, gd_n0, gd_omega0", r.name))),
-            }
-            .map_err(|e| fail(line, format!("road {:?}: {e}", r.name)))?;
-            let speed = r.speed.map(|v| v.si()).or(default_speed).filter(|v| *v > 0.0);
-            let speed = speed
-                .ok_or_else(|| fail(line, format!("road {:?}: needs a positive speed (here or at the top)", r.name)))?;
-            let weight = r.weight.unwrap_or(1.0);
-            if !(weight >= 0.0 && weight.is_finite()) {
-                return Err(fail(line, format!("road {:?}: weight {weight} must be non-negative", r.name)));
-            }
-            Ok(NamedRun {
-                name: r.name.clone(),
-                weight,
-                run: RoadRun { psd, band: FrequencyBand::ISO, speed, length, dx: 0.05, seed: 1 + i as u64 },
-            })
+            entry_run(r, default_speed, length, i).map_err(|e| fail(line, format!("road {:?}: {e}", r.name)))
         })
         .collect()
 }
@@ -124,6 +151,8 @@ mod tests {
         let err = parse_scenario("speed = \"60 km/h\"\n[[road]]\nname = \"x\"\nclass = \"Z\"\n", "s.toml").unwrap_err();
         assert_eq!(err.line, 3);
         assert!(err.reason.contains("not A..H"));
+        let err = parse_scenario("[[road]]\nname = \"x\"\nclass = \"B\"\n", "s.toml").unwrap_err();
+        assert!(err.reason.contains("speed = (missing)"), "{err}");
         let err = parse_scenario("[[road]]\nname = \"x\"\nclass = \"B\"\nspeed = \"60 kg\"\n", "s.toml").unwrap_err();
         assert_eq!(err.line, 4, "{err}");
     }

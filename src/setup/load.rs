@@ -232,6 +232,42 @@ mod tests {
         assert_eq!(text.lines().nth(errors[0].line - 1), Some("[front]"));
     }
 
+    /// Catalogue, click-map and scenario checks, located on the line of the
+    /// key (an array element on its array's line) with the value as read.
+    #[test]
+    fn catalogue_click_map_and_scenario_errors_name_field_line_and_value() {
+        let line_of = |text: &str, start: &str| text.lines().position(|l| l.starts_with(start)).unwrap() + 1;
+        let edit = ("step = \"2.5 N/mm\"", "rates = [\"20 N/mm\", \"20 N/mm\"]");
+        let e = error_for(edit);
+        assert_eq!((e.field.as_str(), e.value.as_str()), ("front.spring_catalogue.rates[1]", "20 N/mm"));
+        assert_eq!(e.line, line_of(&EMBEDDED_DEFAULT.replacen(edit.0, edit.1, 1), "rates ="));
+        let e = error_for(("click_0 = \"300 N s/m\"", "click_0 = \"-300 N s/m\""));
+        assert_eq!((e.field.as_str(), e.value.as_str()), ("front.dampers.heave.click_map.click_0", "\"-300 N s/m\""));
+        assert_eq!(e.line, line_of(EMBEDDED_DEFAULT, "click_0 ="));
+        let e = error_for(("last_click = 25", "last_click = 0"));
+        assert_eq!((e.field.as_str(), e.value.as_str()), ("front.dampers.heave.click_map.last_click", "0"));
+        let e = error_for(("ratio = 0.05", "ratio = 0.05\ncoefficients = [\"300 N s/m\", \"320 N s/m\"]"));
+        assert!(e.field.starts_with("front.dampers.heave.click_map") && e.reason.contains("not both"), "{e}");
+        let e = error_for(("[steering]", "[scenario]\nname = \"r\"\ngd_n0 = -1e-6\nspeed = \"60 km/h\"\n\n[steering]"));
+        assert_eq!((e.field.as_str(), e.value.as_str()), ("scenario.gd_n0", "-1e-6"));
+        let e = error_for(("[steering]", "[scenario]\nname = \"r\"\nclass = \"B\"\n\n[steering]"));
+        assert_eq!((e.field.as_str(), e.value.as_str()), ("scenario.speed", "(missing)"));
+    }
+
+    /// A damper entry with only a click map is accepted and leaves the
+    /// damper linear; one with nothing is still refused.
+    #[test]
+    fn a_click_map_may_stand_alone_but_an_empty_damper_entry_may_not() {
+        let setup = parse_embedded_default().unwrap();
+        let heave = setup.front.dampers.as_ref().and_then(|d| d.heave.as_ref()).unwrap();
+        assert!(heave.click_map.is_some() && !heave.has_curve());
+        let start = EMBEDDED_DEFAULT.find("[front.dampers.heave.click_map]").unwrap();
+        let end = EMBEDDED_DEFAULT.find("[front.dampers.roll.click_map]").unwrap();
+        let e = error_for((&EMBEDDED_DEFAULT[start..end], "[front.dampers.heave]\nclicks = { ls = 3 }\n\n"));
+        assert_eq!(e.field, "front.dampers.heave");
+        assert!(e.reason.contains("click_map"), "{e}");
+    }
+
     #[test]
     fn unknown_and_missing_keys_are_named() {
         let e = error_for(("wheelbase =", "wheelbase_typo ="));

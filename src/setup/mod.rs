@@ -4,12 +4,14 @@
 //!
 //! File format: see `README.md` ("Setup files") and `setups/*.toml`.
 
+pub mod catalogue;
 pub mod document;
 pub mod error;
 pub mod handling;
 pub mod hardpoints;
 pub mod load;
 pub mod model;
+pub mod scenario;
 pub mod sheet_info;
 pub mod source;
 pub mod tyre_file;

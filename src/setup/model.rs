@@ -13,8 +13,10 @@ use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
 use std::collections::BTreeMap;
 
+pub use super::catalogue::{ClickMapSpec, SpringCatalogue};
 pub use super::handling::{Aero, Alignment, AntiGeometry, Steering};
 pub use super::hardpoints::{Hardpoints, Point};
+pub use super::scenario::RoadEntry;
 pub use super::sheet_info::{AxleSheet, PerSide, SheetInfo};
 use crate::units::{Damping, Dim, Force, Fraction, Inertia, Length, Mass, Quantity, Ratio, Stiffness, Velocity, dim};
 
@@ -46,6 +48,12 @@ pub struct Setup {
     /// bias...); printed on the sheet, used by no computation.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub sheet: Option<SheetInfo>,
+    /// The car's own road at its speed (one entry in the scenario-file
+    /// vocabulary, [`RoadEntry`]): the optimiser's default road and the road
+    /// others evaluate the car on (`dynamics::scenario_file::own_scenario`);
+    /// absent means ISO 8608 class C at 60 km/h.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub scenario: Option<RoadEntry>,
 }
 
 /// Which car this is.
@@ -162,6 +170,11 @@ pub struct Axle {
     pub tyre_damping: Option<Damping>,
     /// Springs and dampers in one of the two layouts.
     pub suspension: Suspension,
+    /// The spring rates the team can fit to this axle's springs (a list, or
+    /// multiples of a step); the optimiser rounds springs to it. Absent:
+    /// multiples of 25 lbf/in (race springs).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub spring_catalogue: Option<SpringCatalogue>,
     /// Bump stop, if fitted.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub bump_stop: Option<BumpStop>,
@@ -243,7 +256,8 @@ pub struct AxleDampers {
 
 /// One damper's force-velocity curve at the damper (bump positive): either
 /// the four slopes with a knee velocity, or a measured `table`; optional gas
-/// force and click settings.
+/// force, click settings and click map (a click map may stand alone, without
+/// a curve).
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct DamperSpec {
@@ -275,6 +289,22 @@ pub struct DamperSpec {
     /// Adjuster positions the curve was set at, adjuster name -> click.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub clicks: Option<BTreeMap<String, i64>>,
+    /// The linear coefficient at each click of one adjuster; the optimiser
+    /// rounds the damper's linear coefficient to these. A spec may give a
+    /// click map alone (no slopes, no table): the damper is then the axle's
+    /// linear coefficient, and the map says which values its clicks give.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub click_map: Option<ClickMapSpec>,
+}
+
+impl DamperSpec {
+    /// Whether the spec gives a force-velocity curve (slopes or a table);
+    /// one with only `clicks`/`click_map` leaves the damper linear.
+    pub fn has_curve(&self) -> bool {
+        self.table.is_some()
+            || [self.ls_bump, self.hs_bump, self.ls_rebound, self.hs_rebound].iter().any(Option::is_some)
+            || self.knee_velocity.is_some()
+    }
 }
 
 /// A measured damper curve: damper velocities (bump positive, strictly

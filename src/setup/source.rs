@@ -60,7 +60,11 @@ impl SourceMap {
             if let Some(e) = self.entries.iter().find(|e| e.path == p) {
                 return Some(self.line_of(e.key_span.start));
             }
-            p = &p[..p.rfind('.')?];
+            // An array element (`rates[1]`) stands on its array's line.
+            p = match p.strip_suffix(']').and_then(|q| q.rfind('[')) {
+                Some(i) => &p[..i],
+                None => &p[..p.rfind('.')?],
+            };
         }
     }
 
@@ -125,6 +129,8 @@ mod tests {
         // A key absent from the file falls back to its table.
         assert_eq!(map.line_of_path("front.suspension.corner.damper"), Some(6));
         assert_eq!(map.raw_value("mass.total"), Some("\"208 kg\""));
+        // An array element stands on its array's line.
+        assert_eq!(map.line_of_path("front.suspension.corner.spring[1]"), Some(7));
     }
 
     #[test]

@@ -1,9 +1,10 @@
 //! Physical checks a setup must pass beyond its units and keys: positive
 //! masses and rates, unsprung less than total, distributions within 0..1,
 //! bands with min < max, roll centres below the sprung CG; ranges of the
-//! optional handling sections (alignment, steering, aero, anti-geometry).
+//! optional handling sections (alignment, steering, aero, anti-geometry);
+//! spring catalogues and click maps well formed; the setup's own road.
 
-use super::model::{Axle, AxleDampers, Band, DamperSpec, Hardpoints, Point, Setup, Suspension};
+use super::model::{Axle, AxleDampers, Band, ClickMapSpec, DamperSpec, Hardpoints, Point, Setup, Suspension};
 use crate::units::{Dim, format_display};
 
 /// A field that fails a physical check.
@@ -136,6 +137,12 @@ pub fn validate(setup: &Setup) -> Vec<Violation> {
     c.band("targets.lltd_front", &t.lltd_front);
     check_handling(&mut c, setup);
     check_sheet(&mut c, setup);
+    if let Some(road) = &setup.scenario {
+        // The setup's road has no file-level speed to fall back on.
+        for e in road.check(None) {
+            c.fail(&format!("scenario.{}", e.key), e.value, e.reason);
+        }
+    }
     c.found
 }
 
@@ -288,6 +295,9 @@ fn check_axle(c: &mut Checker, name: &str, axle: &Axle, cg_height: f64) {
     if let Some(travel) = axle.available_travel {
         c.positive(&f("available_travel"), travel);
     }
+    for (key, value, reason) in axle.spring_catalogue.iter().flat_map(|s| s.problems()) {
+        c.fail(&f(&format!("spring_catalogue.{key}")), value, reason);
+    }
     if let Some(stop) = &axle.bump_stop {
         c.non_negative(&f("bump_stop.gap"), stop.gap);
         c.positive(&f("bump_stop.rate"), stop.rate);
@@ -396,9 +406,23 @@ fn check_damper(c: &mut Checker, path: &str, spec: &DamperSpec) {
         (Some(_), true) => {
             c.fail(path, String::new(), "give either the slopes with knee_velocity, or a table, not both")
         }
-        (None, false) => {
-            c.fail(path, String::new(), "give ls_bump, hs_bump, ls_rebound, hs_rebound and knee_velocity, or a table")
+        (None, false) if spec.click_map.is_some() => {
+            // A click map alone: the damper stays the linear coefficient.
+            for (key, value) in [
+                ("rebound_knee_velocity", spec.rebound_knee_velocity.is_some()),
+                ("gas_force", spec.gas_force.is_some()),
+            ] {
+                if value {
+                    c.fail(&p(key), String::new(), "only with the slopes (a click map alone leaves the damper linear)");
+                }
+            }
         }
+        (None, false) => c.fail(
+            path,
+            String::new(),
+            "give ls_bump, hs_bump, ls_rebound, hs_rebound and knee_velocity, or a table \
+             (or a click_map alone for the linear damper)",
+        ),
         (None, true) => {
             for (key, slope) in slopes {
                 match slope {
@@ -462,5 +486,29 @@ fn check_damper(c: &mut Checker, path: &str, spec: &DamperSpec) {
                 "clicks count from 0 (fully open or closed, as your damper's manual counts)",
             );
         }
+    }
+    if let Some(map) = &spec.click_map {
+        check_click_map(c, path, spec, map);
+    }
+}
+
+/// A click map: well formed, and where the damper's `clicks` give its
+/// adjuster's position, that click within the map.
+fn check_click_map(c: &mut Checker, path: &str, spec: &DamperSpec, map: &ClickMapSpec) {
+    let p = |key: &str| format!("{path}.click_map.{key}");
+    let problems = map.problems();
+    for (key, value, reason) in &problems {
+        c.fail(&p(key), value.clone(), reason.clone());
+    }
+    let last = map.coefficients().len() as i64 - 1;
+    if let Some(&click) = spec.clicks.as_ref().and_then(|c| c.get(&map.adjuster))
+        && problems.is_empty()
+        && click > last
+    {
+        c.fail(
+            &format!("{path}.clicks.{}", map.adjuster),
+            click.to_string(),
+            format!("lies beyond the click map's last click, {last}"),
+        );
     }
 }

@@ -6,7 +6,7 @@
 //! current setup passes validation (so the other spring layout, which
 //! would give an axle two, is never offered); every addition goes through
 //! [`SetupDocument::set_item`], so it is validated like the file.
-//! A field no shipped setup has (a click map, a damper table) is added by
+//! A field no shipped setup has (a damper table, slopes) is added by
 //! typing `PATH = VALUE` (`A` on the Setup tab).
 
 use toml_edit::{DocumentMut, Item, Table, Value};
