@@ -36,11 +36,12 @@ pub struct OptimiseArgs {
     /// A road at a speed with a weight: `class=C,speed=60km/h,weight=1` (ISO 8608 class at its
     /// geometric mean) or `gd=32e-6,w=2.5,speed=60km/h` (Gd(n0) [m^3], waviness w, default 2),
     /// or a scenario file (`setups/scenarios/*.toml`). Repeat for several; conic: one, w = 2.
-    /// Default: class C at 60 km/h.
+    /// Default (sqp): the setup's own `[scenario]`, else class C at 60 km/h; conic: class C at 60 km/h.
     #[arg(long)]
     pub scenario: Vec<String>,
-    /// Keep the continuous optimum: no rounding to the default steps (springs 25 lbf/in,
-    /// dampers and bars 2 %); a `@STEP` in --vars still rounds that variable.
+    /// Keep the continuous optimum: no rounding to the default steps (the setup's
+    /// `spring_catalogue` and damper `click_map`s, else springs 25 lbf/in, dampers and bars 2 %);
+    /// a `@STEP` in --vars still rounds that variable.
     #[arg(long)]
     pub continuous: bool,
     /// Solve N weightings of comfort against grip and report the trade-off front (sqp).

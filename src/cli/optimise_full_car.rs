@@ -15,7 +15,9 @@ use super::vehicle_args::speed;
 use crate::optimise::catalogue::{CatalogueOutcome, SIGNIFICANT_DIGITS, Step};
 use crate::optimise::objective::ScenarioMetrics;
 use crate::optimise::pareto::{ParetoPoint, pareto_front};
-use crate::optimise::posing::{bump_stop_travel, default_step, default_variables, file_scenarios, road_scenario};
+use crate::optimise::posing::{
+    bump_stop_travel, default_step, default_variables, file_scenarios, own_road, road_scenario,
+};
 use crate::optimise::quarter_car_conic::BoundKind;
 use crate::optimise::quarter_car_conic::SolveStatus;
 use crate::optimise::sqp::SqpOptions;
@@ -27,7 +29,8 @@ use crate::units::{self, DEG_PER_RAD, Dimension, STANDARD_GRAVITY};
 
 /// `NAME[=LOW..HIGH[@STEP]]`, comma separated; without `--vars`, every
 /// element of the layout. Variables without `@STEP` get their default step
-/// (`posing::default_step`) unless `--continuous`.
+/// (`posing::default_step`: the setup's spring catalogue or click map, else
+/// 25 lbf/in or 2 %) unless `--continuous`.
 fn parse_vars(text: Option<&str>, setup: &Setup, continuous: bool) -> Result<Vec<Variable>, CliError> {
     let Some(text) = text else {
         let mut vars = default_variables(setup);
@@ -63,7 +66,7 @@ fn parse_vars(text: Option<&str>, setup: &Setup, continuous: bool) -> Result<Vec
             };
             let mut v = Variable::new(name, bounds, step)?;
             if v.step.is_none() && !continuous {
-                v.step = Some(default_step(v.element));
+                v.step = Some(default_step(setup, &v));
             }
             Ok(v)
         })
@@ -141,7 +144,8 @@ fn problem(args: &OptimiseArgs, setup: &Setup) -> Result<FullCarProblem, CliErro
         scenarios.extend(parse_scenarios(text, i)?);
     }
     if scenarios.is_empty() {
-        scenarios.extend(parse_scenarios("class=C,speed=60km/h", 0)?);
+        // The setup's own road, else class C at 60 km/h.
+        scenarios.push(own_road(setup).map_err(|e| CliError::bad(format!("{}: {e}", args.file.display())))?);
     }
     let max_static_sag = args
         .max_sag
@@ -200,10 +204,11 @@ fn bound_name(kind: Option<BoundKind>) -> Option<&'static str> {
     kind.map(|k| if k == BoundKind::Min { "min" } else { "max" })
 }
 
-fn step_json(step: Option<Step>) -> Value {
+fn step_json(step: &Option<Step>) -> Value {
     match step {
         Some(Step::Multiple(s)) => json!({"multiple": s}),
         Some(Step::Ratio(r)) => json!({"ratio": r}),
+        Some(Step::Values(v)) => json!({"values": v}),
         None => Value::Null,
     }
 }
@@ -223,7 +228,7 @@ fn report_json(problem: &FullCarProblem, outcome: &FullCarOutcome, options: &Sqp
                 "moved": pick.as_ref().map(|(x, _)| x[i] != outcome.before[i]),
                 "bounds": bounds.get(i).map(|(lo, hi)| [*lo, *hi]),
                 "at_bound": bound_name(outcome.on_bound.get(i).copied().flatten()),
-                "step": step_json(v.step),
+                "step": step_json(&v.step),
                 "setup_path": v.setup_path(),
             }),
         );
@@ -321,9 +326,10 @@ fn write_table(out: &mut dyn Write, problem: &FullCarProblem, outcome: &FullCarO
             units::format_display(outcome.before[i], dim),
             show(outcome.after.as_ref().map(|x| x[i]), dim),
             if after.is_some() && !moved { "(unchanged)".to_string() } else { show(after, dim) },
-            match v.step {
-                Some(Step::Multiple(s)) => units::format_display(units::round_significant(s, 4), dim),
+            match &v.step {
+                Some(Step::Multiple(s)) => units::format_display(units::round_significant(*s, 4), dim),
                 Some(Step::Ratio(r)) => format!("{} %", r * 100.0),
+                Some(Step::Values(list)) => format!("{} values", list.len()),
                 None => "-".to_string(),
             },
             bound_name(outcome.on_bound.get(i).copied().flatten()).unwrap_or("").to_string(),

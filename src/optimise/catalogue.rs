@@ -1,7 +1,8 @@
 //! Discrete catalogues: springs come in steps and damper clicks are
 //! discrete. Each stepped variable has a [`Step`]: multiples of a catalogue
-//! step (springs: 25 lbf/in where nothing else is given) or geometric steps
-//! about the baseline (dampers: 2 %). The continuous optimum is rounded to
+//! step (springs: 25 lbf/in where nothing else is given), geometric steps
+//! about the baseline (dampers: 2 %), or a list of values (a setup's spring
+//! catalogue, a damper's click map; see `posing::default_step`). The continuous optimum is rounded to
 //! the nearest catalogue value of each stepped variable, except that a
 //! variable within half a step of its baseline keeps the baseline exactly
 //! (it did not move: the file keeps what it had); catalogue values carry at
@@ -26,7 +27,7 @@ const MAX_POINTS: usize = 1000;
 pub const SIGNIFICANT_DIGITS: i32 = 4;
 
 /// The catalogue of one variable.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 #[serde(tag = "kind", content = "size", rename_all = "snake_case")]
 pub enum Step {
     /// Multiples of a step [N/m or N s/m] (a spring catalogue).
@@ -34,22 +35,45 @@ pub enum Step {
     /// Geometric steps about the baseline, baseline (1 + r)^k, r given [-]
     /// (damper adjusters, whose clicks change the force by a ratio).
     Ratio(f64),
+    /// The listed values only, increasing [N/m or N s/m] (a setup's spring
+    /// `rates`, a damper's click map); build with [`Step::values`].
+    Values(Vec<f64>),
 }
 
 impl Step {
-    /// Continuous grid index of `x` [-] (`base`: the baseline value).
+    /// A catalogue of the listed values [SI], each to
+    /// [`SIGNIFICANT_DIGITS`], sorted, duplicates dropped.
+    pub fn values(list: Vec<f64>) -> Step {
+        let mut v: Vec<f64> = list.into_iter().map(|x| round_significant(x, SIGNIFICANT_DIGITS)).collect();
+        v.sort_by(f64::total_cmp);
+        v.dedup();
+        Step::Values(v)
+    }
+
+    /// Continuous grid index of `x` [-] (`base`: the baseline value). For
+    /// listed values: linear between neighbours (value i at index i), and
+    /// beyond the ends by the end spacing.
     fn index(&self, x: f64, base: f64) -> f64 {
-        match *self {
+        match self {
             Step::Multiple(s) => x / s,
             Step::Ratio(r) => (x / base).ln() / (1.0 + r).ln(),
+            Step::Values(v) if v.len() < 2 => v.first().map_or(0.0, |v0| (x - v0) / v0),
+            Step::Values(v) => {
+                let i = v.partition_point(|&a| a <= x).clamp(1, v.len() - 1) - 1;
+                i as f64 + (x - v[i]) / (v[i + 1] - v[i])
+            }
         }
     }
 
-    /// Catalogue value at grid index `k`, to [`SIGNIFICANT_DIGITS`].
+    /// Catalogue value at grid index `k`, to [`SIGNIFICANT_DIGITS`] (listed
+    /// values: the nearest end beyond the list).
     fn value(&self, k: f64, base: f64) -> f64 {
-        let v = match *self {
+        let v = match self {
             Step::Multiple(s) => k * s,
             Step::Ratio(r) => base * (1.0 + r).powf(k),
+            Step::Values(v) => {
+                return v.get(k.clamp(0.0, v.len().saturating_sub(1) as f64) as usize).copied().unwrap_or(base);
+            }
         };
         if k == 0.0 && matches!(self, Step::Ratio(_)) { base } else { round_significant(v, SIGNIFICANT_DIGITS) }
     }
@@ -65,10 +89,17 @@ impl Step {
     }
 
     /// Catalogue values from `reach - 1` steps below floor(x) to `reach - 1`
-    /// above ceil(x), with the baseline where it lies in that range.
+    /// above ceil(x), with the baseline where it lies in that range (each
+    /// value once: a list's ends repeat beyond it).
     fn candidates(&self, x: f64, base: f64, reach: i64) -> Vec<f64> {
         let floor = self.index(x, base).floor();
-        let mut out: Vec<f64> = (-reach + 1..=reach).map(|o| self.value(floor + o as f64, base)).collect();
+        let mut out: Vec<f64> = Vec::new();
+        for o in -reach + 1..=reach {
+            let v = self.value(floor + o as f64, base);
+            if !out.contains(&v) {
+                out.push(v);
+            }
+        }
         let b = self.index(base, base);
         if b >= floor - (reach - 1) as f64 && b <= floor + reach as f64 && !out.contains(&base) {
             out.push(base);
@@ -76,11 +107,17 @@ impl Step {
         out
     }
 
-    /// Size of one step at `x`, in the variable's unit.
+    /// Size of one step at `x`, in the variable's unit (listed values: the
+    /// spacing of the two values about `x`).
     pub fn size_at(&self, x: f64) -> f64 {
-        match *self {
-            Step::Multiple(s) => s,
+        match self {
+            Step::Multiple(s) => *s,
             Step::Ratio(r) => r * x,
+            Step::Values(v) if v.len() < 2 => 0.0,
+            Step::Values(v) => {
+                let i = v.partition_point(|&a| a <= x).clamp(1, v.len() - 1) - 1;
+                v[i + 1] - v[i]
+            }
         }
     }
 }
@@ -140,7 +177,7 @@ pub fn round_to_catalogue(
     let in_bounds =
         |v: &[f64]| v.iter().zip(bounds).all(|(x, (lo, hi))| *x >= lo * (1.0 - 1e-12) && *x <= hi * (1.0 + 1e-12));
     let nearest: Vec<f64> =
-        optimum.iter().zip(steps).zip(base).map(|((x, s), b)| s.map_or(*x, |s| s.nearest(*x, *b))).collect();
+        optimum.iter().zip(steps).zip(base).map(|((x, s), b)| s.as_ref().map_or(*x, |s| s.nearest(*x, *b))).collect();
     if in_bounds(&nearest) {
         let (objective, feasible) = evaluate(&nearest)?;
         if feasible {
@@ -154,7 +191,7 @@ pub fn round_to_catalogue(
     for reach in 1..=MAX_REACH {
         let lists: Vec<Vec<f64>> = stepped
             .iter()
-            .map(|&i| steps[i].map_or_else(Vec::new, |s| s.candidates(optimum[i], base[i], reach)))
+            .map(|&i| steps[i].as_ref().map_or_else(Vec::new, |s| s.candidates(optimum[i], base[i], reach)))
             .collect();
         let points = lists.iter().try_fold(1usize, |a, l| a.checked_mul(l.len())).filter(|p| checked + p <= MAX_POINTS);
         let Some(points) = points else { break };
@@ -200,7 +237,9 @@ mod tests {
             Ok((f, v[0] + v[1] >= 4.1 - 1e-12))
         };
         let (base, step) = ([5.0, 5.0], Some(Step::Multiple(0.1)));
-        let out = round_to_catalogue(&[1.26, 2.74], &base, &[step, step], &[(0.0, 10.0), (0.0, 10.0)], &eval).unwrap();
+        let out =
+            round_to_catalogue(&[1.26, 2.74], &base, &[step.clone(), step.clone()], &[(0.0, 10.0), (0.0, 10.0)], &eval)
+                .unwrap();
         let CatalogueOutcome::Neighbour { values, checked, .. } = out else { panic!("{out:?}") };
         assert!((values[0] - 1.3).abs() < 1e-12 && (values[1] - 2.8).abs() < 1e-12, "{values:?}");
         assert_eq!(checked, 3);
@@ -225,5 +264,31 @@ mod tests {
         assert_eq!(damper.nearest(504.0, 500.0), 500.0);
         assert!(close(damper.nearest(511.0, 500.0), 510.0));
         assert!(close(damper.nearest(489.9, 500.0), 490.2));
+    }
+
+    /// Listed values (a spring shelf 15, 17.5, 20, 22.5, 25, 30 N/mm; the
+    /// baseline 20 N/mm is on it): 21 N/mm is 0.4 of the 2.5 N/mm gap above
+    /// it and keeps the baseline; 21.5 N/mm (0.6) goes to 22.5; 28 N/mm is
+    /// 0.6 of the 5 N/mm gap from 25 and goes to 30; beyond the list the end
+    /// is the nearest value. A baseline off the list (21 N/mm) stays within
+    /// half a gap of itself.
+    #[test]
+    fn listed_values_round_to_the_list_and_keep_an_unmoved_baseline() {
+        let shelf = Step::values(vec![30e3, 15e3, 17.5e3, 20e3, 22.5e3, 25e3, 25e3]);
+        assert_eq!(shelf, Step::Values(vec![15e3, 17.5e3, 20e3, 22.5e3, 25e3, 30e3]), "sorted, once each");
+        assert_eq!(shelf.nearest(21e3, 20e3), 20e3);
+        assert_eq!(shelf.nearest(21.5e3, 20e3), 22.5e3);
+        assert_eq!(shelf.nearest(28e3, 20e3), 30e3);
+        assert_eq!(shelf.nearest(80e3, 20e3), 30e3);
+        assert_eq!(shelf.nearest(1e3, 20e3), 15e3);
+        assert_eq!(shelf.nearest(21.3e3, 21e3), 21e3);
+        assert_eq!(shelf.nearest(22.4e3, 21e3), 22.5e3);
+        assert_eq!(shelf.size_at(26e3), 5e3);
+        // Every candidate is on the list or the baseline, each once.
+        let c = shelf.candidates(29e3, 20e3, 3);
+        assert!(c.iter().all(|v| [15e3, 17.5e3, 20e3, 22.5e3, 25e3, 30e3].contains(v)), "{c:?}");
+        assert_eq!(c.len(), c.iter().filter(|v| c.iter().filter(|w| w == v).count() == 1).count());
+        // Values carry 4 significant digits: 25 lbf/in = 4378.17 N/m -> 4378.
+        assert_eq!(Step::values(vec![4378.17]), Step::Values(vec![4378.0]));
     }
 }

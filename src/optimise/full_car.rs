@@ -107,8 +107,8 @@ const ACTIVE_TOLERANCE: f64 = 1e-5;
 
 /// When no neighbouring catalogue point is feasible (coarse spring steps
 /// move the ride frequencies, and the dampers must follow them further than
-/// one of their own steps): round the springs (multiple steps) to their
-/// catalogue, hold them there, and solve again for the other variables,
+/// one of their own steps): round the springs (multiple steps, or a
+/// listed spring catalogue) to their catalogue, hold them there, and solve again for the other variables,
 /// which are then rounded to their own steps. `None` if that fails too.
 fn round_coarse_then_resolve(
     problem: &FullCarProblem,
@@ -118,13 +118,21 @@ fn round_coarse_then_resolve(
 ) -> Result<Option<CatalogueOutcome>, OptimiseError> {
     use super::catalogue::Step;
     let n = values.len();
-    let coarse: Vec<usize> = (0..n).filter(|&i| matches!(problem.variables[i].step, Some(Step::Multiple(_)))).collect();
+    // Coarse: multiples of a step (a spring catalogue, or any `@STEP`), and
+    // springs rounded to a listed catalogue; dampers on ratio steps or a
+    // click map follow the springs.
+    let coarse_step = |v: &super::problem::Variable| match &v.step {
+        Some(Step::Multiple(_)) => true,
+        Some(Step::Values(_)) => v.element.is_spring(),
+        _ => false,
+    };
+    let coarse: Vec<usize> = (0..n).filter(|&i| coarse_step(&problem.variables[i])).collect();
     if coarse.is_empty() || coarse.len() == n {
         return Ok(None);
     }
     let mut point = values.to_vec();
     for &i in &coarse {
-        if let Some(step) = problem.variables[i].step {
+        if let Some(step) = &problem.variables[i].step {
             point[i] = step.nearest(values[i], base[i]);
         }
     }
@@ -268,7 +276,7 @@ pub fn optimise_from(
         }
     }
     let solved = status == SolveStatus::Solved;
-    let steps: Vec<_> = problem.variables.iter().map(|v| v.step).collect();
+    let steps: Vec<_> = problem.variables.iter().map(|v| v.step.clone()).collect();
     let catalogue = if solved && steps.iter().any(Option::is_some) {
         let check = |v: &[f64]| -> Result<(f64, bool), OptimiseError> {
             let e = evaluate(problem, v, points)?;

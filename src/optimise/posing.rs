@@ -2,12 +2,12 @@
 //! (`cli::optimise_full_car`) and the TUI Optimise tab share, so both pose
 //! the same problem from the same choices.
 
+use super::OptimiseError;
 use super::catalogue::Step;
 use super::problem::{Element, Scenario, Variable};
-use crate::dynamics::scenario::RoadRun;
-use crate::dynamics::scenario_file::parse_scenario;
-use crate::road::{FrequencyBand, RoadClass, RoadPsd};
-use crate::setup::Setup;
+use crate::dynamics::scenario_file::{NamedRun, own_scenario, parse_scenario, road_run};
+use crate::road::{RoadClass, RoadPsd};
+use crate::setup::{Setup, Suspension};
 
 /// The variables a setup's layout offers, in `variable_names` order:
 /// every name whose element exists in `setup` (decoupled: heave/roll
@@ -22,7 +22,7 @@ pub fn layout_variables(setup: &Setup) -> Vec<String> {
 /// A road `psd` at `speed` [m/s] with objective `weight` [-], as the
 /// `index`-th scenario (its seed for the time-domain check is `1 + index`).
 /// `label` names it; `None`: `class C 60 km/h` (from `class`) or
-/// `Gd 3.200e-5 m^3 w 2 60 km/h`.
+/// `Gd 3.200e-5 m^3 w 2 60 km/h` (`dynamics::scenario_file::road_run`).
 pub fn road_scenario(
     psd: RoadPsd,
     class: Option<RoadClass>,
@@ -31,19 +31,25 @@ pub fn road_scenario(
     label: Option<String>,
     index: usize,
 ) -> Scenario {
-    let name = label.unwrap_or_else(|| {
-        let road =
-            class.map_or_else(|| format!("Gd {:.3e} m^3 w {}", psd.gd_n0, psd.w), |c| format!("class {}", c.letter()));
-        format!("{road} {:.0} km/h", speed * 3.6)
-    });
-    let run = RoadRun { psd, band: FrequencyBand::ISO, speed, length: 500.0, dx: 0.05, seed: 1 + index as u64 };
-    Scenario { name, weight, run }
+    scenario_of(road_run(psd, class, speed, weight, label, index))
+}
+
+fn scenario_of(r: NamedRun) -> Scenario {
+    Scenario { name: r.name, weight: r.weight, run: r.run }
 }
 
 /// The scenarios of a scenario file's text (`file` names it in errors).
 pub fn file_scenarios(text: &str, file: &str) -> Result<Vec<Scenario>, String> {
     let runs = parse_scenario(text, file).map_err(|e| e.to_string())?;
-    Ok(runs.into_iter().map(|r| Scenario { name: r.name, weight: r.weight, run: r.run }).collect())
+    Ok(runs.into_iter().map(scenario_of).collect())
+}
+
+/// The optimiser's default road: the setup's own (`[scenario]`), else
+/// class C at 60 km/h (`dynamics::scenario_file::own_scenario`).
+pub fn own_road(setup: &Setup) -> Result<Scenario, OptimiseError> {
+    own_scenario(setup)
+        .map(scenario_of)
+        .map_err(|e| OptimiseError::Road { reason: format!("the setup's scenario.{e}") })
 }
 
 /// Each axle's available travel [m] (front, rear), the default of the
@@ -56,22 +62,47 @@ pub fn bump_stop_travel(setup: &Setup) -> (Option<f64>, Option<f64>) {
     (gap(&setup.front), gap(&setup.rear))
 }
 
-/// Default spring catalogue step: 25 lbf/in (race springs are sold in
-/// these steps), 4378.17 N/m [N/m].
+/// Default spring catalogue step where the setup gives none: 25 lbf/in
+/// (race springs are sold in these steps), 4378.17 N/m [N/m].
 pub const SPRING_STEP: f64 = 25.0 * 4.448_221_615_260_5 / 0.0254;
 
-/// Default damper (and bar) step: 2 % of the force per adjuster click [-].
+/// Default damper (and bar) step where the setup gives no click map: 2 %
+/// of the force per adjuster click [-].
 pub const RATIO_STEP: f64 = 0.02;
 
-/// The default catalogue of an element: springs in multiples of
-/// [`SPRING_STEP`] (setups carry no spring catalogue of their own), dampers
-/// in [`RATIO_STEP`] steps about the baseline (setups carry no click map;
-/// `damper --clicks` fits one from dyno data), bars likewise in 2 % steps
-/// (blade or arm positions, not bought in steps).
-pub fn default_step(element: Element) -> Step {
-    match element {
-        Element::HeaveSpring | Element::RollSpring | Element::Spring => Step::Multiple(SPRING_STEP),
-        _ => Step::Ratio(RATIO_STEP),
+/// The default catalogue of `variable` in `setup`: the setup's own where it
+/// gives one, else the built-in default.
+///
+/// - Springs (heave, roll, corner): the axle's `spring_catalogue`, its
+///   `rates` (to [`super::catalogue::SIGNIFICANT_DIGITS`]) or multiples of
+///   its `step`; without one, multiples of [`SPRING_STEP`] (25 lbf/in).
+/// - Dampers: the coefficients of the damper's `click_map`
+///   (`[axle.dampers.heave|roll|corner]`); without one, [`RATIO_STEP`]
+///   (2 %) steps about the baseline.
+/// - Bars: 2 % steps (blade or arm positions, not bought in steps).
+pub fn default_step(setup: &Setup, variable: &Variable) -> Step {
+    let axle = if variable.front { &setup.front } else { &setup.rear };
+    match variable.element {
+        Element::HeaveSpring | Element::RollSpring | Element::Spring => match &axle.spring_catalogue {
+            Some(c) => match (&c.rates, c.step) {
+                (Some(rates), _) => Step::values(rates.iter().map(|r| r.si()).collect()),
+                (None, Some(step)) => Step::Multiple(step.si()),
+                (None, None) => Step::Multiple(SPRING_STEP),
+            },
+            None => Step::Multiple(SPRING_STEP),
+        },
+        Element::HeaveDamper | Element::RollDamper | Element::Damper => {
+            let dampers = axle.dampers.as_ref();
+            let spec = match (&axle.suspension, variable.element) {
+                (Suspension::Decoupled(_), Element::HeaveDamper) => dampers.and_then(|d| d.heave.as_ref()),
+                (Suspension::Decoupled(_), Element::RollDamper) => dampers.and_then(|d| d.roll.as_ref()),
+                (Suspension::Corner(_), Element::Damper) => dampers.and_then(|d| d.corner.as_ref()),
+                _ => None,
+            };
+            let clicks = spec.and_then(|s| s.click_map.as_ref()).map(|m| m.coefficients()).unwrap_or_default();
+            if clicks.len() >= 2 { Step::values(clicks) } else { Step::Ratio(RATIO_STEP) }
+        }
+        Element::Bar => Step::Ratio(RATIO_STEP),
     }
 }
 
@@ -81,7 +112,7 @@ pub fn default_variables(setup: &Setup) -> Vec<Variable> {
     layout_variables(setup)
         .iter()
         .filter_map(|name| Variable::new(name, None, None).ok())
-        .map(|v| Variable { step: Some(default_step(v.element)), ..v })
+        .map(|v| Variable { step: Some(default_step(setup, &v)), ..v })
         .collect()
 }
 
@@ -100,6 +131,53 @@ mod tests {
             .flat_map(|a| ["heave_spring", "roll_spring", "heave_damper", "roll_damper"].map(|k| format!("{a}_{k}")))
             .collect();
         assert_eq!(names, expected);
+    }
+
+    /// Steps from the shipped setups' own data, against the values typed in
+    /// the files: FSAE springs in 2.5 N/mm steps, its front heave damper's
+    /// click map 300 N s/m x 1.05^k, k = 0..=25 (to 4 digits: 300, 315, 330.8,
+    /// ...); the club's listed front rates and click coefficients; its bars
+    /// (no catalogue) in 2 % steps; a setup without any: 25 lbf/in and 2 %.
+    #[test]
+    fn default_steps_come_from_the_setups_catalogue_and_click_map() {
+        let doc = SetupDocument::embedded_default().unwrap();
+        let fsae = doc.setup();
+        let var = |name: &str| Variable::new(name, None, None).unwrap();
+        assert_eq!(default_step(fsae, &var("front_heave_spring")), Step::Multiple(2500.0));
+        let Step::Values(clicks) = default_step(fsae, &var("front_heave_damper")) else { panic!("no click map") };
+        assert_eq!(clicks.len(), 26);
+        assert_eq!(&clicks[..3], &[300.0, 315.0, 330.8]);
+        assert_eq!(clicks[25], 1016.0); // 300 x 1.05^25 = 1015.9
+        let text = std::fs::read_to_string("setups/club_single_seater.toml").unwrap();
+        let club = crate::setup::parse_setup(&text, "club").unwrap();
+        let Step::Values(rates) = default_step(&club, &var("front_spring")) else { panic!("no rates") };
+        assert_eq!(rates, [50e3, 55e3, 60e3, 65e3, 70e3, 75e3, 80e3, 90e3, 100e3]);
+        let Step::Values(damper) = default_step(&club, &var("rear_damper")) else { panic!("no click map") };
+        assert_eq!((damper[0], damper[6], damper.len()), (4000.0, 5850.0, 12));
+        assert_eq!(default_step(&club, &var("front_bar")), Step::Ratio(0.02));
+        let mut bare = club.clone();
+        (bare.front.spring_catalogue, bare.front.dampers) = (None, None);
+        assert_eq!(default_step(&bare, &var("front_spring")), Step::Multiple(SPRING_STEP));
+        assert_eq!(default_step(&bare, &var("front_damper")), Step::Ratio(RATIO_STEP));
+        // 25 lbf/in = 25 x 4.4482216152605 N / 0.0254 m = 4378.17 N/m.
+        assert!((SPRING_STEP - 4378.170_881).abs() < 1e-3);
+    }
+
+    /// The setup's `[scenario]` is the default road, named as written; a
+    /// setup without one gets class C (ISO 8608 geometric mean 256e-6 m^3)
+    /// at 60 km/h.
+    #[test]
+    fn the_own_road_is_the_setups_scenario_else_class_c_at_60() {
+        let text = std::fs::read_to_string("setups/road_car_hatchback.toml").unwrap();
+        let road_car = crate::setup::parse_setup(&text, "road car").unwrap();
+        let own = own_road(&road_car).unwrap();
+        assert_eq!(own.name, "country road, class C, 80 km/h");
+        assert!((own.run.speed - 80.0 / 3.6).abs() < 1e-12 && (own.run.psd.gd_n0 - 256e-6).abs() < 1e-15);
+        let doc = SetupDocument::embedded_default().unwrap();
+        let default = own_road(doc.setup()).unwrap();
+        assert_eq!(default.name, "class C 60 km/h");
+        assert!((default.run.speed - 60.0 / 3.6).abs() < 1e-12 && (default.run.psd.gd_n0 - 256e-6).abs() < 1e-15);
+        assert_eq!((default.run.seed, default.weight), (1, 1.0));
     }
 
     #[test]

@@ -55,6 +55,11 @@ impl Element {
         matches!(self, Element::HeaveSpring | Element::RollSpring | Element::HeaveDamper | Element::RollDamper)
     }
 
+    /// Heave, roll or corner spring (not a bar, not a damper).
+    pub fn is_spring(self) -> bool {
+        matches!(self, Element::HeaveSpring | Element::RollSpring | Element::Spring)
+    }
+
     /// Stiffness for springs and bars, damping for dampers.
     pub fn dimension(self) -> Dimension {
         match self {

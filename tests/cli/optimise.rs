@@ -201,9 +201,10 @@ fn optimize_with_no_other_argument_works_on_every_shipped_setup() {
 }
 
 /// The written setup passes `check`; each written variable is on its step
-/// (multiples of 25 lbf/in for springs, 2 % ratios about the baseline for
-/// dampers, both to the 4 significant digits written: 5e-4 relative, i.e.
-/// 0.03 of a 2 % step) or untouched; values carry at most 4 digits.
+/// as the JSON reports it (multiples of a spring step, ratios about the
+/// baseline, both to the 4 significant digits written: 5e-4 relative, i.e.
+/// 0.03 of a 2 % step; or one of a list's values) or untouched; values carry
+/// at most 4 digits.
 #[test]
 fn the_written_setup_passes_check_with_its_values_on_their_steps() {
     // The written setup keeps the original's relative `../tire_files/...`
@@ -231,15 +232,17 @@ fn the_written_setup_passes_check_with_its_values_on_their_steps() {
         }
         let digits = setupbench::units::round_significant(after, 4);
         assert!((digits - after).abs() <= 1e-9 * after, "{name}: {after} has more than 4 digits");
-        let on_step = match (&v["step"]["multiple"], &v["step"]["ratio"]) {
-            (Value::Number(s), _) => {
+        let on_step = match (&v["step"]["multiple"], &v["step"]["ratio"], &v["step"]["values"]) {
+            (Value::Number(s), _, _) => {
                 let s = s.as_f64().unwrap();
                 (after - (after / s).round() * s).abs() <= 5e-4 * after
             }
-            (_, Value::Number(r)) => {
+            (_, Value::Number(r), _) => {
                 let k = (after / before).ln() / (1.0 + r.as_f64().unwrap()).ln();
                 (k - k.round()).abs() <= 0.03 && k.round() != 0.0
             }
+            // A listed catalogue (the file's click map): one of its values exactly.
+            (_, _, Value::Array(list)) => list.iter().any(|x| x.as_f64() == Some(after)),
             _ => false,
         };
         assert!(on_step, "{name}: {after} not on {}", v["step"]);
@@ -278,4 +281,174 @@ fn pareto_reports_each_point_with_the_documented_keys() {
     assert!(sheet.status.success(), "{}", String::from_utf8_lossy(&sheet.stderr));
     let html = String::from_utf8_lossy(&sheet.stdout);
     assert!(html.contains("id=\"pareto_front\"") && html.contains("3 points"), "no front plot");
+}
+
+/// The value at dotted `path` of a setup's TOML text, if present.
+fn toml_at<'a>(doc: &'a toml::Value, path: &str) -> Option<&'a toml::Value> {
+    path.split('.').try_fold(doc, |item, key| item.get(key))
+}
+
+/// A quantity of the file as written (`"2.5 N/mm"` or a bare SI number) [SI].
+fn quantity(v: &toml::Value, dimension: setupbench::units::Dimension) -> f64 {
+    match v {
+        toml::Value::String(s) => setupbench::units::parse(s, dimension).unwrap(),
+        other => other.as_float().or_else(|| other.as_integer().map(|i| i as f64)).unwrap(),
+    }
+}
+
+/// The catalogue values of variable `name` as the setup file `text` states
+/// them, read from its TOML (not through the setup model or the optimiser):
+/// `Some(list)` of values [SI] for a listed catalogue or click map, or a
+/// spring `step` as `Err(step)`; `None` when the file gives none.
+fn file_catalogue(text: &str, name: &str) -> Option<Result<Vec<f64>, f64>> {
+    use setupbench::units::Dimension;
+    let doc: toml::Value = toml::from_str(text).unwrap();
+    let (axle, element) = name.split_once('_').unwrap();
+    if element.ends_with("spring") {
+        let catalogue = toml_at(&doc, &format!("{axle}.spring_catalogue"))?;
+        if let Some(step) = catalogue.get("step") {
+            return Some(Err(quantity(step, Dimension::Stiffness)));
+        }
+        let rates = catalogue["rates"].as_array().unwrap();
+        return Some(Ok(rates.iter().map(|r| quantity(r, Dimension::Stiffness)).collect()));
+    }
+    let damper = match element {
+        "heave_damper" => "heave",
+        "roll_damper" => "roll",
+        "damper" => "corner",
+        _ => return None,
+    };
+    let map = toml_at(&doc, &format!("{axle}.dampers.{damper}.click_map"))?;
+    if let Some(list) = map.get("coefficients") {
+        return Some(Ok(list.as_array().unwrap().iter().map(|c| quantity(c, Dimension::Damping)).collect()));
+    }
+    let c0 = quantity(&map["click_0"], Dimension::Damping);
+    let r = map["ratio"].as_float().unwrap();
+    Some(Ok((0..=map["last_click"].as_integer().unwrap()).map(|k| c0 * (1.0 + r).powi(k as i32)).collect()))
+}
+
+/// `optimize FILE` with no other choice (every element free, default
+/// steps), on each shipped setup: every moved spring and damper lands on
+/// the file's own spring catalogue and click map (read from the file's TOML
+/// here: a step's multiple, or a listed value / a ratio map's click, to the
+/// 4 significant digits written, 5e-4 relative); unmoved ones keep their
+/// text. The road car names its own road, which is the default road.
+#[test]
+fn optimize_writes_values_on_the_setups_own_catalogue_and_click_map() {
+    for (file, road) in [
+        ("setups/fsae_2022.toml", "class C 60 km/h"),
+        ("setups/club_single_seater.toml", "class C 60 km/h"),
+        ("setups/road_car_hatchback.toml", "country road, class C, 80 km/h"),
+    ] {
+        let dir = tempfile::tempdir().unwrap();
+        let out_path = dir.path().join("OPT.toml");
+        let output = Command::cargo_bin("setupbench")
+            .unwrap()
+            .args(["optimize", file, "--format", "json", "--verify", "0", "--out", out_path.to_str().unwrap()])
+            .output()
+            .unwrap();
+        assert!(output.status.success(), "{file}: {}", String::from_utf8_lossy(&output.stderr));
+        let json: Value = serde_json::from_slice(&output.stdout).unwrap();
+        assert_eq!(json["status"], "solved", "{file}: {}", json["catalogue"]);
+        assert_eq!(json["scenarios"][0]["name"], road, "{file}");
+        let text = std::fs::read_to_string(file).unwrap();
+        let written = setupbench::setup::load_setup(&out_path).unwrap();
+        let mut checked = 0;
+        for (name, v) in json["variables"].as_object().unwrap() {
+            let (before, after) = (v["before"].as_f64().unwrap(), v["after"].as_f64().unwrap());
+            let got = setupbench::optimise::Variable::new(name, None, None).unwrap().get(&written).unwrap();
+            if after == before {
+                assert_eq!(v["moved"], false);
+                continue;
+            }
+            // The file gets the 4-digit value to its 10 written digits.
+            assert!((got - after).abs() <= 1e-9 * after, "{file} {name}: written {got}, reported {after}");
+            let on_step = match file_catalogue(&text, name) {
+                Some(Err(step)) => (got / step - (got / step).round()).abs() <= 5e-4 * got / step,
+                Some(Ok(list)) => list.iter().any(|c| (c - got).abs() <= 5e-4 * got),
+                None => continue, // a bar: 2 % steps, checked by the test above
+            };
+            assert!(on_step, "{file} {name}: {got} is not on the file's catalogue");
+            checked += 1;
+        }
+        assert!(checked > 0, "{file}: no spring or damper moved; the test would not see the catalogue");
+    }
+}
+
+/// The road car's `[scenario]` is the default road: one scenario, named as
+/// the file names it, ISO 8608 class C's geometric mean Gd(n0) = 256e-6 m^3
+/// (ISO 8608 table 1) at 80 km/h; `--scenario` still replaces it.
+#[test]
+fn the_setups_own_scenario_is_the_default_road() {
+    let (json, output) = sqp_on("setups/road_car_hatchback.toml", &["--verify", "0", "--vars", "front_damper"]);
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let scenarios = json["scenarios"].as_array().unwrap();
+    assert_eq!(scenarios.len(), 1);
+    assert_eq!(scenarios[0]["name"], "country road, class C, 80 km/h");
+    assert!((scenarios[0]["speed"].as_f64().unwrap() - 80.0 / 3.6).abs() < 1e-12);
+    assert!((scenarios[0]["gd_n0"].as_f64().unwrap() - 256e-6).abs() < 1e-15);
+    assert_eq!(scenarios[0]["w"], 2.0);
+    let (json, _) = sqp_on(
+        "setups/road_car_hatchback.toml",
+        &["--verify", "0", "--vars", "front_damper", "--scenario", "class=B,speed=50km/h"],
+    );
+    assert_eq!(json["scenarios"][0]["name"], "class B 50 km/h");
+}
+
+fn sqp_on(file: &str, args: &[&str]) -> (Value, std::process::Output) {
+    let mut all = vec!["optimise", file, "--format", "json"];
+    all.extend_from_slice(args);
+    let output = Command::cargo_bin("setupbench").unwrap().args(&all).output().unwrap();
+    (serde_json::from_slice(&output.stdout).unwrap_or(Value::Null), output)
+}
+
+/// An ill-formed or unknown catalogue, click-map or scenario entry is bad
+/// input: exit 2, naming the file, the field and the value.
+#[test]
+fn a_bad_catalogue_click_map_or_scenario_entry_is_exit_2_naming_field_and_value() {
+    let fsae = std::fs::read_to_string("setups/fsae_2022.toml").unwrap();
+    let club = std::fs::read_to_string("setups/club_single_seater.toml").unwrap();
+    let road = std::fs::read_to_string("setups/road_car_hatchback.toml").unwrap();
+    let cases = [
+        (&fsae, "step = \"2.5 N/mm\"", "step = \"2.5 kg\"", "front.spring_catalogue.step", "2.5 kg"),
+        (&fsae, "step = \"2.5 N/mm\"", "steps = \"2.5 N/mm\"", "steps", "unknown"),
+        (
+            &fsae,
+            "step = \"2.5 N/mm\"",
+            "rates = [\"20 N/mm\", \"15 N/mm\"]",
+            "front.spring_catalogue.rates[1]",
+            "15 N/mm",
+        ),
+        (
+            &fsae,
+            "ratio = 0.05                        # per click",
+            "ratio = -1.5",
+            "front.dampers.heave.click_map.ratio",
+            "-1.5",
+        ),
+        (&fsae, "last_click = 25\n", "last_click = 25\nclick_9 = 3\n", "click_9", "unknown"),
+        (&club, "adjuster = \"ls\"", "adjuster = \"\"", "front.dampers.corner.click_map.adjuster", "\"\""),
+        (&club, "clicks = { ls = 6 }", "clicks = { ls = 14 }", "front.dampers.corner.clicks.ls", "14"),
+        (
+            &club,
+            "\"3000 N s/m\", \"3200 N s/m\"",
+            "\"3000 N s/m\", \"2900 N s/m\"",
+            "front.dampers.corner.click_map.coefficients[3]",
+            "2900 N s/m",
+        ),
+        (&road, "class = \"C\"\nspeed", "class = \"Z\"\nspeed", "scenario.class", "\"Z\""),
+        (&road, "speed = \"80 km/h\"\n", "", "scenario.speed", "(missing)"),
+    ];
+    let dir = tempfile::tempdir().unwrap();
+    for (i, (text, from, to, field, value)) in cases.into_iter().enumerate() {
+        assert!(text.contains(from), "case {i}: {from:?} not in the file");
+        let path = dir.path().join(format!("bad{i}.toml"));
+        std::fs::write(&path, text.replacen(from, to, 1)).unwrap();
+        let output =
+            Command::cargo_bin("setupbench").unwrap().args(["optimise", path.to_str().unwrap()]).output().unwrap();
+        let err = String::from_utf8_lossy(&output.stderr);
+        assert_eq!(output.status.code(), Some(2), "case {i}: {err}");
+        assert!(err.contains(&format!("bad{i}.toml:")), "case {i} names the file: {err}");
+        assert!(err.contains(field) && err.contains(value), "case {i} names {field} and {value}: {err}");
+    }
 }
