@@ -1,16 +1,21 @@
 //! The Optimise tab: the full-car optimiser of `optimise::full_car` on the
 //! current setup. The panel chooses the free elements (each of the
 //! layout's variables on or off), their bounds (1/f .. f times the setup's
-//! value, f = 4 the CLI's default), the road (ISO 8608 class and speed, or
-//! the thesis's chapter 3 scenario file), the objective weights and the
-//! available travel. `r` runs on the worker; the result shows before/after
-//! (variables, objective, per-scenario metrics, constraints with active
-//! marks, SQP and Clarabel status) and the body-acceleration FRF before vs
-//! after. `a` accepts a solved result as one undoable edit, `x` discards it.
+//! value, f = 4 the CLI's default), the road (the setup's own `[scenario]`,
+//! an ISO 8608 class and speed, or the thesis's chapter 3 scenario file),
+//! the objective weights and the available travel. Each variable is rounded
+//! to its default step as the CLI rounds it (`posing::default_step`: the
+//! setup's spring catalogue and click maps, else 25 lbf/in and 2 %). `r`
+//! runs on the worker; the result shows before, continuous and rounded
+//! values (variables, objective, per-scenario metrics, constraints with
+//! active marks, SQP and Clarabel status) and the body-acceleration FRF
+//! before vs after. `a` accepts the rounded optimum of a solved result as
+//! one undoable edit (a variable the rounding left at its baseline is not
+//! touched), `x` discards it.
 //! `P` solves the comfort/grip trade-off front instead (`optimise::pareto`,
 //! [`PARETO_POINTS`] weightings); `[` / `]` choose a point, whose result the
-//! table shows and `a` accepts (one undoable edit); the plot shows the front
-//! with the chosen point.
+//! table shows and `a` accepts (its rounded values, one undoable edit); the
+//! plot shows the front with the chosen point.
 
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
@@ -27,7 +32,9 @@ use super::response::{self, Curve, ResponseResult, chart, log_points};
 use crate::dynamics::ModelKind;
 use crate::kinematics::Resolved;
 use crate::optimise::pareto::{ParetoPoint, pareto_front};
-use crate::optimise::posing::{bump_stop_travel, file_scenarios, layout_variables, road_scenario};
+use crate::optimise::posing::{
+    bump_stop_travel, default_step, file_scenarios, layout_variables, own_road, road_scenario,
+};
 use crate::optimise::sqp::SqpOptions;
 use crate::optimise::{FullCarOutcome, FullCarProblem, Limits, ObjectiveWeights, SolveStatus, Variable, optimise};
 use crate::road::{ClassLevel, RoadClass, RoadPsd};
@@ -52,6 +59,8 @@ pub const PARETO_POINTS: usize = 7;
 /// Which road the problem is posed on.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Road {
+    /// The setup's own `[scenario]` (offered when the setup names one).
+    Own,
     /// An ISO 8608 class at its geometric mean (w = 2) at a speed [km/h].
     Iso { class: RoadClass, speed_kmh: f64 },
     /// The weighted runs of `setups/scenarios/thesis_chapter3.toml`.
@@ -73,12 +82,13 @@ pub struct Choices {
 
 impl Choices {
     /// The CLI's defaults: every variable of the layout free, 1/4..4 bounds,
-    /// class C at 60 km/h, weights comfort 1, grip 1, travel 0.2, the bump-stop gaps.
+    /// the setup's own road (else class C at 60 km/h), weights comfort 1,
+    /// grip 1, travel 0.2, the bump-stop gaps.
     pub fn defaults(setup: &Setup) -> Choices {
         Choices {
             variables: layout_variables(setup).into_iter().map(|n| (n, true)).collect(),
             bound_factor: 4.0,
-            road: Road::Iso { class: RoadClass::C, speed_kmh: 60.0 },
+            road: if setup.scenario.is_some() { Road::Own } else { Road::Iso { class: RoadClass::C, speed_kmh: 60.0 } },
             weights: ObjectiveWeights { comfort: 1.0, grip: 1.0, travel: 0.2 },
             travel: None,
         }
@@ -105,12 +115,14 @@ impl Choices {
                 let base = probe.get(setup).map_err(|e| e.to_string())?;
                 Some((base / self.bound_factor, base * self.bound_factor))
             };
-            variables.push(Variable::new(name, bounds, None).map_err(|e| e.to_string())?);
+            let v = Variable::new(name, bounds, None).map_err(|e| e.to_string())?;
+            variables.push(Variable { step: Some(default_step(setup, &v)), ..v });
         }
         if variables.is_empty() {
             return Err("no variable is free: switch one on (+/-)".into());
         }
         let scenarios = match self.road {
+            Road::Own => vec![own_road(setup).map_err(|e| e.to_string())?],
             Road::Iso { class, speed_kmh } => {
                 let psd = RoadPsd::from_class(class, ClassLevel::GeometricMean, 2.0).map_err(|e| e.to_string())?;
                 vec![road_scenario(psd, Some(class), speed_kmh / 3.6, 1.0, None, 0)]
@@ -155,14 +167,16 @@ pub fn run_pareto(id: u64, problem: FullCarProblem) -> OptimiseRun {
     }
 }
 
-/// Solve `problem` and, when solved, compute the FRF before and after.
+/// Solve `problem` and, when solved, compute the FRF before and after (at
+/// the rounded optimum, the values `a` writes).
 pub fn run(id: u64, problem: FullCarProblem) -> OptimiseRun {
     let outcome = optimise(&problem, &SqpOptions::default(), &mut |_, _, _| {}).map_err(|e| e.to_string());
-    let frf = match (&outcome, problem.scenarios.first()) {
-        (Ok(FullCarOutcome { after: Some(after), .. }), Some(s)) => {
+    let chosen = outcome.as_ref().ok().filter(|o| o.status == SolveStatus::Solved).and_then(|o| o.chosen());
+    let frf = match (chosen, problem.scenarios.first()) {
+        (Some((after, _)), Some(s)) => {
             let before = response::compute(&problem.baseline, ModelKind::Full, &s.run);
             let after = problem
-                .setup_at(after)
+                .setup_at(&after)
                 .map_err(|e| e.to_string())
                 .and_then(|a| response::compute(&a, ModelKind::Full, &s.run));
             before.ok().zip(after.ok())
@@ -202,6 +216,12 @@ impl OptimiseTab {
         let f = c.bound_factor;
         rows.push(ParamRow::new("bounds", format!("1/{f} .. {f} x setup")));
         let (road, class, speed) = match c.road {
+            Road::Own => {
+                let own = model.setup().scenario.as_ref();
+                let class = own.and_then(|r| r.class.clone()).unwrap_or_else(|| "(PSD)".into());
+                let speed = own.and_then(|r| r.speed).map_or_else(String::new, |v| format!("{:.0} km/h", v.si() * 3.6));
+                ("setup [scenario]".to_string(), class, speed)
+            }
             Road::Iso { class, speed_kmh } => {
                 ("ISO 8608 (w = 2)".to_string(), class.letter().to_string(), format!("{speed_kmh:.0} km/h"))
             }
@@ -236,8 +256,11 @@ impl OptimiseTab {
                 c.bound_factor = BOUND_FACTORS[(k + dir as i64).clamp(0, 4) as usize];
             }
             i if i == n + 1 => {
+                let own = model.setup().scenario.is_some();
                 c.road = match c.road {
+                    Road::Own => Road::Iso { class: RoadClass::C, speed_kmh: 60.0 },
                     Road::Iso { .. } => Road::ThesisChapter3,
+                    Road::ThesisChapter3 if own => Road::Own,
                     Road::ThesisChapter3 => Road::Iso { class: RoadClass::C, speed_kmh: 60.0 },
                 }
             }
@@ -314,19 +337,39 @@ impl OptimiseTab {
                 return;
             }
         };
-        let (SolveStatus::Solved, Some(after)) = (outcome.status, &outcome.after) else {
+        if outcome.status != SolveStatus::Solved {
             model.refuse(
                 format!("not applied: status is {:?} (SQP {:?}), not Solved", outcome.status, outcome.sqp_status),
                 None,
             );
             return;
+        }
+        let Some((values, _)) = outcome.chosen() else {
+            model.refuse("not applied: no catalogue point near the optimum meets the constraints", None);
+            return;
         };
-        let changes: Vec<(String, f64)> =
-            run.problem.variables.iter().zip(after).map(|(v, x)| (v.setup_path(), *x)).collect();
-        if model.set_fields_si("optimiser result", &changes) {
+        let changes = accepted_changes(&run.problem, outcome, &values);
+        if changes.is_empty() {
+            model.info("optimiser result: every variable stays within half a step of the setup; nothing to change");
+            self.shown = None;
+        } else if model.set_fields_si("optimiser result", &changes) {
             self.shown = None;
         }
     }
+}
+
+/// The edits `a` makes: each variable's rounded value (`values`, the
+/// catalogue point) at its setup path, except those the rounding left at
+/// the baseline (the file keeps what it had), as the CLI's `--out` writes.
+pub fn accepted_changes(problem: &FullCarProblem, outcome: &FullCarOutcome, values: &[f64]) -> Vec<(String, f64)> {
+    problem
+        .variables
+        .iter()
+        .zip(values)
+        .zip(&outcome.before)
+        .filter(|((_, x), b)| x != b)
+        .map(|((v, x), _)| (v.setup_path(), *x))
+        .collect()
 }
 
 /// The run's status (first line: the verdict and what the user can do;
@@ -385,12 +428,16 @@ fn short_name(name: &str) -> String {
 fn result_rows(run: &OptimiseRun, o: &FullCarOutcome) -> Vec<Row<'static>> {
     let mut rows = Vec::new();
     let after = o.after.as_ref();
+    let rounded = o.chosen();
     for (i, v) in run.problem.variables.iter().enumerate() {
         let dim = v.element.dimension();
         rows.push(Row::new(vec![
             v.name.clone(),
             engineering(o.before[i], dim),
             after.map_or("-".into(), |x| engineering(x[i], dim)),
+            rounded.as_ref().map_or("-".into(), |(x, _)| {
+                if x[i] == o.before[i] { "(unchanged)".into() } else { engineering(x[i], dim) }
+            }),
         ]));
     }
     let after_eval = o.evaluation_after.as_ref();
@@ -398,12 +445,20 @@ fn result_rows(run: &OptimiseRun, o: &FullCarOutcome) -> Vec<Row<'static>> {
         "objective J".to_string(),
         format!("{:.5}", o.evaluation_before.objective),
         after_eval.map_or("-".into(), |e| format!("{:.5}", e.objective)),
+        rounded.as_ref().map_or("-".into(), |(_, j)| format!("{j:.5}")),
     ]));
+    let rounded_eval = o.evaluation_chosen();
     for (k, b) in o.evaluation_before.scenarios.iter().enumerate() {
         let a = after_eval.and_then(|e| e.scenarios.get(k));
+        let r = rounded_eval.and_then(|e| e.scenarios.get(k));
         rows.push(Row::new(vec![b.name.clone(), String::new(), String::new()]).style(Style::new().fg(Color::Cyan)));
         let mut push = |label: &str, value: &dyn Fn(&crate::optimise::objective::ScenarioMetrics) -> String| {
-            rows.push(Row::new(vec![format!("  {label}"), value(b), a.map_or("-".into(), value)]));
+            rows.push(Row::new(vec![
+                format!("  {label}"),
+                value(b),
+                a.map_or("-".into(), value),
+                r.map_or("-".into(), value),
+            ]));
         };
         push("a_w Wk RMS [m/s^2]", &|m| format!("{:.4}", m.body_accel_weighted_rms));
         push("tyre load RMS/static F", &|m| format!("{:.4}", m.tyre_load_ratio.0));
@@ -527,9 +582,9 @@ impl Tab for OptimiseTab {
         let front = (!run.front.is_empty()).then(|| (self.point.min(run.front.len() - 1), run.front.len()));
         frame.render_widget(status_text(self.shown_outcome(run), revision != model.revision, front), status);
         let Ok(outcome) = self.shown_outcome(run) else { return };
-        let widths = [Constraint::Length(36), Constraint::Length(14), Constraint::Length(14)];
+        let widths = [Constraint::Length(30), Constraint::Length(13), Constraint::Length(13), Constraint::Length(13)];
         let table = Table::new(result_rows(run, outcome), widths)
-            .header(Row::new(vec!["", "before", "after"]).style(Style::new().fg(Color::Cyan)))
+            .header(Row::new(vec!["", "before", "continuous", "rounded"]).style(Style::new().fg(Color::Cyan)))
             .block(Block::new().borders(Borders::ALL).title(" before / after "));
         frame.render_widget(table, table_area);
         if let Some((k, _)) = front {
