@@ -160,7 +160,7 @@ mod tests {
         assert_eq!(default_step(&bare, &var("front_spring")), Step::Multiple(SPRING_STEP));
         assert_eq!(default_step(&bare, &var("front_damper")), Step::Ratio(RATIO_STEP));
         // 25 lbf/in = 25 x 4.4482216152605 N / 0.0254 m = 4378.17 N/m.
-        assert!((SPRING_STEP - 4378.170_881).abs() < 1e-3);
+        assert!((SPRING_STEP - 4_378.170_881).abs() < 1e-3);
     }
 
     /// The setup's `[scenario]` is the default road, named as written; a
