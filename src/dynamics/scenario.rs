@@ -88,7 +88,7 @@ pub fn spectral_run_with_points(
 #[derive(Debug, Clone)]
 pub struct RunGrid {
     kind: ModelKind,
-    psd: RoadPsd,
+    run: RoadRun,
     options: SpectralOptions,
     /// Mean track the coherence was sampled for [m] (full car only).
     track: Option<f64>,
@@ -101,7 +101,13 @@ impl RunGrid {
         let options = SpectralOptions { speed: run.speed, band: (run.band.n_min, run.band.n_max), points };
         let track = (kind == ModelKind::Full).then(|| mean_track(setup));
         let grid = SpectralGrid::new(&spectrum(setup, kind, run.psd)?, &options);
-        Ok(RunGrid { kind, psd: run.psd, options, track, grid })
+        Ok(RunGrid { kind, run: *run, options, track, grid })
+    }
+
+    /// The run sampled (its road, band and speed; length, spacing and seed
+    /// play no part in the spectral grid).
+    pub fn run(&self) -> &RoadRun {
+        &self.run
     }
 
     /// The sampled grid.
@@ -116,7 +122,7 @@ impl RunGrid {
         if track == self.track {
             return Ok(std::borrow::Cow::Borrowed(&self.grid));
         }
-        Ok(std::borrow::Cow::Owned(SpectralGrid::new(&spectrum(setup, self.kind, self.psd)?, &self.options)))
+        Ok(std::borrow::Cow::Owned(SpectralGrid::new(&spectrum(setup, self.kind, self.run.psd)?, &self.options)))
     }
 
     /// Spectral RMS estimates of `setup` on this run (the model of the

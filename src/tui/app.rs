@@ -12,12 +12,11 @@ use super::action::Action;
 pub use super::editor::{EditKey, EditTarget, Editor};
 use super::keymap::{Key, Keymap, Mode};
 use super::optional::{self, Addable};
-use super::results::{self, Results};
+use super::results::{self, PanelScenario, Results};
 use super::setup_rows::edit_message;
 use super::setup_rows::{self, SetupRow, parse_typed, setup_rows};
 use super::tabs::{Tab, registry};
 use super::worker::Worker;
-use crate::dynamics::scenario::RunGrid;
 use crate::handling::LoadedTyres;
 use crate::kinematics::Resolved;
 use crate::ride::{RideReport, ride_report};
@@ -87,8 +86,9 @@ pub struct Model {
     pub warnings: Vec<String>,
     /// The Setup tab's results panel of the current setup.
     pub results: Results,
-    /// The panel scenario's road on its frequency grid, sampled once.
-    scenario_grid: Option<RunGrid>,
+    /// The panel's road on its frequency grid, sampled again only when the
+    /// setup's own road changes.
+    panel_scenario: Option<Result<PanelScenario, String>>,
     /// The setup's tyres, read again only when a tyre file or scaling changes.
     tyres: Option<LoadedTyres>,
     /// The Setup tab's name filter (empty: all rows).
@@ -124,7 +124,7 @@ impl Model {
             show_warnings: false,
             warnings: Vec::new(),
             results: Results::empty(),
-            scenario_grid: None,
+            panel_scenario: None,
             tyres: None,
             filter: String::new(),
             addable: Vec::new(),
@@ -207,10 +207,9 @@ impl Model {
             Some(tyres) => tyres.refresh(setup, &origin),
             None => self.tyres = Some(LoadedTyres::load(setup, &origin)),
         }
-        if self.scenario_grid.is_none() {
-            self.scenario_grid = results::scenario_grid(setup);
-        }
-        self.results = Results::compute(&self.resolved, self.ride.clone(), self.scenario_grid.as_ref());
+        let scenario = PanelScenario::refreshed(self.panel_scenario.take(), setup);
+        self.results = Results::compute(&self.resolved, self.ride.clone(), &scenario);
+        self.panel_scenario = Some(scenario);
         self.warnings = results::warnings(&self.resolved, self.tyres.as_ref());
     }
 

@@ -10,9 +10,10 @@
 //! Ride heights and cross weight have no model yet: [`PENDING`] names their
 //! place in the panel; no number is shown for them.
 
-use super::tabs::run_params::{ParamSet, RunParams};
+use crate::dynamics::ModelKind;
 use crate::dynamics::metrics::RideMetrics;
-use crate::dynamics::scenario::{RoadRun, RunGrid, SPECTRAL_POINTS, spectral_run};
+use crate::dynamics::scenario::{RunGrid, SPECTRAL_POINTS};
+use crate::dynamics::scenario_file::own_scenario;
 use crate::handling::{LoadedTyres, tyre_rate_warnings};
 use crate::kinematics::{KinematicAxle, Resolved};
 use crate::ride::RideReport;
@@ -24,22 +25,45 @@ use crate::units::Dimension;
 /// ride-height model: shown as a row without a value.
 pub const PENDING: &str = "ride heights, cross weight: no model yet";
 
-/// The run the panel's comfort and grip are computed on: the Response
-/// tab's default run (the thesis's chapter 3 run: full car on ISO 8608
-/// class B, geometric mean, at 60 km/h).
-pub fn scenario() -> RoadRun {
-    RunParams::new(ParamSet::Spectral).road_run()
+/// The road the panel's comfort and grip are computed on: the car's own
+/// scenario (`dynamics::scenario_file::own_scenario`: the setup's
+/// `[scenario]`, else class C at 60 km/h), sampled once on the full car's
+/// spectral grid and sampled again only when the setup's road changes.
+#[derive(Debug, Clone)]
+pub struct PanelScenario {
+    /// Title of the scenario rows (`class C 60 km/h, full car`).
+    pub title: String,
+    /// The road on the grid.
+    pub grid: RunGrid,
 }
 
-/// Title of the scenario rows.
-pub const SCENARIO_TITLE: &str = "ISO B road, 60 km/h, full car";
+impl PanelScenario {
+    /// The panel's scenario for `setup`, or why its road cannot be sampled.
+    pub fn of(setup: &Setup) -> Result<PanelScenario, String> {
+        let own = own_scenario(setup).map_err(|e| e.to_string())?;
+        let grid = RunGrid::new(setup, ModelKind::Full, &own.run, SPECTRAL_POINTS).map_err(|e| e.to_string())?;
+        Ok(PanelScenario { title: format!("{}, full car", own.name), grid })
+    }
+
+    /// This scenario, or `setup`'s own when the setup names another road.
+    pub fn refreshed(current: Option<Result<PanelScenario, String>>, setup: &Setup) -> Result<PanelScenario, String> {
+        let own = own_scenario(setup).map_err(|e| e.to_string())?;
+        match current {
+            Some(Ok(s)) if *s.grid.run() == own.run => Ok(s),
+            _ => PanelScenario::of(setup),
+        }
+    }
+}
 
 /// Everything the panel shows for one setup.
 #[derive(Debug, Clone)]
 pub struct Results {
     /// The setup's ride report (as `setupbench ride`), or why not.
     pub ride: Result<RideReport, String>,
-    /// Spectral ride metrics on [`scenario`] (as `setupbench response`), or why not.
+    /// Title of the scenario rows ([`PanelScenario::title`]).
+    pub scenario_title: String,
+    /// Spectral ride metrics on the [`PanelScenario`] (as `setupbench
+    /// response` on that road), or why not.
     pub scenario: Result<RideMetrics, String>,
     /// Static kinematic values of the axles with hardpoints, or why not.
     pub kinematics: Result<[Option<KinematicAxle>; 2], String>,
@@ -51,43 +75,40 @@ impl Results {
     /// Nothing computed yet.
     pub fn empty() -> Results {
         let none = || "not computed".to_string();
-        Results { ride: Err(none()), scenario: Err(none()), kinematics: Err(none()), targets: Default::default() }
+        Results {
+            ride: Err(none()),
+            scenario_title: "scenario".into(),
+            scenario: Err(none()),
+            kinematics: Err(none()),
+            targets: Default::default(),
+        }
     }
 
     /// Compute the results of the resolved `setup` (or why it does not
-    /// resolve), reusing its already computed `ride` report.
-    /// `grid` is [`scenario`]'s road sampled once ([`scenario_grid`]); without
-    /// it the road is sampled for this call.
+    /// resolve), reusing its already computed `ride` report, on `scenario`
+    /// (the setup's [`PanelScenario`], or why it has none).
     pub fn compute(
         setup: &Result<Resolved, String>,
         ride: Result<RideReport, String>,
-        grid: Option<&RunGrid>,
+        scenario: &Result<PanelScenario, String>,
     ) -> Results {
+        let scenario_title = scenario.as_ref().map_or_else(|_| "scenario".to_string(), |s| s.title.clone());
         let Ok(setup) = setup else {
             return Results {
                 ride,
+                scenario_title,
                 scenario: Err(setup_error(setup)),
                 kinematics: Err(setup_error(setup)),
                 targets: Default::default(),
             };
         };
-        let run = RunParams::new(ParamSet::Spectral);
-        let scenario = match grid {
-            Some(grid) => grid.spectral_run(setup, true),
-            None => spectral_run(setup, run.model, true, &run.road_run()),
-        }
-        .map(|(_, m)| m)
-        .map_err(|e| e.to_string());
+        let metrics = match scenario {
+            Ok(s) => s.grid.spectral_run(setup, true).map(|(_, m)| m).map_err(|e| e.to_string()),
+            Err(e) => Err(e.clone()),
+        };
         let kinematics = Ok([setup.kinematics(0).cloned(), setup.kinematics(1).cloned()]);
-        Results { ride, scenario, kinematics, targets: setup.targets.clone() }
+        Results { ride, scenario_title, scenario: metrics, kinematics, targets: setup.targets.clone() }
     }
-}
-
-/// [`scenario`]'s road on the spectral grid for `setup`'s mean track, or
-/// `None` if the road cannot be sampled (the panel then shows the error).
-pub fn scenario_grid(setup: &Setup) -> Option<RunGrid> {
-    let run = RunParams::new(ParamSet::Spectral);
-    RunGrid::new(setup, run.model, &run.road_run(), SPECTRAL_POINTS).ok()
 }
 
 /// The warnings of a setup, in full: the kinematics' differences from typed
@@ -315,7 +336,7 @@ pub fn panel_rows(results: &Results, focus: Focus) -> Vec<PanelRow> {
         Ok(r) => ride_rows(r, &results.targets, &WATCHED_AXLE, &WATCHED_CAR, &mut out),
         Err(e) => out.push(PanelRow::Missing(format!("ride: {e}"))),
     }
-    out.push(PanelRow::Heading(SCENARIO_TITLE.into()));
+    out.push(PanelRow::Heading(results.scenario_title.clone()));
     match &results.scenario {
         Ok(m) => scenario_rows(m, &mut out),
         Err(e) => out.push(PanelRow::Missing(format!("scenario: {e}"))),
@@ -359,8 +380,11 @@ mod tests {
     fn panel_rows_carry_the_ride_report_values() {
         let setup = parse_embedded_default().unwrap();
         let resolved = crate::kinematics::resolve(&setup).map_err(|e| e.to_string());
-        let results =
-            Results::compute(&resolved, ride_report(resolved.as_ref().unwrap()).map_err(|e| e.to_string()), None);
+        let results = Results::compute(
+            &resolved,
+            ride_report(resolved.as_ref().unwrap()).map_err(|e| e.to_string()),
+            &PanelScenario::of(resolved.as_ref().unwrap()),
+        );
         let rows = panel_rows(&results, Focus::Dampers);
         let front = |label: &str| {
             rows.iter()

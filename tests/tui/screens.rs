@@ -22,6 +22,8 @@ fn every_tab_of_every_shipped_setup() {
         let mut app = app(name);
         for tab in app.tabs.iter().map(|t| t.title()).collect::<Vec<_>>() {
             assert!(app.select_tab(tab));
+            // A tab computes when it is shown: draw its finished result.
+            app.model.worker.wait_idle();
             insta::assert_snapshot!(format!("{name}_{}", tab.to_lowercase()), render_text(&app, 120, 40));
         }
     }

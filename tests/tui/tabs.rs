@@ -67,6 +67,8 @@ fn close(a: f64, b: f64) -> bool {
 fn tyre_load_camber_and_pressure_steps_change_the_curves_by_the_model() {
     let mut app = app_on(EMBEDDED_DEFAULT);
     assert!(app.select_tab("Tyre"));
+    // A tab computes when shown: wait for its job.
+    app.model.worker.wait_idle();
     let model = fsae_tyre();
     let fnomin = model.coefficients.fnomin;
     let c0 = tyre(&app);
@@ -106,6 +108,8 @@ fn tyre_load_camber_and_pressure_steps_change_the_curves_by_the_model() {
 fn tyre_file_cycles_through_the_shipped_files() {
     let mut app = app_on(EMBEDDED_DEFAULT);
     assert!(app.select_tab("Tyre"));
+    // A tab computes when shown: wait for its job.
+    app.model.worker.wait_idle();
     let files = setupbench::tui::tabs::tyre::shipped_tyre_files();
     let here = files.iter().position(|f| f.ends_with("FSAE_Defaults.tir")).unwrap();
     let next = &files[(here + 1) % files.len()];
@@ -123,6 +127,8 @@ fn tyre_file_cycles_through_the_shipped_files() {
 fn road_class_steps_scale_the_target_by_four() {
     let mut app = app_on(EMBEDDED_DEFAULT);
     assert!(app.select_tab("Road"));
+    // A tab computes when shown: wait for its job.
+    app.model.worker.wait_idle();
     let r0 = road(&app);
     // Default: class C at its geometric mean, 16e-6 * 4^2 m^3 (ISO 8608 Table 1).
     assert_eq!(r0.inputs.psd.gd_n0, 16e-6 * 16.0);
@@ -147,6 +153,8 @@ fn road_class_steps_scale_the_target_by_four() {
 fn road_custom_parameters_and_seed() {
     let mut app = app_on(EMBEDDED_DEFAULT);
     assert!(app.select_tab("Road"));
+    // A tab computes when shown: wait for its job.
+    app.model.worker.wait_idle();
     let r0 = road(&app);
     // Source row: + switches to custom, starting from the class's Gd(n0).
     keys(&mut app, &["+"]);
