@@ -3,8 +3,18 @@
 //! `simulate --time-series`).
 //!
 //! - [`push_shortest`] is `format!("{}", v)`: the shortest digits that read
-//!   back to the same `f64`, laid out without an exponent, written by the
-//!   standard library into the caller's buffer.
+//!   back to the same `f64`, laid out without an exponent. The digits come
+//!   from Ryu (Adams, "Ryu: fast float-to-string conversion", PLDI 2018,
+//!   the `ryu` crate), laid out as the standard library lays them out. Ryu
+//!   and the standard library both return the shortest digit string in the
+//!   rounding interval that is closest to the exact value; they differ only
+//!   when two such strings are equally close (a tie: Ryu takes the even
+//!   one, the standard library the upper one, e.g. -708048913722066.25
+//!   prints ...066.3 with `{}`, ...066.2 with Ryu). A tie needs the exact
+//!   binary value to end in a 5 one decimal past the shortest digits, so
+//!   its exact decimal expansion has at most 18 significant digits; values
+//!   that short (see [`tie_possible`]) go through the standard library, as
+//!   do zeros and non-finite values.
 //! - [`push_fixed`] is `format!("{:.d$}", v)`: the exact binary value
 //!   rounded to `d` decimals, ties to even (as the standard library's exact
 //!   mode does). A finite `v = m 2^e` with `m < 2^53` is scaled exactly in
@@ -17,14 +27,108 @@
 use std::io::Write;
 
 /// Append `v` as `format!("{}", v)` prints it: shortest round-trip digits,
-/// no exponent, `NaN`, `inf`, `-inf`, and `-0` for negative zero. This is
-/// the standard library's own formatter writing into the reused buffer (no
-/// `String` per number): the `ryu` crate was tried and picks a different
-/// one of two equally short digit strings in rare cases
-/// (-708048913722066.2 against std's ...066.3), which would change the
-/// printed bytes.
+/// no exponent, `NaN`, `inf`, `-inf`, and `-0` for negative zero.
 pub fn push_shortest(out: &mut Vec<u8>, v: f64) {
-    let _ = write!(out, "{v}");
+    if v == 0.0 || !v.is_finite() || tie_possible(v) {
+        let _ = write!(out, "{v}");
+        return;
+    }
+    let mut buffer = ryu::Buffer::new();
+    let text = buffer.format_finite(v).as_bytes();
+    // Ryu writes 1e-5 <= |v| < 1e16 without an exponent, as the standard
+    // library does, but an integer with a trailing `.0`.
+    if !text.contains(&b'e') {
+        out.extend_from_slice(text.strip_suffix(b".0").unwrap_or(text));
+        return;
+    }
+    lay_out_shortest(out, text);
+}
+
+/// Lay out Ryu's text of a finite, non-zero number (`-1.25e-7`, `1234.5`,
+/// `1e16`) as the standard library's `{}` does: the digits d1..dn of
+/// 0.d1..dn 10^p as `0.00d1..dn` when p <= 0, with the point inside when
+/// 0 < p < n, and followed by p - n zeros otherwise.
+fn lay_out_shortest(out: &mut Vec<u8>, text: &[u8]) {
+    let (negative, text) = match text.split_first() {
+        Some((b'-', rest)) => (true, rest),
+        _ => (false, text),
+    };
+    let (mantissa, exponent) = match text.iter().position(|&b| b == b'e') {
+        Some(e) => (&text[..e], parse_exponent(&text[e + 1..])),
+        None => (text, 0),
+    };
+    // Digits without the point and leading/trailing zeros; p counts the
+    // digits before the point (less the leading zeros) plus the exponent.
+    let mut digits = [0u8; 24];
+    let mut count = 0;
+    let mut point = exponent;
+    let mut before_point = true;
+    for &b in mantissa {
+        match b {
+            b'.' => before_point = false,
+            b'0' if count == 0 => {
+                if !before_point {
+                    point -= 1;
+                }
+            }
+            _ => {
+                digits[count] = b;
+                count += 1;
+                if before_point {
+                    point += 1;
+                }
+            }
+        }
+    }
+    while count > 0 && digits[count - 1] == b'0' {
+        count -= 1;
+    }
+    let digits = &digits[..count];
+    if negative {
+        out.push(b'-');
+    }
+    let n = digits.len() as i32;
+    if point <= 0 {
+        out.extend_from_slice(b"0.");
+        out.extend(std::iter::repeat_n(b'0', (-point) as usize));
+        out.extend_from_slice(digits);
+    } else if point < n {
+        out.extend_from_slice(&digits[..point as usize]);
+        out.push(b'.');
+        out.extend_from_slice(&digits[point as usize..]);
+    } else {
+        out.extend_from_slice(digits);
+        out.extend(std::iter::repeat_n(b'0', (point - n) as usize));
+    }
+}
+
+fn parse_exponent(text: &[u8]) -> i32 {
+    let (sign, digits) = match text.split_first() {
+        Some((b'-', rest)) => (-1, rest),
+        _ => (1, text),
+    };
+    sign * digits.iter().fold(0i32, |e, &d| e * 10 + i32::from(d - b'0'))
+}
+
+/// Whether two shortest digit strings of the finite, non-zero `v` could be
+/// equally close to it: only if the exact value of `v` has at most 18
+/// significant decimal digits, or is an integer of 2^53 or more (a shorter
+/// integer can then sit half an ulp away). With `v = m 2^e`, `m` odd: for
+/// `e < 0`, `v = m 5^-e / 10^-e` has exactly the digits of `m 5^-e`; for
+/// `e >= 0`, `v` is an integer, and below 2^53 an integer is its own
+/// shortest form (the rounding interval is at most 1 wide around it).
+fn tie_possible(v: f64) -> bool {
+    let bits = v.to_bits();
+    let biased = ((bits >> 52) & 0x7ff) as i32;
+    let fraction = bits & ((1u64 << 52) - 1);
+    let (m, e) = if biased == 0 { (fraction, -1074) } else { (fraction | (1u64 << 52), biased - 1075) };
+    let zeros = m.trailing_zeros();
+    let (m, e) = (m >> zeros, e + zeros as i32);
+    if e >= 0 {
+        return e + (64 - m.leading_zeros() as i32) > 53;
+    }
+    // 5^27 > 10^18: with more halvings the digits are already too many.
+    -e <= 27 && u128::from(m) * 5u128.pow((-e) as u32) < 1_000_000_000_000_000_000
 }
 
 /// Append `v` as `format!("{:.decimals$}", v)` prints it (`decimals` <= 18).
@@ -36,10 +140,25 @@ pub fn push_fixed(out: &mut Vec<u8>, v: f64, decimals: usize) {
             }
             let mut digits = [0u8; 40];
             let mut count = 0;
-            let mut rest = scaled;
-            while rest > 0 || count <= decimals {
-                digits[count] = b'0' + (rest % 10) as u8;
-                rest /= 10;
+            // Digits in 64 bits where they fit (division by 10 is then a
+            // multiplication; 128-bit division is a library call).
+            let (mut high, mut low) = match u64::try_from(scaled) {
+                Ok(low) => (0, low),
+                Err(_) => (scaled / 10u128.pow(19), (scaled % 10u128.pow(19)) as u64),
+            };
+            while high > 0 {
+                // The low 19 digits, zeros included, then the high part.
+                for _ in 0..19 {
+                    digits[count] = b'0' + (low % 10) as u8;
+                    low /= 10;
+                    count += 1;
+                }
+                low = (high % 10u128.pow(19)) as u64;
+                high /= 10u128.pow(19);
+            }
+            while low > 0 || count <= decimals {
+                digits[count] = b'0' + (low % 10) as u8;
+                low /= 10;
                 count += 1;
             }
             // digits holds the number backwards, with at least decimals + 1 digits.
@@ -136,6 +255,48 @@ mod tests {
             0.000123,
             9.999999999999999e-5,
         ]
+    }
+
+    fn shortest(v: f64) -> String {
+        let mut out = Vec::new();
+        push_shortest(&mut out, v);
+        String::from_utf8(out).unwrap()
+    }
+
+    /// Shortest digits against the standard library's `{}`: special values,
+    /// exact ties (k/2^j and large integers, where Ryu alone would differ),
+    /// powers of ten and their neighbours, random bit patterns and random
+    /// values of the sizes the CSV writers print.
+    #[test]
+    fn shortest_is_the_standard_display_format() {
+        let check = |v: f64| assert_eq!(shortest(v), format!("{v}"), "{v:e} ({:#x})", v.to_bits());
+        specials().into_iter().for_each(check);
+        check(-708048913722066.2);
+        for k in -2000..2000 {
+            for j in 0..60 {
+                check(k as f64 / 2f64.powi(j));
+                check(k as f64 * 2f64.powi(j + 40));
+            }
+        }
+        for p in -320..=308 {
+            let v: f64 = format!("1e{p}").parse().unwrap();
+            for w in [v, f64::from_bits(v.to_bits() + 1), f64::from_bits(v.to_bits() - 1), -v] {
+                check(w);
+            }
+        }
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(12);
+        for _ in 0..300_000 {
+            check(f64::from_bits(rng.random::<u64>()));
+            check(rng.random_range(-1e4..1e4) * 10f64.powi(rng.random_range(-12..8)));
+        }
+    }
+
+    /// The tie filter lets through only values whose shortest form is unique:
+    /// a typical measured number has a long exact expansion.
+    #[test]
+    fn ties_are_rare_and_found() {
+        assert!(tie_possible(0.5) && tie_possible(-708048913722066.2) && tie_possible(2f64.powi(60)));
+        assert!(!tie_possible(0.1) && !tie_possible(1234.5678) && !tie_possible(9007199254740991.0));
     }
 
     /// Fixed decimals against the standard library, ties included (k/2^j are
