@@ -23,6 +23,25 @@ pub fn write_csv(out: &mut dyn Write, header: &[&str], rows: impl IntoIterator<I
     writer.flush()
 }
 
+/// Append `field` as the `csv` crate's writer (default settings, quoting
+/// where necessary) writes it: as it is, or in double quotes with its quotes
+/// doubled if it holds a comma, a quote, `\r` or `\n`. For streaming
+/// writers that build rows in their own buffers.
+pub fn push_csv_field(out: &mut Vec<u8>, field: &[u8]) {
+    if !field.iter().any(|b| matches!(b, b',' | b'"' | b'\r' | b'\n')) {
+        out.extend_from_slice(field);
+        return;
+    }
+    out.push(b'"');
+    for &b in field {
+        if b == b'"' {
+            out.push(b'"');
+        }
+        out.push(b);
+    }
+    out.push(b'"');
+}
+
 /// Rows formatted per parallel task by [`write_rows`].
 const ROWS_PER_TASK: usize = 4096;
 /// Tasks per round of [`write_rows`]: the text held at once is at most
@@ -75,6 +94,25 @@ mod tests {
             write_rows(&mut out, count, |j, b| b.extend_from_slice(format!("{j}\n").as_bytes())).unwrap();
             let expected: String = (0..count).map(|j| format!("{j}\n")).collect();
             assert_eq!(String::from_utf8(out).unwrap(), expected);
+        }
+    }
+
+    /// Fields pushed as the csv writer writes them, every special byte alone
+    /// and mixed into text (the writer's records of two fields, so no
+    /// empty-record rule applies).
+    #[test]
+    fn pushed_fields_are_the_csv_writers() {
+        let mut fields: Vec<String> = vec![String::new(), "abc".into(), "1.5".into(), " x ".into(), "é;ü".into()];
+        for special in [",", "\"", "\r", "\n", "\"\"", "\\", "'", "\t"] {
+            fields.extend([special.to_string(), format!("a{special}b"), format!("{special}x{special}")]);
+        }
+        for field in &fields {
+            let mut expected = Vec::new();
+            write_csv(&mut expected, &[field.as_str(), "z"], std::iter::empty()).unwrap();
+            let mut pushed = Vec::new();
+            push_csv_field(&mut pushed, field.as_bytes());
+            pushed.extend_from_slice(b",z\n");
+            assert_eq!(String::from_utf8(pushed).unwrap(), String::from_utf8(expected).unwrap(), "{field:?}");
         }
     }
 

@@ -376,27 +376,25 @@ fn format_rows(
     options: &EvalOptions,
     buffer: &mut Vec<u8>,
 ) -> Result<usize, CliError> {
-    let csv_error = |e: csv::Error| CliError::bad(format!("{file}: {e}"));
+    use crate::text_output::push_csv_field;
     buffer.clear();
-    let mut writer = csv::WriterBuilder::new().has_headers(false).from_writer(std::mem::take(buffer));
-    let mut number = Vec::with_capacity(32);
     let mut limited = 0;
     for (j, record) in records.iter().enumerate() {
         let input = columns.point(record, file, first_line + j)?;
         let o = evaluate(model, &input, args.sae, options);
         for &i in &columns.kept {
-            writer.write_field(record.get(i).unwrap_or("")).map_err(csv_error)?;
+            push_csv_field(buffer, record.get(i).unwrap_or("").as_bytes());
+            buffer.push(b',');
         }
         for x in output_values(&o) {
-            number.clear();
-            push_exact(&mut number, x);
-            writer.write_field(&number).map_err(csv_error)?;
+            push_exact(buffer, x);
+            buffer.push(b',');
         }
-        writer.write_field(o.limited.names()).map_err(csv_error)?;
+        // Names joined by `;`: never quoted.
+        o.limited.push_names(buffer);
+        buffer.push(b'\n');
         limited += usize::from(o.limited.any());
-        writer.write_record(None::<&[u8]>).map_err(csv_error)?;
     }
-    *buffer = writer.into_inner().map_err(|e| CliError::bad(format!("{file}: {e}")))?;
     Ok(limited)
 }
 

@@ -49,22 +49,32 @@ impl LimitedInputs {
         self.fz || self.kappa || self.alpha || self.gamma || self.pressure
     }
 
-    /// The limited inputs' names (`Fz`, `kappa`, `alpha`, `gamma`, `p`), in that order.
+    /// Each input's flag and name (`Fz`, `kappa`, `alpha`, `gamma`, `p`), in that order.
+    fn flags(&self) -> [(bool, &'static str); 5] {
+        [(self.fz, "Fz"), (self.kappa, "kappa"), (self.alpha, "alpha"), (self.gamma, "gamma"), (self.pressure, "p")]
+    }
+
+    /// The limited inputs' names, in the order of [`Self::flags`].
     pub fn list(&self) -> Vec<&'static str> {
-        let flags = [
-            (self.fz, "Fz"),
-            (self.kappa, "kappa"),
-            (self.alpha, "alpha"),
-            (self.gamma, "gamma"),
-            (self.pressure, "p"),
-        ];
-        flags.iter().filter(|(on, _)| *on).map(|(_, name)| *name).collect()
+        self.flags().iter().filter(|(on, _)| *on).map(|(_, name)| *name).collect()
     }
 
     /// The limited inputs' names joined by `;` (`Fz;alpha`), empty if none:
     /// the `limited` column of the CLI's CSV.
     pub fn names(&self) -> String {
         self.list().join(";")
+    }
+
+    /// [`Self::names`] appended to `out` (a streaming writer's reused buffer).
+    pub fn push_names(&self, out: &mut Vec<u8>) {
+        let mut first = true;
+        for (_, name) in self.flags().iter().filter(|(on, _)| *on) {
+            if !first {
+                out.push(b';');
+            }
+            out.extend_from_slice(name.as_bytes());
+            first = false;
+        }
     }
 }
 
@@ -221,6 +231,11 @@ mod tests {
         let inside = prepare(&coefficients(), true, &TyreInput::new(1000.0, 0.1, 0.1, 0.0, 20.0), 1e5);
         assert!(!inside.limited.any());
         assert_eq!(inside.limited.names(), "");
+        for limited in [op.limited, inside.limited] {
+            let mut pushed = Vec::new();
+            limited.push_names(&mut pushed);
+            assert_eq!(String::from_utf8(pushed).unwrap(), limited.names());
+        }
     }
 
     #[test]
