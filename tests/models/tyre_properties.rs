@@ -366,3 +366,34 @@ fn lmuy_scaling_scales_the_lateral_peak() {
     let (p0, p1) = (peak(&base), peak(&scaled));
     assert!((p1 / p0 - 0.6).abs() < 1e-5, "{p0} {p1}");
 }
+
+/// Zero camber reuses the cambered pure-slip Fy0 as the Fy0' of the
+/// aligning moment (MF 6.x evaluates Fy0 at zero camber for it; at
+/// gamma = +0 that is the same call). At gamma = -0 the shortcut is not
+/// taken and Fy0' is evaluated again, at +0: every output must be the same
+/// bits (up to the sign of a zero, which the CLI prints as 0 either way), on
+/// every shipped file, with limits on and off, over load, slip, speed and
+/// pressure.
+#[test]
+fn zero_camber_shortcut_gives_the_general_path_bits() {
+    let bits = |o: &setupbench::tyre::TyreOutput| {
+        [o.fx, o.fy, o.mz, o.mx, o.my, o.trail, o.mzr, o.mux, o.muy, o.kya, o.kxk, o.re, o.omega, o.fx0, o.fy0, o.mz0]
+            .map(|x| (x + 0.0).to_bits())
+    };
+    for name in FILES {
+        let m = model(name);
+        for apply_limits in [true, false] {
+            let options = EvalOptions { apply_limits, ..EvalOptions::default() };
+            for j in 0..400 {
+                let s = j as f64 / 400.0;
+                let mut input = point(300.0 + 6500.0 * s, -0.3 + 0.6 * ((7 * j) % 400) as f64 / 400.0, 0.0, 0.0, 0.0);
+                input.alpha = -0.25 + 0.5 * ((13 * j) % 400) as f64 / 400.0;
+                input.vx = 0.2 + 40.0 * ((29 * j) % 400) as f64 / 400.0;
+                input.pressure = (j % 3 == 0).then_some(1.6e5 + 1e5 * s);
+                let positive = m.evaluate(&input, &options);
+                let negative = m.evaluate(&TyreInput { gamma: -0.0, ..input }, &options);
+                assert_eq!(bits(&positive), bits(&negative), "{name}, limits {apply_limits}, {input:?}");
+            }
+        }
+    }
+}

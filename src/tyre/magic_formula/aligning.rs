@@ -109,6 +109,8 @@ pub(crate) fn evaluate(
     // Fy0 at zero camber, same load and slip (Fy0' of 4.E32 and 4.E74).
     let fy0_no_camber = match version {
         MfVersion::Mf52 => *py,
+        // At gamma* = +0 without turn slip, the call below has the arguments `py` was computed with.
+        MfVersion::Mf61 | MfVersion::Mf62 if g.to_bits() == 0 && s.spin.is_none() => *py,
         MfVersion::Mf61 | MfVersion::Mf62 => {
             let dfz_f = dfz(op.fz, s.fz0_prime);
             // Without turn slip, as mfeval evaluates Fy0 at zero camber.

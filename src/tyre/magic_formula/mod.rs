@@ -227,11 +227,16 @@ fn shared(c: &Coefficients, version: MfVersion, op: &OperatingPoint, options: &E
     // Slip velocities (4.E5, 2.12): Vsx = -kappa |Vx|, Vsy = tan(alpha) |Vx|; Vcy = Vsy.
     let vsx = -op.kappa * op.vx.abs();
     let vsy = op.alpha.tan() * op.vx.abs();
-    let vs = vsx.hypot(vsy);
     let vc = op.vx.hypot(vsy);
     let vc_prime = vc + EPSILON * sign(vc);
     let cos_alpha_prime = (op.vx / vc_prime).clamp(-1.0, 1.0);
-    let decay = 1.0 + c.lmuv * vs / c.longvl;
+    // With LMUV = 0 (mfeval's default) the decay is exactly 1 for any finite
+    // slip speed, so |Vs| is not needed (|Vsx|, |Vsy| <= 1e300 keeps it finite).
+    let decay = if c.lmuv == 0.0 && vsx.abs() <= 1e300 && vsy.abs() <= 1e300 {
+        1.0
+    } else {
+        1.0 + c.lmuv * vsx.hypot(vsy) / c.longvl
+    };
     let lmux_star = c.lmux / decay;
     let lmuy_star = c.lmuy / decay;
     // (4.E8) with A_mu = 10 gives lambda' = 10 l / (1 + 9 l); mfeval takes A_mu = 1
