@@ -23,9 +23,12 @@
 //!    factors, until the regime settles or the update is below the
 //!    tolerance, as [`super::newmark::Newmark::step`] does.
 //!
-//! So a step between events costs one force evaluation, one regime check
+//! So a step between events costs one force evaluation, two regime checks
 //! and one pair of triangular solves; no step allocates once its regimes
 //! have been met (buffers are kept, the cache only grows on a new regime).
+//! The factors last used are found by comparing regimes (consecutive steps
+//! mostly share one), others through a hash map; v and a of the accepted
+//! point are those its regime check computed, not recomputed.
 
 use std::collections::HashMap;
 
@@ -39,9 +42,12 @@ const BETA: f64 = 0.25;
 
 /// Forces f(x, v) made of piecewise-linear elements.
 pub(crate) trait PiecewiseLinearForces {
-    /// f(x, v) [N] into `f`, and the active piece of every element into
-    /// `regime` (cleared first; the same length for every call).
-    fn forces_into(&self, x: &[f64], v: &[f64], f: &mut [f64], regime: &mut Vec<usize>);
+    /// f(x, v) [N] into `f`.
+    fn forces_into(&self, x: &[f64], v: &[f64], f: &mut [f64]);
+
+    /// The active piece of every element at (x, v) into `regime` (cleared
+    /// first; the same length for every call).
+    fn regime_into(&self, x: &[f64], v: &[f64], regime: &mut Vec<usize>);
 
     /// The tangents df/dx into `kx` and df/dv into `cv` at (x, v): constant
     /// within the regime of (x, v).
@@ -55,8 +61,13 @@ pub(crate) struct CachedNewmark<'a> {
     dt: f64,
     tolerance: f64,
     max_iterations: usize,
-    /// LU factors of the effective matrix T_r, by regime (`None`: singular).
-    factors: HashMap<Vec<usize>, Option<LU<f64, Dyn, Dyn>>>,
+    /// LU factors of the effective matrix T_r of each regime met (`None`:
+    /// singular), and where each regime's are in it.
+    factors: Vec<Option<LU<f64, Dyn, Dyn>>>,
+    index: HashMap<Vec<usize>, usize>,
+    /// The regime of the last factors used and their index: consecutive
+    /// steps mostly share a regime, found by comparing, not hashing.
+    last: (Vec<usize>, usize),
     x: DVector<f64>,
     v: DVector<f64>,
     a: DVector<f64>,
@@ -78,7 +89,9 @@ impl<'a> CachedNewmark<'a> {
             dt,
             tolerance,
             max_iterations,
-            factors: HashMap::new(),
+            factors: Vec::new(),
+            index: HashMap::new(),
+            last: (Vec::new(), usize::MAX),
             x: DVector::zeros(n),
             v: DVector::zeros(n),
             a: DVector::zeros(n),
@@ -112,22 +125,23 @@ impl<'a> CachedNewmark<'a> {
             *x = x0 + v0 * dt + a0 * (dt * dt / 2.0);
         }
         let mut status = StepStatus::NotConverged;
+        // Whether v and a are those of the final x (the loop left right after `kinematics`).
+        let mut settled = false;
         for iteration in 1..=self.max_iterations {
             self.kinematics(state);
-            forces.forces_into(self.x.as_slice(), self.v.as_slice(), self.f.as_mut_slice(), &mut self.regime);
+            forces.regime_into(self.x.as_slice(), self.v.as_slice(), &mut self.regime);
             if iteration > 1 && self.regime == self.previous {
                 // Same affine piece as the tangent just used: R(x) = 0 to rounding.
                 status = StepStatus::Converged { iterations: iteration - 1 };
+                settled = true;
                 break;
             }
+            forces.forces_into(self.x.as_slice(), self.v.as_slice(), self.f.as_mut_slice());
             self.mass.mul_to(&self.a, &mut self.residual);
             self.residual += &self.f;
             self.residual.neg_mut();
-            if !self.factors.contains_key(self.regime.as_slice()) {
-                let lu = self.factorise(forces);
-                self.factors.insert(self.regime.clone(), lu);
-            }
-            let Some(lu) = &self.factors[self.regime.as_slice()] else {
+            let slot = self.factors_of_regime(forces);
+            let Some(lu) = &self.factors[slot] else {
                 status = StepStatus::Singular;
                 break;
             };
@@ -142,11 +156,33 @@ impl<'a> CachedNewmark<'a> {
                 break;
             }
         }
-        self.kinematics(state);
+        if !settled {
+            self.kinematics(state);
+        }
         std::mem::swap(&mut state.x, &mut self.x);
         std::mem::swap(&mut state.v, &mut self.v);
         std::mem::swap(&mut state.a, &mut self.a);
         status
+    }
+
+    /// Index in `factors` of the current regime's factors, factorising the
+    /// first time the regime is met.
+    fn factors_of_regime(&mut self, forces: &impl PiecewiseLinearForces) -> usize {
+        if self.last.0 == self.regime {
+            return self.last.1;
+        }
+        let slot = match self.index.get(self.regime.as_slice()) {
+            Some(&slot) => slot,
+            None => {
+                let lu = self.factorise(forces);
+                self.factors.push(lu);
+                self.index.insert(self.regime.clone(), self.factors.len() - 1);
+                self.factors.len() - 1
+            }
+        };
+        self.last.0.clone_from(&self.regime);
+        self.last.1 = slot;
+        slot
     }
 
     /// LU of T = M / (beta dt^2) + gamma / (beta dt) C + K at the current iterate.

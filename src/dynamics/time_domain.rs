@@ -116,8 +116,7 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
 }
 
 impl PiecewiseLinearForces for RideForces<'_> {
-    fn forces_into(&self, x: &[f64], v: &[f64], f: &mut [f64], regime: &mut Vec<usize>) {
-        regime.clear();
+    fn forces_into(&self, x: &[f64], v: &[f64], f: &mut [f64]) {
         for (row, out) in f.iter_mut().enumerate() {
             *out = (0..x.len()).map(|j| self.suspension_k[(row, j)] * x[j]).sum();
         }
@@ -127,12 +126,10 @@ impl PiecewiseLinearForces for RideForces<'_> {
             for (out, g) in f.iter_mut().zip(&d.direction) {
                 *out += g * force;
             }
-            regime.push(d.curve.piece(velocity));
         }
         for (i, c) in self.model.corners.iter().enumerate() {
             let load = self.tyre_load(i, x, v);
             f[c.wheel_dof] -= load - c.static_load;
-            regime.push(usize::from(load > 0.0));
             if let Some((gap, rate)) = c.bump_stop {
                 let s = Self::compression(c, x);
                 if s > gap {
@@ -140,7 +137,21 @@ impl PiecewiseLinearForces for RideForces<'_> {
                         *out += t * rate * (s - gap);
                     }
                 }
-                regime.push(usize::from(s > gap));
+            }
+        }
+    }
+
+    /// Each damper's curve piece, then per corner tyre contact (1 touching)
+    /// and, with a bump stop, its engagement (1 engaged).
+    fn regime_into(&self, x: &[f64], v: &[f64], regime: &mut Vec<usize>) {
+        regime.clear();
+        for d in &self.model.dampers {
+            regime.push(d.curve.piece(dot(&d.direction, v)));
+        }
+        for (i, c) in self.model.corners.iter().enumerate() {
+            regime.push(usize::from(self.tyre_load(i, x, v) > 0.0));
+            if let Some((gap, _)) = c.bump_stop {
+                regime.push(usize::from(Self::compression(c, x) > gap));
             }
         }
     }
@@ -179,7 +190,7 @@ impl Forces for RideForces<'_> {
     fn evaluate(&self, x: &DVector<f64>, v: &DVector<f64>) -> (DVector<f64>, DMatrix<f64>, DMatrix<f64>) {
         let n = x.len();
         let (mut f, mut kx, mut cv) = (DVector::zeros(n), DMatrix::zeros(n, n), DMatrix::zeros(n, n));
-        self.forces_into(x.as_slice(), v.as_slice(), f.as_mut_slice(), &mut Vec::new());
+        self.forces_into(x.as_slice(), v.as_slice(), f.as_mut_slice());
         self.tangents_into(x.as_slice(), v.as_slice(), &mut kx, &mut cv);
         (f, kx, cv)
     }
