@@ -31,6 +31,7 @@
 //! point are those its regime check computed, not recomputed.
 
 use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
 
 use nalgebra::{DMatrix, DVector, Dyn, LU};
 
@@ -54,6 +55,34 @@ pub(crate) trait PiecewiseLinearForces {
     fn tangents_into(&self, x: &[f64], v: &[f64], kx: &mut DMatrix<f64>, cv: &mut DMatrix<f64>);
 }
 
+/// Hashes a regime (a few small integers, not chosen by an adversary) by
+/// multiply-rotate per word, as rustc's FxHasher: a regime change looks its
+/// factors up, often every few steps, and SipHash was a visible share of a step.
+#[derive(Default)]
+pub(crate) struct RegimeHasher(u64);
+
+impl Hasher for RegimeHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        for chunk in bytes.chunks(8) {
+            let mut word = [0u8; 8];
+            word[..chunk.len()].copy_from_slice(chunk);
+            self.write_u64(u64::from_le_bytes(word));
+        }
+    }
+
+    fn write_u64(&mut self, word: u64) {
+        self.0 = (self.0.rotate_left(5) ^ word).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+    }
+
+    fn write_usize(&mut self, word: usize) {
+        self.write_u64(word as u64);
+    }
+
+    fn finish(&self) -> u64 {
+        self.0
+    }
+}
+
 /// A Newmark integrator reusing the factorised effective matrix of each
 /// regime it meets.
 pub(crate) struct CachedNewmark<'a> {
@@ -64,7 +93,7 @@ pub(crate) struct CachedNewmark<'a> {
     /// LU factors of the effective matrix T_r of each regime met (`None`:
     /// singular), and where each regime's are in it.
     factors: Vec<Option<LU<f64, Dyn, Dyn>>>,
-    index: HashMap<Vec<usize>, usize>,
+    index: HashMap<Vec<usize>, usize, BuildHasherDefault<RegimeHasher>>,
     /// The regime of the last factors used and their index: consecutive
     /// steps mostly share a regime, found by comparing, not hashing.
     last: (Vec<usize>, usize),
@@ -90,7 +119,7 @@ impl<'a> CachedNewmark<'a> {
             tolerance,
             max_iterations,
             factors: Vec::new(),
-            index: HashMap::new(),
+            index: HashMap::default(),
             last: (Vec::new(), usize::MAX),
             x: DVector::zeros(n),
             v: DVector::zeros(n),

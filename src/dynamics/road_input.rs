@@ -16,12 +16,14 @@ pub struct ProfileRoad<'a> {
     pub speed: f64,
     /// Distance of the front axle from the profile's start at t = 0 [m].
     pub start: f64,
+    /// The profile's sample spacing [m], [`Profile::dx`] kept (it divides).
+    dx: f64,
 }
 
 impl<'a> ProfileRoad<'a> {
     /// Drive `profile` at `speed` [m/s] with a car of `wheelbase` [m].
     pub fn new(profile: &'a Profile, speed: f64, wheelbase: f64) -> Self {
-        ProfileRoad { profile, speed, start: profile.x[0] + wheelbase }
+        ProfileRoad { profile, speed, start: profile.x[0] + wheelbase, dx: profile.dx() }
     }
 
     /// Time until the front axle reaches the end of the profile [s].
@@ -37,7 +39,7 @@ impl RoadInputs for ProfileRoad<'_> {
             (Track::Right, Some(right)) => right.as_slice(),
             _ => p.z_left.as_slice(),
         };
-        let (x0, dx, last) = (p.x[0], p.dx(), p.x.len() - 1);
+        let (x0, dx, last) = (p.x[0], self.dx, p.x.len() - 1);
         let x = (self.start + self.speed * t - corner.behind_front_axle).clamp(x0, p.x[last]);
         let position = (x - x0) / dx;
         let i = (position.floor() as usize).min(last - 1);

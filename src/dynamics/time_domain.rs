@@ -77,6 +77,8 @@ pub(crate) struct RideForces<'a> {
     model: &'a RideModel,
     /// Springs and bars only (the tyres are force elements here) [N/m].
     suspension_k: DMatrix<f64>,
+    /// The same, row after row (the force product reads rows).
+    suspension_k_rows: Vec<f64>,
     /// Each damper's force at zero velocity (its gas preload) [N].
     preload: Vec<f64>,
     /// (elevation [m], rate [m/s]) under each corner at the current time.
@@ -90,7 +92,8 @@ impl<'a> RideForces<'a> {
             suspension_k[(c.wheel_dof, c.wheel_dof)] -= c.tyre_rate;
         }
         let preload = model.dampers.iter().map(|d| d.curve.force(0.0)).collect();
-        RideForces { model, suspension_k, preload, road: vec![(0.0, 0.0); model.corners.len()] }
+        let suspension_k_rows = suspension_k.transpose().as_slice().to_vec();
+        RideForces { model, suspension_k, suspension_k_rows, preload, road: vec![(0.0, 0.0); model.corners.len()] }
     }
 
     /// Set the road under every corner at time `t` [s].
@@ -117,8 +120,8 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
 
 impl PiecewiseLinearForces for RideForces<'_> {
     fn forces_into(&self, x: &[f64], v: &[f64], f: &mut [f64]) {
-        for (row, out) in f.iter_mut().enumerate() {
-            *out = (0..x.len()).map(|j| self.suspension_k[(row, j)] * x[j]).sum();
+        for (out, row) in f.iter_mut().zip(self.suspension_k_rows.chunks_exact(x.len())) {
+            *out = row.iter().zip(x).map(|(k, x)| k * x).sum();
         }
         for (d, preload) in self.model.dampers.iter().zip(&self.preload) {
             let velocity = dot(&d.direction, v);
