@@ -77,6 +77,8 @@ pub(crate) struct RideForces<'a> {
     model: &'a RideModel,
     /// Springs and bars only (the tyres are force elements here) [N/m].
     suspension_k: DMatrix<f64>,
+    /// The same, row after row (the force product reads rows).
+    suspension_k_rows: Vec<f64>,
     /// Each damper's force at zero velocity (its gas preload) [N].
     preload: Vec<f64>,
     /// (elevation [m], rate [m/s]) under each corner at the current time.
@@ -90,7 +92,8 @@ impl<'a> RideForces<'a> {
             suspension_k[(c.wheel_dof, c.wheel_dof)] -= c.tyre_rate;
         }
         let preload = model.dampers.iter().map(|d| d.curve.force(0.0)).collect();
-        RideForces { model, suspension_k, preload, road: vec![(0.0, 0.0); model.corners.len()] }
+        let suspension_k_rows = suspension_k.transpose().as_slice().to_vec();
+        RideForces { model, suspension_k, suspension_k_rows, preload, road: vec![(0.0, 0.0); model.corners.len()] }
     }
 
     /// Set the road under every corner at time `t` [s].
@@ -116,10 +119,9 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
 }
 
 impl PiecewiseLinearForces for RideForces<'_> {
-    fn forces_into(&self, x: &[f64], v: &[f64], f: &mut [f64], regime: &mut Vec<usize>) {
-        regime.clear();
-        for (row, out) in f.iter_mut().enumerate() {
-            *out = (0..x.len()).map(|j| self.suspension_k[(row, j)] * x[j]).sum();
+    fn forces_into(&self, x: &[f64], v: &[f64], f: &mut [f64]) {
+        for (out, row) in f.iter_mut().zip(self.suspension_k_rows.chunks_exact(x.len())) {
+            *out = row.iter().zip(x).map(|(k, x)| k * x).sum();
         }
         for (d, preload) in self.model.dampers.iter().zip(&self.preload) {
             let velocity = dot(&d.direction, v);
@@ -127,12 +129,10 @@ impl PiecewiseLinearForces for RideForces<'_> {
             for (out, g) in f.iter_mut().zip(&d.direction) {
                 *out += g * force;
             }
-            regime.push(d.curve.piece(velocity));
         }
         for (i, c) in self.model.corners.iter().enumerate() {
             let load = self.tyre_load(i, x, v);
             f[c.wheel_dof] -= load - c.static_load;
-            regime.push(usize::from(load > 0.0));
             if let Some((gap, rate)) = c.bump_stop {
                 let s = Self::compression(c, x);
                 if s > gap {
@@ -140,7 +140,21 @@ impl PiecewiseLinearForces for RideForces<'_> {
                         *out += t * rate * (s - gap);
                     }
                 }
-                regime.push(usize::from(s > gap));
+            }
+        }
+    }
+
+    /// Each damper's curve piece, then per corner tyre contact (1 touching)
+    /// and, with a bump stop, its engagement (1 engaged).
+    fn regime_into(&self, x: &[f64], v: &[f64], regime: &mut Vec<usize>) {
+        regime.clear();
+        for d in &self.model.dampers {
+            regime.push(d.curve.piece(dot(&d.direction, v)));
+        }
+        for (i, c) in self.model.corners.iter().enumerate() {
+            regime.push(usize::from(self.tyre_load(i, x, v) > 0.0));
+            if let Some((gap, _)) = c.bump_stop {
+                regime.push(usize::from(Self::compression(c, x) > gap));
             }
         }
     }
@@ -179,7 +193,7 @@ impl Forces for RideForces<'_> {
     fn evaluate(&self, x: &DVector<f64>, v: &DVector<f64>) -> (DVector<f64>, DMatrix<f64>, DMatrix<f64>) {
         let n = x.len();
         let (mut f, mut kx, mut cv) = (DVector::zeros(n), DMatrix::zeros(n, n), DMatrix::zeros(n, n));
-        self.forces_into(x.as_slice(), v.as_slice(), f.as_mut_slice(), &mut Vec::new());
+        self.forces_into(x.as_slice(), v.as_slice(), f.as_mut_slice());
         self.tangents_into(x.as_slice(), v.as_slice(), &mut kx, &mut cv);
         (f, kx, cv)
     }
