@@ -46,6 +46,7 @@ fn bench(c: &mut Criterion) {
         "rear_roll_damper",
     ];
     let problem = FullCarProblem {
+        grids: Default::default(),
         baseline: resolved.clone(),
         variables: names.iter().map(|n| Variable::new(n, None, None).unwrap()).collect(),
         scenarios: vec![Scenario {

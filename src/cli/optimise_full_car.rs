@@ -156,6 +156,7 @@ fn problem(args: &OptimiseArgs, setup: &Setup) -> Result<FullCarProblem, CliErro
         return Err(CliError::bad(format!("--travel-sigmas {}: must be positive", args.travel_sigmas)));
     }
     Ok(FullCarProblem {
+        grids: Default::default(),
         baseline: crate::kinematics::resolve(setup).map_err(CliError::bad)?,
         variables: parse_vars(args.vars.as_deref(), setup, args.continuous)?,
         scenarios,

@@ -134,6 +134,38 @@ impl RunGrid {
     }
 }
 
+/// Roads sampled on their grids, kept for reuse across many evaluations
+/// (the optimiser's iterates): a lookup matches the run, the model kind and
+/// the number of frequencies, and the grid found resamples itself for a
+/// setup with another mean track ([`RunGrid::for_setup`]), so a memo is
+/// never stale. Clones share the memo.
+#[derive(Debug, Clone, Default)]
+pub struct GridMemo(std::sync::Arc<std::sync::Mutex<Vec<std::sync::Arc<RunGrid>>>>);
+
+impl GridMemo {
+    /// The grid of `run` on `points` frequencies for a `kind` model,
+    /// sampled for `setup` on first use.
+    pub fn get(
+        &self,
+        setup: &Setup,
+        kind: ModelKind,
+        run: &RoadRun,
+        points: usize,
+    ) -> Result<std::sync::Arc<RunGrid>, RoadError> {
+        let matches = |g: &RunGrid| g.kind == kind && g.run == *run && g.options.points == points;
+        if let Ok(grids) = self.0.lock()
+            && let Some(found) = grids.iter().find(|g| matches(g))
+        {
+            return Ok(found.clone());
+        }
+        let grid = std::sync::Arc::new(RunGrid::new(setup, kind, run, points)?);
+        if let Ok(mut grids) = self.0.lock() {
+            grids.push(grid.clone());
+        }
+        Ok(grid)
+    }
+}
+
 /// Spectral RMS estimates of `setup` on each of `runs`, all of one model
 /// kind: one model, and one solve of it per frequency for the runs that
 /// share their frequencies (several road classes at one speed); each

@@ -28,6 +28,7 @@ pub(super) fn class_run(class: RoadClass, speed: f64, seed: u64) -> RoadRun {
 
 pub(super) fn fsae_problem(names: &[&str], weights: ObjectiveWeights) -> FullCarProblem {
     FullCarProblem {
+        grids: Default::default(),
         baseline: crate::kinematics::resolve(&parse_setup(EMBEDDED_DEFAULT, "fsae").unwrap()).unwrap(),
         variables: names.iter().map(|n| Variable::new(n, None, None).unwrap()).collect(),
         scenarios: vec![Scenario {

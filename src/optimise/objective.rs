@@ -27,9 +27,7 @@ use super::quarter_car_conic::BoundKind;
 use super::spectral_gradient::{mean_squares_with_gradient, model_derivatives};
 use crate::dynamics::ModelKind;
 use crate::dynamics::metrics::RideMetrics;
-use crate::dynamics::scenario::{spectral_run_with_points, spectrum};
-use crate::dynamics::spectral::{SpectralOptions, normal_cdf};
-use crate::dynamics::spectral_grid::SpectralGrid;
+use crate::dynamics::spectral::normal_cdf;
 use crate::kinematics::Resolved;
 use crate::ride::ride_report;
 use crate::setup::Band;
@@ -226,8 +224,9 @@ pub fn evaluate_setup(problem: &FullCarProblem, setup: &Resolved, points: usize)
     let mut scenarios = Vec::new();
     let mut travel = Vec::new();
     for s in &problem.scenarios {
-        let (_, m) = spectral_run_with_points(setup, ModelKind::Full, true, &s.run, points)
-            .map_err(|e| OptimiseError::Road { reason: e.to_string() })?;
+        let road_error = |e: String| OptimiseError::Road { reason: e };
+        let grid = problem.grids.get(setup, ModelKind::Full, &s.run, points).map_err(|e| road_error(e.to_string()))?;
+        let (_, m) = grid.spectral_run(setup, true).map_err(|e| road_error(e.to_string()))?;
         let metrics = scenario_metrics(problem, s, &m);
         travel.extend(travel_constraints(problem, &metrics));
         scenarios.push(metrics);
@@ -318,9 +317,9 @@ pub fn evaluate_with_gradient(
     let total_weight: f64 = problem.scenarios.iter().map(|s| s.weight).sum();
     let Limits { available_travel, travel_sigmas, .. } = problem.limits;
     for s in &problem.scenarios {
-        let road = spectrum(&setup, ModelKind::Full, s.run.psd).map_err(road_error)?;
-        let options = SpectralOptions { speed: s.run.speed, band: (s.run.band.n_min, s.run.band.n_max), points };
-        let (ms, dms) = mean_squares_with_gradient(&model, &derivatives, &SpectralGrid::new(&road, &options));
+        let grid = problem.grids.get(&setup, ModelKind::Full, &s.run, points).map_err(road_error)?;
+        let (ms, dms) =
+            mean_squares_with_gradient(&model, &derivatives, grid.for_setup(&setup).map_err(road_error)?.as_ref());
         let lift_off = ms.tyre_load_ratio.iter().fold(0.0_f64, |a, r2| {
             let r = r2.sqrt();
             a.max(if r > 0.0 { normal_cdf(-0.9 / r) } else { 0.0 })

@@ -11,7 +11,7 @@
 
 use super::OptimiseError;
 use super::catalogue::Step;
-use crate::dynamics::scenario::RoadRun;
+use crate::dynamics::scenario::{GridMemo, RoadRun};
 use crate::kinematics::Resolved;
 use crate::setup::{Setup, Suspension};
 use crate::units::{Damping, Dimension, Stiffness};
@@ -222,6 +222,9 @@ pub struct FullCarProblem {
     pub weights: ObjectiveWeights,
     /// Limits beyond the setup's targets.
     pub limits: Limits,
+    /// The scenarios' roads sampled on the spectral grid, once for all
+    /// iterates (start with `GridMemo::default()`).
+    pub grids: GridMemo,
 }
 
 impl FullCarProblem {

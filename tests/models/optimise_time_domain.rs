@@ -44,6 +44,7 @@ fn the_optimised_fsae_setup_improves_in_the_time_domain_by_the_predicted_amount(
         "rear_roll_damper",
     ];
     let problem = FullCarProblem {
+        grids: Default::default(),
         baseline: setupbench::kinematics::resolve(
             &parse_setup(include_str!("../../setups/fsae_2022.toml"), "fsae_2022.toml").unwrap(),
         )

@@ -19,6 +19,7 @@ fn verify_agrees_within_five_percent_on_class_a_and_b() {
     for class in [RoadClass::A, RoadClass::B] {
         let psd = RoadPsd::from_class(class, ClassLevel::GeometricMean, 2.0).unwrap();
         let problem = FullCarProblem {
+            grids: Default::default(),
             baseline: setupbench::kinematics::resolve(&setup.clone()).unwrap(),
             variables: default_variables(&setup),
             scenarios: vec![road_scenario(psd, Some(class), 60.0 / 3.6, 1.0, None, 0)],

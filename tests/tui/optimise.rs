@@ -69,6 +69,7 @@ fn hand_problem(setup: &Setup) -> FullCarProblem {
     let psd = RoadPsd::from_class(RoadClass::C, ClassLevel::GeometricMean, 2.0).unwrap();
     let run = RoadRun { psd, band: FrequencyBand::ISO, speed: 60.0 / 3.6, length: 500.0, dx: 0.05, seed: 1 };
     FullCarProblem {
+        grids: Default::default(),
         baseline: setupbench::kinematics::resolve(&setup.clone()).unwrap(),
         variables: FREE
             .iter()

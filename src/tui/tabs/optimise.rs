@@ -130,6 +130,7 @@ impl Choices {
             Road::ThesisChapter3 => file_scenarios(THESIS_SCENARIO, THESIS_SCENARIO_NAME)?,
         };
         Ok(FullCarProblem {
+            grids: Default::default(),
             baseline: setup.clone(),
             variables,
             scenarios,
