@@ -30,12 +30,14 @@ struct ScenarioFile {
     road: Vec<RoadEntry>,
 }
 
-/// One named, weighted run of a scenario.
+/// One named, weighted run of a scenario (the optimiser's `Scenario`).
 #[derive(Debug, Clone, PartialEq)]
 pub struct NamedRun {
+    /// Scenario name (`class C 60 km/h`, a file's road name).
     pub name: String,
-    /// Weight of this run in a combined objective [-].
+    /// Weight of this run in a combined objective [-] (normalised by the sum of weights).
     pub weight: f64,
+    /// The road, band and speed (length, dx and seed serve the time domain).
     pub run: RoadRun,
 }
 

@@ -5,8 +5,7 @@
 use super::OptimiseError;
 use super::catalogue::Step;
 use super::problem::{Element, Scenario, Variable};
-use crate::dynamics::scenario_file::{NamedRun, own_scenario, parse_scenario, road_run};
-use crate::road::{RoadClass, RoadPsd};
+use crate::dynamics::scenario_file::{own_scenario, parse_scenario};
 use crate::setup::{Setup, Suspension};
 
 /// The variables a setup's layout offers, in `variable_names` order:
@@ -19,37 +18,19 @@ pub fn layout_variables(setup: &Setup) -> Vec<String> {
         .collect()
 }
 
-/// A road `psd` at `speed` [m/s] with objective `weight` [-], as the
-/// `index`-th scenario (its seed for the time-domain check is `1 + index`).
-/// `label` names it; `None`: `class C 60 km/h` (from `class`) or
-/// `Gd 3.200e-5 m^3 w 2 60 km/h` (`dynamics::scenario_file::road_run`).
-pub fn road_scenario(
-    psd: RoadPsd,
-    class: Option<RoadClass>,
-    speed: f64,
-    weight: f64,
-    label: Option<String>,
-    index: usize,
-) -> Scenario {
-    scenario_of(road_run(psd, class, speed, weight, label, index))
-}
-
-fn scenario_of(r: NamedRun) -> Scenario {
-    Scenario { name: r.name, weight: r.weight, run: r.run }
-}
+/// A class or PSD road at `speed` [m/s] with `weight`, numbered `index` in
+/// a scenario (`dynamics::scenario_file::road_run`, under the optimiser's name).
+pub use crate::dynamics::scenario_file::road_run as road_scenario;
 
 /// The scenarios of a scenario file's text (`file` names it in errors).
 pub fn file_scenarios(text: &str, file: &str) -> Result<Vec<Scenario>, String> {
-    let runs = parse_scenario(text, file).map_err(|e| e.to_string())?;
-    Ok(runs.into_iter().map(scenario_of).collect())
+    parse_scenario(text, file).map_err(|e| e.to_string())
 }
 
 /// The optimiser's default road: the setup's own (`[scenario]`), else
 /// class C at 60 km/h (`dynamics::scenario_file::own_scenario`).
 pub fn own_road(setup: &Setup) -> Result<Scenario, OptimiseError> {
-    own_scenario(setup)
-        .map(scenario_of)
-        .map_err(|e| OptimiseError::Road { reason: format!("the setup's scenario.{e}") })
+    own_scenario(setup).map_err(|e| OptimiseError::Road { reason: format!("the setup's scenario.{e}") })
 }
 
 /// Each axle's available travel [m] (front, rear), the default of the
@@ -119,7 +100,7 @@ pub fn default_variables(setup: &Setup) -> Vec<Variable> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::road::ClassLevel;
+    use crate::road::{ClassLevel, RoadClass, RoadPsd};
     use crate::setup::SetupDocument;
 
     #[test]

@@ -11,7 +11,7 @@
 
 use super::OptimiseError;
 use super::catalogue::Step;
-use crate::dynamics::scenario::{GridMemo, RoadRun};
+use crate::dynamics::scenario::GridMemo;
 use crate::kinematics::Resolved;
 use crate::setup::{Setup, Suspension};
 use crate::units::{Damping, Dimension, Stiffness};
@@ -173,16 +173,8 @@ impl Variable {
     }
 }
 
-/// One weighted road at a speed.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Scenario {
-    /// Scenario name (`class C 60 km/h`, a file's road name).
-    pub name: String,
-    /// Weight in the objective [-] (normalised by the sum of weights).
-    pub weight: f64,
-    /// The road, band and speed (length, dx and seed serve the time-domain check only).
-    pub run: RoadRun,
-}
+/// One weighted road at a speed: the scenario files' run, one type for both.
+pub use crate::dynamics::scenario_file::NamedRun as Scenario;
 
 /// Weights of the three mean squares of the objective [-].
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]

@@ -34,14 +34,40 @@ use crate::dynamics::model::{ModelKind, RideModel, build_model};
 use crate::dynamics::spectral_grid::{InputSpectrum, SpectralGrid};
 use crate::kinematics::Resolved;
 
-/// Derivatives of a model's matrices with respect to one parameter [SI per unit parameter].
+/// Derivatives of a model's matrices with respect to one parameter [SI per
+/// unit parameter], kept as their nonzero entries: a spring or damper
+/// touches a few entries of K or C, and the gradient's right-hand side
+/// dB/dp - (dA/dp) X costs one product per nonzero, not per entry.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct ModelDerivative {
-    mass: DMatrix<f64>,
-    damping: DMatrix<f64>,
-    stiffness: DMatrix<f64>,
-    input_stiffness: DMatrix<f64>,
-    input_damping: DMatrix<f64>,
+    /// (row i, column l, dK, dM, dC) of each entry where any is nonzero, by
+    /// row then column.
+    dynamic: Vec<(usize, usize, f64, f64, f64)>,
+    /// (row i, input j, dK_r, dC_r) of each nonzero input entry.
+    input: Vec<(usize, usize, f64, f64)>,
+}
+
+impl ModelDerivative {
+    fn new(
+        mass: &DMatrix<f64>,
+        damping: &DMatrix<f64>,
+        stiffness: &DMatrix<f64>,
+        input_stiffness: &DMatrix<f64>,
+        input_damping: &DMatrix<f64>,
+    ) -> ModelDerivative {
+        let n = mass.nrows();
+        let dynamic = (0..n)
+            .flat_map(|i| (0..n).map(move |l| (i, l)))
+            .map(|(i, l)| (i, l, stiffness[(i, l)], mass[(i, l)], damping[(i, l)]))
+            .filter(|&(_, _, k, m, c)| k != 0.0 || m != 0.0 || c != 0.0)
+            .collect();
+        let input = (0..n)
+            .flat_map(|i| (0..input_stiffness.ncols()).map(move |j| (i, j)))
+            .map(|(i, j)| (i, j, input_stiffness[(i, j)], input_damping[(i, j)]))
+            .filter(|&(_, _, k, c)| k != 0.0 || c != 0.0)
+            .collect();
+        ModelDerivative { dynamic, input }
+    }
 }
 
 /// Relative step of the assembly difference [-].
@@ -67,13 +93,13 @@ pub(crate) fn model_derivatives(
         let minus = build(&probe)?;
         probe[i] = values[i];
         let d = |a: &DMatrix<f64>, b: &DMatrix<f64>| (a - b) / (2.0 * h);
-        derivatives.push(ModelDerivative {
-            mass: d(&plus.mass, &minus.mass),
-            damping: d(&plus.damping, &minus.damping),
-            stiffness: d(&plus.stiffness, &minus.stiffness),
-            input_stiffness: d(&plus.input_stiffness(), &minus.input_stiffness()),
-            input_damping: d(&plus.input_damping(), &minus.input_damping()),
-        });
+        derivatives.push(ModelDerivative::new(
+            &d(&plus.mass, &minus.mass),
+            &d(&plus.damping, &minus.damping),
+            &d(&plus.stiffness, &minus.stiffness),
+            &d(&plus.input_stiffness(), &minus.input_stiffness()),
+            &d(&plus.input_damping(), &minus.input_damping()),
+        ));
     }
     Ok((model, derivatives))
 }
@@ -108,15 +134,17 @@ pub(crate) fn mean_squares_with_gradient(
         let w = solver.angular_frequency();
         let x = solver.displacement();
         for ((d, dx), ok) in derivatives.iter().zip(dxs.iter_mut()).zip(solved.iter_mut()) {
-            // dB/dp - (dA/dp) X, then dX = A^-1 of it with the same factors.
-            for j in 0..nc {
-                for i in 0..n {
-                    let mut rhs = Complex::new(d.input_stiffness[(i, j)], w * d.input_damping[(i, j)]);
-                    for l in 0..n {
-                        let da = Complex::new(d.stiffness[(i, l)] - w * w * d.mass[(i, l)], w * d.damping[(i, l)]);
-                        rhs -= da * x[(l, j)];
-                    }
-                    dx[(i, j)] = rhs;
+            // dB/dp - (dA/dp) X over the nonzero entries (for each (i, j) the
+            // terms in increasing l, as the dense product), then dX = A^-1
+            // of it with the same factors.
+            dx.fill(Complex::new(0.0, 0.0));
+            for &(i, j, kr, cr) in &d.input {
+                dx[(i, j)] = Complex::new(kr, w * cr);
+            }
+            for &(i, l, dk, dm, dc) in &d.dynamic {
+                let da = Complex::new(dk - w * w * dm, w * dc);
+                for j in 0..nc {
+                    dx[(i, j)] -= da * x[(l, j)];
                 }
             }
             *ok = solver.solve_more(dx);
