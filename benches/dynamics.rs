@@ -10,7 +10,7 @@ use setupbench::dynamics::build_model;
 use setupbench::dynamics::road_input::ProfileRoad;
 use setupbench::dynamics::scenario::{RoadRun, RunGrid, SPECTRAL_POINTS, road_profile, spectral_run, time_run};
 use setupbench::dynamics::time_domain::{TimeOptions, simulate, simulate_newton};
-use setupbench::road::{ClassLevel, FrequencyBand, RoadClass, RoadPsd};
+use setupbench::road::{FrequencyBand, RoadClass, RoadPsd};
 use setupbench::setup::{EMBEDDED_DEFAULT, parse_setup};
 use std::hint::black_box;
 
@@ -19,7 +19,7 @@ fn dynamics(c: &mut Criterion) {
     // The resolution stage runs once per load or edit, outside the timed work.
     let resolved = setupbench::kinematics::resolve(&setup).unwrap();
     let run = RoadRun {
-        psd: RoadPsd::from_class(RoadClass::B, ClassLevel::GeometricMean, 2.0).unwrap(),
+        psd: RoadPsd::iso_class(RoadClass::B),
         band: FrequencyBand::ISO,
         speed: 60.0 / 3.6,
         length: 1000.0,
@@ -50,7 +50,7 @@ fn dynamics(c: &mut Criterion) {
     group.bench_function("quarter_car_1km_60kmh", |b| {
         b.iter(|| time_run(black_box(&resolved), ModelKind::Quarter, true, &run).unwrap())
     });
-    let class_c = RoadRun { psd: RoadPsd::from_class(RoadClass::C, ClassLevel::GeometricMean, 2.0).unwrap(), ..run };
+    let class_c = RoadRun { psd: RoadPsd::iso_class(RoadClass::C), ..run };
     group.bench_function("full_car_1km_60kmh_class_c", |b| {
         b.iter(|| time_run(black_box(&resolved), ModelKind::Full, true, &class_c).unwrap())
     });

@@ -15,7 +15,7 @@ use setupbench::optimise::{
     DesignVariable, FullCarProblem, Limits, ObjectiveWeights, Scenario, SetupRun, Variable, Weights, optimise,
     quarter_car_study,
 };
-use setupbench::road::{ClassLevel, FrequencyBand, RoadClass, RoadPsd, iso8608::N0};
+use setupbench::road::{FrequencyBand, RoadClass, RoadPsd, iso8608::N0};
 use setupbench::setup::parse_setup;
 use std::hint::black_box;
 
@@ -23,7 +23,7 @@ fn bench(c: &mut Criterion) {
     let setup = parse_setup(include_str!("../setups/fsae_2022.toml"), "fsae_2022.toml").unwrap();
     // The resolution stage runs once per load or edit, outside the timed work.
     let resolved = setupbench::kinematics::resolve(&setup).unwrap();
-    let psd = RoadPsd::from_class(RoadClass::C, ClassLevel::GeometricMean, 2.0).unwrap();
+    let psd = RoadPsd::iso_class(RoadClass::C);
     let run = SetupRun {
         velocity_psd: road_velocity_psd(psd.gd_n0, N0, 60.0 / 3.6),
         weights: Weights { comfort: 1.0, road_holding: 1.0, travel: 0.2 },

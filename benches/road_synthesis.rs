@@ -2,18 +2,11 @@
 //! Welch analysis.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use setupbench::road::iso8608::{ClassLevel, FrequencyBand, RoadClass, RoadPsd};
+use setupbench::road::iso8608::{FrequencyBand, RoadClass, RoadPsd};
 use setupbench::road::{AnalysisOptions, Method, RoadSpec, Tracks, analyze, generate};
 
 fn spec(length: f64, dx: f64, tracks: Tracks) -> RoadSpec {
-    RoadSpec {
-        psd: RoadPsd::from_class(RoadClass::C, ClassLevel::GeometricMean, 2.0).unwrap(),
-        band: FrequencyBand::ISO,
-        length,
-        dx,
-        seed: 7,
-        tracks,
-    }
+    RoadSpec { psd: RoadPsd::iso_class(RoadClass::C), band: FrequencyBand::ISO, length, dx, seed: 7, tracks }
 }
 
 fn synthesis(c: &mut Criterion) {

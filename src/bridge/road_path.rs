@@ -12,7 +12,7 @@
 //! speed V is V dr/ds.
 
 use super::BridgeError;
-use crate::road::iso8608::{ClassLevel, FrequencyBand, RoadClass, RoadPsd};
+use crate::road::iso8608::{FrequencyBand, RoadClass, RoadPsd};
 use crate::road::{Method, Profile, RoadSpec, Tracks, generate};
 
 /// Sample spacing of generated roads [m]: 1/7 of the shortest ISO band wavelength (0.35 m).
@@ -48,7 +48,7 @@ impl RoadPath {
         let band = FrequencyBand::ISO;
         let length = length.max(band.longest_wavelength() * 1.001);
         let spec = RoadSpec {
-            psd: RoadPsd::from_class(class, ClassLevel::GeometricMean, 2.0)?,
+            psd: RoadPsd::iso_class(class),
             band,
             length: (length / ROAD_DX).ceil() * ROAD_DX,
             dx: ROAD_DX,

@@ -25,7 +25,7 @@
 //! sprung CG at l_f = 0.6 l behind the front axle (the body's weight shares
 //! 40/60 between the axles); the wheels are equal.
 
-use nalgebra::DMatrix;
+use nalgebra::{DMatrix, DVector};
 
 use super::BridgeError;
 use crate::dynamics::model::{Corner, ModelDamper, ModelKind, RideModel, Track, build_model};
@@ -103,6 +103,24 @@ pub struct TwoWheel {
     pub wheelbase: f64,
     /// Share of the body's weight on the front axle [-].
     pub front_weight_fraction: f64,
+}
+
+impl TwoWheel {
+    /// The two-axle lorry of the thesis's Table 2.3 (17,735 kg body on a
+    /// 3.3 m wheelbase), the vehicle its bridge examples run.
+    pub const TABLE_2_3: TwoWheel = TwoWheel {
+        body_mass: 17735.0,
+        pitch_inertia: 1.47e5,
+        front_suspension_stiffness: 2.47e6,
+        rear_suspension_stiffness: 4.23e6,
+        front_suspension_damping: 3e4,
+        rear_suspension_damping: 4e4,
+        wheel_mass: 1500.0,
+        tyre_stiffness: 4e6,
+        tyre_damping: 4e3,
+        wheelbase: 3.3,
+        front_weight_fraction: 0.4,
+    };
 }
 
 fn contact(name: &'static str, behind: f64, dof: usize, n: usize, k: f64, c: f64, load: f64) -> Corner {
@@ -216,11 +234,8 @@ impl Vehicle {
         let l_f = (1.0 - p.front_weight_fraction) * p.wheelbase;
         let l_r = p.wheelbase - l_f;
         let n = 4;
-        let mut mass = DMatrix::zeros(n, n);
-        mass[(0, 0)] = p.body_mass;
-        mass[(1, 1)] = p.pitch_inertia;
-        mass[(2, 2)] = p.wheel_mass;
-        mass[(3, 3)] = p.wheel_mass;
+        let mass =
+            DMatrix::from_diagonal(&DVector::from_vec(vec![p.body_mass, p.pitch_inertia, p.wheel_mass, p.wheel_mass]));
         let (mut k, mut c) = (DMatrix::zeros(n, n), DMatrix::zeros(n, n));
         let mut corners = Vec::new();
         let mut dampers = Vec::new();
@@ -313,22 +328,6 @@ impl Vehicle {
 mod tests {
     use super::*;
 
-    pub(crate) fn table_2_3_two_wheel() -> TwoWheel {
-        TwoWheel {
-            body_mass: 17735.0,
-            pitch_inertia: 1.47e5,
-            front_suspension_stiffness: 2.47e6,
-            rear_suspension_stiffness: 4.23e6,
-            front_suspension_damping: 3e4,
-            rear_suspension_damping: 4e4,
-            wheel_mass: 1500.0,
-            tyre_stiffness: 4e6,
-            tyre_damping: 4e3,
-            wheelbase: 3.3,
-            front_weight_fraction: 0.4,
-        }
-    }
-
     fn symmetric(a: &DMatrix<f64>) -> bool {
         (a - a.transpose()).amax() <= 1e-12 * a.amax()
     }
@@ -340,7 +339,7 @@ mod tests {
     /// its share of the body weight / k_s.
     #[test]
     fn two_wheel_matrices_are_symmetric_and_give_the_hand_statics() {
-        let p = table_2_3_two_wheel();
+        let p = TwoWheel::TABLE_2_3;
         let Vehicle::Model { model, .. } = Vehicle::two_wheel(&p).unwrap() else { unreachable!() };
         assert!(symmetric(&model.mass) && symmetric(&model.stiffness) && symmetric(&model.damping));
         let (l_f, l_r) = (0.6 * 3.3, 0.4 * 3.3);
@@ -365,7 +364,7 @@ mod tests {
 
     #[test]
     fn rejects_bad_parameters() {
-        let mut p = table_2_3_two_wheel();
+        let mut p = TwoWheel::TABLE_2_3;
         p.front_weight_fraction = 1.2;
         assert!(Vehicle::two_wheel(&p).is_err());
         assert!(Vehicle::sprung_mass(-1.0, 1.0, 0.0).is_err());

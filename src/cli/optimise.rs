@@ -17,7 +17,7 @@ use super::vehicle_args::speed;
 use crate::dynamics::lyapunov::road_velocity_psd;
 use crate::optimise::quarter_car_conic::{ConicOutcome, QuarterCarPoint};
 use crate::optimise::{DesignVariable, OptimiseError, QuarterCarStudy, SetupRun, Weights, quarter_car_study};
-use crate::road::{ClassLevel, RoadClass, RoadPsd, iso8608::N0};
+use crate::road::{RoadClass, RoadPsd, iso8608::N0};
 use crate::setup::SetupDocument;
 use crate::units::{self, Dimension};
 
@@ -245,7 +245,7 @@ fn run_conic(args: &OptimiseArgs, out: &mut dyn Write) -> Result<(), CliError> {
         )));
     };
     let (class, v) = parse_scenario(scenario)?;
-    let psd = RoadPsd::from_class(class, ClassLevel::GeometricMean, 2.0)?;
+    let psd = RoadPsd::iso_class(class);
     let g_v = road_velocity_psd(psd.gd_n0, N0, v);
     let front = vars.first().is_some_and(|v| v.name.starts_with("front_"));
     let axle_travel = {

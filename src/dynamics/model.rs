@@ -37,7 +37,7 @@
 //! the axle heave rates (2 WR_heave, 2 c_heave, 2 k_t), the quarter car one
 //! corner of an axle in heave.
 
-use nalgebra::{DMatrix, Matrix2};
+use nalgebra::{DMatrix, DVector, Matrix2};
 
 use crate::damper::{DamperCurve, DamperError, DamperSite, damper_sites};
 use crate::ride::installation::{AxleInstallation, heave_rate};
@@ -296,11 +296,8 @@ fn quarter(setup: &Setup, m: &MassBreakdown, front: bool, sites: &[DamperSite]) 
 
 fn half(setup: &Setup, m: &MassBreakdown, sites: &[DamperSite]) -> Result<RideModel, ModelError> {
     let n = 4;
-    let mut mass = DMatrix::zeros(n, n);
-    mass[(0, 0)] = m.sprung;
-    mass[(1, 1)] = m.pitch_inertia;
-    mass[(2, 2)] = m.unsprung_front;
-    mass[(3, 3)] = m.unsprung_rear;
+    let mass =
+        DMatrix::from_diagonal(&DVector::from_vec(vec![m.sprung, m.pitch_inertia, m.unsprung_front, m.unsprung_rear]));
     let (mut k, mut c) = (DMatrix::zeros(n, n), DMatrix::zeros(n, n));
     let mut corners = Vec::new();
     let mut dampers = Vec::new();

@@ -224,13 +224,13 @@ pub fn time_run_on_profile(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::road::{ClassLevel, RoadClass};
+    use crate::road::RoadClass;
     use crate::setup::{EMBEDDED_DEFAULT, parse_setup};
     use crate::units::Length;
 
     fn run() -> RoadRun {
         RoadRun {
-            psd: RoadPsd::from_class(RoadClass::C, ClassLevel::GeometricMean, 2.0).unwrap(),
+            psd: RoadPsd::iso_class(RoadClass::C),
             band: FrequencyBand { n_min: 0.011, n_max: 2.83 },
             speed: 60.0 / 3.6,
             length: 100.0,
@@ -268,7 +268,7 @@ mod tests {
     #[test]
     fn shared_frequencies_give_the_separate_runs() {
         let setup = crate::kinematics::resolve(&parse_setup(EMBEDDED_DEFAULT, "t").unwrap()).unwrap();
-        let class = |c| RoadRun { psd: RoadPsd::from_class(c, ClassLevel::GeometricMean, 2.0).unwrap(), ..run() };
+        let class = |c| RoadRun { psd: RoadPsd::iso_class(c), ..run() };
         let runs = [class(RoadClass::B), class(RoadClass::D), RoadRun { speed: 25.0, ..class(RoadClass::B) }];
         let grids: Vec<RunGrid> = runs.iter().map(|r| RunGrid::new(&setup, ModelKind::Full, r, 300).unwrap()).collect();
         let shared = spectral_runs(&grids.iter().collect::<Vec<_>>(), &setup, true).unwrap();

@@ -16,7 +16,7 @@
 use serde::Deserialize;
 
 use super::scenario::RoadRun;
-use crate::road::{ClassLevel, FrequencyBand, RoadClass, RoadPsd};
+use crate::road::{FrequencyBand, RoadClass, RoadPsd};
 use crate::setup::Setup;
 use crate::setup::scenario::{RoadEntry, RoadEntryError};
 use crate::setup::source::SourceMap;
@@ -91,10 +91,7 @@ pub fn entry_run(
 /// Class C (geometric mean, w = 2) at 60 km/h: the road of a setup that
 /// names none.
 pub fn default_run() -> NamedRun {
-    // The class's geometric mean with w = 2 is a valid PSD by construction.
-    let psd =
-        RoadPsd::from_class(RoadClass::C, ClassLevel::GeometricMean, 2.0).unwrap_or(RoadPsd { gd_n0: 256e-6, w: 2.0 });
-    road_run(psd, Some(RoadClass::C), 60.0 / 3.6, 1.0, None, 0)
+    road_run(RoadPsd::iso_class(RoadClass::C), Some(RoadClass::C), 60.0 / 3.6, 1.0, None, 0)
 }
 
 /// The car's own road: the setup's `[scenario]` (weight 1 unless given),

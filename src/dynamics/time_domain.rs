@@ -399,12 +399,12 @@ mod tests {
     fn cached_step_equals_the_newton_step_through_events() {
         use crate::dynamics::newmark::State;
         use crate::dynamics::road_input::ProfileRoad;
-        use crate::road::{ClassLevel, FrequencyBand, Method, RoadClass, RoadPsd, RoadSpec, Tracks, generate};
+        use crate::road::{FrequencyBand, Method, RoadClass, RoadPsd, RoadSpec, Tracks, generate};
         let path = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/setups/club_single_seater.toml"));
         let setup = crate::setup::load_setup(path).unwrap();
         let model = build_model(&crate::kinematics::resolve(&setup).unwrap(), ModelKind::Full, true).unwrap();
         let spec = RoadSpec {
-            psd: RoadPsd::from_class(RoadClass::H, ClassLevel::GeometricMean, 2.0).unwrap(),
+            psd: RoadPsd::iso_class(RoadClass::H),
             band: FrequencyBand::ISO,
             length: 200.0,
             dx: 0.05,

@@ -11,19 +11,12 @@ use super::quarter_car_variance::QuarterCarMasses;
 use super::sqp::{self, SqpOptions, SqpStatus};
 use crate::dynamics::lyapunov::road_velocity_psd;
 use crate::dynamics::scenario::{RoadRun, SPECTRAL_POINTS};
-use crate::road::{ClassLevel, FrequencyBand, RoadClass, RoadPsd};
+use crate::road::{FrequencyBand, RoadClass, RoadPsd};
 use crate::setup::{Band, EMBEDDED_DEFAULT, parse_setup};
 use crate::units::{Quantity, STANDARD_GRAVITY};
 
 pub(super) fn class_run(class: RoadClass, speed: f64, seed: u64) -> RoadRun {
-    RoadRun {
-        psd: RoadPsd::from_class(class, ClassLevel::GeometricMean, 2.0).unwrap(),
-        band: FrequencyBand::ISO,
-        speed,
-        length: 500.0,
-        dx: 0.05,
-        seed,
-    }
+    RoadRun { psd: RoadPsd::iso_class(class), band: FrequencyBand::ISO, speed, length: 500.0, dx: 0.05, seed }
 }
 
 pub(super) fn fsae_problem(names: &[&str], weights: ObjectiveWeights) -> FullCarProblem {
@@ -69,7 +62,7 @@ fn fsae_six_variables_solve_to_a_kkt_point() {
 /// variables and 1e-6 on the objective.
 #[test]
 fn sqp_reaches_the_conic_optimum_on_the_quarter_car() {
-    let psd = RoadPsd::from_class(RoadClass::C, ClassLevel::GeometricMean, 2.0).unwrap();
+    let psd = RoadPsd::iso_class(RoadClass::C);
     let problem = QuarterCarProblem {
         masses: QuarterCarMasses { sprung_mass: 37.0, unsprung_mass: 11.4, tyre_rate: 1e5 },
         road_intensity: road_velocity_psd(psd.gd_n0, crate::road::iso8608::N0, 60.0 / 3.6) / 2.0,

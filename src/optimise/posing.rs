@@ -100,7 +100,7 @@ pub fn default_variables(setup: &Setup) -> Vec<Variable> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::road::{ClassLevel, RoadClass, RoadPsd};
+    use crate::road::{RoadClass, RoadPsd};
     use crate::setup::SetupDocument;
 
     #[test]
@@ -163,7 +163,7 @@ mod tests {
 
     #[test]
     fn a_class_scenario_is_named_and_keeps_its_road() {
-        let psd = RoadPsd::from_class(RoadClass::C, ClassLevel::GeometricMean, 2.0).unwrap();
+        let psd = RoadPsd::iso_class(RoadClass::C);
         let s = road_scenario(psd, Some(RoadClass::C), 60.0 / 3.6, 1.0, None, 0);
         assert_eq!(s.name, "class C 60 km/h");
         assert_eq!(s.run.psd, psd);

@@ -7,7 +7,7 @@ use super::quarter_car_variance::QuarterCarMasses;
 use crate::dynamics::lyapunov::{road_velocity_psd, white_noise_response};
 use crate::dynamics::{ModelKind, build_model};
 use crate::ride::ride_report;
-use crate::road::{ClassLevel, RoadClass, RoadPsd};
+use crate::road::{RoadClass, RoadPsd};
 use crate::setup::{Setup, parse_setup};
 use crate::units::STANDARD_GRAVITY;
 
@@ -17,7 +17,7 @@ fn masses() -> QuarterCarMasses {
 }
 
 fn class_c_60() -> f64 {
-    let psd = RoadPsd::from_class(RoadClass::C, ClassLevel::GeometricMean, 2.0).unwrap();
+    let psd = RoadPsd::iso_class(RoadClass::C);
     road_velocity_psd(psd.gd_n0, crate::road::iso8608::N0, 60.0 / 3.6)
 }
 

@@ -234,6 +234,13 @@ impl RoadPsd {
         Ok(RoadPsd { gd_n0, w })
     }
 
+    /// The ISO 8608 road of `class` at its class's geometric mean, with the
+    /// standard's waviness w = 2 (ISO 8608 Table 1): the road of the
+    /// thesis's examples and of every default scenario.
+    pub fn iso_class(class: RoadClass) -> RoadPsd {
+        RoadPsd { gd_n0: class.band().geometric_mean, w: 2.0 }
+    }
+
     /// ISO 8608 class at `level` with waviness w [-] (ISO 8608: 2).
     pub fn from_class(class: RoadClass, level: ClassLevel, w: f64) -> Result<RoadPsd, RoadError> {
         RoadPsd::new(class.gd_n0(level)?, w)
@@ -431,5 +438,19 @@ mod tests {
         assert!(matches!(RoadPsd::new(0.0, 2.0), Err(RoadError::InvalidParameter { name: "gd_n0", .. })));
         assert!(FrequencyBand::new(0.5, 0.1).is_err());
         assert!(FrequencyBand::new(-0.1, 1.0).is_err());
+    }
+
+    #[test]
+    fn iso_class_is_the_geometric_mean_at_waviness_two() {
+        // ISO 8608 Table 1: class A's geometric mean is 16e-6 m^3 and each
+        // class is four times the one before.
+        let mut expected = 16e-6;
+        for class in RoadClass::ALL {
+            let psd = RoadPsd::iso_class(class);
+            assert_eq!(psd.w, 2.0);
+            assert!((psd.gd_n0 / expected - 1.0).abs() < 1e-12, "{class}: {} vs {expected}", psd.gd_n0);
+            assert_eq!(Ok(psd), RoadPsd::from_class(class, ClassLevel::GeometricMean, 2.0));
+            expected *= 4.0;
+        }
     }
 }

@@ -6,7 +6,7 @@
 use super::StudyError;
 use crate::dynamics::scenario::RoadRun;
 use crate::dynamics::scenario_file::parse_scenario;
-use crate::road::{ClassLevel, FrequencyBand, RoadClass, RoadPsd};
+use crate::road::{FrequencyBand, RoadClass, RoadPsd};
 use crate::units::{self, Dimension};
 
 /// One road at one speed, as a study row names it.
@@ -35,7 +35,7 @@ pub fn parse_inline(spec: &str) -> Result<Vec<StudyScenario>, StudyError> {
     let class = letter
         .and_then(|c| RoadClass::from_letter(c.to_ascii_uppercase()))
         .ok_or_else(|| bad(format!("road class `{class}`: give one letter A to H")))?;
-    let psd = RoadPsd::from_class(class, ClassLevel::GeometricMean, 2.0).map_err(|e| bad(e.to_string()))?;
+    let psd = RoadPsd::iso_class(class);
     speeds
         .split(',')
         .map(|s| {

@@ -4,6 +4,7 @@
 //!
 //! Serialized in snake_case: `"next_tab"`, `"mark_baseline"`, `{"input": "5"}`.
 
+use serde::de::{self, Deserializer, Visitor};
 use serde::{Deserialize, Serialize};
 
 /// Something the user asked the workbench to do.
@@ -102,6 +103,16 @@ impl Action {
         serde_json::from_value(serde_json::Value::String(name.to_string())).ok()
     }
 
+    /// The snake_case names of every action that takes no argument, in
+    /// declaration order: the list an error message offers. Read from the
+    /// derived `Deserialize`, so a new variant is listed without being
+    /// written down twice.
+    pub fn unit_names() -> Vec<&'static str> {
+        let mut variants: &'static [&'static str] = &[];
+        let _ = Action::deserialize(VariantNames(&mut variants));
+        variants.iter().copied().filter(|name| Action::from_name(name).is_some()).collect()
+    }
+
     /// The snake_case name of the action.
     pub fn name(&self) -> String {
         match serde_json::to_value(self) {
@@ -109,6 +120,34 @@ impl Action {
             Ok(serde_json::Value::Object(map)) => map.keys().next().cloned().unwrap_or_default(),
             _ => String::new(),
         }
+    }
+}
+
+/// A deserializer that only records the variant names an enum's derived
+/// `Deserialize` asks for, then stops.
+struct VariantNames<'a>(&'a mut &'static [&'static str]);
+
+impl<'de> Deserializer<'de> for VariantNames<'_> {
+    type Error = de::value::Error;
+
+    fn deserialize_any<V: Visitor<'de>>(self, _visitor: V) -> Result<V::Value, Self::Error> {
+        Err(de::Error::custom("only enums are introspected"))
+    }
+
+    fn deserialize_enum<V: Visitor<'de>>(
+        self,
+        _name: &'static str,
+        variants: &'static [&'static str],
+        _visitor: V,
+    ) -> Result<V::Value, Self::Error> {
+        *self.0 = variants;
+        Err(de::Error::custom("variant names recorded"))
+    }
+
+    serde::forward_to_deserialize_any! {
+        bool i8 i16 i32 i64 i128 u8 u16 u32 u64 u128 f32 f64 char str string
+        bytes byte_buf option unit unit_struct newtype_struct seq tuple
+        tuple_struct map struct identifier ignored_any
     }
 }
 
@@ -123,5 +162,17 @@ mod tests {
         }
         assert_eq!(Action::from_name("no_such_action"), None);
         assert_eq!(serde_json::to_string(&Action::Input('5')).unwrap(), r#"{"input":"5"}"#);
+    }
+
+    #[test]
+    fn unit_names_are_every_unit_variant() {
+        let names = Action::unit_names();
+        assert_eq!(names.first(), Some(&"quit"));
+        assert_eq!(names.last(), Some(&"prev_pareto_point"));
+        assert!(names.contains(&"next_tyre_file") && names.contains(&"run_optimisation"));
+        assert!(!names.contains(&"input"), "input takes a character");
+        for name in &names {
+            assert_eq!(Action::from_name(name).map(|a| a.name()).as_deref(), Some(*name));
+        }
     }
 }

@@ -263,7 +263,7 @@ impl Keymap {
                     continue;
                 }
                 let action = Action::from_name(&entry.action).ok_or_else(|| {
-                    bad(format!("unknown action {:?}; actions: {}", entry.action, action_names().join(", ")))
+                    bad(format!("unknown action {:?}; actions: {}", entry.action, Action::unit_names().join(", ")))
                 })?;
                 let description = entry
                     .description
@@ -302,47 +302,6 @@ impl Keymap {
             })
             .collect()
     }
-}
-
-/// Every unit action's name, for error messages.
-fn action_names() -> Vec<String> {
-    use Action::*;
-    [
-        Quit,
-        NextTab,
-        PrevTab,
-        Up,
-        Down,
-        PageUp,
-        PageDown,
-        Home,
-        End,
-        StartEdit,
-        SubmitEdit,
-        CancelEdit,
-        Backspace,
-        DeleteForward,
-        CursorLeft,
-        CursorRight,
-        Filter,
-        AddField,
-        RemoveField,
-        ToggleWarnings,
-        NudgeUp,
-        NudgeDown,
-        Undo,
-        Redo,
-        MarkBaseline,
-        ClearBaseline,
-        Save,
-        ExportSheet,
-        ToggleHelp,
-        Confirm,
-        Cancel,
-    ]
-    .iter()
-    .map(Action::name)
-    .collect()
 }
 
 /// Where the user's keymap lives: `$XDG_CONFIG_HOME/setupbench/keymap.toml`,

@@ -69,10 +69,9 @@ impl Script {
                 "type" => Command::Type(need("text to type")?),
                 "action" => {
                     let name = need("an action name")?;
-                    Command::Action(
-                        Action::from_name(&name)
-                            .ok_or_else(|| bad(format!("unknown action {name:?} (see docs/tui.md for the list)")))?,
-                    )
+                    Command::Action(Action::from_name(&name).ok_or_else(|| {
+                        bad(format!("unknown action {name:?}; actions: {}", Action::unit_names().join(", ")))
+                    })?)
                 }
                 "select" => Command::Select(need("a setup field path")?),
                 "tab" => Command::Tab(need("a tab title")?),

@@ -4,16 +4,12 @@
 
 use std::fs;
 
-use assert_cmd::Command;
 use serde_json::Value;
 
-fn bin() -> Command {
-    Command::cargo_bin("setupbench").unwrap()
-}
+use crate::binary::{json_stdout, setupbench as bin};
 
 fn json(args: &[&str]) -> Value {
-    let out = bin().arg("damper").args(args).args(["--format", "json"]).assert().success().get_output().stdout.clone();
-    serde_json::from_slice(&out).unwrap()
+    json_stdout(bin().arg("damper").args(args).args(["--format", "json"]))
 }
 
 #[test]

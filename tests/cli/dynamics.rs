@@ -1,15 +1,11 @@
 //! The scripting contract of `simulate`, `response` and `modes`.
 
-use assert_cmd::Command;
 use serde_json::Value;
 
-fn bin() -> Command {
-    Command::cargo_bin("setupbench").unwrap()
-}
+use crate::binary::{json_stdout, setupbench as bin};
 
 fn json(args: &[&str]) -> Value {
-    let out = bin().args(args).assert().success().get_output().stdout.clone();
-    serde_json::from_slice(&out).unwrap()
+    json_stdout(bin().args(args))
 }
 
 #[test]

@@ -5,12 +5,9 @@
 
 use std::fs;
 
-use assert_cmd::Command;
 use serde_json::Value;
 
-fn bin() -> Command {
-    Command::cargo_bin("setupbench").unwrap()
-}
+use crate::binary::{json_stdout, setupbench as bin};
 
 const FSAE: &str = "setups/fsae_2022.toml";
 const COLUMNS: &str = "travel,camber,toe,caster,kpi,scrub,trail,track_change,spring_length,motion_ratio,rc_height,rc_lateral,anti_dive,anti_squat,heave_motion_ratio,roll_motion_ratio";
@@ -99,14 +96,7 @@ fn loads_report_every_member_and_the_jacking_force() {
 
 #[test]
 fn unreachable_travel_ends_the_sweep_and_says_where() {
-    let out = bin()
-        .args(["kinematics", FSAE, "--range", "0mm:400mm:10mm", "--format", "json"])
-        .assert()
-        .success()
-        .get_output()
-        .stdout
-        .clone();
-    let json: Value = serde_json::from_slice(&out).unwrap();
+    let json = json_stdout(bin().args(["kinematics", FSAE, "--range", "0mm:400mm:10mm", "--format", "json"]));
     let limit = &json["upper_limit"];
     assert!(limit["at"].as_f64().unwrap() > 0.03 && limit["at"].as_f64().unwrap() < 0.4, "{limit}");
     assert!(["toggle", "lock_up", "interference"].contains(&limit["reason"].as_str().unwrap()));

@@ -1,6 +1,8 @@
 //! Command-line contract: the real binary (assert_cmd) and the library functions behind each subcommand.
 //! One test binary per area keeps linking cheap (docs/architecture.md, Tests).
 
+#[path = "../support/binary.rs"]
+mod binary;
 #[path = "../support/tools.rs"]
 mod tools;
 

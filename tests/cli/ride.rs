@@ -5,12 +5,9 @@
 use std::fs;
 use std::path::{Path, PathBuf};
 
-use assert_cmd::Command;
 use serde_json::Value;
 
-fn bin() -> Command {
-    Command::cargo_bin("setupbench").unwrap()
-}
+use crate::binary::{json_stdout, setupbench as bin};
 
 /// Standard output of `setupbench ARGS FILE`, which must succeed.
 fn stdout_of(args: &[&str], file: &Path) -> String {
@@ -180,24 +177,20 @@ fn springs_write_round_trip() {
 
 #[test]
 fn springs_for_corner_layouts_set_the_bar() {
-    let out = bin()
-        .args([
-            "springs",
-            "setups/road_car_hatchback.toml",
-            "--heave-freq",
-            "1.3,1.45",
-            "--roll-gradient",
-            "5",
-            "--lltd",
-            "0.6",
-        ])
-        .args(["--format", "json"])
-        .assert()
-        .success()
-        .get_output()
-        .stdout
-        .clone();
-    let json: Value = serde_json::from_slice(&out).unwrap();
+    let json = json_stdout(
+        bin()
+            .args([
+                "springs",
+                "setups/road_car_hatchback.toml",
+                "--heave-freq",
+                "1.3,1.45",
+                "--roll-gradient",
+                "5",
+                "--lltd",
+                "0.6",
+            ])
+            .args(["--format", "json"]),
+    );
     let fields: Vec<&str> = json["rates"].as_array().unwrap().iter().map(|r| r["field"].as_str().unwrap()).collect();
     assert!(fields.contains(&"front.suspension.corner.bar_rate"), "{fields:?}");
     assert!((json["achieved"]["roll_gradient_deg_per_g"].as_f64().unwrap() - 5.0).abs() < 1e-9);

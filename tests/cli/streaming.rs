@@ -11,7 +11,7 @@ use assert_cmd::Command;
 use predicates::prelude::*;
 use setupbench::dynamics::ModelKind;
 use setupbench::dynamics::scenario::{RoadRun, time_run};
-use setupbench::road::{ClassLevel, FrequencyBand, Method, RoadClass, RoadPsd, RoadSpec, Tracks, generate};
+use setupbench::road::{FrequencyBand, Method, RoadClass, RoadPsd, RoadSpec, Tracks, generate};
 use setupbench::setup::load_setup;
 use setupbench::tyre::{EvalOptions, TyreInput, TyreModel, axes};
 
@@ -134,7 +134,7 @@ fn road_csv_is_byte_identical_to_fixed_decimal_formatting() {
             .unwrap();
         assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
         let spec = RoadSpec {
-            psd: RoadPsd::from_class(RoadClass::C, ClassLevel::GeometricMean, 2.0).unwrap(),
+            psd: RoadPsd::iso_class(RoadClass::C),
             band: FrequencyBand::ISO,
             length: 600.0,
             dx: 0.01,
@@ -166,7 +166,7 @@ fn time_series_is_byte_identical_to_row_by_row_formatting() {
         .success();
     let setup = load_setup(&setup_path).unwrap();
     let run = RoadRun {
-        psd: RoadPsd::from_class(RoadClass::C, ClassLevel::GeometricMean, 2.0).unwrap(),
+        psd: RoadPsd::iso_class(RoadClass::C),
         band: FrequencyBand::ISO,
         speed: 60.0 / 3.6,
         length: 200.0,

@@ -3,15 +3,22 @@
 
 use assert_cmd::Command;
 
+use crate::binary::{json_stdout, setupbench};
+
 const CONFIG: &str = "setups/vbi_table_2_3.toml";
 
+fn vbi_command(args: &[&str]) -> Command {
+    let mut command = setupbench();
+    command.arg("vbi").arg(CONFIG).args(args);
+    command
+}
+
 fn vbi(args: &[&str]) -> assert_cmd::assert::Assert {
-    Command::cargo_bin("setupbench").unwrap().arg("vbi").arg(CONFIG).args(args).assert()
+    vbi_command(args).assert()
 }
 
 fn json(args: &[&str]) -> serde_json::Value {
-    let out = vbi(args).success().get_output().stdout.clone();
-    serde_json::from_slice(&out).unwrap()
+    json_stdout(&mut vbi_command(args))
 }
 
 /// Every documented key is present with its unit's magnitude: the Table 2.3

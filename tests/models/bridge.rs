@@ -262,22 +262,6 @@ fn moving_sprung_mass_converges_with_time_step_and_mesh() {
     assert!(e2 < e1 && e2 < 1e-3 * scale, "mesh changes {e1:.2e} then {e2:.2e} of {scale:.2e}");
 }
 
-fn table_2_3_two_wheel() -> TwoWheel {
-    TwoWheel {
-        body_mass: 17735.0,
-        pitch_inertia: 1.47e5,
-        front_suspension_stiffness: 2.47e6,
-        rear_suspension_stiffness: 4.23e6,
-        front_suspension_damping: 3e4,
-        rear_suspension_damping: 4e4,
-        wheel_mass: 1500.0,
-        tyre_stiffness: 4e6,
-        tyre_damping: 4e3,
-        wheelbase: 3.3,
-        front_weight_fraction: 0.4,
-    }
-}
-
 struct PathInputs<'a> {
     road: &'a RoadPath,
     speed: f64,
@@ -300,7 +284,7 @@ impl RoadInputs for PathInputs<'_> {
 fn rigid_bridge_reproduces_the_ride_module() {
     let beam = Beam::new(30.0, 1e20, 5000.0, 10).unwrap();
     let bridge = Bridge::new(beam, BridgeDamping::uniform(0.02)).unwrap();
-    let vehicle = Vehicle::two_wheel(&table_2_3_two_wheel()).unwrap();
+    let vehicle = Vehicle::two_wheel(&TwoWheel::TABLE_2_3).unwrap();
     let speed = 100.0 / 3.6;
     let road = RoadPath::iso(RoadClass::A, 1, 80.0, 5.0).unwrap();
     let c = Crossing { speed, approach: 20.0, exit: 10.0, gravity: true, self_weight: true, time_step: Some(1e-3) };

@@ -22,13 +22,13 @@ use setupbench::dynamics::scenario::{RoadRun, time_run};
 use setupbench::optimise::objective::{scenario_metrics, weighted_objective};
 use setupbench::optimise::sqp::SqpOptions;
 use setupbench::optimise::{FullCarProblem, Limits, ObjectiveWeights, Scenario, Variable, optimise};
-use setupbench::road::{ClassLevel, FrequencyBand, RoadClass, RoadPsd};
+use setupbench::road::{FrequencyBand, RoadClass, RoadPsd};
 use setupbench::setup::parse_setup;
 
 #[test]
 fn the_optimised_fsae_setup_improves_in_the_time_domain_by_the_predicted_amount() {
     let run = RoadRun {
-        psd: RoadPsd::from_class(RoadClass::A, ClassLevel::GeometricMean, 2.0).unwrap(),
+        psd: RoadPsd::iso_class(RoadClass::A),
         band: FrequencyBand::ISO,
         speed: 60.0 / 3.6,
         length: 2000.0,

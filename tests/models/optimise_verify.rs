@@ -10,14 +10,14 @@ use setupbench::optimise::posing::road_scenario;
 use setupbench::optimise::sqp::SqpOptions;
 use setupbench::optimise::verify::verify;
 use setupbench::optimise::{FullCarProblem, Limits, ObjectiveWeights, SolveStatus, optimise};
-use setupbench::road::{ClassLevel, RoadClass, RoadPsd};
+use setupbench::road::{RoadClass, RoadPsd};
 use setupbench::setup::parse_setup;
 
 #[test]
 fn verify_agrees_within_five_percent_on_class_a_and_b() {
     let setup = parse_setup(include_str!("../../setups/fsae_2022.toml"), "fsae_2022.toml").unwrap();
     for class in [RoadClass::A, RoadClass::B] {
-        let psd = RoadPsd::from_class(class, ClassLevel::GeometricMean, 2.0).unwrap();
+        let psd = RoadPsd::iso_class(class);
         let problem = FullCarProblem {
             grids: Default::default(),
             baseline: setupbench::kinematics::resolve(&setup.clone()).unwrap(),

@@ -10,19 +10,12 @@
 //! to the FFT road (1e-9 of the RMS) for every class on 2 km roads.
 
 use setupbench::road::analysis::{fit_power_law, octave_band_levels};
-use setupbench::road::iso8608::{ClassLevel, FrequencyBand, RoadClass, RoadPsd};
+use setupbench::road::iso8608::{FrequencyBand, RoadClass, RoadPsd};
 use setupbench::road::welch::{welch_cross, welch_psd};
 use setupbench::road::{AnalysisOptions, IsotropicCoherence, Method, RoadSpec, Tracks, analyze, generate};
 
 fn class_spec(class: RoadClass, length: f64, dx: f64, seed: u64) -> RoadSpec {
-    RoadSpec {
-        psd: RoadPsd::from_class(class, ClassLevel::GeometricMean, 2.0).unwrap(),
-        band: FrequencyBand::ISO,
-        length,
-        dx,
-        seed,
-        tracks: Tracks::Single,
-    }
+    RoadSpec { psd: RoadPsd::iso_class(class), band: FrequencyBand::ISO, length, dx, seed, tracks: Tracks::Single }
 }
 
 fn variance(z: &[f64]) -> f64 {

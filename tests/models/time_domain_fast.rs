@@ -10,7 +10,7 @@ use setupbench::dynamics::model::RideModel;
 use setupbench::dynamics::road_input::ProfileRoad;
 use setupbench::dynamics::time_domain::{TimeHistory, TimeOptions, simulate, simulate_newton};
 use setupbench::dynamics::{ModelKind, build_model};
-use setupbench::road::{ClassLevel, FrequencyBand, Method, RoadClass, RoadPsd, RoadSpec, Tracks, generate};
+use setupbench::road::{FrequencyBand, Method, RoadClass, RoadPsd, RoadSpec, Tracks, generate};
 use setupbench::setup::load_setup;
 
 fn shipped(name: &str) -> setupbench::setup::Setup {
@@ -19,7 +19,7 @@ fn shipped(name: &str) -> setupbench::setup::Setup {
 
 fn road(class: RoadClass, length: f64, track_width: f64) -> setupbench::road::Profile {
     let spec = RoadSpec {
-        psd: RoadPsd::from_class(class, ClassLevel::GeometricMean, 2.0).unwrap(),
+        psd: RoadPsd::iso_class(class),
         band: FrequencyBand::ISO,
         length,
         dx: 0.05,

@@ -1,9 +1,10 @@
 //! The Handling tab shows the yaw moment diagram's derived values of the
 //! `ymd` command (same grid and speed), and reacts to its speed parameter.
 
-use assert_cmd::Command;
 use setupbench::setup::SetupDocument;
 use setupbench::tui::{Action, App, Keymap, render_text, update};
+
+use crate::binary::{json_stdout, setupbench};
 
 fn app() -> App {
     let path = std::path::PathBuf::from("setups/club_single_seater.toml");
@@ -15,26 +16,18 @@ fn app() -> App {
 }
 
 fn ymd_max_ay_g(speed: &str) -> f64 {
-    let out = Command::cargo_bin("setupbench")
-        .unwrap()
-        .args([
-            "ymd",
-            "setups/club_single_seater.toml",
-            "--speed",
-            speed,
-            "--beta-deg",
-            "-8:8:1",
-            "--delta-deg",
-            "-12:12:1",
-            "--format",
-            "json",
-        ])
-        .assert()
-        .success()
-        .get_output()
-        .stdout
-        .clone();
-    let json: serde_json::Value = serde_json::from_slice(&out).unwrap();
+    let json = json_stdout(setupbench().args([
+        "ymd",
+        "setups/club_single_seater.toml",
+        "--speed",
+        speed,
+        "--beta-deg",
+        "-8:8:1",
+        "--delta-deg",
+        "-12:12:1",
+        "--format",
+        "json",
+    ]));
     json["max_ay"].as_f64().unwrap() / 9.80665
 }
 
@@ -60,26 +53,18 @@ fn bridge_tab_shows_the_vbi_commands_daf() {
     let mut app = App::new(doc, Some(path), Keymap::defaults());
     assert!(app.select_tab("Bridge"));
     app.model.worker.wait_idle();
-    let out = Command::cargo_bin("setupbench")
-        .unwrap()
-        .args([
-            "vbi",
-            "setups/vbi_table_2_3.toml",
-            "--vehicle",
-            "two-wheel",
-            "--road-class",
-            "A",
-            "--speed",
-            "100km/h",
-            "--format",
-            "json",
-        ])
-        .assert()
-        .success()
-        .get_output()
-        .stdout
-        .clone();
-    let json: serde_json::Value = serde_json::from_slice(&out).unwrap();
+    let json = json_stdout(setupbench().args([
+        "vbi",
+        "setups/vbi_table_2_3.toml",
+        "--vehicle",
+        "two-wheel",
+        "--road-class",
+        "A",
+        "--speed",
+        "100km/h",
+        "--format",
+        "json",
+    ]));
     let screen = render_text(&app, 120, 40);
     assert!(screen.contains(&format!("{:.4}", json["daf"].as_f64().unwrap())), "{screen}");
 }

@@ -1,6 +1,8 @@
 //! The workbench: headless scripts, TestBackend snapshots, the worker, and a real terminal under tmux.
 //! One test binary per area keeps linking cheap (docs/architecture.md, Tests).
 
+#[path = "../support/binary.rs"]
+mod binary;
 #[path = "../support/tools.rs"]
 mod tools;
 

@@ -10,7 +10,7 @@ use setupbench::optimise::catalogue::Step;
 use setupbench::optimise::pareto::pareto_front;
 use setupbench::optimise::sqp::SqpOptions;
 use setupbench::optimise::{FullCarProblem, Limits, ObjectiveWeights, Scenario, SolveStatus, Variable, optimise};
-use setupbench::road::{ClassLevel, FrequencyBand, RoadClass, RoadPsd};
+use setupbench::road::{FrequencyBand, RoadClass, RoadPsd};
 use setupbench::setup::{EMBEDDED_DEFAULT, Setup, SetupDocument};
 use setupbench::tui::{Action, App, Keymap, render_text, update};
 
@@ -66,7 +66,7 @@ fn on_fsae_step(name: &str, x: f64) -> bool {
 /// 1, grip 1, travel 0.2, 3 sigma of travel in the available travel (the
 /// file's 25 mm), each variable on the file's steps ([`fsae_step`]).
 fn hand_problem(setup: &Setup) -> FullCarProblem {
-    let psd = RoadPsd::from_class(RoadClass::C, ClassLevel::GeometricMean, 2.0).unwrap();
+    let psd = RoadPsd::iso_class(RoadClass::C);
     let run = RoadRun { psd, band: FrequencyBand::ISO, speed: 60.0 / 3.6, length: 500.0, dx: 0.05, seed: 1 };
     FullCarProblem {
         grids: Default::default(),

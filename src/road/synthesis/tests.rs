@@ -1,15 +1,8 @@
 use super::*;
-use crate::road::iso8608::{ClassLevel, RoadClass};
+use crate::road::iso8608::RoadClass;
 
 fn spec(length: f64, dx: f64, seed: u64, tracks: Tracks) -> RoadSpec {
-    RoadSpec {
-        psd: RoadPsd::from_class(RoadClass::C, ClassLevel::GeometricMean, 2.0).unwrap(),
-        band: FrequencyBand::ISO,
-        length,
-        dx,
-        seed,
-        tracks,
-    }
+    RoadSpec { psd: RoadPsd::iso_class(RoadClass::C), band: FrequencyBand::ISO, length, dx, seed, tracks }
 }
 
 fn variance(z: &[f64]) -> f64 {

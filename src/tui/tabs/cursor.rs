@@ -1,5 +1,6 @@
-//! The row cursor of a tab's parameter panel (Dampers, Road, Tyre): Up and
-//! Down move one row and stop at the ends, Home and End jump to them.
+//! The row cursor of a tab's parameter panel (Dampers, Road, Tyre,
+//! Optimise): Up and Down move one row and stop at the ends, Home and End
+//! jump to them, and `+`/`-` step the selected parameter.
 
 use crate::tui::action::Action;
 
@@ -15,6 +16,33 @@ pub fn move_cursor(selected: &mut usize, rows: usize, action: &Action) -> bool {
         _ => return false,
     };
     true
+}
+
+/// What an action asks of a parameter panel.
+#[derive(Debug, PartialEq)]
+pub enum PanelInput<'a> {
+    /// A cursor move, already applied to the selection.
+    Moved,
+    /// Step the selected parameter one notch, up (larger) or down.
+    Step {
+        /// True for `NudgeUp`.
+        up: bool,
+    },
+    /// Any other action, for the tab itself.
+    Other(&'a Action),
+}
+
+/// Sort `action` for a panel of `rows` rows: apply a cursor move to
+/// `selected`, or say which step or other action it is.
+pub fn panel_input<'a>(selected: &mut usize, rows: usize, action: &'a Action) -> PanelInput<'a> {
+    if move_cursor(selected, rows, action) {
+        return PanelInput::Moved;
+    }
+    match action {
+        Action::NudgeUp => PanelInput::Step { up: true },
+        Action::NudgeDown => PanelInput::Step { up: false },
+        other => PanelInput::Other(other),
+    }
 }
 
 #[cfg(test)]
@@ -35,6 +63,17 @@ mod tests {
         move_cursor(&mut s, 3, &Action::End);
         assert_eq!(s, 2);
         assert!(!move_cursor(&mut s, 3, &Action::NudgeUp));
+        assert_eq!(s, 2);
+    }
+
+    #[test]
+    fn panel_input_sorts_moves_steps_and_the_rest() {
+        let mut s = 1;
+        assert_eq!(panel_input(&mut s, 3, &Action::Down), PanelInput::Moved);
+        assert_eq!(s, 2);
+        assert_eq!(panel_input(&mut s, 3, &Action::NudgeUp), PanelInput::Step { up: true });
+        assert_eq!(panel_input(&mut s, 3, &Action::NudgeDown), PanelInput::Step { up: false });
+        assert_eq!(panel_input(&mut s, 3, &Action::NextDamper), PanelInput::Other(&Action::NextDamper));
         assert_eq!(s, 2);
     }
 }

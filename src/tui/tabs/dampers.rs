@@ -18,7 +18,7 @@ use ratatui::style::{Color, Modifier, Style};
 use ratatui::widgets::{Block, Borders, Chart, LegendPosition, Paragraph, Row, Table, Wrap};
 
 use super::Tab;
-use super::cursor::move_cursor;
+use super::cursor::{PanelInput, panel_input};
 use super::plot::{PALETTE, ParamRow, line, linear_x_axis, linear_y_axis, range, render_params};
 use crate::damper::design::DesignedCurve;
 use crate::damper::{
@@ -262,13 +262,9 @@ impl Tab for DampersTab {
     }
 
     fn update(&mut self, model: &mut Model, action: &Action) {
-        if move_cursor(&mut self.selected, ROWS.len(), action) {
-            return;
-        }
-        match action {
-            Action::NudgeUp => self.step(model, true),
-            Action::NudgeDown => self.step(model, false),
-            Action::NextDamper => {
+        match panel_input(&mut self.selected, ROWS.len(), action) {
+            PanelInput::Step { up } => self.step(model, up),
+            PanelInput::Other(Action::NextDamper) => {
                 let keep = self.selected;
                 self.selected = 0;
                 self.step(model, true);

@@ -26,7 +26,7 @@ use ratatui::text::Span;
 use ratatui::widgets::{Axis, Block, Borders, Chart, Dataset, GraphType, Paragraph, Row, Table, Wrap};
 
 use super::Tab;
-use super::cursor::move_cursor;
+use super::cursor::{PanelInput, panel_input};
 use super::plot::{ParamRow, render_params};
 use super::response::{self, Curve, ResponseResult, chart, log_points};
 use crate::dynamics::ModelKind;
@@ -37,7 +37,7 @@ use crate::optimise::posing::{
 };
 use crate::optimise::sqp::SqpOptions;
 use crate::optimise::{FullCarOutcome, FullCarProblem, Limits, ObjectiveWeights, SolveStatus, Variable, optimise};
-use crate::road::{ClassLevel, RoadClass, RoadPsd};
+use crate::road::{RoadClass, RoadPsd};
 use crate::setup::Setup;
 use crate::sheet::analyses::{THESIS_SCENARIO, THESIS_SCENARIO_NAME};
 use crate::tui::action::Action;
@@ -124,7 +124,7 @@ impl Choices {
         let scenarios = match self.road {
             Road::Own => vec![own_road(setup).map_err(|e| e.to_string())?],
             Road::Iso { class, speed_kmh } => {
-                let psd = RoadPsd::from_class(class, ClassLevel::GeometricMean, 2.0).map_err(|e| e.to_string())?;
+                let psd = RoadPsd::iso_class(class);
                 vec![road_scenario(psd, Some(class), speed_kmh / 3.6, 1.0, None, 0)]
             }
             Road::ThesisChapter3 => file_scenarios(THESIS_SCENARIO, THESIS_SCENARIO_NAME)?,
@@ -537,11 +537,12 @@ impl Tab for OptimiseTab {
 
     fn update(&mut self, model: &mut Model, action: &Action) {
         let rows = self.rows(model).len().max(1);
-        if move_cursor(&mut self.selected, rows, action) {
-            return;
-        }
+        let action = match panel_input(&mut self.selected, rows, action) {
+            PanelInput::Moved => return,
+            PanelInput::Step { up } => return self.nudge(model, up),
+            PanelInput::Other(action) => action,
+        };
         match action {
-            Action::NudgeUp | Action::NudgeDown => self.nudge(model, *action == Action::NudgeUp),
             Action::RunOptimisation => self.submit(model, false),
             Action::RunPareto => self.submit(model, true),
             Action::NextParetoPoint | Action::PrevParetoPoint => {

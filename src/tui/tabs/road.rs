@@ -18,7 +18,7 @@ use ratatui::symbols::Marker;
 use ratatui::widgets::{Block, Borders, Cell, Chart, Dataset, GraphType, LegendPosition, Paragraph, Row, Table};
 
 use super::Tab;
-use super::cursor::move_cursor;
+use super::cursor::{PanelInput, panel_input};
 use super::plot::{ParamRow, decades, line, linear_x_axis, linear_y_axis, log_axis, log_points, range, render_params};
 use crate::road::analysis::{AnalysisOptions, RoadAnalysis, analyze, target_line};
 use crate::road::iso8608::{N0, class_bands};
@@ -311,13 +311,9 @@ impl Tab for RoadTab {
     }
 
     fn update(&mut self, model: &mut Model, action: &Action) {
-        if move_cursor(&mut self.selected, ROWS.len(), action) {
-            return;
-        }
-        match action {
-            Action::NudgeUp => self.step(model, true),
-            Action::NudgeDown => self.step(model, false),
-            Action::NewRoadSeed => {
+        match panel_input(&mut self.selected, ROWS.len(), action) {
+            PanelInput::Step { up } => self.step(model, up),
+            PanelInput::Other(Action::NewRoadSeed) => {
                 self.seed = self.seed.wrapping_add(1);
                 self.submit(model);
             }

@@ -15,7 +15,7 @@ use crate::dynamics::ModelKind;
 use crate::dynamics::metrics::RideMetrics;
 use crate::dynamics::scenario::RoadRun;
 use crate::kinematics::Resolved;
-use crate::road::{ClassLevel, FrequencyBand, RoadClass, RoadPsd};
+use crate::road::{FrequencyBand, RoadClass, RoadPsd};
 use crate::tui::action::Action;
 use crate::tui::app::Model;
 use crate::tui::worker::JobKey;
@@ -69,8 +69,7 @@ impl RunParams {
     /// The road and speed as the dynamics module takes them.
     pub fn road_run(&self) -> RoadRun {
         RoadRun {
-            psd: RoadPsd::from_class(self.class, ClassLevel::GeometricMean, 2.0)
-                .unwrap_or(RoadPsd { gd_n0: 64e-6, w: 2.0 }),
+            psd: RoadPsd::iso_class(self.class),
             band: FrequencyBand::ISO,
             speed: self.speed_kmh / 3.6,
             length: self.length,

@@ -23,7 +23,7 @@ use ratatui::style::{Color, Style};
 use ratatui::widgets::{Block, Borders, Chart, LegendPosition, Paragraph, Wrap};
 
 use super::Tab;
-use super::cursor::move_cursor;
+use super::cursor::{PanelInput, panel_input};
 use super::plot::{PALETTE, ParamRow, line, linear_x_axis, linear_y_axis, range, render_params};
 use crate::tui::action::Action;
 use crate::tui::app::{Message, Model};
@@ -447,13 +447,9 @@ impl Tab for TyreTab {
     }
 
     fn update(&mut self, model: &mut Model, action: &Action) {
-        if move_cursor(&mut self.selected, ROWS.len(), action) {
-            return;
-        }
-        match action {
-            Action::NudgeUp => self.step(model, true),
-            Action::NudgeDown => self.step(model, false),
-            Action::NextTyreFile => {
+        match panel_input(&mut self.selected, ROWS.len(), action) {
+            PanelInput::Step { up } => self.step(model, up),
+            PanelInput::Other(Action::NextTyreFile) => {
                 self.selected = 0;
                 self.step(model, true);
             }
