@@ -7,8 +7,8 @@
 //! analysis takes.
 //!
 //! Dependencies point one way (`a <- b`: `b` uses `a`):
-//! `units <- tyre <- setup <- kinematics <- ride, road <- damper <-
-//! dynamics, handling <- optimise, bridge, sheet <- cli, tui`.
+//! `units <- tyre, road <- setup <- kinematics <- ride <- damper <-
+//! dynamics, handling <- optimise, bridge, sheet <- study <- cli, tui`.
 //! See `docs/architecture.md`.
 
 pub mod atomic_write;
