@@ -31,3 +31,4 @@ pub mod text_output;
 pub mod tui;
 pub mod tyre;
 pub mod units;
+pub mod work_bounds;

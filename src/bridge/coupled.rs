@@ -45,6 +45,7 @@
 //! The tyres are assumed to stay in contact (as the thesis's); a contact
 //! force below zero is reported (`contact_lost`), not clipped.
 
+use crate::work_bounds;
 use nalgebra::{DMatrix, DVector};
 
 use super::BridgeError;
@@ -303,9 +304,6 @@ fn check(crossing: &Crossing) -> Result<(), BridgeError> {
     Ok(())
 }
 
-/// Largest number of time steps a crossing may take.
-pub const MAX_STEPS: usize = 5_000_000;
-
 /// Simulate `vehicle` crossing `bridge` over `road` as `crossing` says.
 pub fn simulate(
     bridge: &Bridge,
@@ -316,15 +314,13 @@ pub fn simulate(
     check(crossing)?;
     let dt = time_step(bridge, vehicle, road, crossing);
     let duration = (crossing.approach + bridge.beam().length + crossing.exit + vehicle.length()) / crossing.speed;
-    let steps = (duration / dt).ceil();
-    if steps > MAX_STEPS as f64 {
-        return Err(BridgeError::InvalidParameter {
-            name: "run.time_step",
-            value: dt,
-            allowed: format!("at most {MAX_STEPS} steps per crossing ({duration:.2} s of crossing)"),
-        });
-    }
-    let steps = steps as usize;
+    let steps = work_bounds::check(
+        "the crossing's time steps (duration / run.time_step)",
+        (duration / dt).ceil(),
+        work_bounds::TIME_STEPS,
+        &format!("the crossing lasts {duration:.4e} s at a step of {dt:.3e} s: raise the speed or run.time_step"),
+    )
+    .map_err(|e| BridgeError::InvalidParameter { name: "run.time_step", value: dt, allowed: e.to_string() })?;
     let system = build(bridge, vehicle, road, *crossing);
     let n = system.n();
     let n_v = system.n_v;

@@ -1,6 +1,7 @@
 //! `setupbench response FILE`: frequency responses of the ride model and
 //! the spectral RMS estimates on an ISO 8608 road at a speed.
 
+use crate::work_bounds;
 use std::io::Write;
 use std::path::PathBuf;
 
@@ -50,13 +51,20 @@ pub fn run(args: &ResponseArgs, out: &mut dyn Write) -> Result<(), CliError> {
         .frequencies
         .split_once(':')
         .and_then(|(a, b)| Some((a.trim().parse::<f64>().ok()?, b.trim().parse::<f64>().ok()?)))
-        .filter(|(a, b)| *a > 0.0 && b > a)
+        .filter(|(a, b)| *a > 0.0 && b > a && b.is_finite())
         .ok_or_else(|| {
             CliError::bad(format!("--frequencies {}: give LOW:HIGH in Hz, 0 < LOW < HIGH", args.frequencies))
         })?;
     let run = RoadRun { psd: args.road.psd()?, band: FrequencyBand::ISO, speed: v, length: 0.0, dx: 0.05, seed: 0 };
     let (model, metrics) = spectral_run(&setup, args.model.into(), args.axle == AxleArg::Front, &run)?;
-    let freqs = log_grid(lo, hi, args.points.max(2));
+    let points = work_bounds::check(
+        "--points",
+        args.points as f64,
+        work_bounds::FREQUENCY_POINTS,
+        "ask for fewer frequencies (log spaced, 200 by default)",
+    )
+    .map_err(CliError::bad)?;
+    let freqs = log_grid(lo, hi, points.max(2));
     let curves = road_gain_curves(&model, v, &freqs);
     match args.format {
         OutputFormat::Json => {

@@ -17,6 +17,7 @@
 //! the highest mode, so the average-acceleration period error stays below
 //! 0.9 % on every mode ((omega dt)^2 / 12 with omega dt = 2 pi / 20).
 
+use crate::work_bounds::{self, TooMuchWork};
 use nalgebra::{DMatrix, DVector};
 
 use super::metrics::{CornerMetrics, RideMetrics, peak, rms};
@@ -71,6 +72,9 @@ pub enum SimulationError {
     BadDuration(f64),
     #[error("the model's mass matrix is singular")]
     Singular,
+    /// More time steps than [`work_bounds::TIME_STEPS`].
+    #[error(transparent)]
+    TooMuchWork(#[from] TooMuchWork),
 }
 
 pub(crate) struct RideForces<'a> {
@@ -246,16 +250,26 @@ fn run(
     options: &TimeOptions,
     solver: Solver,
 ) -> Result<TimeHistory, SimulationError> {
-    if !(options.duration > 0.0 && options.duration > options.warmup) {
+    if !(options.duration.is_finite() && options.duration > 0.0 && options.duration > options.warmup) {
         return Err(SimulationError::BadDuration(options.duration));
     }
     let f_max = modes(model).iter().map(|m| m.frequency).fold(0.0, f64::max);
     let dt = options.max_step.min(1.0 / (20.0 * f_max.max(1e-9)));
+    let steps = work_bounds::check(
+        "the run's time steps (duration / step)",
+        (options.duration / dt).ceil(),
+        work_bounds::TIME_STEPS,
+        &format!(
+            "the run lasts {:.4} s and the step is {dt:.3e} s, a twentieth of the period of the highest mode \
+             ({f_max:.4e} Hz): shorten the road, raise the speed, or check the stiffest spring (tyre rate, \
+             spring and bar rates, track)",
+            options.duration
+        ),
+    )?;
     let n = model.n();
     let mut forces = RideForces::new(model);
     forces.set_road(road, 0.0);
     let zero = DVector::zeros(n);
-    let steps = (options.duration / dt).ceil() as usize;
     let dof = |name: &str| model.dofs.iter().position(|d| *d == name);
     let (heave, pitch, roll) = (dof("heave").unwrap_or(0), dof("pitch"), dof("roll"));
     let mut history = TimeHistory {

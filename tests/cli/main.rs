@@ -19,3 +19,4 @@ mod streaming;
 mod study;
 mod tyre;
 mod vbi;
+mod work_bounds;

@@ -52,13 +52,11 @@ pub use cosines::evaluate_cosines;
 pub use ifft::evaluate_ifft;
 pub use lines::{SpectralLines, spectral_lines};
 
+use crate::work_bounds::ROAD_SAMPLES;
+
 use super::RoadError;
 use super::iso8608::{FrequencyBand, RoadPsd};
 use super::profile::Profile;
-
-/// Largest number of samples per track a synthesis accepts (1 GiB of
-/// complex FFT buffer); a 10 km road at 1 cm has 1e6.
-pub const MAX_SAMPLES: usize = 1 << 26;
 
 /// One wheel path or two.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
@@ -116,7 +114,7 @@ pub struct Grid {
 impl RoadSpec {
     /// Check the spec and give its grid: length and dx positive, dx at most
     /// half the band's shortest wavelength (Nyquist), the length at least
-    /// the band's longest wavelength, and at most [`MAX_SAMPLES`] samples.
+    /// the band's longest wavelength, and at most [`ROAD_SAMPLES`] samples.
     pub fn grid(&self) -> Result<Grid, RoadError> {
         let band = FrequencyBand::new(self.band.n_min, self.band.n_max)?;
         RoadPsd::new(self.psd.gd_n0, self.psd.w)?;
@@ -155,11 +153,11 @@ impl RoadSpec {
             });
         }
         let samples = (self.length / self.dx).round();
-        if samples > MAX_SAMPLES as f64 {
+        if samples > ROAD_SAMPLES as f64 {
             return Err(RoadError::InvalidParameter {
                 name: "length",
                 value: self.length,
-                allowed: format!("length / dx = {samples} samples; at most {MAX_SAMPLES} per track"),
+                allowed: format!("length / dx = {samples} samples; at most {ROAD_SAMPLES} per track"),
             });
         }
         let samples = samples as usize;

@@ -1,0 +1,56 @@
+//! Inputs that set the size of the work are refused (exit 2, saying the
+//! size and the bound) before anything is allocated, instead of running for
+//! hours or aborting on a failed allocation (docs/cli.md, "Bounds").
+
+use std::fs;
+
+use crate::binary::setupbench;
+
+/// The run's stderr, after checking it exited 2 (and so did not hang,
+/// abort or panic).
+fn refused(args: &[&str]) -> String {
+    let out = setupbench().args(args).timeout(std::time::Duration::from_secs(60)).output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
+    assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
+    stderr
+}
+
+#[test]
+fn a_crawling_speed_is_refused_by_the_time_step_bound() {
+    // 500 m at 1e-12 m/s is 5e14 s of driving: about 1e17 steps.
+    for speed in ["1e-12 m/s", "1e-300 m/s"] {
+        let e = refused(&["simulate", "setups/fsae_2022.toml", "--speed", speed]);
+        assert!(e.contains("time steps") && e.contains("more than the 5000000 allowed"), "{e}");
+        assert!(e.contains("raise the speed"), "says what to change: {e}");
+    }
+}
+
+#[test]
+fn an_absurd_tyre_rate_is_refused_by_the_time_step_bound_not_an_allocation() {
+    // 1e23 N/mm puts the wheel hop near 1e12 Hz, so the step (a twentieth of
+    // its period) would be 5e-14 s: about 1e16 steps over the 500 m road.
+    let dir = tempfile::tempdir().unwrap();
+    let text = fs::read_to_string("setups/fsae_2022.toml").unwrap();
+    let stiff = text.replacen("tyre_rate = \"100 N/mm\"", "tyre_rate = \"1e23 N/mm\"", 1);
+    assert_ne!(stiff, text);
+    let setup = dir.path().join("stiff.toml");
+    fs::write(&setup, stiff).unwrap();
+    let e = refused(&["simulate", setup.to_str().unwrap()]);
+    assert!(e.contains("time steps") && e.contains("highest mode") && e.contains("tyre rate"), "{e}");
+}
+
+#[test]
+fn a_fine_road_spacing_on_the_default_length_is_refused_by_the_time_step_bound() {
+    // 500 m at 60 km/h is 30 s; a 0.1 mm spacing sets the step to 6e-6 s:
+    // 5e6 steps and more.
+    let e = refused(&["simulate", "setups/fsae_2022.toml", "--dx", "1e-4m", "--length", "1km"]);
+    assert!(e.contains("time steps"), "{e}");
+}
+
+#[test]
+fn too_many_response_points_are_refused() {
+    let e = refused(&["response", "setups/fsae_2022.toml", "--points", "99999999"]);
+    assert!(e.contains("--points would be 99999999, more than the 100000 allowed"), "{e}");
+    let e = refused(&["response", "setups/fsae_2022.toml", "--frequencies", "0.5:inf"]);
+    assert!(e.contains("--frequencies"), "{e}");
+}
