@@ -77,7 +77,7 @@ const LIMITED_COLUMN: &str = "limited";
 
 /// Run `setupbench tyre`.
 pub fn run(args: &TyreArgs, out: &mut dyn Write) -> Result<(), CliError> {
-    let model = TyreModel::from_file(&args.file)?;
+    let model = crate::setup::read_named_tyre(&args.file)?;
     let options = EvalOptions { apply_limits: !args.no_limits, alpha_star: args.alpha_star, turn_slip: args.turn_slip };
     let sweeping = [&args.fz, &args.alpha_deg, &args.kappa, &args.gamma_deg, &args.vx, &args.pressure, &args.phit]
         .iter()

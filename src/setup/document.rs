@@ -10,7 +10,7 @@ use toml_edit::{DocumentMut, Item, Value};
 use super::error::SetupError;
 use super::load::{EMBEDDED_DEFAULT, EMBEDDED_DEFAULT_NAME, parse_setup_at};
 use super::model::Setup;
-use super::tyre_file::SetupOrigin;
+use super::tyre_file::{SetupOrigin, rebase_tyre_file};
 use crate::units::{Dimension, format_display};
 
 /// The table an edit lands in: a `[section]` or an inline `{ ... }`.
@@ -97,6 +97,12 @@ impl SetupDocument {
     /// The validated setup.
     pub fn setup(&self) -> &Setup {
         &self.setup
+    }
+
+    /// Where the setup's relative tyre files are (the file it was read from
+    /// or last saved to, or the embedded default).
+    pub fn origin(&self) -> &SetupOrigin {
+        &self.origin
     }
 
     /// The file name used in errors.
@@ -206,10 +212,51 @@ impl SetupDocument {
         self.set(path, value)
     }
 
-    /// Write the document to `path` atomically.
-    pub fn save(&self, path: &Path, overwrite: bool) -> Result<(), SetupError> {
-        crate::atomic_write::write_atomic(path, self.text().as_bytes(), overwrite)
-            .map_err(|e| SetupError::Write { file: path.display().to_string(), reason: e.to_string() })
+    /// Write the document to `path` atomically, each relative `tyre_file`
+    /// (the only paths a setup holds) rewritten to name the same file from
+    /// `path`'s folder, and the embedded default's shipped files as
+    /// `builtin:` names ([`rebase_tyre_file`]); comments and layout are kept.
+    /// From then on the document is the file at `path` (its name in errors,
+    /// its origin and its text), so a second save rebases from there. On a
+    /// failed write nothing changes. `overwrite` false refuses an existing
+    /// file ([`SetupError::Exists`]).
+    pub fn save(&mut self, path: &Path, overwrite: bool) -> Result<(), SetupError> {
+        let mut doc = self.doc.clone();
+        let mut setup = self.setup.clone();
+        for (name, axle) in [("front", &mut setup.front), ("rear", &mut setup.rear)] {
+            let Some(old) = axle.tyre_file.clone() else { continue };
+            let new = rebase_tyre_file(&old, &self.origin, path);
+            if new != old {
+                set_string(&mut doc, name, "tyre_file", &new);
+                axle.tyre_file = Some(new);
+            }
+        }
+        let file = path.display().to_string();
+        crate::atomic_write::write_atomic(path, doc.to_string().as_bytes(), overwrite).map_err(|e| {
+            if e.kind() == std::io::ErrorKind::AlreadyExists {
+                SetupError::Exists { file: file.clone() }
+            } else {
+                SetupError::Write { file: file.clone(), reason: e.to_string() }
+            }
+        })?;
+        self.doc = doc;
+        self.setup = setup;
+        self.origin = SetupOrigin::File(path.to_path_buf());
+        self.file = file;
+        Ok(())
+    }
+}
+
+/// Replace the string at `table.key` (a `[table]`, an inline table or
+/// dotted keys), keeping its comments and spacing; absent: nothing.
+fn set_string(doc: &mut DocumentMut, table: &str, key: &str, text: &str) {
+    let Some(item) = doc.get_mut(table).and_then(Item::as_table_like_mut).and_then(|t| t.get_mut(key)) else {
+        return;
+    };
+    if let Item::Value(old) = item {
+        let mut value = Value::from(text);
+        *value.decor_mut() = old.decor().clone();
+        *old = value;
     }
 }
 
@@ -233,6 +280,43 @@ mod tests {
         assert_eq!(doc.setup().front.tyre_rate_source, crate::setup::TyreRateSource::Setup);
         assert_eq!(doc.setup().rear.tyre_rate_source, crate::setup::TyreRateSource::TyreFile);
         assert!(doc.text().contains("tyre_rate = \"150 N/mm\""), "{}", doc.text());
+    }
+
+    /// Saving rewrites a relative `tyre_file` to name the same file from the
+    /// new folder, the embedded default's shipped file as a `builtin:` name;
+    /// the document then rebases from where it was saved.
+    #[test]
+    fn save_rebases_tyre_files_on_the_new_folder() {
+        let dir = tempfile::tempdir().unwrap();
+        let (a, b) = (dir.path().join("a"), dir.path().join("b").join("c"));
+        std::fs::create_dir_all(a.join("tyres")).unwrap();
+        std::fs::create_dir_all(&b).unwrap();
+        std::fs::write(a.join("tyres/t.tir"), crate::setup::EMBEDDED_TIR_FILES[0].1).unwrap();
+        let text: String = EMBEDDED_DEFAULT
+            .lines()
+            .filter(|l| !l.starts_with("tyre_rate"))
+            .map(|l| format!("{}\n", l.replace("../tire_files/FSAE_Defaults.tir", "tyres/t.tir")))
+            .collect();
+        std::fs::write(a.join("car.toml"), &text).unwrap();
+        let mut doc = SetupDocument::load(&a.join("car.toml")).unwrap();
+        doc.save(&b.join("car.toml"), false).unwrap();
+        let saved = std::fs::read_to_string(b.join("car.toml")).unwrap();
+        assert_eq!(saved.matches("tyre_file = \"../../a/tyres/t.tir\"").count(), 2, "{saved}");
+        let again = SetupDocument::load(&b.join("car.toml")).unwrap();
+        assert_eq!(again.setup().front.tyre_rate.si(), 200_000.0, "read from the .tir through the new path");
+        // The document is now the file at b: a save back to a rebases from b.
+        doc.save(&a.join("back.toml"), false).unwrap();
+        let back = std::fs::read_to_string(a.join("back.toml")).unwrap();
+        assert_eq!(back.matches("tyre_file = \"tyres/t.tir\"").count(), 2, "{back}");
+        // Only the values changed: every other line is as it was.
+        let changed = text.lines().zip(saved.lines()).filter(|(x, y)| x != y).count();
+        assert_eq!(changed, 2);
+
+        let mut default = SetupDocument::embedded_default().unwrap();
+        default.save(&b.join("default.toml"), false).unwrap();
+        let saved = std::fs::read_to_string(b.join("default.toml")).unwrap();
+        assert_eq!(saved.matches("tyre_file = \"builtin:FSAE_Defaults.tir\"").count(), 2, "{saved}");
+        assert!(SetupDocument::load(&b.join("default.toml")).is_ok());
     }
 
     #[test]

@@ -35,6 +35,9 @@ pub enum SetupError {
     Invalid(Vec<FieldError>),
     #[error("{file}: cannot write the file: {reason}")]
     Write { file: String, reason: String },
+    /// The target of a save exists and replacing it was not asked for.
+    #[error("{file}: exists and was not replaced")]
+    Exists { file: String },
     #[error("{path}: no such field in the setup file")]
     NoSuchField { path: String },
 }

@@ -23,4 +23,7 @@ pub use load::{
     EMBEDDED_DEFAULT, EMBEDDED_DEFAULT_NAME, load_setup, parse_embedded_default, parse_setup, parse_setup_at,
 };
 pub use model::*;
-pub use tyre_file::{EMBEDDED_TIR_FILES, SetupOrigin, TyreFileError, read_tyre_file, resolve_tyre_path};
+pub use tyre_file::{
+    BUILTIN_PREFIX, EMBEDDED_TIR_FILES, SetupOrigin, TyreFileError, read_named_tyre, read_tyre_file, rebase_tyre_file,
+    resolve_tyre_path,
+};

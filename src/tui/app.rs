@@ -146,9 +146,11 @@ impl Model {
         self.resolved.as_ref().map_err(Clone::clone)
     }
 
-    /// Where the setup came from, to resolve its relative tyre files.
+    /// Where the setup came from, to resolve its relative tyre files: the
+    /// document's own origin, so an undo past a save-as (whose document's
+    /// tyre files are relative to the old folder) still finds them.
     pub fn origin(&self) -> SetupOrigin {
-        self.path.clone().map_or(SetupOrigin::Embedded, SetupOrigin::File)
+        self.doc.origin().clone()
     }
 
     /// Where an export goes unless the user types another path: beside the

@@ -23,6 +23,26 @@ fn front_frequency(k: f64) -> f64 {
     (rr / corner).sqrt() / (2.0 * std::f64::consts::PI)
 }
 
+/// Saving the embedded default from the workbench to another folder keeps
+/// it working: its shipped tyre file is written as the built-in name
+/// `builtin:FSAE_Defaults.tir` (before, `../tire_files/...` was kept and
+/// pointed nowhere), so `check` and `ymd` on the saved copy succeed.
+#[test]
+fn the_embedded_default_saved_elsewhere_still_finds_its_tyre() {
+    let dir = tempfile::tempdir().unwrap();
+    let saved = dir.path().join("my car.toml");
+    let script = dir.path().join("save.script");
+    std::fs::write(&script, format!("key ctrl-s\ntype {}\nkey enter\nassert-contains saved\nkey q\n", saved.display()))
+        .unwrap();
+    setupbench().arg("tui").arg("--script").arg(&script).assert().success();
+    let text = std::fs::read_to_string(&saved).unwrap();
+    assert_eq!(text.matches("tyre_file = \"builtin:FSAE_Defaults.tir\"").count(), 2, "{text}");
+    setupbench().arg("check").arg(&saved).assert().success();
+    let out = setupbench().arg("ymd").arg(&saved).args(["--format", "json"]).assert().success();
+    let json: serde_json::Value = serde_json::from_slice(&out.get_output().stdout).unwrap();
+    assert!(json.is_object(), "{json}");
+}
+
 #[test]
 fn script_edits_checks_ride_tab_saves_and_the_file_reloads() {
     let dir = tempfile::tempdir().unwrap();

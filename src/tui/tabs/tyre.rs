@@ -160,11 +160,15 @@ pub fn shipped_tyre_files() -> Vec<PathBuf> {
     files
 }
 
-/// Read the tyre at `path` (relative paths from the crate root). The
-/// default path falls back to the compiled-in copy when it cannot be read.
-/// Returns the name shown and the model, or why it cannot be used.
+/// Read the tyre at `path` (relative paths from the crate root, or a
+/// `builtin:` name). The default path falls back to the compiled-in copy
+/// when it cannot be read. Returns the name shown and the model, or why it
+/// cannot be used.
 pub fn load_tyre(path: &Path) -> (String, Result<TyreModel, String>) {
     let shown = path.display().to_string();
+    if shown.starts_with(crate::setup::BUILTIN_PREFIX) {
+        return (shown, crate::setup::read_named_tyre(path).map_err(|e| e.to_string()));
+    }
     let full = if path.is_relative() { Path::new(env!("CARGO_MANIFEST_DIR")).join(path) } else { path.to_path_buf() };
     match std::fs::read_to_string(&full) {
         Ok(text) => {
@@ -245,6 +249,28 @@ impl TyreTab {
     pub fn set_tyre_file(&mut self, model: &mut Model, path: &Path) {
         self.open(path);
         self.submit(model);
+    }
+
+    /// Open the setup's `tyre_file` given relative to its folder (the
+    /// embedded default sits in the crate's `setups/`); a shipped file opens
+    /// under its shipped name, so cycling with the next-file key continues
+    /// from it. A file that is not there leaves the tab as it is.
+    fn open_relative(&mut self, model: &Model, file: &str) {
+        let folder = model
+            .path
+            .as_ref()
+            .and_then(|p| p.parent().map(Path::to_path_buf))
+            .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("setups"));
+        let path = folder.join(file);
+        let shipped = self.files.iter().find(|f| {
+            f.file_name() == path.file_name()
+                && path.canonicalize().ok() == Path::new(env!("CARGO_MANIFEST_DIR")).join(f).canonicalize().ok()
+        });
+        match shipped.cloned() {
+            Some(f) => self.open(&f),
+            None if path.exists() => self.open(&path),
+            None => {}
+        }
     }
 
     /// Scale the shown file's factors by the axle's `[tyre_scaling]` (as
@@ -467,22 +493,15 @@ impl Tab for TyreTab {
         // the crate's `setups/`); later the tab keeps what the user chose.
         if self.jobs == 0 {
             if let Some(file) = model.setup().front.tyre_file.clone() {
-                let folder = model
-                    .path
-                    .as_ref()
-                    .and_then(|p| p.parent().map(Path::to_path_buf))
-                    .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("setups"));
-                let path = folder.join(file);
-                // A shipped file opens under its shipped name, so cycling
-                // with the next-file key continues from it.
-                let shipped = self.files.iter().find(|f| {
-                    f.file_name() == path.file_name()
-                        && path.canonicalize().ok() == Path::new(env!("CARGO_MANIFEST_DIR")).join(f).canonicalize().ok()
-                });
-                match shipped.cloned() {
-                    Some(f) => self.open(&f),
-                    None if path.exists() => self.open(&path),
-                    None => {}
+                match file.strip_prefix(crate::setup::BUILTIN_PREFIX) {
+                    // The shipped file of that name when the folder is here
+                    // (so the next-file key continues from it), else the
+                    // compiled-in copy.
+                    Some(name) => {
+                        let shipped = self.files.iter().find(|f| f.file_name().is_some_and(|n| n == name)).cloned();
+                        self.open(&shipped.unwrap_or_else(|| PathBuf::from(&file)));
+                    }
+                    None => self.open_relative(model, &file),
                 }
                 self.apply_scaling(&model.setup().front);
             }
