@@ -54,9 +54,13 @@ impl From<serde_json::Error> for CliError {
 
 impl From<crate::setup::SetupError> for CliError {
     fn from(e: crate::setup::SetupError) -> Self {
+        // A refused write (no such folder, no permission, the file exists)
+        // is the user's path: bad input, one line, like `sheet -o`.
         match e {
-            crate::setup::SetupError::Write { .. } => CliError::Internal(e.to_string()),
-            _ => CliError::BadInput(e.to_string()),
+            crate::setup::SetupError::Exists { file } => {
+                CliError::BadInput(format!("{file}: exists; pass --force to replace it"))
+            }
+            e => CliError::BadInput(e.to_string()),
         }
     }
 }

@@ -45,6 +45,33 @@ pub fn load_resolved(path: &std::path::Path) -> Result<crate::kinematics::Resolv
     Ok(resolved)
 }
 
+/// Refuse, before any work, to replace an existing output file unless the
+/// user passed `--force`: exit 2, one line, the file left as it was.
+pub fn refuse_existing(path: &std::path::Path, force: bool) -> Result<(), CliError> {
+    refuse_existing_flag(path, force, "--force")
+}
+
+/// [`refuse_existing`] for a command whose replace flag is `flag` (`vbi`,
+/// where `--force` is the moving force, says `--overwrite`).
+pub fn refuse_existing_flag(path: &std::path::Path, force: bool, flag: &str) -> Result<(), CliError> {
+    if path.exists() && !force {
+        return Err(CliError::bad(format!("{}: exists; pass {flag} to replace it", path.display())));
+    }
+    Ok(())
+}
+
+/// A failed write of an output file the user named (no such folder, no
+/// permission, the file appeared meanwhile): bad input, exit 2, one line
+/// naming the file and the `flag` that named it.
+pub fn output_error(flag: &str, path: &std::path::Path, e: &std::io::Error) -> CliError {
+    match e.kind() {
+        std::io::ErrorKind::AlreadyExists => {
+            CliError::bad(format!("{flag} {}: exists and was not replaced", path.display()))
+        }
+        _ => CliError::bad(format!("{flag} {}: cannot write the file: {e}", path.display())),
+    }
+}
+
 /// setupbench: suspension design and tuning workbench.
 #[derive(Debug, Parser)]
 #[command(name = "setupbench", version, about, long_about = None)]

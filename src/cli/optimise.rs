@@ -69,9 +69,9 @@ pub struct OptimiseArgs {
     /// Write the optimised setup here (comments and layout of FILE kept).
     #[arg(long)]
     pub out: Option<PathBuf>,
-    /// Replace --out if it exists.
-    #[arg(long)]
-    pub overwrite: bool,
+    /// Replace --out if it exists (`--overwrite` is an alias).
+    #[arg(long, visible_alias = "overwrite")]
+    pub force: bool,
     /// Output format.
     #[arg(long, value_enum, default_value_t = OutputFormat::Table)]
     pub format: OutputFormat,
@@ -220,6 +220,10 @@ pub(super) fn travel_arg(args: &OptimiseArgs) -> Result<Option<f64>, CliError> {
 
 /// Run `setupbench optimise`.
 pub fn run(args: &OptimiseArgs, out: &mut dyn Write) -> Result<(), CliError> {
+    // Refuse before the (long) optimisation, not after it.
+    if let Some(path) = &args.out {
+        super::refuse_existing(path, args.force)?;
+    }
     match args.method {
         Method::Sqp => super::optimise_full_car::run(args, out),
         Method::Conic => run_conic(args, out),
@@ -278,7 +282,7 @@ fn run_conic(args: &OptimiseArgs, out: &mut dyn Write) -> Result<(), CliError> {
             let dim = if var.name.ends_with("spring") { Dimension::Stiffness } else { Dimension::Damping };
             tuned.set_quantity(&var.setup_path(), study.element_at(var, &opt), dim)?;
         }
-        tuned.save(path, args.overwrite)?;
+        tuned.save(path, args.force)?;
     }
     let report = report_json(&study, &outcome, class, v, g_v);
     match args.format {

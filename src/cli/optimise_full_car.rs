@@ -422,7 +422,7 @@ fn write_setup(
             )?;
         }
     }
-    tuned.save(path, args.overwrite)?;
+    tuned.save(path, args.force)?;
     Ok(())
 }
 

@@ -53,6 +53,9 @@ pub struct SimulateArgs {
     /// Write the time histories as CSV.
     #[arg(long = "time-series", value_name = "OUT.csv")]
     pub time_series: Option<PathBuf>,
+    /// Replace the --time-series file if it exists.
+    #[arg(long)]
+    pub force: bool,
     /// Output format (table or json).
     #[arg(long, value_enum, default_value_t = OutputFormat::Table)]
     pub format: OutputFormat,
@@ -88,6 +91,9 @@ pub fn runs(
 
 /// Run `setupbench simulate`.
 pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<(), CliError> {
+    if let Some(path) = &args.time_series {
+        super::refuse_existing(path, args.force)?;
+    }
     let setup = super::load_resolved(&args.file)?;
     let kind: ModelKind = args.model.into();
     if let Some(csv) = &args.road_csv {
@@ -95,7 +101,7 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<(), CliError> {
         let v = speed(&args.speed)?;
         let (model, history, m) = time_run_on_profile(&setup, kind, args.axle == AxleArg::Front, &profile, v)?;
         if let Some(path) = &args.time_series {
-            write_time_series(path, &model, &history)?;
+            write_time_series(path, &model, &history, args.force)?;
         }
         let run = RoadRun {
             psd: crate::road::RoadPsd { gd_n0: f64::NAN, w: f64::NAN },
@@ -130,7 +136,7 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<(), CliError> {
     }
     if let Some(path) = &args.time_series {
         let (_, model, history, _) = &results[0];
-        write_time_series(path, model, history)?;
+        write_time_series(path, model, history, args.force)?;
     }
     match args.format {
         OutputFormat::Json => {
@@ -196,14 +202,14 @@ pub fn metrics_table(m: &RideMetrics) -> String {
     format!("{}{}", body.render(), corners.render())
 }
 
-fn write_time_series(path: &std::path::Path, model: &RideModel, h: &TimeHistory) -> Result<(), CliError> {
+fn write_time_series(path: &std::path::Path, model: &RideModel, h: &TimeHistory, force: bool) -> Result<(), CliError> {
     use crate::number_text::push_shortest;
     let mut header = String::from("t,body_accel,pitch_accel,roll_accel");
     for c in &model.corners {
         header.push_str(&format!(",travel_{0},tyre_load_{0}", c.name));
     }
     header.push('\n');
-    crate::atomic_write::write_atomic_with(path, true, |out| {
+    crate::atomic_write::write_atomic_with(path, force, |out| {
         out.write_all(header.as_bytes())?;
         crate::text_output::write_rows(out, h.time.len(), |k, row| {
             for (i, value) in [h.time[k], h.body_accel[k], h.pitch_accel[k], h.roll_accel[k]].into_iter().enumerate() {
@@ -221,5 +227,5 @@ fn write_time_series(path: &std::path::Path, model: &RideModel, h: &TimeHistory)
             row.push(b'\n');
         })
     })
-    .map_err(|e| CliError::bad(format!("{}: {e}", path.display())))
+    .map_err(|e| super::output_error("--time-series", path, &e))
 }

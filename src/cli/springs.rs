@@ -30,7 +30,7 @@ pub struct SpringsArgs {
     /// Write a copy of the setup with the selected rates (comments kept).
     #[arg(long, value_name = "OUT.toml")]
     pub write: Option<PathBuf>,
-    /// Overwrite OUT.toml if it exists.
+    /// Replace OUT.toml if it exists.
     #[arg(long)]
     pub force: bool,
     /// Output format.
@@ -70,13 +70,13 @@ fn targets(args: &SpringsArgs) -> Result<SpringTargets, CliError> {
 
 /// Run `setupbench springs`.
 pub fn run(args: &SpringsArgs, out: &mut dyn Write) -> Result<(), CliError> {
+    if let Some(path) = &args.write {
+        super::refuse_existing(path, args.force)?;
+    }
     let setup = super::load_resolved(&args.file)?;
     let targets = targets(args)?;
     let selection = select_springs(&setup, &targets)?;
     if let Some(path) = &args.write {
-        if path.exists() && !args.force {
-            return Err(CliError::bad(format!("{}: exists; pass --force to overwrite it", path.display())));
-        }
         let mut doc = SetupDocument::load(&args.file)?;
         for rate in &selection.rates {
             doc.set_quantity(&rate.field, rate.chosen, Dimension::Stiffness)?;

@@ -99,6 +99,9 @@ pub struct StudyArgs {
     /// Output file (default: standard output, without journal).
     #[arg(short = 'o', long = "out")]
     pub out: Option<PathBuf>,
+    /// Replace -o OUT if it exists (`--resume` continues into it instead).
+    #[arg(long)]
+    pub force: bool,
 }
 
 /// Subcommands of `study`.
@@ -117,6 +120,9 @@ pub struct MergeArgs {
     /// Output file.
     #[arg(short = 'o', long = "out")]
     pub out: PathBuf,
+    /// Replace -o OUT if it exists.
+    #[arg(long)]
+    pub force: bool,
     /// Output format (default: from the -o extension, else csv).
     #[arg(long, value_enum)]
     pub format: Option<StudyFormat>,
@@ -152,8 +158,7 @@ fn scenarios(specs: &[String]) -> Result<Vec<StudyScenario>, CliError> {
 
 fn write_out(path: Option<&Path>, bytes: &[u8], out: &mut dyn Write) -> Result<(), CliError> {
     match path {
-        Some(p) => crate::atomic_write::write_atomic(p, bytes, true)
-            .map_err(|e| CliError::Internal(format!("{}: {e}", p.display()))),
+        Some(p) => crate::atomic_write::write_atomic(p, bytes, true).map_err(|e| super::output_error("-o", p, &e)),
         None => Ok(out.write_all(bytes)?),
     }
 }
@@ -182,6 +187,9 @@ fn read_table(path: &Path) -> Result<StudyTable, CliError> {
 pub fn run(args: &StudyArgs, out: &mut dyn Write) -> Result<(), CliError> {
     if let Some(StudyCommand::Merge(m)) = &args.command {
         return run_merge(m);
+    }
+    if let Some(path) = &args.out {
+        super::refuse_existing(path, args.force || args.resume)?;
     }
     let file = args.file.as_ref().ok_or_else(|| CliError::bad("give the setup file"))?;
     let setup = load_setup(file)?;
@@ -249,7 +257,7 @@ pub fn run(args: &StudyArgs, out: &mut dyn Write) -> Result<(), CliError> {
                 file: path.display().to_string(),
                 found: done.study,
                 expected: study.hash(),
-                reason: "run without --resume to replace it".into(),
+                reason: "run with --force instead of --resume to replace it".into(),
             }
             .into());
         }
@@ -343,6 +351,7 @@ fn sensitivity_bytes(s: &Sensitivities, format: StudyFormat, title: &str) -> Res
 }
 
 fn run_merge(args: &MergeArgs) -> Result<(), CliError> {
+    super::refuse_existing(&args.out, args.force)?;
     let mut parts = Vec::new();
     for p in &args.parts {
         parts.push((p.display().to_string(), read_table(p)?));

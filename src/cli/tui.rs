@@ -42,6 +42,9 @@ impl From<TuiError> for CliError {
     fn from(e: TuiError) -> Self {
         match e {
             TuiError::AssertFailed { .. } => CliError::CheckFailed(e.to_string()),
+            // `tui --script ... | head`: the reader went away, exit 0 as
+            // every other command does.
+            TuiError::Io { source, .. } if source.kind() == std::io::ErrorKind::BrokenPipe => CliError::OutputClosed,
             TuiError::Io { .. } => CliError::Internal(e.to_string()),
             TuiError::Setup(s) => s.into(),
             TuiError::Keymap { .. } | TuiError::Script { .. } => CliError::BadInput(e.to_string()),

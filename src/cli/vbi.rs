@@ -62,6 +62,10 @@ pub struct VbiArgs {
     /// Write the time histories to this CSV file.
     #[arg(long = "time-series")]
     pub time_series: Option<PathBuf>,
+    /// Replace the --time-series file if it exists (`--force` is the moving
+    /// force here, so this flag keeps `optimize`'s older name).
+    #[arg(long)]
+    pub overwrite: bool,
     /// Speed sweep FROM:TO:STEP with a unit, e.g. 20:200:10km/h: DAF and maxima against speed.
     #[arg(long = "sweep-speed", conflicts_with = "compare")]
     pub sweep_speed: Option<String>,
@@ -192,6 +196,9 @@ fn build_vehicle(loaded: &LoadedConfig, setup_file: &Option<PathBuf>) -> Result<
 
 /// Run `setupbench vbi`.
 pub fn run_vbi(args: &VbiArgs, out: &mut dyn Write) -> Result<(), CliError> {
+    if let Some(path) = &args.time_series {
+        super::refuse_existing_flag(path, args.overwrite, "--overwrite")?;
+    }
     let mut loaded = load_config(&args.config)?;
     let setup_file = apply_flags(args, &mut loaded)?;
     let vehicle = build_vehicle(&loaded, &setup_file)?;
@@ -206,7 +213,7 @@ pub fn run_vbi(args: &VbiArgs, out: &mut dyn Write) -> Result<(), CliError> {
     }
     let result = run_scenario(&scenario)?;
     if let Some(path) = &args.time_series {
-        write_time_series(path, &result)?;
+        write_time_series(path, &result, args.overwrite)?;
     }
     write_summary(&result.summary, args.format, out)
 }
@@ -491,7 +498,7 @@ fn run_compare(
 }
 
 /// Columns of `--time-series`.
-fn write_time_series(path: &std::path::Path, r: &VbiRun) -> Result<(), CliError> {
+fn write_time_series(path: &std::path::Path, r: &VbiRun, overwrite: bool) -> Result<(), CliError> {
     let h = &r.history;
     let mut header = vec![
         "time".to_string(),
@@ -521,6 +528,6 @@ fn write_time_series(path: &std::path::Path, r: &VbiRun) -> Result<(), CliError>
         }
         w.flush()?;
     }
-    crate::atomic_write::write_atomic(path, &buffer, true)
-        .map_err(|e| CliError::bad(format!("--time-series {}: {e}", path.display())))
+    crate::atomic_write::write_atomic(path, &buffer, overwrite)
+        .map_err(|e| super::output_error("--time-series", path, &e))
 }

@@ -6,6 +6,7 @@ mod tools;
 
 mod damper;
 mod dynamics;
+mod files;
 mod handling;
 mod kinematics;
 mod optimise;
