@@ -52,7 +52,7 @@ impl Table {
             let cells: Vec<String> = (0..columns)
                 .map(|i| {
                     let cell = row.get(i).map_or("", String::as_str);
-                    if i == 0 { format!("{cell:<w$}", w = widths[i]) } else { format!("{cell:>w$}", w = widths[i]) }
+                    pad(cell, widths[i], i == 0)
                 })
                 .collect();
             out.push_str(cells.join("  ").trim_end());
@@ -66,6 +66,14 @@ impl Table {
         }
         out
     }
+}
+
+/// `cell` padded with spaces to `width` characters, on the right (`left`
+/// aligned) or on the left. By hand rather than `{:<w$}`, whose width must
+/// fit in 16 bits: a 100,000-character `.tir` key made that panic.
+fn pad(cell: &str, width: usize, left: bool) -> String {
+    let fill = " ".repeat(width.saturating_sub(cell.chars().count()));
+    if left { format!("{cell}{fill}") } else { format!("{fill}{cell}") }
 }
 
 /// Write `value` as pretty JSON followed by a newline (`text_output`).
@@ -90,6 +98,21 @@ pub fn fixed(value: f64, decimals: usize) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A cell wider than a format width can be (u16::MAX) pads the others
+    /// to it rather than panicking.
+    #[test]
+    fn a_cell_of_any_width_is_rendered() {
+        let long = "K".repeat(100_000);
+        let mut t = Table::new(["key", "value"]);
+        t.row([long.as_str(), "1"]);
+        t.row(["FNOMIN", "1000"]);
+        let text = t.render();
+        let lines: Vec<&str> = text.lines().collect();
+        assert_eq!(lines[2], format!("{long}      1"));
+        assert_eq!(lines[3].chars().count(), 100_000 + 2 + 5);
+        assert!(lines[3].starts_with("FNOMIN ") && lines[3].ends_with(" 1000"));
+    }
 
     #[test]
     fn table_aligns_columns() {

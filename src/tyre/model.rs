@@ -173,6 +173,7 @@ impl TyreModel {
         let tyre_side = text_of(&document, "TYRESIDE");
         let version = detect_version(&document, &file, fittyp, property_file_format.as_deref())?;
         check_required(&document, &file, version, &coefficients)?;
+        check_limits(&document, &file, &coefficients)?;
         let mut defaulted = Vec::new();
         if find(&document, "INFLPRES").is_none() {
             coefficients.inflpres = coefficients.nompres;
@@ -291,6 +292,46 @@ fn detect_version(
     }
 }
 
+/// The input ranges the evaluator clips to (`limits::prepare`), as
+/// (minimum key, maximum key, whether the bounds are magnitudes that cannot
+/// be negative, unit of the SI values in messages).
+const LIMIT_PAIRS: &[(&str, &str, bool, &str)] = &[
+    ("FZMIN", "FZMAX", true, "N"),
+    ("KPUMIN", "KPUMAX", false, ""),
+    ("ALPMIN", "ALPMAX", false, "rad"),
+    ("CAMMIN", "CAMMAX", false, "rad"),
+    ("PRESMIN", "PRESMAX", true, "Pa"),
+];
+
+/// Refuse input ranges the evaluator cannot clip to: each bound finite, a
+/// load or pressure bound not negative, the minimum not above the maximum
+/// (`f64::clamp` panics on min > max or NaN). An error names the line of
+/// the bound the file gives (the other may be the default).
+fn check_limits(doc: &TirDocument, file: &str, c: &Coefficients) -> Result<(), TyreError> {
+    let line_of = |key: &str| find(doc, key).map(|(line, _)| line);
+    for &(lo_key, hi_key, magnitude, unit) in LIMIT_PAIRS {
+        let (lo, hi) = (c.get(lo_key).unwrap_or(f64::NAN), c.get(hi_key).unwrap_or(f64::NAN));
+        for (key, value) in [(lo_key, lo), (hi_key, hi)] {
+            let line = line_of(key).unwrap_or(0);
+            if !value.is_finite() {
+                return Err(bad_value(file, line, key, value, "an input range bound must be a finite number"));
+            }
+            if magnitude && value < 0.0 {
+                return Err(bad_value(file, line, key, value, "a load or pressure bound must not be negative"));
+            }
+        }
+        if lo > hi {
+            let (key, value) = if line_of(lo_key).is_some() { (lo_key, lo) } else { (hi_key, hi) };
+            let allowed = format!(
+                "{lo_key} ({lo} {unit}, SI) must not exceed {hi_key} ({hi} {unit}, SI); \
+                 the range [{lo_key}, {hi_key}] is where the fit holds"
+            );
+            return Err(bad_value(file, line_of(key).unwrap_or(0), key, value, &allowed));
+        }
+    }
+    Ok(())
+}
+
 fn check_required(doc: &TirDocument, file: &str, version: MfVersion, c: &Coefficients) -> Result<(), TyreError> {
     let mut required = vec![
         ("UNLOADED_RADIUS", "DIMENSION", c.unloaded_radius),
@@ -322,6 +363,34 @@ mod tests {
             "[MODEL]\nFITTYP = 61\nLONGVL = 16.7\n[DIMENSION]\nUNLOADED_RADIUS = 0.3\n[OPERATING_CONDITIONS]\n\
              NOMPRES = 2e5\n[VERTICAL]\nFNOMIN = 4000\nVERTICAL_STIFFNESS = 2e5\n{extra}"
         )
+    }
+
+    /// Inverted, absurd or NaN input ranges are refused on reading, naming
+    /// the file, the line and the key (they panicked in `f64::clamp` when a
+    /// curve was evaluated).
+    #[test]
+    fn input_ranges_are_validated_on_reading() {
+        let cases = [
+            ("[VERTICAL_FORCE_RANGE]\nFZMIN = 5000\nFZMAX = 1000\n", 12, "FZMIN", "must not exceed FZMAX"),
+            ("[SLIP_ANGLE_RANGE]\nALPMIN = 1e30\nALPMAX = 1.57\n", 12, "ALPMIN", "must not exceed ALPMAX"),
+            ("[SLIP_ANGLE_RANGE]\nALPMAX = -2\n", 12, "ALPMAX", "must not exceed ALPMAX"),
+            // The reader refuses NaN and infinities as numbers; a bound
+            // that overflows in the unit conversion is refused here.
+            ("[VERTICAL_FORCE_RANGE]\nFZMIN = NaN\n", 12, "FZMIN", "is not a number"),
+            ("[LONGSLIP_RANGE]\nKPUMIN = -1\nKPUMAX = nan\n", 13, "KPUMAX", "is not a number"),
+            ("[UNITS]\nPRESSURE = 'bar'\n[INFLATION_PRESSURE_RANGE]\nPRESMAX = 1e305\n", 14, "PRESMAX", "finite"),
+            ("[INFLATION_PRESSURE_RANGE]\nPRESMIN = -1e5\n", 12, "PRESMIN", "negative"),
+        ];
+        for (extra, line, key, reason) in cases {
+            let e = TyreModel::from_text(&minimal(extra), "m.tir").unwrap_err();
+            let text = e.to_string();
+            assert!(text.starts_with(&format!("m.tir:{line}: {key} = ")) && text.contains(reason), "{extra:?}: {text}");
+        }
+        // Equal bounds, and the shipped files, are fine.
+        assert!(TyreModel::from_text(&minimal("[VERTICAL_FORCE_RANGE]\nFZMIN = 500\nFZMAX = 500\n"), "m").is_ok());
+        for (name, text) in crate::setup::EMBEDDED_TIR_FILES {
+            assert!(TyreModel::from_text(text, name).is_ok(), "{name}");
+        }
     }
 
     #[test]

@@ -281,3 +281,71 @@ fn bad_inputs_exit_2_with_a_message() {
         .code(2)
         .stderr(predicate::str::contains("--vx"));
 }
+
+/// A shipped file with an extra line inserted after `[section]`'s header.
+fn fsae_with(section: &str, line: &str) -> String {
+    let text = std::fs::read_to_string(root().join("tire_files/FSAE_Defaults.tir")).unwrap();
+    let header = format!("[{section}]");
+    let at = text.find(&header).unwrap() + header.len();
+    format!("{}\n{line}{}", &text[..at], &text[at..])
+}
+
+/// Inverted and absurd input ranges were a panic (exit 101) in the limit
+/// clamping; they are exit 2 naming the file, the line and the key.
+#[test]
+fn inverted_or_absurd_input_ranges_are_exit_2_with_file_line_and_key() {
+    let dir = tempfile::tempdir().unwrap();
+    for (section, line, key) in
+        [("VERTICAL_FORCE_RANGE", "FZMIN = 9000", "FZMIN"), ("SLIP_ANGLE_RANGE", "ALPMIN = 1e30", "ALPMIN")]
+    {
+        let text = fsae_with(section, line);
+        // Remove the file's own key of that name so it is given once.
+        let text: String = text
+            .lines()
+            .enumerate()
+            .filter(|(_, l)| !(l.starts_with(key) && *l != line))
+            .map(|(_, l)| format!("{l}\n"))
+            .collect();
+        let number = text.lines().position(|l| l == line).unwrap() + 1;
+        let file = dir.path().join(format!("{key}.tir"));
+        std::fs::write(&file, &text).unwrap();
+        let out = setupbench().args(["tyre", file.to_str().unwrap(), "--fz", "500N"]).output().unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{key}: {err}");
+        assert!(err.contains(&format!("{}:{number}: {key} = ", file.display())), "{key}: {err}");
+    }
+}
+
+/// `tyre --info` on a file with a 100,000-character key panicked in the
+/// table formatter ("Formatting argument out of range"); it prints.
+#[test]
+fn info_on_a_file_with_a_huge_key_prints_the_table() {
+    let dir = tempfile::tempdir().unwrap();
+    let key = "Q".repeat(100_000);
+    let file = dir.path().join("long.tir");
+    std::fs::write(&file, fsae_with("MODEL", &format!("{key} = 1"))).unwrap();
+    for format in ["table", "json"] {
+        let out = setupbench().args(["tyre", file.to_str().unwrap(), "--info", "--format", format]).output().unwrap();
+        assert_eq!(out.status.code(), Some(0), "{format}: {}", String::from_utf8_lossy(&out.stderr));
+        assert!(String::from_utf8_lossy(&out.stdout).contains(&key), "{format}");
+    }
+}
+
+/// A built-in name reads the compiled-in shipped file.
+#[test]
+fn builtin_names_are_tyre_files() {
+    let by_name =
+        setupbench().args(["tyre", "builtin:FSAE_Defaults.tir", "--info", "--format", "json"]).output().unwrap();
+    assert!(by_name.status.success(), "{}", String::from_utf8_lossy(&by_name.stderr));
+    let path = root().join("tire_files/FSAE_Defaults.tir");
+    let by_path = setupbench().args(["tyre", path.to_str().unwrap(), "--info", "--format", "json"]).output().unwrap();
+    let strip = |o: &[u8]| {
+        let mut v: serde_json::Value = serde_json::from_slice(o).unwrap();
+        v.as_object_mut().unwrap().remove("file");
+        v
+    };
+    assert_eq!(strip(&by_name.stdout), strip(&by_path.stdout));
+    let out = setupbench().args(["tyre", "builtin:Nope.tir", "--info"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("builtin:FSAE_Defaults.tir"));
+}
