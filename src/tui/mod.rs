@@ -36,23 +36,70 @@ pub use script::{Script, render_text, run_script};
 const POLL: Duration = Duration::from_millis(50);
 
 /// Run the workbench on the real terminal until the user quits. The
-/// terminal is restored on return and, through the panic hook ratatui
-/// installs, before a panic message is printed.
+/// terminal (alternate screen, cursor, raw mode, mouse reporting) is
+/// restored on return, on SIGTERM, SIGINT and SIGHUP (after which the
+/// process ends as the signal's default action would, so the shell sees
+/// the usual status), and before a panic's message is printed. A panic in
+/// the worker thread is the worker's to catch and show on its tab: the
+/// hook leaves the terminal alone for it.
 pub fn run_interactive(app: &mut App) -> Result<(), TuiError> {
+    #[cfg(unix)]
+    let mut signals = signal_hook::iterator::Signals::new(TERMINATING_SIGNALS)
+        .map_err(|e| TuiError::io("cannot watch for termination signals", e))?;
     let mut terminal = ratatui::try_init().map_err(|e| TuiError::io("cannot set up the terminal", e))?;
+    let ratatui_hook = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        if std::thread::current().name() == Some(worker::THREAD_NAME) {
+            return;
+        }
+        restore_terminal();
+        ratatui_hook(info);
+    }));
     // Without mouse reporting (a terminal that refuses it) the keyboard still does everything.
-    let mouse = crossterm::execute!(std::io::stdout(), EnableMouseCapture).is_ok();
-    let result = event_loop(app, &mut terminal);
-    if mouse {
-        let _ = crossterm::execute!(std::io::stdout(), DisableMouseCapture);
+    let _ = crossterm::execute!(std::io::stdout(), EnableMouseCapture);
+    #[cfg(unix)]
+    let (result, signal) = {
+        let mut signal = None;
+        let result = event_loop(app, &mut terminal, &mut || {
+            signal = signals.pending().next();
+            signal.is_some()
+        });
+        (result, signal)
+    };
+    #[cfg(not(unix))]
+    let result = event_loop(app, &mut terminal, &mut || false);
+    restore_terminal();
+    #[cfg(unix)]
+    if let Some(signal) = signal {
+        // End as the signal would have ended us, now that the terminal is back.
+        let _ = signal_hook::low_level::emulate_default_handler(signal);
     }
-    ratatui::restore();
     result
 }
 
-fn event_loop(app: &mut App, terminal: &mut ratatui::DefaultTerminal) -> Result<(), TuiError> {
+/// The signals that end the workbench, after the terminal is restored.
+#[cfg(unix)]
+const TERMINATING_SIGNALS: [i32; 3] =
+    [signal_hook::consts::SIGTERM, signal_hook::consts::SIGINT, signal_hook::consts::SIGHUP];
+
+/// Put the terminal back as the shell had it: mouse reporting off, the
+/// alternate screen left, the cursor shown, raw mode off (best effort: each
+/// step is tried whatever the others do).
+fn restore_terminal() {
+    let mut out = std::io::stdout();
+    let _ = crossterm::execute!(out, DisableMouseCapture, crossterm::cursor::Show);
+    ratatui::restore();
+}
+
+/// Draw, read input and poll the worker until the user quits or
+/// `interrupted` says a termination signal arrived.
+fn event_loop(
+    app: &mut App,
+    terminal: &mut ratatui::DefaultTerminal,
+    interrupted: &mut dyn FnMut() -> bool,
+) -> Result<(), TuiError> {
     let mut redraw = true;
-    while !app.should_quit {
+    while !app.should_quit && !interrupted() {
         if redraw {
             terminal.draw(|frame| view::draw(app, frame)).map_err(|e| TuiError::io("drawing", e))?;
             redraw = false;

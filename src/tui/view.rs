@@ -41,6 +41,9 @@ pub fn draw(app: &App, frame: &mut Frame) {
         Layout::vertical([Constraint::Length(1), Constraint::Min(0), Constraint::Length(1)]).areas(area);
     draw_tab_bar(app, frame, bar);
     app.tabs[app.active].render(&app.model, frame, body);
+    if let Some(message) = app.model.worker.failure(app.tabs[app.active].title()) {
+        draw_job_failure(app.tabs[app.active].title(), message, frame, body);
+    }
     draw_status(app, frame, status);
     if app.model.show_help {
         draw_help(app, frame, body);
@@ -53,15 +56,39 @@ pub fn draw(app: &App, frame: &mut Frame) {
     }
 }
 
-/// The tab titles as drawn (with the "computing" mark).
+/// The tab titles as drawn (with the "computing" or "failed" mark).
 fn tab_titles(app: &App) -> Vec<String> {
     app.tabs
         .iter()
         .map(|t| {
-            let computing = if app.model.worker.is_computing(t.title()) { " (computing)" } else { "" };
-            format!("{}{computing}", t.title())
+            let mark = if app.model.worker.is_computing(t.title()) {
+                " (computing)"
+            } else if app.model.worker.failure(t.title()).is_some() {
+                " (failed)"
+            } else {
+                ""
+            };
+            format!("{}{mark}", t.title())
         })
         .collect()
+}
+
+/// A tab's background computation panicked (a bug): say so over the top of
+/// the tab, with the panic's message, and that the workbench goes on.
+fn draw_job_failure(tab: &str, message: &str, frame: &mut Frame, area: Rect) {
+    let inner = area.width.saturating_sub(2) as usize;
+    let mut lines: Vec<Line> = Vec::new();
+    let text = format!(
+        "The {tab} computation failed (a bug in setupbench): {message}. The workbench keeps running and \
+         nothing was lost; change the setup or its inputs to compute again."
+    );
+    for piece in text::wrap(&text, inner.max(1)).into_iter().take(area.height.saturating_sub(2).max(1) as usize) {
+        lines.push(Line::from(piece));
+    }
+    let rect = Rect { height: (lines.len() as u16 + 2).min(area.height), ..area };
+    frame.render_widget(Clear, rect);
+    let block = Block::new().borders(Borders::ALL).title(" computation failed ").style(Style::new().fg(Color::Red));
+    frame.render_widget(Paragraph::new(lines).block(block), rect);
 }
 
 /// The tab bar's layout at `width` columns (shared with the mouse's hit test).

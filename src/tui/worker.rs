@@ -3,6 +3,11 @@
 //! draws the last finished one with a "computing" mark while a newer job
 //! runs. When several jobs of a tab queue up, only the newest runs (an edit
 //! made while a simulation runs supersedes the queued one).
+//!
+//! A job that panics (a bug) does not take the worker down: the panic is
+//! caught, its message becomes the tab's result ([`JobPanicked`], read with
+//! [`Worker::failure`]) so the tab that asked shows it, and the next job
+//! runs as usual.
 
 use std::any::Any;
 use std::collections::HashMap;
@@ -17,6 +22,17 @@ pub struct JobKey {
     pub tab: &'static str,
     /// Setup revision the job computes from.
     pub revision: u64,
+}
+
+/// The name of the worker thread (the interactive panic hook leaves its
+/// panics to the worker, which catches them).
+pub const THREAD_NAME: &str = "setupbench-worker";
+
+/// The result of a job that panicked: the panic's message.
+#[derive(Debug, Clone, PartialEq)]
+pub struct JobPanicked {
+    /// What the panic said (its payload, when it is text).
+    pub message: String,
 }
 
 /// A finished job's value; the submitting tab downcasts it.
@@ -52,10 +68,8 @@ impl Worker {
     pub fn new() -> Worker {
         let (job_tx, job_rx) = channel::<(JobKey, Job)>();
         let (result_tx, result_rx) = channel();
-        let thread = std::thread::Builder::new()
-            .name("setupbench-worker".into())
-            .spawn(move || run_jobs(&job_rx, &result_tx))
-            .ok();
+        let thread =
+            std::thread::Builder::new().name(THREAD_NAME.into()).spawn(move || run_jobs(&job_rx, &result_tx)).ok();
         Worker { jobs: Some(job_tx), results: result_rx, thread, pending: HashMap::new(), done: HashMap::new() }
     }
 
@@ -113,6 +127,12 @@ impl Worker {
         self.pending.contains_key(tab)
     }
 
+    /// Why the newest finished job of `tab` produced nothing: it panicked
+    /// with this message. `None` when it finished normally (or none has).
+    pub fn failure(&self, tab: &str) -> Option<&str> {
+        self.result::<JobPanicked>(tab).map(|(_, p)| p.message.as_str())
+    }
+
     /// The newest finished result of `tab` with its revision, if it is a `T`.
     pub fn result<T: 'static>(&self, tab: &str) -> Option<(u64, &T)> {
         self.done.get(tab).and_then(|(rev, out)| out.downcast_ref::<T>().map(|v| (*rev, v)))
@@ -140,10 +160,25 @@ fn run_jobs(jobs: &Receiver<(JobKey, Job)>, results: &Sender<(JobKey, JobOutput)
             }
         }
         for (key, job) in batch {
-            if results.send((key, job())).is_err() {
+            // The job owns everything it touches (a boxed FnOnce + Send), so
+            // nothing shared is left half-updated by an unwind.
+            let output = std::panic::catch_unwind(std::panic::AssertUnwindSafe(job)).unwrap_or_else(|payload| {
+                Box::new(JobPanicked { message: panic_message(payload.as_ref()) }) as JobOutput
+            });
+            if results.send((key, output)).is_err() {
                 return;
             }
         }
+    }
+}
+
+/// The text of a panic's payload (`panic!("...")` gives a `&str` or a
+/// `String`).
+fn panic_message(payload: &(dyn Any + Send)) -> String {
+    match (payload.downcast_ref::<&str>(), payload.downcast_ref::<String>()) {
+        (Some(s), _) => (*s).to_string(),
+        (_, Some(s)) => s.clone(),
+        _ => "a panic without a message".to_string(),
     }
 }
 
@@ -162,6 +197,25 @@ mod tests {
         assert_eq!(worker.result::<&str>("b"), Some((7, &"done")));
         assert!(!worker.is_computing("a"));
         assert_eq!(worker.result::<u8>("a"), None, "wrong type is no result");
+    }
+
+    /// A panicking job is caught: its message is the tab's result, the
+    /// mark clears, and the worker runs the next job (it used to die
+    /// silently, and every tab waited forever).
+    #[test]
+    fn a_panicking_job_is_reported_and_the_worker_keeps_running() {
+        let mut worker = Worker::new();
+        worker.submit(JobKey { tab: "a", revision: 1 }, Box::new(|| panic!("injected failure {}", 42)));
+        worker.wait_idle();
+        assert_eq!(worker.failure("a"), Some("injected failure 42"));
+        assert!(!worker.is_computing("a"));
+        assert_eq!(worker.result::<u8>("a"), None);
+        worker.submit(JobKey { tab: "a", revision: 2 }, Box::new(|| Box::new(7_u8)));
+        worker.submit(JobKey { tab: "b", revision: 1 }, Box::new(|| panic!("static text")));
+        worker.wait_idle();
+        assert_eq!(worker.result::<u8>("a"), Some((2, &7)));
+        assert_eq!(worker.failure("a"), None, "a later success replaces the failure");
+        assert_eq!(worker.failure("b"), Some("static text"));
     }
 
     #[test]

@@ -49,17 +49,24 @@ impl Drop for Tmux {
 /// The FSAE setup in a temporary folder and a tmux session running the
 /// workbench on it at `size`; `None` (with a notice) without tmux.
 fn session(size: (u16, u16), name: &str) -> Option<(Tmux, tempfile::TempDir)> {
+    session_running(size, name, |bin, setup, dir| {
+        format!("XDG_CONFIG_HOME='{dir}' '{bin}' tui '{setup}'; echo \"setupbench exited with $?\"; sleep 60")
+    })
+}
+
+/// As [`session`], the pane running `command(binary, setup, folder)`.
+fn session_running(
+    size: (u16, u16),
+    name: &str,
+    command: impl Fn(&str, &str, &str) -> String,
+) -> Option<(Tmux, tempfile::TempDir)> {
     crate::tools::required_tool(&["tmux"], "the real-terminal smoke tests need it (apt-get install tmux)")?;
     let dir = tempfile::tempdir().unwrap();
     let setup = dir.path().join("fsae.toml");
     std::fs::copy(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("setups/fsae_2022.toml"), &setup).unwrap();
     let bin = env!("CARGO_BIN_EXE_setupbench");
     let tmux = Tmux { socket: format!("setupbench-test-{name}-{}", std::process::id()) };
-    let command = format!(
-        "XDG_CONFIG_HOME='{}' '{bin}' tui '{}'; echo \"setupbench exited with $?\"; sleep 60",
-        dir.path().display(),
-        setup.display()
-    );
+    let command = command(bin, &setup.display().to_string(), &dir.path().display().to_string());
     let (x, y) = (size.0.to_string(), size.1.to_string());
     let out = tmux.run(&["new-session", "-d", "-s", "smoke", "-x", &x, "-y", &y, "sh", "-c", &command]);
     assert!(out.status.success(), "tmux new-session: {}", String::from_utf8_lossy(&out.stderr));
@@ -133,4 +140,46 @@ fn the_tuning_loop_works_at_80x24_under_tmux() {
     keys(&["y"]);
     let screen = tmux.wait_for("setupbench exited with");
     assert!(screen.contains("setupbench exited with 0"), "{screen}");
+}
+
+/// `kill -TERM`, `-INT` or `-HUP` of the workbench's process restores the
+/// terminal (it left the alternate screen on, the cursor hidden and the
+/// line discipline raw, so the user had to type `reset`), and the process
+/// still ends by the signal (the shell's status 128 + signal number).
+#[test]
+fn a_termination_signal_restores_the_terminal_under_tmux() {
+    for (signal, status) in [("TERM", 143), ("INT", 130), ("HUP", 129)] {
+        // The inner shell writes its pid and becomes the workbench (exec),
+        // so the pid is the workbench's; after it, the terminal's modes.
+        let started = session_running((100, 30), &format!("signal-{signal}"), |bin, setup, dir| {
+            format!(
+                "sh -c 'echo $$ > \"{dir}/pid\"; XDG_CONFIG_HOME=\"{dir}\" exec \"{bin}\" tui \"{setup}\"'; \
+                 echo \"setupbench exited with $?\"; stty -a; sleep 60"
+            )
+        });
+        let Some((tmux, dir)) = started else { return };
+        tmux.wait_for("front_distribution");
+        let modes = || {
+            String::from_utf8_lossy(
+                &tmux.run(&["display", "-p", "-t", "smoke", "#{alternate_on} #{cursor_flag} #{mouse_any_flag}"]).stdout,
+            )
+            .trim()
+            .to_string()
+        };
+        assert_eq!(modes(), "1 0 1", "{signal}: the workbench runs on the alternate screen, cursor hidden, mouse on");
+        let pid = std::fs::read_to_string(dir.path().join("pid")).unwrap().trim().to_string();
+        let kill = Command::new("kill").args(["-s", signal, &pid]).status().unwrap();
+        assert!(kill.success());
+        let screen = tmux.wait_for("setupbench exited with");
+        assert!(screen.contains(&format!("setupbench exited with {status}")), "{signal}:\n{screen}");
+        let screen = tmux.wait_for("speed");
+        let modes_line =
+            screen.lines().skip_while(|l| !l.contains("setupbench exited with")).collect::<Vec<_>>().join("\n");
+        assert!(
+            !modes_line.contains("-icanon") && !modes_line.contains("-echo "),
+            "{signal}: raw mode left on:\n{screen}"
+        );
+        assert_eq!(modes(), "0 1 0", "{signal}: alternate screen left, cursor shown, mouse off:\n{screen}");
+        assert!(!screen.contains("front_distribution"), "{signal}: the TUI's screen is gone:\n{screen}");
+    }
 }

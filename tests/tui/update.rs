@@ -199,3 +199,32 @@ fn below_the_minimum_size_it_says_so() {
     let screen = render_text(&app, 80, 24);
     assert!(screen.contains("Setup") && !screen.contains("too small"));
 }
+
+/// A background job that panics (injected here; a bug in a tab's
+/// computation in life) is caught: the tab that asked shows the failure
+/// with the panic's message, the tab bar marks it, and the workbench keeps
+/// running: keys still work and the next job's result replaces the failure.
+#[test]
+fn a_panicking_background_job_is_shown_on_its_tab_and_the_app_keeps_running() {
+    use setupbench::tui::worker::JobKey;
+    let mut app = app();
+    let tyre = app.tabs.iter().position(|t| t.title() == "Tyre").unwrap();
+    app.show_tab(tyre);
+    app.model.worker.wait_idle();
+    assert!(!render_text(&app, 120, 40).contains("computation failed"));
+    app.model.worker.submit(JobKey { tab: "Tyre", revision: 1 }, Box::new(|| panic!("injected: index out of range")));
+    app.model.worker.wait_idle();
+    let screen = render_text(&app, 120, 40);
+    assert!(screen.contains("computation failed") && screen.contains("injected: index out of range"), "{screen}");
+    assert!(screen.lines().next().unwrap().contains("Tyre (failed)"), "{screen}");
+    // Still running: another tab draws, and back on the Tyre tab a nudge
+    // submits a new job whose result replaces the failure.
+    keys(&mut app, &["tab"]);
+    app.model.worker.wait_idle();
+    assert!(!render_text(&app, 120, 40).contains("computation failed"));
+    app.show_tab(tyre);
+    update(&mut app, Action::NudgeUp);
+    app.model.worker.wait_idle();
+    let screen = render_text(&app, 120, 40);
+    assert!(!screen.contains("computation failed") && !screen.contains("(failed)"), "{screen}");
+}
