@@ -115,7 +115,8 @@ fn run_headless(mut app: App, script_path: &Path, args: &TuiArgs, out: &mut dyn 
         match &dir {
             Some(dir) => {
                 let path = dir.join(format!("{name}.txt"));
-                std::fs::write(&path, screen).map_err(|e| TuiError::io(path.display().to_string(), e))
+                crate::atomic_write::write_atomic(&path, screen.as_bytes(), true)
+                    .map_err(|e| TuiError::io(path.display().to_string(), e))
             }
             None => write!(out, "--- dump {name} ---\n{screen}").map_err(|e| TuiError::io("stdout", e)),
         }
