@@ -42,6 +42,9 @@ impl From<TuiError> for CliError {
     fn from(e: TuiError) -> Self {
         match e {
             TuiError::AssertFailed { .. } => CliError::CheckFailed(e.to_string()),
+            // `tui --script ... | head`: the reader went away, exit 0 as
+            // every other command does.
+            TuiError::Io { source, .. } if source.kind() == std::io::ErrorKind::BrokenPipe => CliError::OutputClosed,
             TuiError::Io { .. } => CliError::Internal(e.to_string()),
             TuiError::Setup(s) => s.into(),
             TuiError::Keymap { .. } | TuiError::Script { .. } => CliError::BadInput(e.to_string()),
@@ -112,7 +115,8 @@ fn run_headless(mut app: App, script_path: &Path, args: &TuiArgs, out: &mut dyn 
         match &dir {
             Some(dir) => {
                 let path = dir.join(format!("{name}.txt"));
-                std::fs::write(&path, screen).map_err(|e| TuiError::io(path.display().to_string(), e))
+                crate::atomic_write::write_atomic(&path, screen.as_bytes(), true)
+                    .map_err(|e| TuiError::io(path.display().to_string(), e))
             }
             None => write!(out, "--- dump {name} ---\n{screen}").map_err(|e| TuiError::io("stdout", e)),
         }
