@@ -10,8 +10,7 @@ use ratatui::symbols::Marker;
 use ratatui::text::Span;
 use ratatui::widgets::{Axis, Block, Borders, Chart, Dataset, GraphType, Row, Table};
 
-use super::Tab;
-use super::run_params::{ParamSet, RunPair, RunParams, finished_run, metric_rows, submit_run};
+use super::run_params::{ParamSet, RunPair, RunParams, RunTab, RunView, metrics_table};
 use crate::dynamics::ModelKind;
 use crate::dynamics::damped_modes::{DampedMode, damped_modes};
 use crate::dynamics::frf::road_gain_curves;
@@ -19,10 +18,6 @@ use crate::dynamics::metrics::RideMetrics;
 use crate::dynamics::scenario::{RoadRun, spectral_run};
 use crate::dynamics::spectral::log_grid;
 use crate::kinematics::Resolved;
-use crate::tui::action::Action;
-use crate::tui::app::Model;
-
-const TITLE: &str = "Response";
 
 /// What one setup gives.
 #[derive(Debug, Clone)]
@@ -59,16 +54,7 @@ pub fn compute(setup: &Resolved, kind: ModelKind, run: &RoadRun) -> Result<Respo
 }
 
 /// The Response tab.
-#[derive(Debug)]
-pub struct ResponseTab {
-    params: RunParams,
-}
-
-impl Default for ResponseTab {
-    fn default() -> Self {
-        ResponseTab { params: RunParams::new(ParamSet::Spectral) }
-    }
-}
+pub type ResponseTab = RunTab<ResponseResult>;
 
 /// Points (log10 f, log10 gain) of a gain curve; non-positive gains dropped.
 pub(super) fn log_points(x: &[f64], y: &[f64]) -> Vec<(f64, f64)> {
@@ -121,24 +107,15 @@ pub(super) fn chart<'a>(title: &'a str, unit: &'a str, data: &'a [Curve<'a>]) ->
         .y_axis(Axis::default().bounds([lo, hi]).labels(ticks(lo, hi)))
 }
 
-impl Tab for ResponseTab {
-    fn title(&self) -> &'static str {
-        TITLE
+impl RunView for ResponseResult {
+    const TITLE: &'static str = "Response";
+    const PARAMS: ParamSet = ParamSet::Spectral;
+
+    fn compute(setup: &Resolved, kind: ModelKind, run: &RoadRun) -> Result<Self, String> {
+        compute(setup, kind, run)
     }
 
-    fn update(&mut self, model: &mut Model, action: &Action) {
-        if self.params.update(action) {
-            submit_run(model, TITLE, &self.params, compute);
-        }
-    }
-
-    fn setup_changed(&mut self, model: &mut Model) {
-        submit_run(model, TITLE, &self.params, compute);
-    }
-
-    fn render(&self, model: &Model, frame: &mut Frame, area: Rect) {
-        let [left, right] = Layout::horizontal([Constraint::Percentage(58), Constraint::Percentage(42)]).areas(area);
-        let Some((now, base)) = finished_run::<ResponseResult>(model, TITLE, frame, area) else { return };
+    fn render(now: &Self, base: Option<&Self>, params: &RunParams, frame: &mut Frame, left: Rect, right: Rect) {
         let [top, bottom] = Layout::vertical([Constraint::Percentage(50), Constraint::Percentage(50)]).areas(left);
         let mut body = vec![(log_points(&now.frequency, &now.body_gain), Color::Cyan, "setup")];
         let mut tyre = vec![(log_points(&now.frequency, &now.tyre_gain), Color::Cyan, "setup")];
@@ -155,13 +132,13 @@ impl Tab for ResponseTab {
         let (params_height, metrics_min) = (5, 5);
         let room = right.height.saturating_sub(params_height + metrics_min).saturating_sub(3) as usize;
         let shown = now.modes.len().min(room);
-        let [params, modes_area, metrics_area] = Layout::vertical([
+        let [params_area, modes_area, metrics_area] = Layout::vertical([
             Constraint::Length(params_height),
             Constraint::Length(shown as u16 + 3),
             Constraint::Min(metrics_min),
         ])
         .areas(right);
-        self.params.render(frame, params);
+        params.render(frame, params_area);
         let modes_title = if shown < now.modes.len() {
             format!(" damped modes, modal zeta ({shown} of {}: taller window for all) ", now.modes.len())
         } else {
@@ -181,12 +158,7 @@ impl Tab for ResponseTab {
             .header(Row::new(vec!["mode", "f_d [Hz]", "zeta"]).style(Style::new().fg(Color::Cyan)))
             .block(Block::new().borders(Borders::ALL).title(modes_title));
         frame.render_widget(modes_table, modes_area);
-        let widths = [Constraint::Length(28), Constraint::Length(9), Constraint::Length(9)];
-        let title =
-            format!(" spectral RMS, class {} at {:.0} km/h ", self.params.class.letter(), self.params.speed_kmh);
-        let table = Table::new(metric_rows(&now.metrics, base.map(|b| &b.metrics)), widths)
-            .header(Row::new(vec!["", "value", "Δ base"]).style(Style::new().fg(Color::Cyan)))
-            .block(Block::new().borders(Borders::ALL).title(title));
-        frame.render_widget(table, metrics_area);
+        let title = format!(" spectral RMS, class {} at {:.0} km/h ", params.class.letter(), params.speed_kmh);
+        frame.render_widget(metrics_table(title, &now.metrics, base.map(|b| &b.metrics)), metrics_area);
     }
 }

@@ -9,18 +9,14 @@ use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::{Color, Style};
 use ratatui::symbols::Marker;
 use ratatui::text::Span;
-use ratatui::widgets::{Axis, Block, Borders, Chart, Dataset, GraphType, Row, Table};
+use ratatui::widgets::{Axis, Block, Borders, Chart, Dataset, GraphType};
 
-use super::Tab;
-use super::run_params::{ParamSet, RunPair, RunParams, finished_run, metric_rows, submit_run};
+use super::run_params::{ParamSet, RunPair, RunParams, RunTab, RunView, metrics_table};
 use crate::dynamics::ModelKind;
 use crate::dynamics::metrics::RideMetrics;
 use crate::dynamics::scenario::{RoadRun, time_run};
 use crate::kinematics::Resolved;
-use crate::tui::action::Action;
-use crate::tui::app::Model;
 
-const TITLE: &str = "Ride sim";
 /// Points kept per trace for drawing (a 500 m run has ~10^4 steps).
 const TRACE_POINTS: usize = 600;
 
@@ -59,16 +55,7 @@ pub fn compute(setup: &Resolved, kind: ModelKind, run: &RoadRun) -> Result<SimRe
 }
 
 /// The Ride sim tab.
-#[derive(Debug)]
-pub struct RideSimTab {
-    params: RunParams,
-}
-
-impl Default for RideSimTab {
-    fn default() -> Self {
-        RideSimTab { params: RunParams::new(ParamSet::TimeDomain) }
-    }
-}
+pub type RideSimTab = RunTab<SimResult>;
 
 fn trace<'a>(title: String, now: &'a [(f64, f64)], base: Option<&'a [(f64, f64)]>) -> Chart<'a> {
     let all = now.iter().chain(base.unwrap_or(&[]));
@@ -104,24 +91,15 @@ fn trace<'a>(title: String, now: &'a [(f64, f64)], base: Option<&'a [(f64, f64)]
         )
 }
 
-impl Tab for RideSimTab {
-    fn title(&self) -> &'static str {
-        TITLE
+impl RunView for SimResult {
+    const TITLE: &'static str = "Ride sim";
+    const PARAMS: ParamSet = ParamSet::TimeDomain;
+
+    fn compute(setup: &Resolved, kind: ModelKind, run: &RoadRun) -> Result<Self, String> {
+        compute(setup, kind, run)
     }
 
-    fn update(&mut self, model: &mut Model, action: &Action) {
-        if self.params.update(action) {
-            submit_run(model, TITLE, &self.params, compute);
-        }
-    }
-
-    fn setup_changed(&mut self, model: &mut Model) {
-        submit_run(model, TITLE, &self.params, compute);
-    }
-
-    fn render(&self, model: &Model, frame: &mut Frame, area: Rect) {
-        let [left, right] = Layout::horizontal([Constraint::Percentage(58), Constraint::Percentage(42)]).areas(area);
-        let Some((now, base)) = finished_run::<SimResult>(model, TITLE, frame, area) else { return };
+    fn render(now: &Self, base: Option<&Self>, params: &RunParams, frame: &mut Frame, left: Rect, right: Rect) {
         let [a, b, c] = Layout::vertical([Constraint::Ratio(1, 3); 3]).areas(left);
         frame.render_widget(
             trace(" body acceleration [m/s^2] ".into(), &now.body_accel, base.map(|b| b.body_accel.as_slice())),
@@ -132,16 +110,12 @@ impl Tab for RideSimTab {
             trace(" front dynamic tyre load [N] ".into(), &now.tyre_load, base.map(|b| b.tyre_load.as_slice())),
             c,
         );
-        let [params, table_area] = Layout::vertical([Constraint::Length(7), Constraint::Min(5)]).areas(right);
-        self.params.render(frame, params);
-        let widths = [Constraint::Length(28), Constraint::Length(9), Constraint::Length(9)];
-        let mut title = format!(" metrics, class {} at {:.0} km/h ", self.params.class.letter(), self.params.speed_kmh);
+        let [params_area, table_area] = Layout::vertical([Constraint::Length(7), Constraint::Min(5)]).areas(right);
+        params.render(frame, params_area);
+        let mut title = format!(" metrics, class {} at {:.0} km/h ", params.class.letter(), params.speed_kmh);
         if now.unconverged_steps > 0 {
             title.push_str(&format!("({} unconverged steps) ", now.unconverged_steps));
         }
-        let table = Table::new(metric_rows(&now.metrics, base.map(|b| &b.metrics)), widths)
-            .header(Row::new(vec!["", "value", "Δ base"]).style(Style::new().fg(Color::Cyan)))
-            .block(Block::new().borders(Borders::ALL).title(title));
-        frame.render_widget(table, table_area);
+        frame.render_widget(metrics_table(title, &now.metrics, base.map(|b| &b.metrics)), table_area);
     }
 }

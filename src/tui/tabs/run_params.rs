@@ -4,11 +4,14 @@
 //! tabs share: submitting a run (and its baseline) to the worker, reading the
 //! finished pair, and the metrics table.
 
-use ratatui::Frame;
-use ratatui::layout::Rect;
-use ratatui::style::{Color, Style};
-use ratatui::widgets::{Cell, Paragraph, Row};
+use std::marker::PhantomData;
 
+use ratatui::Frame;
+use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::style::{Color, Style};
+use ratatui::widgets::{Block, Borders, Cell, Paragraph, Row, Table};
+
+use super::Tab;
 use super::plot::{ParamRow, render_params};
 
 use crate::dynamics::ModelKind;
@@ -171,6 +174,64 @@ pub fn finished_run<'a, T: 'static>(
             None
         }
     }
+}
+
+/// What a run tab shows: a result computed on the worker from the setup,
+/// the model and the road of the tab's [`RunParams`], drawn beside them.
+pub trait RunView: std::fmt::Debug + Send + Sized + 'static {
+    /// The tab's title, also its key for worker jobs.
+    const TITLE: &'static str;
+    /// The parameters the tab offers.
+    const PARAMS: ParamSet;
+    /// The result of `setup` for `kind` on `run` (on the worker).
+    fn compute(setup: &Resolved, kind: ModelKind, run: &RoadRun) -> Result<Self, String>;
+    /// Draw `now` (against `base`) as plots into `plots` and the
+    /// parameters with the tables into `panel`.
+    fn render(now: &Self, base: Option<&Self>, params: &RunParams, frame: &mut Frame, plots: Rect, panel: Rect);
+}
+
+/// A tab of one run: its parameters, the worker job that a change of them
+/// or of the setup submits, and the layout (plots left, panel right).
+#[derive(Debug)]
+pub struct RunTab<V> {
+    params: RunParams,
+    view: PhantomData<V>,
+}
+
+impl<V: RunView> Default for RunTab<V> {
+    fn default() -> Self {
+        RunTab { params: RunParams::new(V::PARAMS), view: PhantomData }
+    }
+}
+
+impl<V: RunView> Tab for RunTab<V> {
+    fn title(&self) -> &'static str {
+        V::TITLE
+    }
+
+    fn update(&mut self, model: &mut Model, action: &Action) {
+        if self.params.update(action) {
+            submit_run(model, V::TITLE, &self.params, V::compute);
+        }
+    }
+
+    fn setup_changed(&mut self, model: &mut Model) {
+        submit_run(model, V::TITLE, &self.params, V::compute);
+    }
+
+    fn render(&self, model: &Model, frame: &mut Frame, area: Rect) {
+        let [plots, panel] = Layout::horizontal([Constraint::Percentage(58), Constraint::Percentage(42)]).areas(area);
+        let Some((now, base)) = finished_run::<V>(model, V::TITLE, frame, area) else { return };
+        V::render(now, base, &self.params, frame, plots, panel);
+    }
+}
+
+/// The metrics table of a run against its baseline, titled `title`.
+pub fn metrics_table<'a>(title: String, now: &RideMetrics, base: Option<&RideMetrics>) -> Table<'a> {
+    let widths = [Constraint::Length(28), Constraint::Length(9), Constraint::Length(9)];
+    Table::new(metric_rows(now, base), widths)
+        .header(Row::new(vec!["", "value", "Δ base"]).style(Style::new().fg(Color::Cyan)))
+        .block(Block::new().borders(Borders::ALL).title(title))
 }
 
 /// Rows of a metrics table with the change from the baseline; peaks and
