@@ -14,15 +14,27 @@
 //! See `docs/bridge.md`. Depends on `dynamics` (ride models) and `road`;
 //! nothing depends on it but the CLI and TUI.
 
-pub mod beam;
-pub mod config;
-pub mod coupled;
-pub mod modal;
-pub mod outputs;
-pub mod rayleigh;
-pub mod road_path;
-pub mod structure;
-pub mod vehicles;
+pub(crate) mod beam;
+pub(crate) mod config;
+pub(crate) mod coupled;
+pub(crate) mod modal;
+pub(crate) mod outputs;
+pub(crate) mod rayleigh;
+pub(crate) mod road_path;
+pub(crate) mod structure;
+pub(crate) mod vehicles;
+
+pub use beam::{Beam, BeamMatrices, PointShape};
+pub use config::{
+    BridgeConfig, ForceConfig, LoadedConfig, OneWheelConfig, RoadConfig, RunConfig, Scenario, SetupVehicleConfig,
+    SprungMassConfig, TwoWheelConfig, VbiConfig, VehiclesConfig, load_config, parse_config,
+};
+pub use coupled::{Crossing, CrossingHistory, simulate};
+pub use outputs::{RunComparison, SpeedPoint, VbiRun, VbiSummary, compare, run, speed_sweep};
+pub use rayleigh::Rayleigh;
+pub use road_path::RoadPath;
+pub use structure::{Bridge, BridgeDamping};
+pub use vehicles::{OneWheel, TwoWheel, Vehicle, VehicleKind};
 
 /// What went wrong in `bridge`.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

@@ -10,7 +10,7 @@
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 
 use super::BridgeError;
-use super::beam::{Beam, BeamMatrices};
+use super::beam::BeamMatrices;
 
 /// One mode of the beam.
 #[derive(Debug, Clone, PartialEq)]
@@ -21,8 +21,9 @@ pub struct BeamMode {
     pub shape: DVector<f64>,
 }
 
+#[cfg(test)]
 /// Exact natural frequency of mode `r` of the simply supported beam (thesis corrections, eq. 2.25) [Hz].
-pub fn exact_frequency(beam: &Beam, r: usize) -> f64 {
+pub fn exact_frequency(beam: &super::beam::Beam, r: usize) -> f64 {
     let k = r as f64 * std::f64::consts::PI / beam.length;
     k * k * (beam.flexural_rigidity / beam.mass_per_length).sqrt() / (2.0 * std::f64::consts::PI)
 }
@@ -48,6 +49,7 @@ pub fn beam_modes(matrices: &BeamMatrices) -> Result<Vec<BeamMode>, BridgeError>
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::bridge::beam::Beam;
 
     fn table_2_3(elements: usize) -> Beam {
         Beam::new(30.0, 2.5e12, 5000.0, elements).unwrap()
