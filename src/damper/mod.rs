@@ -11,21 +11,21 @@
 //! - [`readout`]: effective damping ratios per mode, bump/rebound, LS/HS
 //! - [`dyno`], [`click_map`], [`fit`]: dyno CSV, click map, click fit
 
-pub mod click_map;
-pub mod curve;
-pub mod design;
-pub mod dyno;
-pub mod fit;
-pub mod readout;
-pub mod site;
+pub(crate) mod click_map;
+pub(crate) mod curve;
+pub(crate) mod design;
+pub(crate) mod dyno;
+pub(crate) mod fit;
+pub(crate) mod readout;
+pub(crate) mod site;
 
 pub use click_map::ClickMap;
-pub use curve::{Branch, DamperCurve, PiecewiseCurve, TableCurve};
-pub use design::{DesignOptions, Shaping, design_curve, design_family};
+pub use curve::{Branch, DamperCurve, PiecewiseCurve, Slopes, TableCurve};
+pub use design::{DesignOptions, DesignedCurve, Shaping, design_curve, design_family};
 pub use dyno::{DynoData, DynoRun, parse_dyno, read_dyno};
-pub use fit::{ClickFit, FitOutcome, fit_clicks};
+pub use fit::{AdjusterClick, ClickFit, FitOutcome, brute_force_clicks, fit_clicks};
 pub use readout::{ModeRatios, damping_readouts};
-pub use site::{DamperMode, DamperSite, damper_sites};
+pub use site::{DamperMode, DamperSite, damper_sites, find_site};
 
 /// Why a damper computation could not be done.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
