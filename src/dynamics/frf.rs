@@ -208,6 +208,7 @@ pub fn road_gain_curves(model: &RideModel, speed: f64, freqs: &[f64]) -> Vec<Frf
     curves
 }
 
+#[cfg(test)]
 /// The thesis's transmissibility ratio X_R(eta, zeta) of a base-excited
 /// single-DOF oscillator (eq. 3.13): output over input displacement
 /// amplitude, eta = Omega / omega_0.

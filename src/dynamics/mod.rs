@@ -3,23 +3,34 @@
 //! and Lyapunov RMS on random roads, and Newmark time integration with
 //! nonlinear tyres and bump stops. See `docs/dynamics.md`.
 
-pub mod damped_modes;
+pub(crate) mod damped_modes;
 pub(crate) mod frequency_solver;
-pub mod frf;
-pub mod lyapunov;
-pub mod metrics;
-pub mod modal;
+pub(crate) mod frf;
+pub(crate) mod lyapunov;
+pub(crate) mod metrics;
+pub(crate) mod modal;
 pub(crate) mod mode_blocks;
 pub(crate) mod mode_names;
-pub mod model;
-pub mod newmark;
+pub(crate) mod model;
+pub(crate) mod newmark;
 pub(crate) mod piecewise_linear;
-pub mod road_input;
-pub mod scenario;
-pub mod scenario_file;
-pub mod spectral;
-pub mod spectral_grid;
-pub mod time_domain;
-pub mod wk;
+pub(crate) mod road_input;
+pub(crate) mod scenario;
+pub(crate) mod scenario_file;
+pub(crate) mod spectral;
+pub(crate) mod spectral_grid;
+pub(crate) mod time_domain;
+pub(crate) mod wk;
 
-pub use model::{ModelKind, RideModel, build_model};
+pub use damped_modes::{DampedMode, ShapeEntry, damped_modes};
+pub use frf::{Output, displacement_response, output_response};
+pub use lyapunov::{WhiteNoiseResponse, road_velocity_psd, white_noise_response};
+pub use metrics::{CornerMetrics, RideMetrics};
+pub use modal::{Mode, modes};
+pub use model::{Corner, ModelDamper, ModelError, ModelKind, RideModel, Track, build_model};
+pub use road_input::ProfileRoad;
+pub use scenario::{GridMemo, RoadRun, RunError, RunGrid, SPECTRAL_POINTS, road_profile, spectral_run, time_run};
+pub use scenario_file::{NamedRun, ScenarioError, default_run, own_scenario, parse_scenario};
+pub use spectral::{SpectralOptions, TwoTrackSpectrum};
+pub use spectral_grid::SpectralGrid;
+pub use time_domain::{RoadInputs, SimulationError, TimeHistory, TimeOptions, metrics, simulate, simulate_newton};

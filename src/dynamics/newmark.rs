@@ -95,12 +95,14 @@ impl<F: Forces> Newmark<'_, F> {
     }
 }
 
+#[cfg(test)]
 /// Linear forces C v + K x.
 pub struct LinearForces {
     pub damping: DMatrix<f64>,
     pub stiffness: DMatrix<f64>,
 }
 
+#[cfg(test)]
 impl Forces for LinearForces {
     fn evaluate(&self, x: &DVector<f64>, v: &DVector<f64>) -> (DVector<f64>, DMatrix<f64>, DMatrix<f64>) {
         (&self.stiffness * x + &self.damping * v, self.stiffness.clone(), self.damping.clone())
