@@ -12,19 +12,20 @@
 //! - [`steady_state`]: one steady state of the diagram and its derivatives;
 //! - [`ymd`]: the grid, its lines and the values read off it.
 
-pub mod car;
-pub mod error;
-pub mod loads;
-pub mod steady_state;
-pub mod tyres;
-pub mod wheel_angles;
-pub mod ymd;
+pub(crate) mod car;
+pub(crate) mod error;
+pub(crate) mod loads;
+pub(crate) mod steady_state;
+pub(crate) mod tyres;
+pub(crate) mod wheel_angles;
+pub(crate) mod ymd;
 
-pub use car::{HandlingCar, WHEEL_NAMES, tyre_rate_warnings};
+pub use car::{AeroSi, AntiSi, AxleAlignment, HandlingCar, PitchCompliance, WHEEL_NAMES, Wheel, tyre_rate_warnings};
 pub use error::HandlingError;
 pub use loads::{AntiShares, LoadState};
-pub use steady_state::{Derivatives, Solver, SolverSettings, SteadyState, YmdMode};
-pub use tyres::{AxleTyre, LoadedTyres, WheelForces};
+pub use steady_state::{Derivatives, Solver, SolverSettings, StateForces, SteadyState, WheelState, YmdMode};
+pub use tyres::{AxleTyre, LoadedTyres, WheelForces, apply_tyre_scaling};
 pub use ymd::{
-    DiagramLine, KeyPoint, Ymd, YmdComparison, YmdPoint, YmdRequest, YmdSummary, compare, yaw_moment_diagram,
+    AtOriginAndTrim, DiagramLine, KeyPoint, Ymd, YmdComparison, YmdPoint, YmdRequest, YmdSummary, compare,
+    yaw_moment_diagram,
 };
