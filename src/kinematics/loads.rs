@@ -21,7 +21,7 @@
 use nalgebra::{DMatrix, DVector};
 
 use super::axle::AxlePosition;
-use super::constraints::{Constraints, End, position};
+use super::constraints::Constraints;
 use super::geometry::V3;
 
 /// Axial force of one member.
@@ -83,19 +83,4 @@ pub fn loads_at(c: &Constraints, p: &AxlePosition, i: usize, f: V3, at: V3) -> R
         torque / e.dot(&g.rocker_axis.cross(&(s - g.rocker_pivot)))
     });
     Ok(CornerLoads { patch_force: [f.x, f.y, f.z], members, rocker_torque: torque, spring_force, jacking_force })
-}
-
-/// Vertical force the links (not the rocker) put on the chassis, up positive [N].
-pub fn link_vertical_force(c: &Constraints, p: &AxlePosition, i: usize, loads: &CornerLoads) -> f64 {
-    let q = &p.corners[i];
-    let u = p.inputs[i];
-    c.links
-        .iter()
-        .zip(&loads.members)
-        .filter(|(l, _)| matches!(l.b, End::Chassis(_) | End::Rack(_)))
-        .map(|(l, m)| {
-            let e = (position(&c.geometry, q, u, l.a) - position(&c.geometry, q, u, l.b)).normalize();
-            m.force * e.z
-        })
-        .sum()
 }

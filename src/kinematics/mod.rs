@@ -11,22 +11,27 @@
 //! models use (kinematic motion ratios, roll centres, camber gains) with a
 //! warning for each typed value that differs. See `docs/kinematics.md`.
 
-pub mod axle;
-pub mod constraints;
-pub mod derivatives;
-pub mod geometry;
-pub mod loads;
-pub mod outputs;
-pub mod resolve;
-pub mod solver;
-pub mod state;
-pub mod sweep;
+pub(crate) mod axle;
+pub(crate) mod constraints;
+pub(crate) mod derivatives;
+pub(crate) mod geometry;
+pub(crate) mod loads;
+pub(crate) mod outputs;
+pub(crate) mod resolve;
+pub(crate) mod solver;
+pub(crate) mod state;
+pub(crate) mod sweep;
 
 #[cfg(test)]
 mod tests;
 
 pub use axle::{AxleKinematics, AxlePosition, Layout};
+pub use constraints::{Constraints, End, Inputs, Link};
+pub use derivatives::Velocity as CornerVelocity;
+pub use geometry::{CornerGeometry, Lever, Side};
+pub use loads::{CornerLoads, MemberLoad, SingularStatics, corner_loads, loads_at};
 pub use outputs::{AxleContext, AxleOutputs};
-pub use resolve::{KinematicAxle, Resolved, resolve};
+pub use resolve::{KinematicAxle, KinematicsError, Resolved, context, resolve, static_values};
 pub use solver::Unreachable;
+pub use state::CornerState;
 pub use sweep::{Limit, Sweep, SweepKind, sweep};
