@@ -8,24 +8,36 @@
 //! car's wheel rate/damping and a setup's elements ([`quarter_car_setup`]).
 //! See `docs/optimise.md`.
 
-pub mod catalogue;
-pub mod full_car;
-pub mod gradient;
-pub mod objective;
-pub mod pareto;
-pub mod posing;
-pub mod problem;
-pub mod quarter_car_conic;
-pub mod quarter_car_setup;
-pub mod quarter_car_variance;
-pub mod spectral_gradient;
-pub mod sqp;
-pub mod verify;
+pub(crate) mod catalogue;
+pub(crate) mod full_car;
+pub(crate) mod gradient;
+pub(crate) mod objective;
+pub(crate) mod pareto;
+pub(crate) mod posing;
+pub(crate) mod problem;
+pub(crate) mod quarter_car_conic;
+pub(crate) mod quarter_car_setup;
+pub(crate) mod quarter_car_variance;
+pub(crate) mod spectral_gradient;
+pub(crate) mod sqp;
+pub(crate) mod verify;
 
-pub use full_car::{FullCarOutcome, optimise, optimise_from};
-pub use problem::{FullCarProblem, Limits, ObjectiveWeights, Scenario, Variable};
-pub use quarter_car_conic::{ConicOutcome, QuarterCarProblem, SolveStatus, VariableRange, Weights};
-pub use quarter_car_setup::{DesignVariable, QuarterCarStudy, SetupRun, quarter_car_study};
+pub use catalogue::{CatalogueOutcome, Step};
+pub use full_car::{ConstraintReport as FullCarConstraintReport, FullCarOutcome, optimise, optimise_from};
+pub use objective::{
+    ConstraintValue, Evaluation, ObjectiveTerms, ScenarioMetrics, scenario_metrics, weighted_objective,
+};
+pub use pareto::{ParetoPoint, pareto_front};
+pub use posing::{bump_stop_travel, default_variables, file_scenarios, layout_variables, own_road, road_scenario};
+pub use problem::{Element, FullCarProblem, Limits, ObjectiveWeights, Scenario, Variable};
+pub use quarter_car_conic::{
+    BoundKind, ConicOutcome, ConstraintReport as QuarterCarConstraintReport, QuarterCarPoint, QuarterCarProblem,
+    SolveStatus, VariableRange, Weights,
+};
+pub use quarter_car_setup::{DesignVariable, ElementKind, QuarterCarStudy, SetupRun, quarter_car_study};
+pub use quarter_car_variance::{QuarterCarMasses, QuarterCarVariances};
+pub use sqp::{SqpOptions, SqpStatus};
+pub use verify::{MetricCheck, ScenarioCheck, verify};
 
 /// Why an optimisation could not be posed.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
