@@ -5,19 +5,23 @@
 //! thesis's inverse path, eqs. 3.28-3.40 as corrected in `docs/thesis-corrections.md`).
 //! See `docs/ride.md` for the definitions.
 
-pub mod axle;
-pub mod heave_pitch;
-pub mod installation;
-pub mod load_transfer;
-pub mod mass;
-pub mod oscillator;
-pub mod quantities;
-pub mod rate_curve;
-pub mod report;
-pub mod selection;
+pub(crate) mod axle;
+pub(crate) mod heave_pitch;
+pub(crate) mod installation;
+pub(crate) mod load_transfer;
+pub(crate) mod mass;
+pub(crate) mod oscillator;
+pub(crate) mod quantities;
+pub(crate) mod rate_curve;
+pub(crate) mod report;
+pub(crate) mod selection;
 
 pub use axle::AxleRide;
 pub use load_transfer::{AxleTransfer, LoadTransfer};
 pub use mass::{MassBreakdown, mass_breakdown};
-pub use report::{RideError, RideReport, ride_report};
-pub use selection::{SelectionError, SpringSelection, SpringTargets, select_springs};
+pub use quantities::{
+    AxleQuantity, BandStatus, CarQuantity, axle_quantities, car_quantities, display_value, label_with_unit,
+};
+pub use rate_curve::{WheelRatePoint, wheel_rates_along};
+pub use report::{MassSummary, RideError, RideReport, ride_report};
+pub use selection::{SelectedRate, SelectionError, SpringSelection, SpringTargets, select_springs};
