@@ -15,20 +15,26 @@
 //! All quantities are SI: distances in m, spatial frequency in cycles/m,
 //! PSD in m^3 (m^2 per cycle/m), temporal PSD in m^2/Hz.
 
-pub mod analysis;
-pub mod csv_import;
+pub(crate) mod analysis;
+pub(crate) mod csv_import;
 mod error;
-pub mod iso8608;
-pub mod profile;
+pub(crate) mod iso8608;
+pub(crate) mod profile;
 mod special;
-pub mod synthesis;
-pub mod temporal;
-pub mod two_track;
-pub mod welch;
+pub(crate) mod synthesis;
+pub(crate) mod temporal;
+pub(crate) mod two_track;
+pub(crate) mod welch;
 
-pub use analysis::{AnalysisOptions, RoadAnalysis, analyze};
+pub use analysis::{
+    AnalysisOptions, OctaveBand, PsdFit, RoadAnalysis, TrackAnalysis, analyze, fit_power_law, octave_band_levels,
+    target_line,
+};
+pub use csv_import::{parse_profile_csv, read_profile_csv};
 pub use error::RoadError;
-pub use iso8608::{ClassLevel, FrequencyBand, RoadClass, RoadPsd};
+pub use iso8608::{ClassBand, ClassLevel, FrequencyBand, N0, RoadClass, RoadPsd, class_bands};
 pub use profile::{Profile, TrackHeights};
-pub use synthesis::{Method, RoadSpec, Tracks, generate};
+pub use synthesis::{Grid, Method, RoadSpec, Tracks, generate};
+pub use temporal::{TimeSeries, temporal_band};
 pub use two_track::IsotropicCoherence;
+pub use welch::{Coherence, CrossSpectrum, Spectrum, welch_cross, welch_psd};

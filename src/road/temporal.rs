@@ -13,8 +13,11 @@
 //! interpolating segment times V.
 
 use super::RoadError;
-use super::iso8608::{FrequencyBand, RoadPsd};
+use super::iso8608::FrequencyBand;
+#[cfg(test)]
+use super::iso8608::RoadPsd;
 use super::profile::{Profile, TrackHeights};
+#[cfg(test)]
 use super::welch::Spectrum;
 
 fn check_speed(speed: f64) -> Result<(), RoadError> {
@@ -29,6 +32,7 @@ fn check_speed(speed: f64) -> Result<(), RoadError> {
     }
 }
 
+#[cfg(test)]
 /// Temporal PSD of height G(f) [m^2/Hz] at frequency `f` [Hz] for a road
 /// `psd` driven at `speed` [m/s].
 pub fn temporal_psd(psd: &RoadPsd, speed: f64, f: f64) -> Result<f64, RoadError> {
@@ -42,6 +46,7 @@ pub fn temporal_band(band: &FrequencyBand, speed: f64) -> Result<(f64, f64), Roa
     Ok((band.n_min * speed, band.n_max * speed))
 }
 
+#[cfg(test)]
 /// A temporal PSD estimate.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct TemporalSpectrum {
@@ -51,6 +56,7 @@ pub struct TemporalSpectrum {
     pub g: Vec<f64>,
 }
 
+#[cfg(test)]
 /// A spatial Welch spectrum seen at `speed` [m/s].
 pub fn temporal_spectrum(spectrum: &Spectrum, speed: f64) -> Result<TemporalSpectrum, RoadError> {
     check_speed(speed)?;

@@ -22,13 +22,6 @@ pub struct SpectralLines {
     pub right: Option<Vec<Complex64>>,
 }
 
-impl SpectralLines {
-    /// Spatial frequency of line `k` of the vectors [cycles/m].
-    pub fn frequency(&self, k: usize) -> f64 {
-        (self.first_index + k) as f64 * self.dn
-    }
-}
-
 /// A uniform phase in [0, 2 pi) from the raw 64-bit output (53 bits), so the
 /// draw does not depend on a `rand` version's float conversion.
 fn phase(rng: &mut ChaCha8Rng) -> f64 {

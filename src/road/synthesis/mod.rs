@@ -50,7 +50,7 @@ mod lines;
 
 pub use cosines::evaluate_cosines;
 pub use ifft::evaluate_ifft;
-pub use lines::{SpectralLines, spectral_lines};
+pub use lines::spectral_lines;
 
 use super::RoadError;
 use super::iso8608::{FrequencyBand, RoadPsd};
