@@ -14,18 +14,22 @@
 //!
 //! See `docs/sheet.md`.
 
-pub mod analyses;
-pub mod compare;
-pub mod export;
-pub mod html;
-pub mod md;
-pub mod model;
-pub mod plots;
-pub mod sections;
+pub(crate) mod analyses;
+pub(crate) mod compare;
+pub(crate) mod export;
+pub(crate) mod html;
+pub(crate) mod md;
+pub(crate) mod model;
+pub(crate) mod plots;
+pub(crate) mod sections;
 
-pub use analyses::{Analyses, analyse};
-pub use compare::{Comparison, compare};
+pub use analyses::{Analyses, Handling, RoadResult, Transmissibility, TyreFigures, analyse};
+pub use compare::{ComparedRow, Comparison, FlatComparedRow, compare};
+pub use export::{SheetFormat, render, write_output};
+pub use html::render as render_html;
+pub use md::render as render_markdown;
 pub use model::{Cell, FlatRow, Plot, Row, RowUnit, Section, Sheet};
+pub use plots::pareto_front as pareto_front_svg;
 
 use crate::kinematics::Resolved;
 use crate::setup::SetupOrigin;
