@@ -10,28 +10,34 @@
 //! Nothing here prints or touches the terminal: the CLI (`cli::study`)
 //! draws the progress bar, writes the journal and the output file.
 
-pub mod design;
-pub mod evaluate;
-pub mod hash;
-pub mod html;
+pub(crate) mod design;
+pub(crate) mod evaluate;
+pub(crate) mod hash;
+pub(crate) mod html;
 pub mod journal;
-pub mod merge;
-pub mod metric;
-pub mod parameter;
-pub mod plan;
-pub mod plots;
-pub mod run;
-pub mod scenario;
-pub mod sensitivity;
-pub mod shard;
-pub mod table;
+pub(crate) mod merge;
+pub(crate) mod metric;
+pub(crate) mod parameter;
+pub(crate) mod plan;
+pub(crate) mod plots;
+pub(crate) mod run;
+pub(crate) mod scenario;
+pub(crate) mod sensitivity;
+pub(crate) mod shard;
+pub(crate) mod table;
 
 pub use design::{Design, Range};
 pub use evaluate::{Row, Status};
+pub use html::{sensitivity_html, study_html};
+pub use merge::merge;
 pub use metric::{Domain, Metric};
 pub use parameter::Parameter;
 pub use plan::Study;
-pub use scenario::StudyScenario;
+pub use run::{RunOptions, order, rows_to_compute, run};
+pub use scenario::{StudyScenario, default_scenarios, from_file as scenarios_from_file, parse_inline};
+pub use sensitivity::{
+    DEFAULT_STEP as DEFAULT_SENSITIVITY_STEP, Elasticity, Sensitivities, sensitivities, sensitivity_study,
+};
 pub use shard::Shard;
 pub use table::{Cell, StudyTable};
 
