@@ -14,20 +14,21 @@
 //! and `docs/tyre.md`.
 
 pub mod axes;
-pub mod coefficients;
+pub(crate) mod coefficients;
 pub mod curves;
-pub mod error;
-pub mod limits;
-pub mod magic_formula;
-pub mod model;
-pub mod tir_file;
-pub mod tir_units;
-pub mod vertical;
+pub(crate) mod error;
+pub(crate) mod limits;
+pub(crate) mod magic_formula;
+pub(crate) mod model;
+pub(crate) mod tir_file;
+pub(crate) mod tir_units;
+pub(crate) mod vertical;
 
 pub use coefficients::Coefficients;
 pub use error::TyreError;
-pub use limits::InputLimits;
-pub use limits::LimitedInputs;
+pub use limits::{InputLimits, LimitedInputs};
 pub use magic_formula::{EvalOptions, TyreInput, TyreOutput};
-pub use model::{DefaultedCoefficient, MfVersion, TirWarning, TyreModel};
+pub use model::{ABSENT_COEFFICIENTS, DefaultedCoefficient, MfVersion, TirWarning, TyreModel};
+pub use tir_file::{TirDocument, TirEntry, TirTableRow, TirValue};
+pub use tir_units::{KeyDimension, TirUnits};
 pub use vertical::VerticalStiffness;
