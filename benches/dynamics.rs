@@ -6,10 +6,10 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use setupbench::dynamics::ModelKind;
+use setupbench::dynamics::ProfileRoad;
 use setupbench::dynamics::build_model;
-use setupbench::dynamics::road_input::ProfileRoad;
-use setupbench::dynamics::scenario::{RoadRun, RunGrid, SPECTRAL_POINTS, road_profile, spectral_run, time_run};
-use setupbench::dynamics::time_domain::{TimeOptions, simulate, simulate_newton};
+use setupbench::dynamics::{RoadRun, RunGrid, SPECTRAL_POINTS, road_profile, spectral_run, time_run};
+use setupbench::dynamics::{TimeOptions, simulate, simulate_newton};
 use setupbench::road::{FrequencyBand, RoadClass, RoadPsd};
 use setupbench::setup::{EMBEDDED_DEFAULT, parse_setup};
 use std::hint::black_box;
@@ -38,10 +38,8 @@ fn dynamics(c: &mut Criterion) {
     let model =
         setupbench::dynamics::build_model(&setupbench::kinematics::resolve(&setup).unwrap(), ModelKind::Full, true)
             .unwrap();
-    c.bench_function("full_car_damped_modes", |b| {
-        b.iter(|| setupbench::dynamics::damped_modes::damped_modes(black_box(&model)))
-    });
-    c.bench_function("full_car_undamped_modes", |b| b.iter(|| setupbench::dynamics::modal::modes(black_box(&model))));
+    c.bench_function("full_car_damped_modes", |b| b.iter(|| setupbench::dynamics::damped_modes(black_box(&model))));
+    c.bench_function("full_car_undamped_modes", |b| b.iter(|| setupbench::dynamics::modes(black_box(&model))));
     let mut group = c.benchmark_group("time_domain");
     group.sample_size(10);
     group.bench_function("full_car_1km_60kmh", |b| {

@@ -4,7 +4,7 @@
 //! resolution the ride report now performs.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use setupbench::kinematics::resolve::context;
+use setupbench::kinematics::context;
 use setupbench::kinematics::{AxleKinematics, SweepKind, resolve, sweep};
 use setupbench::setup::{EMBEDDED_DEFAULT, parse_setup};
 use std::hint::black_box;

@@ -7,15 +7,15 @@
 //! (each point warm-started from its neighbour).
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use setupbench::dynamics::lyapunov::road_velocity_psd;
-use setupbench::dynamics::scenario::RoadRun;
-use setupbench::optimise::pareto::pareto_front;
-use setupbench::optimise::sqp::SqpOptions;
+use setupbench::dynamics::RoadRun;
+use setupbench::dynamics::road_velocity_psd;
+use setupbench::optimise::SqpOptions;
+use setupbench::optimise::pareto_front;
 use setupbench::optimise::{
     DesignVariable, FullCarProblem, Limits, ObjectiveWeights, Scenario, SetupRun, Variable, Weights, optimise,
     quarter_car_study,
 };
-use setupbench::road::{FrequencyBand, RoadClass, RoadPsd, iso8608::N0};
+use setupbench::road::{FrequencyBand, N0, RoadClass, RoadPsd};
 use setupbench::setup::parse_setup;
 use std::hint::black_box;
 

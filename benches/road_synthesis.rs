@@ -2,8 +2,8 @@
 //! Welch analysis.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use setupbench::road::iso8608::{FrequencyBand, RoadClass, RoadPsd};
 use setupbench::road::{AnalysisOptions, Method, RoadSpec, Tracks, analyze, generate};
+use setupbench::road::{FrequencyBand, RoadClass, RoadPsd};
 
 fn spec(length: f64, dx: f64, tracks: Tracks) -> RoadSpec {
     RoadSpec { psd: RoadPsd::iso_class(RoadClass::C), band: FrequencyBand::ISO, length, dx, seed: 7, tracks }

@@ -5,7 +5,7 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 
 use setupbench::setup::{EMBEDDED_DEFAULT_NAME, SetupOrigin, parse_embedded_default};
-use setupbench::sheet::{build_sheet, html};
+use setupbench::sheet::{build_sheet, render_html};
 
 fn bench(c: &mut Criterion) {
     let setup = parse_embedded_default().unwrap();
@@ -17,13 +17,13 @@ fn bench(c: &mut Criterion) {
                 EMBEDDED_DEFAULT_NAME,
             )
             .unwrap();
-            std::hint::black_box(html::render(&sheet))
+            std::hint::black_box(render_html(&sheet))
         })
     });
     let sheet =
         build_sheet(&setupbench::kinematics::resolve(&setup).unwrap(), &SetupOrigin::Embedded, EMBEDDED_DEFAULT_NAME)
             .unwrap();
-    c.bench_function("sheet_html_render_only", |b| b.iter(|| std::hint::black_box(html::render(&sheet))));
+    c.bench_function("sheet_html_render_only", |b| b.iter(|| std::hint::black_box(render_html(&sheet))));
 }
 
 criterion_group!(benches, bench);

@@ -6,10 +6,10 @@
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use setupbench::setup::parse_setup;
-use setupbench::study::run::{RunOptions, run};
-use setupbench::study::scenario::parse_inline;
-use setupbench::study::sensitivity::{sensitivities, sensitivity_study};
+use setupbench::study::parse_inline;
 use setupbench::study::{Design, Domain, Study};
+use setupbench::study::{RunOptions, run};
+use setupbench::study::{sensitivities, sensitivity_study};
 use std::hint::black_box;
 
 fn bench(c: &mut Criterion) {
@@ -38,7 +38,7 @@ fn bench(c: &mut Criterion) {
         });
     }
     group.finish();
-    let mut names: Vec<String> = setupbench::optimise::posing::layout_variables(&setup);
+    let mut names: Vec<String> = setupbench::optimise::layout_variables(&setup);
     names.extend(["front.tyre_rate", "rear.tyre_rate"].map(String::from));
     let sens = sensitivity_study(setup, &names, scenarios[..1].to_vec(), &[], Domain::Spectral).unwrap();
     assert_eq!(sens.parameters.len(), 10);

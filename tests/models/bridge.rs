@@ -5,13 +5,13 @@
 
 use std::f64::consts::PI;
 
-use setupbench::bridge::beam::Beam;
-use setupbench::bridge::coupled::{Crossing, simulate};
-use setupbench::bridge::road_path::RoadPath;
-use setupbench::bridge::structure::{Bridge, BridgeDamping};
-use setupbench::bridge::vehicles::{TwoWheel, Vehicle};
-use setupbench::dynamics::model::Corner;
-use setupbench::dynamics::time_domain::{RoadInputs, TimeOptions, simulate as ride_simulate};
+use setupbench::bridge::Beam;
+use setupbench::bridge::RoadPath;
+use setupbench::bridge::{Bridge, BridgeDamping};
+use setupbench::bridge::{Crossing, simulate};
+use setupbench::bridge::{TwoWheel, Vehicle};
+use setupbench::dynamics::Corner;
+use setupbench::dynamics::{RoadInputs, TimeOptions, simulate as ride_simulate};
 use setupbench::road::RoadClass;
 use setupbench::units::STANDARD_GRAVITY;
 
@@ -277,7 +277,7 @@ impl RoadInputs for PathInputs<'_> {
 /// With a rigid bridge (EI = 1e20 N m^2: the static deflection under the
 /// 203 kN vehicle is 1e-12 m against a millimetre road) the two-wheel
 /// vehicle's body and pitch accelerations and tyre loads equal those of
-/// `dynamics::time_domain::simulate` of the same ride model on the same road
+/// `dynamics::simulate` of the same ride model on the same road
 /// (class A, seed 1), sample by sample, to 1e-6 of their peaks: the only
 /// differences are the 1e-12 m deck and round-off of the two solvers.
 #[test]

@@ -1,9 +1,9 @@
 //! Ride dynamics on generated roads against independent results.
 
-use setupbench::dynamics::lyapunov::{road_velocity_psd, white_noise_response};
-use setupbench::dynamics::road_input::ProfileRoad;
-use setupbench::dynamics::time_domain::{TimeOptions, metrics, simulate};
+use setupbench::dynamics::ProfileRoad;
 use setupbench::dynamics::{ModelKind, build_model};
+use setupbench::dynamics::{TimeOptions, metrics, simulate};
+use setupbench::dynamics::{road_velocity_psd, white_noise_response};
 use setupbench::road::{FrequencyBand, Method, RoadPsd, RoadSpec, Tracks, generate};
 use setupbench::setup::{EMBEDDED_DEFAULT, parse_setup};
 
@@ -62,8 +62,8 @@ struct Bump {
     speed: f64,
 }
 
-impl setupbench::dynamics::time_domain::RoadInputs for Bump {
-    fn at(&self, corner: &setupbench::dynamics::model::Corner, t: f64) -> (f64, f64) {
+impl setupbench::dynamics::RoadInputs for Bump {
+    fn at(&self, corner: &setupbench::dynamics::Corner, t: f64) -> (f64, f64) {
         let (height, length, start) = (0.02, 0.6, 2.0);
         let x = self.speed * t - corner.behind_front_axle - start;
         if !(0.0..length).contains(&x) {

@@ -2,9 +2,9 @@
 //! invariants computed without the eigensolver.
 
 use nalgebra::{Complex, DMatrix, DVector};
-use setupbench::dynamics::damped_modes::{DampedMode, damped_modes};
-use setupbench::dynamics::modal::modes;
-use setupbench::dynamics::model::RideModel;
+use setupbench::dynamics::RideModel;
+use setupbench::dynamics::modes;
+use setupbench::dynamics::{DampedMode, damped_modes};
 use setupbench::dynamics::{ModelKind, build_model};
 use setupbench::ride::ride_report;
 use setupbench::setup::{Setup, parse_setup};

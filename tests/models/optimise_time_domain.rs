@@ -1,5 +1,5 @@
 //! The optimised FSAE setup (`setups/fsae_2022.toml`, six variables, class A
-//! at 60 km/h) simulated in the time domain (`dynamics::scenario::time_run`,
+//! at 60 km/h) simulated in the time domain (`dynamics::time_run`,
 //! nonlinear tyre contact, Newmark) on road seeds the optimiser never saw
 //! (the spectral objective uses no seed at all): the objective, computed by
 //! the same formula from the time-domain metrics, improves by the predicted
@@ -18,10 +18,10 @@
 //! prediction, so a 5 % agreement is not luck of the draw.
 
 use setupbench::dynamics::ModelKind;
-use setupbench::dynamics::scenario::{RoadRun, time_run};
-use setupbench::optimise::objective::{scenario_metrics, weighted_objective};
-use setupbench::optimise::sqp::SqpOptions;
+use setupbench::dynamics::{RoadRun, time_run};
+use setupbench::optimise::SqpOptions;
 use setupbench::optimise::{FullCarProblem, Limits, ObjectiveWeights, Scenario, Variable, optimise};
+use setupbench::optimise::{scenario_metrics, weighted_objective};
 use setupbench::road::{FrequencyBand, RoadClass, RoadPsd};
 use setupbench::setup::parse_setup;
 

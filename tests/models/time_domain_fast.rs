@@ -6,10 +6,10 @@
 
 use std::path::Path;
 
-use setupbench::dynamics::model::RideModel;
-use setupbench::dynamics::road_input::ProfileRoad;
-use setupbench::dynamics::time_domain::{TimeHistory, TimeOptions, simulate, simulate_newton};
+use setupbench::dynamics::ProfileRoad;
+use setupbench::dynamics::RideModel;
 use setupbench::dynamics::{ModelKind, build_model};
+use setupbench::dynamics::{TimeHistory, TimeOptions, simulate, simulate_newton};
 use setupbench::road::{FrequencyBand, Method, RoadClass, RoadPsd, RoadSpec, Tracks, generate};
 use setupbench::setup::load_setup;
 

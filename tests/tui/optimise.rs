@@ -5,10 +5,10 @@
 //! refusals leave the setup unchanged; and the same through the binary's
 //! headless script mode, against `optimize --format json`.
 
-use setupbench::dynamics::scenario::RoadRun;
-use setupbench::optimise::catalogue::Step;
-use setupbench::optimise::pareto::pareto_front;
-use setupbench::optimise::sqp::SqpOptions;
+use setupbench::dynamics::RoadRun;
+use setupbench::optimise::SqpOptions;
+use setupbench::optimise::Step;
+use setupbench::optimise::pareto_front;
 use setupbench::optimise::{FullCarProblem, Limits, ObjectiveWeights, Scenario, SolveStatus, Variable, optimise};
 use setupbench::road::{FrequencyBand, RoadClass, RoadPsd};
 use setupbench::setup::{EMBEDDED_DEFAULT, Setup, SetupDocument};

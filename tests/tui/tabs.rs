@@ -2,9 +2,9 @@
 //! changes what the tab computes by what the library (or a hand formula)
 //! gives for the new state, and the screen shows it.
 
+use setupbench::road::FrequencyBand;
 use setupbench::road::RoadClass;
-use setupbench::road::analysis::target_line;
-use setupbench::road::iso8608::FrequencyBand;
+use setupbench::road::target_line;
 use setupbench::setup::{EMBEDDED_DEFAULT, EMBEDDED_DEFAULT_NAME, SetupDocument};
 use setupbench::tui::tabs::road::RoadView;
 use setupbench::tui::tabs::tyre::{ALPHA_MAX, CURVE_POINTS, TyreCurves};
@@ -41,7 +41,7 @@ fn fsae_tyre() -> TyreModel {
         TyreModel::from_file(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tire_files/FSAE_Defaults.tir"))
             .unwrap();
     let setup = setupbench::setup::parse_setup(EMBEDDED_DEFAULT, "t").unwrap();
-    setupbench::handling::tyres::apply_tyre_scaling(&mut model, &setup.front);
+    setupbench::handling::apply_tyre_scaling(&mut model, &setup.front);
     model
 }
 

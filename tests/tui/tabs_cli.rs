@@ -19,7 +19,7 @@ fn script_visits_tyre_road_and_dampers_tabs() {
     // The tab shows the setup's front tyre scaled by its [front.tyre_scaling].
     let mut tyre = TyreModel::from_file(&root().join("tire_files/FSAE_Defaults.tir")).unwrap();
     let setup = setupbench::setup::load_setup(&root().join("setups/fsae_2022.toml")).unwrap();
-    setupbench::handling::tyres::apply_tyre_scaling(&mut tyre, &setup.front);
+    setupbench::handling::apply_tyre_scaling(&mut tyre, &setup.front);
     let fz = 1.1 * tyre.coefficients.fnomin;
     let peak = linspace(-ALPHA_MAX, ALPHA_MAX, CURVE_POINTS)
         .into_iter()
