@@ -141,6 +141,7 @@ impl PointShape {
 /// The assembled beam: mass and stiffness on the free DOFs.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BeamMatrices {
+    /// The beam the matrices were assembled from.
     pub beam: Beam,
     /// Mass matrix on the free DOFs [kg, kg m, kg m^2].
     pub mass: DMatrix<f64>,

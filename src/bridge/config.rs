@@ -25,14 +25,20 @@ use crate::units::{
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct BridgeConfig {
+    /// Span of the simply supported deck between its supports [m].
     pub length: Length,
+    /// Flexural rigidity E I of the deck section [N m^2].
     pub flexural_rigidity: FlexuralRigidity,
+    /// Mass per unit length of the deck [kg/m].
     pub mass_per_length: MassPerLength,
+    /// Number of Hermite beam elements along the span [-].
     pub elements: usize,
     /// Damping ratio at both matched modes [-].
     pub damping_ratio: f64,
+    /// The two modes (1-based) whose damping ratio is `damping_ratio`, for Rayleigh damping (eqs. 2.84-2.89); default `[1, 2]`.
     #[serde(default = "default_modes")]
     pub damping_modes: [usize; 2],
+    /// Include the deck's self-weight (with `run.gravity`; default true).
     #[serde(default = "yes")]
     pub self_weight: bool,
 }
@@ -49,13 +55,20 @@ fn yes() -> bool {
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RunConfig {
+    /// The vehicle to run: the table of `[vehicles]` with this name.
     pub vehicle: VehicleKind,
+    /// Constant vehicle speed [m/s].
     pub speed: Velocity,
+    /// Apply gravity: the vehicle's static loads and the deck's self-weight (default true).
     #[serde(default = "yes")]
     pub gravity: bool,
+    /// Rigid road from the front contact's start to the deck [m].
     pub approach: Length,
+    /// Rigid road after the deck that the last contact runs on before the run ends [m].
     pub exit: Length,
+    /// Distance over which the road profile fades in from zero with a raised cosine [m].
     pub lead_in: Length,
+    /// Time step [s]; absent picks 1/20 of the period of the highest of the vehicle's modes, the deck's third mode and the road's shortest wave at speed.
     #[serde(default)]
     pub time_step: Option<Time>,
 }
@@ -64,23 +77,32 @@ pub struct RunConfig {
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RoadConfig {
+    /// ISO 8608 class of the single run: a letter A-H, or `none` for a smooth road.
     pub class: String,
+    /// Classes run by `--compare classes` (letters A-H or `none`); may be empty.
     #[serde(default)]
     pub classes: Vec<String>,
+    /// Seed of the road synthesis (ChaCha), so a run is repeatable.
     pub seed: u64,
 }
 
+/// `[vehicles.force]`: a constant moving force.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ForceConfig {
+    /// The moving force, downwards [N].
     pub force: Force,
 }
 
+/// `[vehicles.sprung_mass]`: one mass on a spring and damper on the deck.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SprungMassConfig {
+    /// Moving mass [kg].
     pub mass: Mass,
+    /// Suspension stiffness between mass and contact [N/m].
     pub stiffness: Stiffness,
+    /// Suspension damping (default 0) [N s/m].
     #[serde(default = "zero_damping")]
     pub damping: Damping,
 }
@@ -89,33 +111,53 @@ fn zero_damping() -> Damping {
     Damping::new(0.0)
 }
 
+/// `[vehicles.one_wheel]`: the thesis's Table 2.3 one-wheel vehicle (body over wheel over tyre).
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct OneWheelConfig {
+    /// Body (sprung) mass [kg].
     pub body_mass: Mass,
+    /// Suspension stiffness between body and wheel [N/m].
     pub suspension_stiffness: Stiffness,
+    /// Suspension damping between body and wheel [N s/m].
     pub suspension_damping: Damping,
+    /// Wheel (unsprung) mass [kg].
     pub wheel_mass: Mass,
+    /// Tyre stiffness between wheel and deck [N/m].
     pub tyre_stiffness: Stiffness,
+    /// Tyre damping between wheel and deck [N s/m].
     pub tyre_damping: Damping,
 }
 
+/// `[vehicles.two_wheel]`: the thesis's Table 2.3 two-wheel vehicle (a half car with body bounce and pitch).
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct TwoWheelConfig {
+    /// Body (sprung) mass [kg].
     pub body_mass: Mass,
+    /// Body pitch moment of inertia about its centre of gravity [kg m^2].
     pub pitch_inertia: Inertia,
+    /// Front suspension stiffness [N/m].
     pub front_suspension_stiffness: Stiffness,
+    /// Rear suspension stiffness [N/m].
     pub rear_suspension_stiffness: Stiffness,
+    /// Front suspension damping [N s/m].
     pub front_suspension_damping: Damping,
+    /// Rear suspension damping [N s/m].
     pub rear_suspension_damping: Damping,
+    /// Mass of each wheel [kg].
     pub wheel_mass: Mass,
+    /// Tyre stiffness of each wheel [N/m].
     pub tyre_stiffness: Stiffness,
+    /// Tyre damping of each wheel [N s/m].
     pub tyre_damping: Damping,
+    /// Distance between the front and rear contacts [m].
     pub wheelbase: Length,
+    /// Share of the body's weight on the front wheel [-]; the centre of gravity sits (1 - share) times the wheelbase behind the front axle.
     pub front_weight_fraction: Fraction,
 }
 
+/// `[vehicles.setup]`: the half car of a setup file.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SetupVehicleConfig {
@@ -127,10 +169,15 @@ pub struct SetupVehicleConfig {
 #[derive(Debug, Clone, PartialEq, Deserialize, Default)]
 #[serde(deny_unknown_fields)]
 pub struct VehiclesConfig {
+    /// `[vehicles.force]`, if given.
     pub force: Option<ForceConfig>,
+    /// `[vehicles.sprung_mass]`, if given.
     pub sprung_mass: Option<SprungMassConfig>,
+    /// `[vehicles.one_wheel]`, if given.
     pub one_wheel: Option<OneWheelConfig>,
+    /// `[vehicles.two_wheel]`, if given.
     pub two_wheel: Option<TwoWheelConfig>,
+    /// `[vehicles.setup]`, if given.
     pub setup: Option<SetupVehicleConfig>,
 }
 
@@ -138,9 +185,13 @@ pub struct VehiclesConfig {
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct VbiConfig {
+    /// `[bridge]`: the deck.
     pub bridge: BridgeConfig,
+    /// `[run]`: vehicle, speed and road extent.
     pub run: RunConfig,
+    /// `[road]`: the road profile.
     pub road: RoadConfig,
+    /// `[vehicles]`: the vehicles the run can choose from.
     #[serde(default)]
     pub vehicles: VehiclesConfig,
 }
@@ -148,6 +199,7 @@ pub struct VbiConfig {
 /// A config with where it came from, so later errors can name their line.
 #[derive(Debug, Clone)]
 pub struct LoadedConfig {
+    /// The parsed file.
     pub config: VbiConfig,
     /// File name as given.
     pub file: String,
@@ -161,9 +213,13 @@ pub struct LoadedConfig {
 /// Everything a crossing needs, built from a config.
 #[derive(Debug, Clone)]
 pub struct Scenario {
+    /// The assembled, damped deck.
     pub bridge: Bridge,
+    /// The vehicle `run.vehicle` names.
     pub vehicle: Vehicle,
+    /// The road along the path, faded in over the lead-in.
     pub road: RoadPath,
+    /// Speed, extent and time step of the crossing.
     pub crossing: Crossing,
 }
 

@@ -63,7 +63,12 @@ pub enum BridgeError {
     Model(#[from] crate::dynamics::model::ModelError),
     /// A config file that cannot be read.
     #[error("{file}: cannot read the file: {reason}")]
-    ConfigRead { file: String, reason: String },
+    ConfigRead {
+        /// File name as given.
+        file: String,
+        /// The operating system's reason.
+        reason: String,
+    },
     /// A bad field of a config file (or the flag that set it).
     #[error("{file}:{line}: {field} = {value}: {reason}")]
     ConfigField {

@@ -36,6 +36,7 @@ pub struct VbiSummary {
     pub bridge_frequencies: Vec<f64>,
     /// Rayleigh coefficients alpha [1/s] and beta [s].
     pub rayleigh_alpha: f64,
+    /// Rayleigh beta [s] (see `rayleigh_alpha`).
     pub rayleigh_beta: f64,
     /// Static midspan deflection under the vehicle's weight at midspan, positive down [m].
     pub static_midspan_deflection: f64,
@@ -62,7 +63,9 @@ pub struct VbiSummary {
 /// A crossing's summary and histories.
 #[derive(Debug, Clone, PartialEq)]
 pub struct VbiRun {
+    /// Scalar results of the crossing.
     pub summary: VbiSummary,
+    /// Time histories of the crossing.
     pub history: CrossingHistory,
 }
 
@@ -116,6 +119,7 @@ pub struct SpeedPoint {
     pub speed: f64,
     /// Speed parameter alpha = V / (2 f_1 L) (1 at the critical speed of the moving force) [-].
     pub speed_parameter: f64,
+    /// Dynamic amplification factor: largest midspan displacement over the static one [-].
     pub daf: f64,
     /// [m]
     pub midspan_displacement_max: f64,
@@ -159,6 +163,7 @@ pub fn speed_sweep(
 pub struct RunComparison {
     /// Names of the two runs (a is the reference).
     pub a: String,
+    /// Name of the run compared with `a`.
     pub b: String,
     /// max |w_a - w_b| / max |w_a| over the common samples, midspan displacement [-].
     pub displacement_relative_error: f64,

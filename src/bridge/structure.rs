@@ -30,9 +30,11 @@ impl BridgeDamping {
 /// The assembled, damped bridge.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Bridge {
+    /// Mass and stiffness on the free DOFs.
     pub matrices: BeamMatrices,
     /// Rayleigh damping matrix on the free DOFs [N s/m, ...].
     pub damping: DMatrix<f64>,
+    /// Rayleigh coefficients that give `damping`.
     pub rayleigh: Rayleigh,
     /// FE natural frequencies, lowest first [Hz].
     pub frequencies: Vec<f64>,

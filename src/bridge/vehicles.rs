@@ -53,9 +53,13 @@ pub enum Vehicle {
 #[derive(Debug, Clone, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum VehicleKind {
+    /// A constant moving force (`[vehicles.force]`).
     Force,
+    /// One mass on a spring and damper (`[vehicles.sprung_mass]`).
     SprungMass,
+    /// The Table 2.3 one-wheel vehicle (`[vehicles.one_wheel]`).
     OneWheel,
+    /// The Table 2.3 two-wheel vehicle (`[vehicles.two_wheel]`).
     TwoWheel,
     /// The half car of the config's setup file.
     Setup,

@@ -75,7 +75,9 @@ impl Branch {
 /// Piecewise-linear bump/rebound curve with low/high-speed slopes.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct PiecewiseCurve {
+    /// Compression (bump) branch, force against positive velocity.
     pub bump: Branch,
+    /// Extension (rebound) branch.
     pub rebound: Branch,
     /// Constant gas force, resisting bump [N].
     pub gas_force: f64,
@@ -204,7 +206,9 @@ pub struct Slopes {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[serde(rename_all = "snake_case", tag = "kind")]
 pub enum DamperCurve {
+    /// Bump/rebound branches with low- and high-speed slopes.
     Piecewise(PiecewiseCurve),
+    /// Measured or tabulated force-velocity points.
     Table(TableCurve),
 }
 

@@ -97,6 +97,7 @@ pub fn design_curve(site: &DamperSite, zeta: f64, options: &DesignOptions) -> Re
 pub struct DesignedCurve {
     /// Target damping ratio [-].
     pub zeta: f64,
+    /// The curve with that damping ratio in the design mode.
     pub curve: PiecewiseCurve,
 }
 

@@ -19,6 +19,7 @@ type Point = (f64, f64, usize);
 pub struct DynoRun {
     /// Click position per adjuster, in [`DynoData::adjusters`] order [clicks].
     pub positions: Vec<i64>,
+    /// The measured force-velocity points of the run.
     pub curve: TableCurve,
 }
 
@@ -29,6 +30,7 @@ pub struct DynoData {
     pub file: String,
     /// Adjuster names, in column order.
     pub adjusters: Vec<String>,
+    /// Each run of the file, in file order.
     pub runs: Vec<DynoRun>,
 }
 

@@ -27,6 +27,7 @@ use super::curve::DamperCurve;
 /// The chosen click of one adjuster.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct AdjusterClick {
+    /// Adjuster name, as in the click map.
     pub name: String,
     /// Continuous optimum [clicks].
     pub continuous: f64,
@@ -41,6 +42,7 @@ pub struct AdjusterClick {
 /// A solved fit.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ClickFit {
+    /// The chosen click of each adjuster, in click-map order.
     pub adjusters: Vec<AdjusterClick>,
     /// RMS force error of the continuous optimum over the fit range [N].
     pub rms_error_continuous: f64,
@@ -61,6 +63,7 @@ pub struct ClickFit {
 pub struct FitOutcome {
     /// Clarabel's status, e.g. `Solved`, `MaxIterations`.
     pub status: String,
+    /// The fit; None unless `status` is `Solved`.
     pub fit: Option<ClickFit>,
 }
 

@@ -31,21 +31,69 @@ pub use site::{DamperMode, DamperSite, damper_sites, find_site};
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum DamperError {
     #[error("damper curve: {what} = {value}: must be {allowed}")]
-    InvalidCurve { what: String, value: f64, allowed: &'static str },
+    /// A curve parameter outside its allowed range.
+    InvalidCurve {
+        /// The parameter, e.g. `damping ratio`.
+        what: String,
+        /// The value given (SI).
+        value: f64,
+        /// What is allowed.
+        allowed: &'static str,
+    },
     #[error("damper table, point {}: {reason}", .index + 1)]
-    InvalidTable { index: usize, reason: String },
+    /// A table of force-velocity points that is not usable.
+    InvalidTable {
+        /// 0-based index of the offending point.
+        index: usize,
+        /// What is wrong with it.
+        reason: String,
+    },
+    /// The unsprung mass cannot be resolved (the setup was not validated).
     #[error("mass.unsprung: the unsprung mass cannot be resolved (validate the setup first)")]
     UnresolvedMass,
+    /// The hardpoints do not assemble.
     #[error("{0}")]
     Kinematics(#[from] crate::kinematics::resolve::KinematicsError),
     #[error("{file}:{line}: column `{column}` = {value:?}: {reason}")]
-    DynoParse { file: String, line: usize, column: String, value: String, reason: String },
+    /// A dyno file cell that cannot be read.
+    DynoParse {
+        /// File name as given.
+        file: String,
+        /// 1-based line.
+        line: usize,
+        /// The column's header.
+        column: String,
+        /// The cell as written.
+        value: String,
+        /// What is wrong and what is allowed.
+        reason: String,
+    },
     #[error("{file}: {reason}")]
-    DynoData { file: String, reason: String },
+    /// A dyno file that cannot be read or holds no usable runs.
+    DynoData {
+        /// File name as given.
+        file: String,
+        /// What is wrong.
+        reason: String,
+    },
     #[error("click map: {reason}")]
-    DegenerateMap { reason: String },
+    /// A click map whose runs cannot be interpolated.
+    DegenerateMap {
+        /// What is wrong with the runs.
+        reason: String,
+    },
     #[error("no damper named `{name}`; this setup has: {available}")]
-    NoSuchDamper { name: String, available: String },
+    /// A damper name that is not one of the setup's sites.
+    NoSuchDamper {
+        /// The name asked for.
+        name: String,
+        /// The names the setup has, comma-separated.
+        available: String,
+    },
     #[error("fit: {reason}")]
-    InvalidFit { reason: String },
+    /// A fit that cannot be posed or that the solver refused.
+    InvalidFit {
+        /// What is wrong.
+        reason: String,
+    },
 }

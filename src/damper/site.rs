@@ -42,6 +42,7 @@ pub struct DamperSite {
     pub name: String,
     /// Front axle (else rear).
     pub front: bool,
+    /// The mode the damper is designed for: a decoupled heave or roll element, or a corner damper.
     pub mode: DamperMode,
     /// Wheel travel per unit damper travel in the damper's design mode [-].
     pub motion_ratio: f64,
