@@ -36,6 +36,7 @@ pub struct RideMetrics {
     pub pitch_accel_rms: f64,
     /// RMS roll acceleration [rad/s^2].
     pub roll_accel_rms: f64,
+    /// Per-corner metrics, in the model's corner order.
     pub corners: Vec<CornerMetrics>,
 }
 

@@ -48,15 +48,20 @@ use crate::setup::{Axle, Setup};
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum ModelKind {
+    /// One corner: sprung and unsprung mass, 2 DOF.
     Quarter,
+    /// Half car in pitch: heave, pitch and two wheels, 4 DOF.
     Half,
+    /// Full car: heave, pitch, roll and four wheels, 7 DOF.
     Full,
 }
 
 /// Which side of the car a tyre runs on (which road track it sees).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Track {
+    /// The left track.
     Left,
+    /// The right track.
     Right,
     /// Quarter and half car: one track for both sides.
     Centre,
@@ -71,6 +76,7 @@ pub struct Corner {
     /// Distance of the contact point behind the front axle [m] (sets the
     /// road delay x / V).
     pub behind_front_axle: f64,
+    /// Which road track the tyre sees.
     pub track: Track,
     /// Index of the wheel DOF.
     pub wheel_dof: usize,
@@ -126,6 +132,7 @@ impl ModelDamper {
 /// A linear ride model; matrices in SI, DOFs in `dofs` order.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RideModel {
+    /// Quarter, half or full car.
     pub kind: ModelKind,
     /// DOF names, e.g. `heave`, `pitch`, `roll`, `wheel_fl`.
     pub dofs: Vec<&'static str>,
@@ -187,10 +194,13 @@ fn axle_of(setup: &Setup, front: bool) -> &Axle {
 /// Why a model cannot be built.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ModelError {
+    /// The setup's masses cannot be resolved (the setup was not validated).
     #[error("the setup's masses cannot be resolved (validate it first)")]
     UnresolvedMass,
+    /// A damper curve or site that cannot be used.
     #[error(transparent)]
     Damper(#[from] DamperError),
+    /// The hardpoints do not assemble.
     #[error(transparent)]
     Kinematics(#[from] crate::kinematics::resolve::KinematicsError),
 }

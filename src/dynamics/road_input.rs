@@ -11,6 +11,7 @@ use crate::road::{IsotropicCoherence, Profile, RoadPsd};
 /// road so every tyre is on the profile from t = 0.
 #[derive(Debug, Clone)]
 pub struct ProfileRoad<'a> {
+    /// The road profile (one or two tracks).
     pub profile: &'a Profile,
     /// Forward speed [m/s].
     pub speed: f64,

@@ -15,10 +15,13 @@ use crate::setup::Setup;
 /// Why a run could not be made.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum RunError {
+    /// The ride model cannot be built from the setup.
     #[error(transparent)]
     Model(#[from] ModelError),
+    /// The road cannot be sampled or generated.
     #[error(transparent)]
     Road(#[from] RoadError),
+    /// The time integration failed.
     #[error(transparent)]
     Simulation(#[from] SimulationError),
 }
@@ -26,6 +29,7 @@ pub enum RunError {
 /// The road and speed of a run.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RoadRun {
+    /// ISO 8608 displacement PSD of the road.
     pub psd: RoadPsd,
     /// Spatial band [cycles/m].
     pub band: FrequencyBand,

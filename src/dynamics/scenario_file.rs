@@ -45,8 +45,11 @@ pub struct NamedRun {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[error("{file}:{line}: {reason}")]
 pub struct ScenarioError {
+    /// File name as given.
     pub file: String,
+    /// 1-based line of the offending entry.
     pub line: usize,
+    /// What is wrong and what is allowed.
     pub reason: String,
 }
 

@@ -67,8 +67,10 @@ pub struct TimeHistory {
 /// Why a run could not be made.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SimulationError {
+    /// A duration that is not positive or not longer than the warm-up [s].
     #[error("duration {0} s must be positive and longer than the warm-up")]
     BadDuration(f64),
+    /// The mass matrix cannot be factorised.
     #[error("the model's mass matrix is singular")]
     Singular,
 }

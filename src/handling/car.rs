@@ -108,6 +108,7 @@ pub struct HandlingCar {
     pub lateral_transfer_per_g: [AxleTransfer; 2],
     /// Body roll per unit lateral acceleration [rad/(m/s^2)].
     pub roll_gradient: f64,
+    /// Pitch stiffness and geometry per axle, from the ride report.
     pub pitch: PitchCompliance,
     /// Alignment, front and rear.
     pub alignment: [AxleAlignment; 2],
@@ -115,7 +116,9 @@ pub struct HandlingCar {
     pub steering_ratio: f64,
     /// Ackermann share [fraction]: 0 parallel, 1 full geometric Ackermann.
     pub ackermann: f64,
+    /// Aerodynamic loads; None when the setup has no `[aero]` section.
     pub aero: Option<AeroSi>,
+    /// Anti-dive/anti-squat geometry; None when the setup has none.
     pub anti: Option<AntiSi>,
     /// Tyres, front and rear, when the setup names them.
     pub tyres: [Option<AxleTyre>; 2],

@@ -7,10 +7,22 @@
 pub enum HandlingError {
     /// The axle's tyre file could not be read or is not a valid `.tir` file.
     #[error("{field} = {path:?}: {reason}")]
-    TyreFile { field: String, path: String, reason: String },
+    TyreFile {
+        /// The setup field naming the file, e.g. `front.tyre_file`.
+        field: String,
+        /// The path as written.
+        path: String,
+        /// Why it cannot be used.
+        reason: String,
+    },
     /// A model that needs a tyre was asked for on an axle without one.
     #[error("{field}: (missing): {reason}")]
-    MissingTyre { field: String, reason: String },
+    MissingTyre {
+        /// The setup field that is missing, e.g. `front.tyre_file`.
+        field: String,
+        /// What needs it.
+        reason: String,
+    },
     /// The unsprung mass cannot be resolved (the setup was not validated).
     #[error("mass.unsprung: the unsprung mass cannot be resolved (validate the setup first)")]
     UnresolvedMass,
@@ -19,7 +31,14 @@ pub enum HandlingError {
     Kinematics(String),
     /// An argument outside what the model accepts.
     #[error("{name} = {value}: {allowed}")]
-    BadArgument { name: String, value: f64, allowed: String },
+    BadArgument {
+        /// The argument, e.g. `speed`.
+        name: String,
+        /// The value given (SI).
+        value: f64,
+        /// What is allowed.
+        allowed: String,
+    },
 }
 
 impl From<crate::ride::RideError> for HandlingError {

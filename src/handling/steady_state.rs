@@ -49,9 +49,15 @@ use super::wheel_angles::{cambers, road_wheel_angles};
 #[serde(rename_all = "snake_case", tag = "mode")]
 pub enum YmdMode {
     /// Constant speed [m/s].
-    ConstantSpeed { speed: f64 },
+    ConstantSpeed {
+        /// Forward speed [m/s].
+        speed: f64,
+    },
     /// Constant path radius of a left-hand turn [m].
-    ConstantRadius { radius: f64 },
+    ConstantRadius {
+        /// Path radius [m].
+        radius: f64,
+    },
 }
 
 impl YmdMode {
@@ -124,6 +130,7 @@ pub struct StateForces {
     pub n: f64,
     /// The load transfer would roll the car over.
     pub rollover: bool,
+    /// Forces and slip of each wheel (fl, fr, rl, rr).
     pub wheels: [WheelState; 4],
 }
 
@@ -148,9 +155,11 @@ pub struct SteadyState {
     pub converged: bool,
     /// The converged a_y needs more roll moment than the wheels can carry.
     pub rollover: bool,
+    /// Iterations the fixed point took.
     pub iterations: usize,
     /// Final |sum F_y / m - a_y| [m/s^2].
     pub residual: f64,
+    /// State of each wheel at the solved point (fl, fr, rl, rr).
     pub wheels: [WheelState; 4],
 }
 
@@ -170,9 +179,12 @@ pub struct Derivatives {
 /// A car with both tyres resolved, ready to solve steady states.
 #[derive(Debug, Clone, Copy)]
 pub struct Solver<'a> {
+    /// The car being solved.
     pub car: &'a HandlingCar,
     tyres: [&'a AxleTyre; 2],
+    /// Constant speed or constant radius.
     pub mode: YmdMode,
+    /// Iteration limits and tolerances.
     pub settings: SolverSettings,
 }
 

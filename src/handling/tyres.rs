@@ -50,9 +50,17 @@ pub struct WheelForces {
 #[derive(Debug, Clone)]
 pub enum AxleTyre {
     /// A Magic Formula property file; `right_handed` when its TYRESIDE is RIGHT.
-    MagicFormula { model: Arc<TyreModel>, right_handed: bool },
+    MagicFormula {
+        /// The parsed property file, shared between axles that use the same file.
+        model: Arc<TyreModel>,
+        /// The file's TYRESIDE is RIGHT: slip and camber are mirrored for a wheel on the side the file was not measured for.
+        right_handed: bool,
+    },
     /// A linear tyre of cornering stiffness [N/rad], load independent.
-    Linear { cornering_stiffness: f64 },
+    Linear {
+        /// Cornering stiffness per tyre [N/rad].
+        cornering_stiffness: f64,
+    },
 }
 
 impl AxleTyre {

@@ -121,6 +121,7 @@ impl DiagramLine {
 /// A computed diagram.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Ymd {
+    /// Constant speed or constant radius.
     pub mode: YmdMode,
     /// Body slip angles of the grid [rad].
     pub betas: Vec<f64>,
@@ -128,17 +129,20 @@ pub struct Ymd {
     pub deltas: Vec<f64>,
     /// Points, delta-major: index = i_delta * betas.len() + i_beta.
     pub points: Vec<YmdPoint>,
+    /// Limits, balance and derivatives read off the diagram.
     pub summary: YmdSummary,
 }
 
 /// Grid and mode of a diagram.
 #[derive(Debug, Clone, PartialEq)]
 pub struct YmdRequest {
+    /// Constant speed or constant radius.
     pub mode: YmdMode,
     /// Body slip angles [rad].
     pub betas: Vec<f64>,
     /// Road-wheel steer angles [rad].
     pub deltas: Vec<f64>,
+    /// Iteration limits and tolerances of each point's solve.
     pub settings: SolverSettings,
 }
 

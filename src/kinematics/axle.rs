@@ -30,7 +30,10 @@ pub enum Layout {
     /// Heave element between the rockers, roll element on the levers.
     Decoupled,
     /// Spring per corner; anti-roll bar on the levers when `bar`.
-    Corner { bar: bool },
+    Corner {
+        /// An anti-roll bar acts on the levers.
+        bar: bool,
+    },
 }
 
 impl Layout {
@@ -48,8 +51,11 @@ impl Layout {
 /// An axle's kinematic model.
 #[derive(Debug, Clone, PartialEq)]
 pub struct AxleKinematics {
+    /// Left corner's links (the setup's hardpoints).
     pub left: Constraints,
+    /// Right corner's links (the left mirrored in y).
     pub right: Constraints,
+    /// Where the spring elements sit (corner or decoupled).
     pub layout: Layout,
     /// Sign making the roll element's travel positive in left bump.
     pub lever_sign: f64,
@@ -59,7 +65,9 @@ pub struct AxleKinematics {
 /// wheel travel and per unit rack travel.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AxlePosition {
+    /// Wheel and rack travel of each corner, [left, right].
     pub inputs: [Inputs; 2],
+    /// Pose of each corner, [left, right].
     pub corners: [CornerState; 2],
     /// [corner][0 travel, 1 rack].
     pub velocities: [[Velocity; 2]; 2],

@@ -25,10 +25,15 @@ use super::state::CornerState;
 /// A body a link end sits on, with the end's static position [m].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum End {
+    /// On the chassis (fixed).
     Chassis(V3),
+    /// On the upright.
     Upright(V3),
+    /// On the rocker.
     Rocker(V3),
+    /// On the lever (roll element or anti-roll bar arm).
     Lever(V3),
+    /// On the steering rack (moves with the rack travel in y).
     Rack(V3),
 }
 
@@ -37,7 +42,9 @@ pub enum End {
 pub struct Link {
     /// Name used in member-load reports.
     pub name: &'static str,
+    /// One end of the link.
     pub a: End,
+    /// The other end of the link.
     pub b: End,
     /// Static length [m].
     pub length: f64,
@@ -55,7 +62,9 @@ pub struct Inputs {
 /// A corner's links and unknown count.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Constraints {
+    /// The corner's static hardpoints.
     pub geometry: CornerGeometry,
+    /// The constant-length links, in Jacobian row order.
     pub links: Vec<Link>,
     /// Number of unknowns (7, or 8 with a lever).
     pub unknowns: usize,

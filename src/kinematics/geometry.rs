@@ -16,7 +16,9 @@ pub type V3 = Vector3<f64>;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Side {
+    /// Left of the car (y > 0).
     Left,
+    /// Right of the car (y < 0).
     Right,
 }
 
@@ -54,22 +56,35 @@ impl Lever {
 /// The static geometry of one corner.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CornerGeometry {
+    /// Which side the corner is on.
     pub side: Side,
+    /// Upper wishbone front chassis pivot [m].
     pub upper_front: V3,
+    /// Upper wishbone rear chassis pivot [m].
     pub upper_rear: V3,
+    /// Upper ball joint on the upright [m].
     pub upper_outer: V3,
+    /// Lower wishbone front chassis pivot [m].
     pub lower_front: V3,
+    /// Lower wishbone rear chassis pivot [m].
     pub lower_rear: V3,
+    /// Lower ball joint on the upright [m].
     pub lower_outer: V3,
+    /// Tie rod inner end: steering rack or chassis [m].
     pub tie_rod_inner: V3,
+    /// Tie rod outer end on the upright [m].
     pub tie_rod_outer: V3,
+    /// Wheel centre [m].
     pub wheel_centre: V3,
     /// Unit spin axis, pointing outboard [-].
     pub spin_axis: V3,
     /// Loaded radius [m].
     pub loaded_radius: f64,
+    /// Pushrod (pullrod) end on the upright [m].
     pub pushrod_outer: V3,
+    /// Pushrod (pullrod) end on the rocker [m].
     pub pushrod_inner: V3,
+    /// A point on the rocker's pivot axis [m].
     pub rocker_pivot: V3,
     /// Unit rocker pivot axis [-].
     pub rocker_axis: V3,
@@ -77,6 +92,7 @@ pub struct CornerGeometry {
     pub spring_rocker: V3,
     /// Corner spring chassis end [m].
     pub spring_chassis: Option<V3>,
+    /// The lever, when the hardpoints place one.
     pub lever: Option<Lever>,
 }
 

@@ -27,6 +27,7 @@ use super::geometry::V3;
 /// Axial force of one member.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct MemberLoad {
+    /// Member name, as in `Link::name`.
     pub member: &'static str,
     /// Axial force, tension positive [N].
     pub force: f64,
@@ -37,6 +38,7 @@ pub struct MemberLoad {
 pub struct CornerLoads {
     /// Contact-patch force (F_x, F_y, F_z), body axes [N].
     pub patch_force: [f64; 3],
+    /// Axial force of each link, in the corner's link order.
     pub members: Vec<MemberLoad>,
     /// Torque the spring elements put on the rocker, about its axis [N m].
     pub rocker_torque: f64,

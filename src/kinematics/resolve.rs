@@ -153,7 +153,9 @@ fn layout(axle: &Axle) -> Option<Layout> {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[error("{axle}.hardpoints: the linkage does not assemble at the static position: {reason}")]
 pub struct KinematicsError {
+    /// `front` or `rear`.
     pub axle: &'static str,
+    /// Why the linkage does not assemble.
     pub reason: Unreachable,
 }
 

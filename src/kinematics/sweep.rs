@@ -28,15 +28,20 @@ pub const INTERFERENCE_CLEARANCE: f64 = 1e-3;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum SweepKind {
+    /// Single-wheel bump of the left wheel [m].
     Bump,
+    /// Both wheels together [m].
     Heave,
+    /// Body roll angle, positive lifts the left side [rad].
     Roll,
+    /// Steering-rack travel towards +y [m].
     Steer,
 }
 
 /// Where a sweep stopped and why.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Limit {
+    /// What stopped the sweep (lock-up, toggle or interference).
     pub reason: Unreachable,
     /// The sweep value where it happens [m or rad].
     pub at: f64,
@@ -46,7 +51,9 @@ pub struct Limit {
 /// limits met on either side.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Sweep {
+    /// What was swept.
     pub kind: SweepKind,
+    /// The reachable points, in increasing sweep value.
     pub points: Vec<AxleOutputs>,
     /// Limit met below static (decreasing sweep value), if any.
     pub lower_limit: Option<Limit>,
