@@ -25,6 +25,7 @@ use super::sqp::{self, SqpOptions, SqpStatus};
 /// Constraint at the reported point, with its SQP role.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct ConstraintReport {
+    /// Constraint name, e.g. `ride_frequency_front_min`, `travel_rear[Class C 60 km/h]`.
     pub name: String,
     /// Value [SI of the quantity].
     pub value: f64,

@@ -43,23 +43,64 @@ pub use verify::{MetricCheck, ScenarioCheck, verify};
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum OptimiseError {
     #[error("{variable}: range {range} is not allowed (bounds must be finite, positive, min <= max)")]
-    BadRange { variable: String, range: String },
+    /// A design-variable range that is not finite, positive and ordered.
+    BadRange {
+        /// The variable's name.
+        variable: String,
+        /// The range as given.
+        range: String,
+    },
     #[error("weights {weights}: each must be finite and >= 0, and at least one > 0")]
-    BadWeights { weights: String },
+    /// Objective weights that are negative, not finite or all zero.
+    BadWeights {
+        /// The weights as given.
+        weights: String,
+    },
     #[error("{name} = {value}: must be finite and positive")]
-    BadParameter { name: String, value: f64 },
+    /// A problem parameter that is not finite and positive.
+    BadParameter {
+        /// The parameter, e.g. `speed`.
+        name: String,
+        /// The value given (SI).
+        value: f64,
+    },
     #[error("unknown design variable `{name}`; allowed: {allowed}")]
-    UnknownVariable { name: String, allowed: String },
+    /// A design-variable name the optimiser does not know.
+    UnknownVariable {
+        /// The name given.
+        name: String,
+        /// The names allowed, comma-separated.
+        allowed: String,
+    },
     #[error("design variable `{name}`: {reason}")]
-    UnsupportedVariable { name: String, reason: String },
+    /// A known variable that this setup or problem cannot vary.
+    UnsupportedVariable {
+        /// The variable's name.
+        name: String,
+        /// Why it cannot be varied here.
+        reason: String,
+    },
     #[error("the quarter-car conic problem takes one axle's spring and/or damper; got {names}")]
-    MixedAxles { names: String },
+    /// Quarter-car variables that are none, not all on one axle, or more than one spring and one damper.
+    MixedAxles {
+        /// The variables given.
+        names: String,
+    },
     #[error("road: {reason}")]
-    Road { reason: String },
+    /// The road of a scenario cannot be used.
+    Road {
+        /// Why.
+        reason: String,
+    },
+    /// The ride model cannot be built from the setup.
     #[error(transparent)]
     Model(#[from] crate::dynamics::model::ModelError),
     #[error("Clarabel could not be set up: {reason}")]
-    Solver { reason: String },
+    /// Clarabel refused the problem.
+    Solver {
+        /// Clarabel's message.
+        reason: String,
+    },
 }
 
 #[cfg(test)]

@@ -55,7 +55,12 @@ pub enum VariableRange {
     /// Held at this value [SI].
     Fixed(f64),
     /// Free between `min` and `max` [SI].
-    Free { min: f64, max: f64 },
+    Free {
+        /// Lower bound [SI].
+        min: f64,
+        /// Upper bound [SI].
+        max: f64,
+    },
 }
 
 /// Weights of the objective's three mean squares [-].
@@ -72,9 +77,11 @@ pub struct Weights {
 /// The quarter-car design problem, in wheel terms.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct QuarterCarProblem {
+    /// Sprung and unsprung mass of the corner and the tyre rate.
     pub masses: QuarterCarMasses,
     /// Road velocity intensity q = G_v / 2 [m^2/s].
     pub road_intensity: f64,
+    /// Weights of the objective's mean squares.
     pub weights: Weights,
     /// Static tyre load of the corner [N].
     pub static_load: f64,
@@ -100,8 +107,11 @@ pub struct QuarterCarProblem {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum SolveStatus {
+    /// Clarabel found the optimum to full accuracy.
     Solved,
+    /// The constraints cannot all hold (see `ConicOutcome::conflicting`).
     Infeasible,
+    /// The objective has no lower bound over the feasible set.
     Unbounded,
     /// Clarabel stopped without a solution of full accuracy.
     NotSolved,
@@ -116,6 +126,7 @@ pub struct QuarterCarPoint {
     pub damping: f64,
     /// Objective J [-].
     pub objective: f64,
+    /// Mean squares of body acceleration, tyre-force variation and travel at the point.
     pub variances: QuarterCarVariances,
 }
 
@@ -123,7 +134,9 @@ pub struct QuarterCarPoint {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum BoundKind {
+    /// The value must be at least the bound.
     Min,
+    /// The value must be at most the bound.
     Max,
 }
 
@@ -136,6 +149,7 @@ pub struct ConstraintReport {
     pub value: f64,
     /// Bound [same unit as `value`].
     pub bound: f64,
+    /// Lower or upper bound.
     pub kind: BoundKind,
     /// Value within 1e-4 (relative) of the bound.
     pub active: bool,
@@ -144,6 +158,7 @@ pub struct ConstraintReport {
 /// What the conic solve found.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct ConicOutcome {
+    /// Outcome class of the solve.
     pub status: SolveStatus,
     /// Clarabel's own status of the last solve (`Solved`, `PrimalInfeasible`, ...).
     pub solver_status: String,
@@ -151,6 +166,7 @@ pub struct ConicOutcome {
     pub iterations: u32,
     /// Conic programs solved (more than one when the lower damping-ratio bound is linearised).
     pub passes: usize,
+    /// The setup's own wheel rate and damping, evaluated.
     pub baseline: QuarterCarPoint,
     /// The optimum; `None` unless Clarabel said Solved.
     pub optimum: Option<QuarterCarPoint>,

@@ -25,7 +25,9 @@ use crate::units::{Damping, Stiffness};
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum ElementKind {
+    /// A spring (corner, heave or roll element).
     Spring,
+    /// A damper (corner, heave or roll element).
     Damper,
 }
 
@@ -34,7 +36,9 @@ pub enum ElementKind {
 pub struct DesignVariable {
     /// `front_heave_spring`, `rear_damper`, ...
     pub name: String,
+    /// The element is on the front axle (else the rear).
     pub front: bool,
+    /// Spring or damper.
     pub kind: ElementKind,
     /// Bounds on the element [N/m or N s/m]; `None`: 1/4 to 4 times the baseline.
     pub bounds: Option<(f64, f64)>,
@@ -126,6 +130,7 @@ pub fn quarter_car_rates(model: &RideModel) -> (f64, f64) {
 pub struct SetupRun {
     /// One-sided road velocity PSD G_v [m^2/s^2 per Hz] (w = 2 road at speed).
     pub velocity_psd: f64,
+    /// Weights of the objective's mean squares.
     pub weights: Weights,
     /// Available travel [m]; the axle's bump-stop gap when `None`.
     pub available_travel: Option<f64>,
@@ -136,8 +141,11 @@ pub struct SetupRun {
 /// A quarter-car problem posed from a setup, with the element maps.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct QuarterCarStudy {
+    /// The axle is the front one (else the rear).
     pub front: bool,
+    /// The problem in wheel terms.
     pub problem: QuarterCarProblem,
+    /// The setup elements the problem's variables map to.
     pub variables: Vec<DesignVariable>,
     /// Wheel rate = offset [N/m] + gain [-] x element spring [N/m].
     pub spring_map: (f64, f64),

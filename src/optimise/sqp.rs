@@ -43,6 +43,7 @@ pub struct SqpOptions {
     pub kkt_tolerance: f64,
     /// Largest constraint violation at a KKT point [scaled units].
     pub feasibility_tolerance: f64,
+    /// Most SQP iterations before giving up.
     pub max_iterations: usize,
     /// First trust-region radius (infinity norm) [scaled units].
     pub initial_radius: f64,
