@@ -57,7 +57,9 @@ pub struct LoadTransfer {
     pub roll_damping_ratio: f64,
     /// Front share of the lateral load transfer [fraction].
     pub lltd_front: f64,
+    /// Front axle's lateral transfer, by path.
     pub front: AxleTransfer,
+    /// Rear axle's lateral transfer, by path.
     pub rear: AxleTransfer,
     /// Longitudinal load transfer per g, m g h / L [N/g].
     pub longitudinal_transfer: f64,

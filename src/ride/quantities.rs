@@ -24,6 +24,7 @@ pub struct AxleQuantity {
     pub key: &'static str,
     /// Human label without unit.
     pub label: &'static str,
+    /// Dimension of the value (sets the display unit).
     pub dimension: Dimension,
     /// Front value [SI].
     pub front: f64,
@@ -36,11 +37,15 @@ pub struct AxleQuantity {
 /// A whole-car quantity in SI (or in the unit its key names).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CarQuantity {
+    /// snake_case key, as in the JSON output.
     pub key: &'static str,
+    /// Human label without unit.
     pub label: &'static str,
+    /// Dimension of the value (sets the display unit).
     pub dimension: Dimension,
     /// Value [SI, or the unit in the key's suffix].
     pub value: f64,
+    /// Target status of the value.
     pub status: BandStatus,
 }
 

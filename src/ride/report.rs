@@ -12,8 +12,10 @@ use super::mass::{MassBreakdown, mass_breakdown};
 /// Why a report could not be computed.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum RideError {
+    /// The setup's masses cannot be resolved (the setup was not validated).
     #[error("mass.unsprung: the unsprung mass cannot be resolved (validate the setup first)")]
     UnresolvedMass,
+    /// The hardpoints do not assemble.
     #[error("{0}")]
     Kinematics(#[from] crate::kinematics::resolve::KinematicsError),
 }
@@ -45,9 +47,13 @@ pub struct RideReport {
     pub lltd_front: f64,
     /// Pitch angle per g of braking [deg/g].
     pub pitch_gradient_deg_per_g: f64,
+    /// Front axle's rates, frequencies and damping, per wheel.
     pub front: AxleRide,
+    /// Rear axle's rates, frequencies and damping, per wheel.
     pub rear: AxleRide,
+    /// Lateral and longitudinal load transfer.
     pub load_transfer: LoadTransfer,
+    /// Vehicle mass, sprung CG position and sprung inertias.
     pub mass: MassSummary,
 }
 

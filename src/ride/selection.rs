@@ -46,15 +46,51 @@ pub struct SpringTargets {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SelectionError {
     #[error("{axle} {mode}: the target needs a ride rate of {} but the tyre rate is only {}; a ride rate must stay below the tyre rate (eq. 3.29)", show(*.needed), show(*.tyre))]
-    RideRateNotBelowTyre { axle: &'static str, mode: &'static str, needed: f64, tyre: f64 },
+    /// A target that needs a ride rate at or above the tyre rate (eq. 3.29).
+    RideRateNotBelowTyre {
+        /// `front` or `rear`.
+        axle: &'static str,
+        /// `heave` or `roll`.
+        mode: &'static str,
+        /// The ride rate the target needs [N/m].
+        needed: f64,
+        /// The tyre rate [N/m].
+        tyre: f64,
+    },
     #[error("lltd {target:.3} cannot be reached with these roll centres and masses: reachable {min:.3} to {max:.3}")]
-    LltdOutOfReach { target: f64, min: f64, max: f64 },
+    /// An LLTD target outside what the roll centres and masses allow [fraction].
+    LltdOutOfReach {
+        /// The target front share [fraction].
+        target: f64,
+        /// Smallest reachable front share [fraction].
+        min: f64,
+        /// Largest reachable front share [fraction].
+        max: f64,
+    },
     #[error("{axle}: the corner springs alone give a roll wheel rate of {} but the target needs {}; a bar cannot be negative (softer springs or a lower LLTD share)", show(*.springs), show(*.needed))]
-    NegativeBar { axle: &'static str, springs: f64, needed: f64 },
+    /// Corner springs that alone give more roll rate than the target: the bar would be negative.
+    NegativeBar {
+        /// `front` or `rear`.
+        axle: &'static str,
+        /// Roll wheel rate of the springs alone [N/m].
+        springs: f64,
+        /// Roll wheel rate the target needs [N/m].
+        needed: f64,
+    },
     #[error("{field} = {value}: {reason}")]
-    BadTarget { field: &'static str, value: f64, reason: &'static str },
+    /// A target value outside its allowed range.
+    BadTarget {
+        /// The target's field name.
+        field: &'static str,
+        /// The value given (SI).
+        value: f64,
+        /// What is allowed.
+        reason: &'static str,
+    },
+    /// The setup's masses cannot be resolved (the setup was not validated).
     #[error("the setup's masses cannot be resolved")]
     UnresolvedMass,
+    /// The hardpoints do not assemble.
     #[error(transparent)]
     Kinematics(#[from] crate::kinematics::resolve::KinematicsError),
 }

@@ -53,13 +53,21 @@ const BOUNDARIES: [f64; 7] = [32e-6, 128e-6, 512e-6, 2048e-6, 8192e-6, 32768e-6,
 /// ISO 8608 road class, A the smoothest, H the roughest.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize, serde::Deserialize)]
 pub enum RoadClass {
+    /// Gd(n0) geometric mean 16e-6 m^3, below 32e-6 m^3.
     A,
+    /// Gd(n0) geometric mean 64e-6 m^3.
     B,
+    /// Gd(n0) geometric mean 256e-6 m^3.
     C,
+    /// Gd(n0) geometric mean 1024e-6 m^3.
     D,
+    /// Gd(n0) geometric mean 4096e-6 m^3.
     E,
+    /// Gd(n0) geometric mean 16384e-6 m^3.
     F,
+    /// Gd(n0) geometric mean 65536e-6 m^3.
     G,
+    /// Gd(n0) geometric mean 262144e-6 m^3, above 131072e-6 m^3.
     H,
 }
 
