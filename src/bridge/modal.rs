@@ -21,8 +21,8 @@ pub struct BeamMode {
     pub shape: DVector<f64>,
 }
 
-#[cfg(test)]
 /// Exact natural frequency of mode `r` of the simply supported beam (thesis corrections, eq. 2.25) [Hz].
+#[cfg(test)]
 pub fn exact_frequency(beam: &super::beam::Beam, r: usize) -> f64 {
     let k = r as f64 * std::f64::consts::PI / beam.length;
     k * k * (beam.flexural_rigidity / beam.mass_per_length).sqrt() / (2.0 * std::f64::consts::PI)

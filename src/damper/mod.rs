@@ -30,8 +30,8 @@ pub use site::{DamperMode, DamperSite, damper_sites, find_site};
 /// Why a damper computation could not be done.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum DamperError {
-    #[error("damper curve: {what} = {value}: must be {allowed}")]
     /// A curve parameter outside its allowed range.
+    #[error("damper curve: {what} = {value}: must be {allowed}")]
     InvalidCurve {
         /// The parameter, e.g. `damping ratio`.
         what: String,
@@ -40,8 +40,8 @@ pub enum DamperError {
         /// What is allowed.
         allowed: &'static str,
     },
-    #[error("damper table, point {}: {reason}", .index + 1)]
     /// A table of force-velocity points that is not usable.
+    #[error("damper table, point {}: {reason}", .index + 1)]
     InvalidTable {
         /// 0-based index of the offending point.
         index: usize,
@@ -54,8 +54,8 @@ pub enum DamperError {
     /// The hardpoints do not assemble.
     #[error("{0}")]
     Kinematics(#[from] crate::kinematics::resolve::KinematicsError),
-    #[error("{file}:{line}: column `{column}` = {value:?}: {reason}")]
     /// A dyno file cell that cannot be read.
+    #[error("{file}:{line}: column `{column}` = {value:?}: {reason}")]
     DynoParse {
         /// File name as given.
         file: String,
@@ -68,30 +68,30 @@ pub enum DamperError {
         /// What is wrong and what is allowed.
         reason: String,
     },
-    #[error("{file}: {reason}")]
     /// A dyno file that cannot be read or holds no usable runs.
+    #[error("{file}: {reason}")]
     DynoData {
         /// File name as given.
         file: String,
         /// What is wrong.
         reason: String,
     },
-    #[error("click map: {reason}")]
     /// A click map whose runs cannot be interpolated.
+    #[error("click map: {reason}")]
     DegenerateMap {
         /// What is wrong with the runs.
         reason: String,
     },
-    #[error("no damper named `{name}`; this setup has: {available}")]
     /// A damper name that is not one of the setup's sites.
+    #[error("no damper named `{name}`; this setup has: {available}")]
     NoSuchDamper {
         /// The name asked for.
         name: String,
         /// The names the setup has, comma-separated.
         available: String,
     },
-    #[error("fit: {reason}")]
     /// A fit that cannot be posed or that the solver refused.
+    #[error("fit: {reason}")]
     InvalidFit {
         /// What is wrong.
         reason: String,

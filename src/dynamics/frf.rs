@@ -208,10 +208,10 @@ pub fn road_gain_curves(model: &RideModel, speed: f64, freqs: &[f64]) -> Vec<Frf
     curves
 }
 
-#[cfg(test)]
 /// The thesis's transmissibility ratio X_R(eta, zeta) of a base-excited
 /// single-DOF oscillator (eq. 3.13): output over input displacement
 /// amplitude, eta = Omega / omega_0.
+#[cfg(test)]
 pub fn transmissibility(eta: f64, zeta: f64) -> f64 {
     let two_zeta_eta = 2.0 * zeta * eta;
     ((1.0 + two_zeta_eta.powi(2)) / ((1.0 - eta * eta).powi(2) + two_zeta_eta.powi(2))).sqrt()

@@ -95,8 +95,8 @@ impl<F: Forces> Newmark<'_, F> {
     }
 }
 
-#[cfg(test)]
 /// Linear forces C v + K x.
+#[cfg(test)]
 pub struct LinearForces {
     pub damping: DMatrix<f64>,
     pub stiffness: DMatrix<f64>,

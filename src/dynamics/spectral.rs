@@ -64,8 +64,8 @@ pub fn normal_cdf(x: f64) -> f64 {
     if x >= 0.0 { 1.0 - erfc / 2.0 } else { erfc / 2.0 }
 }
 
-#[cfg(test)]
 /// Spectral RMS of `model` on `road` with `options`.
+#[cfg(test)]
 pub fn spectral_response(model: &RideModel, road: &dyn TwoTrackSpectrum, options: &SpectralOptions) -> RideMetrics {
     spectral_response_on(model, &SpectralGrid::new(road, options))
 }

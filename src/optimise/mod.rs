@@ -42,52 +42,52 @@ pub use verify::{MetricCheck, ScenarioCheck, verify};
 /// Why an optimisation could not be posed.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum OptimiseError {
-    #[error("{variable}: range {range} is not allowed (bounds must be finite, positive, min <= max)")]
     /// A design-variable range that is not finite, positive and ordered.
+    #[error("{variable}: range {range} is not allowed (bounds must be finite, positive, min <= max)")]
     BadRange {
         /// The variable's name.
         variable: String,
         /// The range as given.
         range: String,
     },
-    #[error("weights {weights}: each must be finite and >= 0, and at least one > 0")]
     /// Objective weights that are negative, not finite or all zero.
+    #[error("weights {weights}: each must be finite and >= 0, and at least one > 0")]
     BadWeights {
         /// The weights as given.
         weights: String,
     },
-    #[error("{name} = {value}: must be finite and positive")]
     /// A problem parameter that is not finite and positive.
+    #[error("{name} = {value}: must be finite and positive")]
     BadParameter {
         /// The parameter, e.g. `speed`.
         name: String,
         /// The value given (SI).
         value: f64,
     },
-    #[error("unknown design variable `{name}`; allowed: {allowed}")]
     /// A design-variable name the optimiser does not know.
+    #[error("unknown design variable `{name}`; allowed: {allowed}")]
     UnknownVariable {
         /// The name given.
         name: String,
         /// The names allowed, comma-separated.
         allowed: String,
     },
-    #[error("design variable `{name}`: {reason}")]
     /// A known variable that this setup or problem cannot vary.
+    #[error("design variable `{name}`: {reason}")]
     UnsupportedVariable {
         /// The variable's name.
         name: String,
         /// Why it cannot be varied here.
         reason: String,
     },
-    #[error("the quarter-car conic problem takes one axle's spring and/or damper; got {names}")]
     /// Quarter-car variables that are none, not all on one axle, or more than one spring and one damper.
+    #[error("the quarter-car conic problem takes one axle's spring and/or damper; got {names}")]
     MixedAxles {
         /// The variables given.
         names: String,
     },
-    #[error("road: {reason}")]
     /// The road of a scenario cannot be used.
+    #[error("road: {reason}")]
     Road {
         /// Why.
         reason: String,
@@ -95,8 +95,8 @@ pub enum OptimiseError {
     /// The ride model cannot be built from the setup.
     #[error(transparent)]
     Model(#[from] crate::dynamics::model::ModelError),
-    #[error("Clarabel could not be set up: {reason}")]
     /// Clarabel refused the problem.
+    #[error("Clarabel could not be set up: {reason}")]
     Solver {
         /// Clarabel's message.
         reason: String,

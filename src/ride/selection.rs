@@ -45,8 +45,8 @@ pub struct SpringTargets {
 /// Why the targets cannot be met.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SelectionError {
-    #[error("{axle} {mode}: the target needs a ride rate of {} but the tyre rate is only {}; a ride rate must stay below the tyre rate (eq. 3.29)", show(*.needed), show(*.tyre))]
     /// A target that needs a ride rate at or above the tyre rate (eq. 3.29).
+    #[error("{axle} {mode}: the target needs a ride rate of {} but the tyre rate is only {}; a ride rate must stay below the tyre rate (eq. 3.29)", show(*.needed), show(*.tyre))]
     RideRateNotBelowTyre {
         /// `front` or `rear`.
         axle: &'static str,
@@ -57,8 +57,8 @@ pub enum SelectionError {
         /// The tyre rate [N/m].
         tyre: f64,
     },
-    #[error("lltd {target:.3} cannot be reached with these roll centres and masses: reachable {min:.3} to {max:.3}")]
     /// An LLTD target outside what the roll centres and masses allow [fraction].
+    #[error("lltd {target:.3} cannot be reached with these roll centres and masses: reachable {min:.3} to {max:.3}")]
     LltdOutOfReach {
         /// The target front share [fraction].
         target: f64,
@@ -67,8 +67,8 @@ pub enum SelectionError {
         /// Largest reachable front share [fraction].
         max: f64,
     },
-    #[error("{axle}: the corner springs alone give a roll wheel rate of {} but the target needs {}; a bar cannot be negative (softer springs or a lower LLTD share)", show(*.springs), show(*.needed))]
     /// Corner springs that alone give more roll rate than the target: the bar would be negative.
+    #[error("{axle}: the corner springs alone give a roll wheel rate of {} but the target needs {}; a bar cannot be negative (softer springs or a lower LLTD share)", show(*.springs), show(*.needed))]
     NegativeBar {
         /// `front` or `rear`.
         axle: &'static str,
@@ -77,8 +77,8 @@ pub enum SelectionError {
         /// Roll wheel rate the target needs [N/m].
         needed: f64,
     },
-    #[error("{field} = {value}: {reason}")]
     /// A target value outside its allowed range.
+    #[error("{field} = {value}: {reason}")]
     BadTarget {
         /// The target's field name.
         field: &'static str,

@@ -32,9 +32,9 @@ fn check_speed(speed: f64) -> Result<(), RoadError> {
     }
 }
 
-#[cfg(test)]
 /// Temporal PSD of height G(f) [m^2/Hz] at frequency `f` [Hz] for a road
 /// `psd` driven at `speed` [m/s].
+#[cfg(test)]
 pub fn temporal_psd(psd: &RoadPsd, speed: f64, f: f64) -> Result<f64, RoadError> {
     check_speed(speed)?;
     Ok(psd.gd(f / speed) / speed)
@@ -46,8 +46,8 @@ pub fn temporal_band(band: &FrequencyBand, speed: f64) -> Result<(f64, f64), Roa
     Ok((band.n_min * speed, band.n_max * speed))
 }
 
-#[cfg(test)]
 /// A temporal PSD estimate.
+#[cfg(test)]
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct TemporalSpectrum {
     /// Frequency of each bin [Hz].
@@ -56,8 +56,8 @@ pub struct TemporalSpectrum {
     pub g: Vec<f64>,
 }
 
-#[cfg(test)]
 /// A spatial Welch spectrum seen at `speed` [m/s].
+#[cfg(test)]
 pub fn temporal_spectrum(spectrum: &Spectrum, speed: f64) -> Result<TemporalSpectrum, RoadError> {
     check_speed(speed)?;
     Ok(TemporalSpectrum {

@@ -43,7 +43,9 @@ pub const LINEAR_KNEE: f64 = 0.05;
 /// One road of the scenario with its spectral ride metrics.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RoadResult {
+    /// The road and speed of the run.
     pub run: NamedRun,
+    /// Spectral RMS metrics of the full car on that road.
     pub metrics: RideMetrics,
 }
 
@@ -61,6 +63,7 @@ pub struct Transmissibility {
 /// The yaw moment diagram, or why the sheet has none.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Handling {
+    /// The diagram of the setup at the sheet's speed.
     Diagram(Box<Ymd>),
     /// The setup names no tyre file on an axle (the reason, for the note).
     NotAvailable(String),
@@ -78,13 +81,19 @@ pub struct TyreFigures {
 /// Every analysis of one setup.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Analyses {
+    /// The ride report.
     pub ride: RideReport,
+    /// Every damper site of the setup.
     pub sites: Vec<DamperSite>,
     /// The setup's own curve of each site, same order.
     pub curves: Vec<DamperCurve>,
+    /// Effective damping ratios of each body mode from the setup's own curves (`damper::damping_readouts`).
     pub readouts: Vec<ModeRatios>,
+    /// Spectral metrics on each road of the scenario.
     pub roads: Vec<RoadResult>,
+    /// Front and rear quarter-car transmissibility.
     pub transmissibility: Vec<Transmissibility>,
+    /// The yaw moment diagram, or why there is none.
     pub handling: Handling,
     /// The `.tir` figures of the front and rear tyre files, where given.
     pub tyre_files: [Option<TyreFigures>; 2],

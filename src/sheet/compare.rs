@@ -17,11 +17,15 @@ use crate::units::{Dimension, round_significant};
 pub struct ComparedRow {
     /// Section key (with `.column` for multi-column sections, as in the CSV).
     pub section: String,
+    /// Section title, as printed.
     pub section_title: String,
     /// Column heading (empty for one-column sections).
     pub column: String,
+    /// The base sheet's row (key, label, unit).
     pub row: Row,
+    /// The base sheet's cell.
     pub base: Cell,
+    /// The other sheet's cell (absent when the other sheet has no such row).
     pub other: Cell,
 }
 
@@ -64,19 +68,28 @@ impl ComparedRow {
 /// Two sheets compared.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Comparison {
+    /// The reference sheet.
     pub base: Sheet,
+    /// The sheet compared with it.
     pub other: Sheet,
+    /// Every quantity of either sheet, in the base sheet's order.
     pub rows: Vec<ComparedRow>,
 }
 
 /// One CSV/JSON row of a comparison (values SI, as in the sheet's CSV).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct FlatComparedRow {
+    /// Section key (with `.column` for multi-column sections).
     pub section: String,
+    /// Row key.
     pub name: String,
+    /// The base value; `null` when absent.
     pub base: Option<serde_json::Value>,
+    /// The compared value; `null` when absent.
     pub compare: Option<serde_json::Value>,
+    /// Compared minus base in `unit`, when both are numbers.
     pub delta: Option<f64>,
+    /// Unit of the values (SI symbol, or the row's fixed unit).
     pub unit: String,
 }
 

@@ -37,14 +37,19 @@ use crate::setup::SetupOrigin;
 /// Why a sheet could not be made.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SheetError {
+    /// The ride report failed.
     #[error(transparent)]
     Ride(#[from] crate::ride::RideError),
+    /// A damper site or readout failed.
     #[error(transparent)]
     Damper(#[from] crate::damper::DamperError),
+    /// A spectral road run failed.
     #[error(transparent)]
     Run(#[from] crate::dynamics::scenario::RunError),
+    /// The handling model failed.
     #[error(transparent)]
     Handling(#[from] crate::handling::HandlingError),
+    /// The hardpoints do not assemble.
     #[error(transparent)]
     Kinematics(#[from] crate::kinematics::resolve::KinematicsError),
     /// A plot could not be drawn, or shipped data did not parse.
@@ -52,10 +57,18 @@ pub enum SheetError {
     Internal(String),
     /// The output file exists and replacing it was not asked for.
     #[error("{path}: the file exists; give --force to replace it")]
-    Exists { path: String },
+    Exists {
+        /// The output path as given.
+        path: String,
+    },
     /// The output file could not be written.
     #[error("{path}: cannot write the sheet: {reason}")]
-    Write { path: String, reason: String },
+    Write {
+        /// The output path as given.
+        path: String,
+        /// The operating system's reason.
+        reason: String,
+    },
 }
 
 /// The sheet of a validated `setup` read from `origin`; `source` names the

@@ -12,7 +12,12 @@ use crate::units::{Dimension, round_significant};
 #[derive(Debug, Clone, PartialEq)]
 pub enum Cell {
     /// A number [SI unit of the row's dimension, or the row's own unit].
-    Number { si: f64, status: BandStatus },
+    Number {
+        /// The value [SI unit of the row's dimension, or the row's own unit].
+        si: f64,
+        /// Where it stands against the setup's target band.
+        status: BandStatus,
+    },
     /// Text as written in the setup (names, compounds, settings).
     Text(String),
     /// Not given in the setup, or not computable: shown as a dash.
@@ -82,6 +87,7 @@ pub struct Row {
     pub key: String,
     /// Human label without unit.
     pub label: String,
+    /// Dimension or fixed unit of the row's numbers.
     pub unit: RowUnit,
     /// One cell per column of the section.
     pub cells: Vec<Cell>,
@@ -120,9 +126,11 @@ impl Row {
 pub struct Section {
     /// snake_case key (the CSV `section`, with the column for multi-column sections).
     pub key: String,
+    /// Title, as printed.
     pub title: String,
     /// Column keys: `["value"]`, `["front", "rear"]`, `["fl", "fr", "rl", "rr"]`.
     pub columns: Vec<String>,
+    /// The rows, in print order.
     pub rows: Vec<Row>,
     /// A note printed under the section (assumptions of the analysis).
     pub note: Option<String>,
@@ -157,6 +165,7 @@ impl Section {
 pub struct Plot {
     /// snake_case key, used as the HTML id.
     pub key: String,
+    /// Caption printed under the plot.
     pub caption: String,
     /// A standalone `<svg>` element.
     pub svg: String,
@@ -169,17 +178,22 @@ pub struct Sheet {
     pub car: String,
     /// The setup file as given (or `<embedded default>`).
     pub source: String,
+    /// The sections, in print order.
     pub sections: Vec<Section>,
+    /// The plots, in print order.
     pub plots: Vec<Plot>,
 }
 
 /// One CSV/JSON row: `section,name,value,unit` (SI or the row's fixed unit).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct FlatRow {
+    /// Section key (with `.column` for multi-column sections).
     pub section: String,
+    /// Row key.
     pub name: String,
     /// The value; `null` in JSON (empty in CSV) when absent.
     pub value: Option<serde_json::Value>,
+    /// Unit of the value (SI symbol, or the row's fixed unit).
     pub unit: String,
 }
 

@@ -17,6 +17,7 @@ pub struct CurveConditions {
     pub pressure: Option<f64>,
     /// Forward speed [m/s].
     pub vx: f64,
+    /// Evaluator options (input limits, turn slip) for every point.
     pub options: EvalOptions,
 }
 
@@ -144,11 +145,15 @@ pub fn friction_ellipse(
 /// Summary of a property file.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct TyreInfo {
+    /// File name as given.
     pub file: String,
     /// `MF5.2`, `MF6.1` or `MF6.2`.
     pub model_version: String,
+    /// `FITTYP` as written, if present.
     pub fittyp: Option<i64>,
+    /// `PROPERTY_FILE_FORMAT` as written, if present.
     pub property_file_format: Option<String>,
+    /// `TYRESIDE` as written (`LEFT`/`RIGHT`), if present.
     pub tyre_side: Option<String>,
     /// UNLOADED_RADIUS [m].
     pub unloaded_radius: f64,

@@ -82,6 +82,7 @@ pub const ABSENT_COEFFICIENTS: &str = "absent coefficients";
 pub struct TyreModel {
     /// Name of the file it was read from.
     pub file: String,
+    /// Magic Formula version the file's coefficients are evaluated with.
     pub version: MfVersion,
     /// `FITTYP` as written, if present.
     pub fittyp: Option<i64>,
