@@ -2,8 +2,9 @@
 //! Clarabel click fit, and the exhaustive click search it replaces.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use setupbench::damper::brute_force_clicks;
-use setupbench::damper::{ClickMap, DamperCurve, DesignOptions, damper_sites, design_curve, fit_clicks, parse_dyno};
+use setupbench::damper::{
+    ClickMap, DamperCurve, DesignOptions, brute_force_clicks, damper_sites, design_curve, fit_clicks, parse_dyno,
+};
 use setupbench::setup::{EMBEDDED_DEFAULT, parse_setup};
 
 fn bench(c: &mut Criterion) {

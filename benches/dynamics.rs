@@ -5,11 +5,10 @@
 //! replaced), and the full car's damped (state-space) and undamped modes.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use setupbench::dynamics::ModelKind;
-use setupbench::dynamics::ProfileRoad;
-use setupbench::dynamics::build_model;
-use setupbench::dynamics::{RoadRun, RunGrid, SPECTRAL_POINTS, road_profile, spectral_run, time_run};
-use setupbench::dynamics::{TimeOptions, simulate, simulate_newton};
+use setupbench::dynamics::{
+    ModelKind, ProfileRoad, RoadRun, RunGrid, SPECTRAL_POINTS, TimeOptions, build_model, road_profile, simulate,
+    simulate_newton, spectral_run, time_run,
+};
 use setupbench::road::{FrequencyBand, RoadClass, RoadPsd};
 use setupbench::setup::{EMBEDDED_DEFAULT, parse_setup};
 use std::hint::black_box;

@@ -4,8 +4,7 @@
 //! resolution the ride report now performs.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use setupbench::kinematics::context;
-use setupbench::kinematics::{AxleKinematics, SweepKind, resolve, sweep};
+use setupbench::kinematics::{AxleKinematics, SweepKind, context, resolve, sweep};
 use setupbench::setup::{EMBEDDED_DEFAULT, parse_setup};
 use std::hint::black_box;
 

@@ -7,14 +7,12 @@
 //! (each point warm-started from its neighbour).
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use setupbench::dynamics::RoadRun;
-use setupbench::dynamics::road_velocity_psd;
-use setupbench::optimise::SqpOptions;
-use setupbench::optimise::pareto_front;
+use setupbench::dynamics::{RoadRun, road_velocity_psd};
 use setupbench::optimise::{
     DesignVariable, FullCarProblem, Limits, ObjectiveWeights, Scenario, SetupRun, Variable, Weights, optimise,
     quarter_car_study,
 };
+use setupbench::optimise::{SqpOptions, pareto_front};
 use setupbench::road::{FrequencyBand, N0, RoadClass, RoadPsd};
 use setupbench::setup::parse_setup;
 use std::hint::black_box;

@@ -2,8 +2,9 @@
 //! Welch analysis.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use setupbench::road::{AnalysisOptions, Method, RoadSpec, Tracks, analyze, generate};
-use setupbench::road::{FrequencyBand, RoadClass, RoadPsd};
+use setupbench::road::{
+    AnalysisOptions, FrequencyBand, Method, RoadClass, RoadPsd, RoadSpec, Tracks, analyze, generate,
+};
 
 fn spec(length: f64, dx: f64, tracks: Tracks) -> RoadSpec {
     RoadSpec { psd: RoadPsd::iso_class(RoadClass::C), band: FrequencyBand::ISO, length, dx, seed: 7, tracks }

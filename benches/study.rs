@@ -6,10 +6,7 @@
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use setupbench::setup::parse_setup;
-use setupbench::study::parse_inline;
-use setupbench::study::{Design, Domain, Study};
-use setupbench::study::{RunOptions, run};
-use setupbench::study::{sensitivities, sensitivity_study};
+use setupbench::study::{Design, Domain, RunOptions, Study, parse_inline, run, sensitivities, sensitivity_study};
 use std::hint::black_box;
 
 fn bench(c: &mut Criterion) {

@@ -3,8 +3,7 @@
 //! shipped config.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use setupbench::bridge::load_config;
-use setupbench::bridge::run;
+use setupbench::bridge::{load_config, run};
 
 fn table_2_3_two_wheel(c: &mut Criterion) {
     let loaded = load_config(std::path::Path::new("setups/vbi_table_2_3.toml")).unwrap();

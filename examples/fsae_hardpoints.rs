@@ -12,8 +12,7 @@
 //! levers as the anti-roll bar's arms; targets its spring and bar motion
 //! ratios, roll centres and camber gains).
 
-use setupbench::kinematics::AxleKinematics;
-use setupbench::kinematics::{context, static_values};
+use setupbench::kinematics::{AxleKinematics, context, static_values};
 use setupbench::setup::{EMBEDDED_DEFAULT, Hardpoints, Point, parse_setup};
 use setupbench::units::Length;
 

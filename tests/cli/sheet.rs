@@ -9,13 +9,10 @@ use std::path::{Path, PathBuf};
 use assert_cmd::Command;
 use serde_json::Value;
 use setupbench::damper::damper_sites;
-use setupbench::dynamics::ModelKind;
-use setupbench::dynamics::parse_scenario;
-use setupbench::dynamics::spectral_run;
+use setupbench::dynamics::{ModelKind, parse_scenario, spectral_run};
 use setupbench::handling::{HandlingCar, YmdMode, YmdRequest, yaw_moment_diagram};
 use setupbench::ride::ride_report;
-use setupbench::setup::SetupOrigin;
-use setupbench::setup::{Suspension, load_setup};
+use setupbench::setup::{SetupOrigin, Suspension, load_setup};
 
 const SETUPS: [&str; 3] = ["fsae_2022", "road_car_hatchback", "club_single_seater"];
 

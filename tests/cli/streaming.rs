@@ -9,8 +9,7 @@ use std::path::Path;
 
 use assert_cmd::Command;
 use predicates::prelude::*;
-use setupbench::dynamics::ModelKind;
-use setupbench::dynamics::{RoadRun, time_run};
+use setupbench::dynamics::{ModelKind, RoadRun, time_run};
 use setupbench::road::{FrequencyBand, Method, RoadClass, RoadPsd, RoadSpec, Tracks, generate};
 use setupbench::setup::load_setup;
 use setupbench::tyre::{EvalOptions, TyreInput, TyreModel, axes};

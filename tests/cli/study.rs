@@ -121,8 +121,7 @@ fn resume_after_a_kill_gives_the_uninterrupted_result() {
 /// from its whole lines; a journal of another study is refused.
 #[test]
 fn resume_drops_a_cut_line_and_refuses_another_study() {
-    use setupbench::study::{Design, Domain, Study, journal, parse_inline};
-    use setupbench::study::{RunOptions, run};
+    use setupbench::study::{Design, Domain, RunOptions, Study, journal, parse_inline, run};
     let dir = tempfile::tempdir().unwrap();
     let whole = study(dir.path(), "whole.csv", &[]);
     // The same study through the library, its first rows as a journal.

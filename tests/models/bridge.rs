@@ -5,13 +5,8 @@
 
 use std::f64::consts::PI;
 
-use setupbench::bridge::Beam;
-use setupbench::bridge::RoadPath;
-use setupbench::bridge::{Bridge, BridgeDamping};
-use setupbench::bridge::{Crossing, simulate};
-use setupbench::bridge::{TwoWheel, Vehicle};
-use setupbench::dynamics::Corner;
-use setupbench::dynamics::{RoadInputs, TimeOptions, simulate as ride_simulate};
+use setupbench::bridge::{Beam, Bridge, BridgeDamping, Crossing, RoadPath, TwoWheel, Vehicle, simulate};
+use setupbench::dynamics::{Corner, RoadInputs, TimeOptions, simulate as ride_simulate};
 use setupbench::road::RoadClass;
 use setupbench::units::STANDARD_GRAVITY;
 

@@ -3,8 +3,7 @@
 
 use nalgebra::{Complex, DMatrix, SymmetricEigen};
 use proptest::prelude::*;
-use setupbench::dynamics::{ModelKind, build_model};
-use setupbench::dynamics::{Output, displacement_response, output_response};
+use setupbench::dynamics::{ModelKind, Output, build_model, displacement_response, output_response};
 use setupbench::setup::{Setup, Suspension, parse_setup};
 use setupbench::units::{Mass, Ratio, Stiffness};
 

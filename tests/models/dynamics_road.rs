@@ -1,9 +1,8 @@
 //! Ride dynamics on generated roads against independent results.
 
-use setupbench::dynamics::ProfileRoad;
-use setupbench::dynamics::{ModelKind, build_model};
-use setupbench::dynamics::{TimeOptions, metrics, simulate};
-use setupbench::dynamics::{road_velocity_psd, white_noise_response};
+use setupbench::dynamics::{
+    ModelKind, ProfileRoad, TimeOptions, build_model, metrics, road_velocity_psd, simulate, white_noise_response,
+};
 use setupbench::road::{FrequencyBand, Method, RoadPsd, RoadSpec, Tracks, generate};
 use setupbench::setup::{EMBEDDED_DEFAULT, parse_setup};
 

@@ -2,10 +2,7 @@
 //! invariants computed without the eigensolver.
 
 use nalgebra::{Complex, DMatrix, DVector};
-use setupbench::dynamics::RideModel;
-use setupbench::dynamics::modes;
-use setupbench::dynamics::{DampedMode, damped_modes};
-use setupbench::dynamics::{ModelKind, build_model};
+use setupbench::dynamics::{DampedMode, ModelKind, RideModel, build_model, damped_modes, modes};
 use setupbench::ride::ride_report;
 use setupbench::setup::{Setup, parse_setup};
 use setupbench::units::Stiffness;

@@ -17,11 +17,11 @@
 //! with the prediction and its standard error must be below 1.5 % of the
 //! prediction, so a 5 % agreement is not luck of the draw.
 
-use setupbench::dynamics::ModelKind;
-use setupbench::dynamics::{RoadRun, time_run};
-use setupbench::optimise::SqpOptions;
-use setupbench::optimise::{FullCarProblem, Limits, ObjectiveWeights, Scenario, Variable, optimise};
-use setupbench::optimise::{scenario_metrics, weighted_objective};
+use setupbench::dynamics::{ModelKind, RoadRun, time_run};
+use setupbench::optimise::{
+    FullCarProblem, Limits, ObjectiveWeights, Scenario, SqpOptions, Variable, optimise, scenario_metrics,
+    weighted_objective,
+};
 use setupbench::road::{FrequencyBand, RoadClass, RoadPsd};
 use setupbench::setup::parse_setup;
 

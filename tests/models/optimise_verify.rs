@@ -5,11 +5,10 @@
 //! at 60 km/h. The paired standard error must be below 2.5 % of the
 //! prediction, so the agreement is not luck of the draw.
 
-use setupbench::optimise::SqpOptions;
-use setupbench::optimise::default_variables;
-use setupbench::optimise::road_scenario;
-use setupbench::optimise::verify;
-use setupbench::optimise::{FullCarProblem, Limits, ObjectiveWeights, SolveStatus, optimise};
+use setupbench::optimise::{
+    FullCarProblem, Limits, ObjectiveWeights, SolveStatus, SqpOptions, default_variables, optimise, road_scenario,
+    verify,
+};
 use setupbench::road::{RoadClass, RoadPsd};
 use setupbench::setup::parse_setup;
 

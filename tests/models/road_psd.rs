@@ -9,10 +9,10 @@
 //! profile, so it runs the full criterion on one class and is shown equal
 //! to the FFT road (1e-9 of the RMS) for every class on 2 km roads.
 
-use setupbench::road::{AnalysisOptions, IsotropicCoherence, Method, RoadSpec, Tracks, analyze, generate};
-use setupbench::road::{FrequencyBand, RoadClass, RoadPsd};
-use setupbench::road::{fit_power_law, octave_band_levels};
-use setupbench::road::{welch_cross, welch_psd};
+use setupbench::road::{
+    AnalysisOptions, FrequencyBand, IsotropicCoherence, Method, RoadClass, RoadPsd, RoadSpec, Tracks, analyze,
+    fit_power_law, generate, octave_band_levels, welch_cross, welch_psd,
+};
 
 fn class_spec(class: RoadClass, length: f64, dx: f64, seed: u64) -> RoadSpec {
     RoadSpec { psd: RoadPsd::iso_class(class), band: FrequencyBand::ISO, length, dx, seed, tracks: Tracks::Single }

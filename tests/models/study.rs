@@ -5,15 +5,14 @@
 //! on a clone, a field edited through `SetupDocument`); the sensitivities
 //! match closed forms of the static ride.
 
-use setupbench::dynamics::ModelKind;
-use setupbench::dynamics::{RoadRun, spectral_run, time_run};
+use setupbench::dynamics::{ModelKind, RoadRun, spectral_run, time_run};
 use setupbench::optimise::Variable;
 use setupbench::ride::ride_report;
 use setupbench::setup::{Setup, SetupDocument, parse_embedded_default};
-use setupbench::study::parse_inline;
-use setupbench::study::{Design, Domain, Row, Status, Study};
-use setupbench::study::{RunOptions, order, run};
-use setupbench::study::{Sensitivities, sensitivities, sensitivity_study};
+use setupbench::study::{
+    Design, Domain, Row, RunOptions, Sensitivities, Status, Study, order, parse_inline, run, sensitivities,
+    sensitivity_study,
+};
 use setupbench::units::Dimension;
 
 fn fsae() -> Setup {

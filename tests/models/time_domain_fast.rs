@@ -6,10 +6,9 @@
 
 use std::path::Path;
 
-use setupbench::dynamics::ProfileRoad;
-use setupbench::dynamics::RideModel;
-use setupbench::dynamics::{ModelKind, build_model};
-use setupbench::dynamics::{TimeHistory, TimeOptions, simulate, simulate_newton};
+use setupbench::dynamics::{
+    ModelKind, ProfileRoad, RideModel, TimeHistory, TimeOptions, build_model, simulate, simulate_newton,
+};
 use setupbench::road::{FrequencyBand, Method, RoadClass, RoadPsd, RoadSpec, Tracks, generate};
 use setupbench::setup::load_setup;
 

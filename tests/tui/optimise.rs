@@ -6,10 +6,9 @@
 //! headless script mode, against `optimize --format json`.
 
 use setupbench::dynamics::RoadRun;
-use setupbench::optimise::SqpOptions;
-use setupbench::optimise::Step;
-use setupbench::optimise::pareto_front;
-use setupbench::optimise::{FullCarProblem, Limits, ObjectiveWeights, Scenario, SolveStatus, Variable, optimise};
+use setupbench::optimise::{
+    FullCarProblem, Limits, ObjectiveWeights, Scenario, SolveStatus, SqpOptions, Step, Variable, optimise, pareto_front,
+};
 use setupbench::road::{FrequencyBand, RoadClass, RoadPsd};
 use setupbench::setup::{EMBEDDED_DEFAULT, Setup, SetupDocument};
 use setupbench::tui::{Action, App, Keymap, render_text, update};

@@ -2,9 +2,7 @@
 //! changes what the tab computes by what the library (or a hand formula)
 //! gives for the new state, and the screen shows it.
 
-use setupbench::road::FrequencyBand;
-use setupbench::road::RoadClass;
-use setupbench::road::target_line;
+use setupbench::road::{FrequencyBand, RoadClass, target_line};
 use setupbench::setup::{EMBEDDED_DEFAULT, EMBEDDED_DEFAULT_NAME, SetupDocument};
 use setupbench::tui::tabs::road::RoadView;
 use setupbench::tui::tabs::tyre::{ALPHA_MAX, CURVE_POINTS, TyreCurves};
