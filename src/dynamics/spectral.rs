@@ -65,6 +65,7 @@ pub fn normal_cdf(x: f64) -> f64 {
 }
 
 /// Spectral RMS of `model` on `road` with `options`.
+#[cfg(test)]
 pub fn spectral_response(model: &RideModel, road: &dyn TwoTrackSpectrum, options: &SpectralOptions) -> RideMetrics {
     spectral_response_on(model, &SpectralGrid::new(road, options))
 }

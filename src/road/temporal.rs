@@ -13,8 +13,11 @@
 //! interpolating segment times V.
 
 use super::RoadError;
-use super::iso8608::{FrequencyBand, RoadPsd};
+use super::iso8608::FrequencyBand;
+#[cfg(test)]
+use super::iso8608::RoadPsd;
 use super::profile::{Profile, TrackHeights};
+#[cfg(test)]
 use super::welch::Spectrum;
 
 fn check_speed(speed: f64) -> Result<(), RoadError> {
@@ -31,6 +34,7 @@ fn check_speed(speed: f64) -> Result<(), RoadError> {
 
 /// Temporal PSD of height G(f) [m^2/Hz] at frequency `f` [Hz] for a road
 /// `psd` driven at `speed` [m/s].
+#[cfg(test)]
 pub fn temporal_psd(psd: &RoadPsd, speed: f64, f: f64) -> Result<f64, RoadError> {
     check_speed(speed)?;
     Ok(psd.gd(f / speed) / speed)
@@ -43,6 +47,7 @@ pub fn temporal_band(band: &FrequencyBand, speed: f64) -> Result<(f64, f64), Roa
 }
 
 /// A temporal PSD estimate.
+#[cfg(test)]
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct TemporalSpectrum {
     /// Frequency of each bin [Hz].
@@ -52,6 +57,7 @@ pub struct TemporalSpectrum {
 }
 
 /// A spatial Welch spectrum seen at `speed` [m/s].
+#[cfg(test)]
 pub fn temporal_spectrum(spectrum: &Spectrum, speed: f64) -> Result<TemporalSpectrum, RoadError> {
     check_speed(speed)?;
     Ok(TemporalSpectrum {

@@ -14,18 +14,22 @@
 //!
 //! See `docs/sheet.md`.
 
-pub mod analyses;
-pub mod compare;
-pub mod export;
-pub mod html;
-pub mod md;
-pub mod model;
-pub mod plots;
-pub mod sections;
+pub(crate) mod analyses;
+pub(crate) mod compare;
+pub(crate) mod export;
+pub(crate) mod html;
+pub(crate) mod md;
+pub(crate) mod model;
+pub(crate) mod plots;
+pub(crate) mod sections;
 
-pub use analyses::{Analyses, analyse};
-pub use compare::{Comparison, compare};
+pub use analyses::{Analyses, Handling, RoadResult, Transmissibility, TyreFigures, analyse};
+pub use compare::{ComparedRow, Comparison, FlatComparedRow, compare};
+pub use export::{SheetFormat, render, write_output};
+pub use html::render as render_html;
+pub use md::render as render_markdown;
 pub use model::{Cell, FlatRow, Plot, Row, RowUnit, Section, Sheet};
+pub use plots::pareto_front as pareto_front_svg;
 
 use crate::kinematics::Resolved;
 use crate::setup::SetupOrigin;
@@ -33,14 +37,19 @@ use crate::setup::SetupOrigin;
 /// Why a sheet could not be made.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SheetError {
+    /// The ride report failed.
     #[error(transparent)]
     Ride(#[from] crate::ride::RideError),
+    /// A damper site or readout failed.
     #[error(transparent)]
     Damper(#[from] crate::damper::DamperError),
+    /// A spectral road run failed.
     #[error(transparent)]
     Run(#[from] crate::dynamics::scenario::RunError),
+    /// The handling model failed.
     #[error(transparent)]
     Handling(#[from] crate::handling::HandlingError),
+    /// The hardpoints do not assemble.
     #[error(transparent)]
     Kinematics(#[from] crate::kinematics::resolve::KinematicsError),
     /// A plot could not be drawn, or shipped data did not parse.
@@ -48,10 +57,18 @@ pub enum SheetError {
     Internal(String),
     /// The output file exists and replacing it was not asked for.
     #[error("{path}: the file exists; give --force to replace it")]
-    Exists { path: String },
+    Exists {
+        /// The output path as given.
+        path: String,
+    },
     /// The output file could not be written.
     #[error("{path}: cannot write the sheet: {reason}")]
-    Write { path: String, reason: String },
+    Write {
+        /// The output path as given.
+        path: String,
+        /// The operating system's reason.
+        reason: String,
+    },
 }
 
 /// The sheet of a validated `setup` read from `origin`; `source` names the

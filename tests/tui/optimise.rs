@@ -5,11 +5,10 @@
 //! refusals leave the setup unchanged; and the same through the binary's
 //! headless script mode, against `optimize --format json`.
 
-use setupbench::dynamics::scenario::RoadRun;
-use setupbench::optimise::catalogue::Step;
-use setupbench::optimise::pareto::pareto_front;
-use setupbench::optimise::sqp::SqpOptions;
-use setupbench::optimise::{FullCarProblem, Limits, ObjectiveWeights, Scenario, SolveStatus, Variable, optimise};
+use setupbench::dynamics::RoadRun;
+use setupbench::optimise::{
+    FullCarProblem, Limits, ObjectiveWeights, Scenario, SolveStatus, SqpOptions, Step, Variable, optimise, pareto_front,
+};
 use setupbench::road::{FrequencyBand, RoadClass, RoadPsd};
 use setupbench::setup::{EMBEDDED_DEFAULT, Setup, SetupDocument};
 use setupbench::tui::{Action, App, Keymap, render_text, update};
