@@ -22,6 +22,54 @@ fn stderr_of(assert: &assert_cmd::assert::Assert) -> String {
 
 const SPRINGS: [&str; 7] = ["--heave-freq", "4.0Hz,4.4Hz", "--roll-gradient", "0.5deg/g", "--lltd", "0.5", "--format"];
 
+/// Each command that writes a file: its arguments up to the output path,
+/// the flag that lets it replace an existing file, and the output's
+/// extension. springs, optimize and simulate first.
+fn writers(setup: &Path) -> Vec<(Vec<String>, &'static str, &'static str)> {
+    let setup = setup.display().to_string();
+    let args = |words: &[&str]| -> Vec<String> {
+        let (command, rest) = words.split_first().unwrap();
+        [command.to_string(), setup.clone()].into_iter().chain(rest.iter().map(|w| w.to_string())).collect()
+    };
+    vec![
+        (
+            args(&[
+                "springs",
+                "--heave-freq",
+                "4.0Hz,4.4Hz",
+                "--roll-gradient",
+                "0.5deg/g",
+                "--lltd",
+                "0.5",
+                "--write",
+            ]),
+            "--force",
+            "toml",
+        ),
+        (
+            args(&[
+                "optimize",
+                "--method",
+                "conic",
+                "--vars",
+                "front_heave_spring=5N/mm..80N/mm",
+                "--travel",
+                "25mm",
+                "--out",
+            ]),
+            "--overwrite",
+            "toml",
+        ),
+        (args(&["simulate", "--length", "100m", "--time-series"]), "--force", "csv"),
+        (args(&["sheet", "-o"]), "--force", "md"),
+        (
+            args(&["study", "--vary", "front_heave_spring=15N/mm..25N/mm:2", "--scenario", "C@60km/h", "-o"]),
+            "--force",
+            "csv",
+        ),
+    ]
+}
+
 fn springs(file: &Path) -> Command {
     let mut c = bin();
     c.arg("springs").arg(file).args(SPRINGS).arg("json");
@@ -56,67 +104,9 @@ fn an_existing_output_is_replaced_only_with_force() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("out.toml");
     let setup = shipped("fsae_2022.toml");
-    let cases: Vec<(Vec<String>, &str)> = vec![
-        (
-            vec![
-                "springs".into(),
-                setup.display().to_string(),
-                "--heave-freq".into(),
-                "4.0Hz,4.4Hz".into(),
-                "--roll-gradient".into(),
-                "0.5deg/g".into(),
-                "--lltd".into(),
-                "0.5".into(),
-                "--write".into(),
-            ],
-            "--force",
-        ),
-        (
-            vec![
-                "optimize".into(),
-                setup.display().to_string(),
-                "--method".into(),
-                "conic".into(),
-                "--vars".into(),
-                "front_heave_spring=5N/mm..80N/mm".into(),
-                "--travel".into(),
-                "25mm".into(),
-                "--out".into(),
-            ],
-            "--overwrite",
-        ),
-        (
-            vec![
-                "simulate".into(),
-                setup.display().to_string(),
-                "--length".into(),
-                "100m".into(),
-                "--time-series".into(),
-            ],
-            "--force",
-        ),
-        (vec!["sheet".into(), setup.display().to_string(), "-o".into()], "--force"),
-        (
-            vec![
-                "study".into(),
-                setup.display().to_string(),
-                "--vary".into(),
-                "front_heave_spring=15N/mm..25N/mm:2".into(),
-                "--scenario".into(),
-                "C@60km/h".into(),
-                "-o".into(),
-            ],
-            "--force",
-        ),
-    ];
-    for (args, force) in cases {
-        let out = out.with_extension(if args[0] == "sheet" {
-            "md"
-        } else if args[0] == "springs" || args[0] == "optimize" {
-            "toml"
-        } else {
-            "csv"
-        });
+    let cases = writers(&setup);
+    for (args, force, extension) in cases {
+        let out = out.with_extension(extension);
         std::fs::write(&out, "keep me").unwrap();
         let assert = bin().args(&args).arg(&out).assert().code(2);
         let err = stderr_of(&assert);
@@ -135,40 +125,14 @@ fn an_unwritable_output_is_bad_input_in_one_line() {
     let dir = tempfile::tempdir().unwrap();
     let nowhere = dir.path().join("no").join("such").join("folder");
     let setup = shipped("fsae_2022.toml");
-    let cases: Vec<Vec<String>> = vec![
-        vec![
-            "springs".into(),
-            setup.display().to_string(),
-            "--heave-freq".into(),
-            "4.0Hz,4.4Hz".into(),
-            "--roll-gradient".into(),
-            "0.5deg/g".into(),
-            "--lltd".into(),
-            "0.5".into(),
-            "--write".into(),
-            nowhere.join("a.toml").display().to_string(),
-        ],
-        vec![
-            "optimize".into(),
-            setup.display().to_string(),
-            "--method".into(),
-            "conic".into(),
-            "--vars".into(),
-            "front_heave_spring=5N/mm..80N/mm".into(),
-            "--travel".into(),
-            "25mm".into(),
-            "--out".into(),
-            nowhere.join("a.toml").display().to_string(),
-        ],
-        vec![
-            "simulate".into(),
-            setup.display().to_string(),
-            "--length".into(),
-            "100m".into(),
-            "--time-series".into(),
-            nowhere.join("a.csv").display().to_string(),
-        ],
-    ];
+    let cases: Vec<Vec<String>> = writers(&setup)
+        .into_iter()
+        .take(3)
+        .map(|(mut args, _, extension)| {
+            args.push(nowhere.join(format!("a.{extension}")).display().to_string());
+            args
+        })
+        .collect();
     for args in cases {
         let assert = bin().args(&args).assert().code(2);
         let err = stderr_of(&assert);
