@@ -3,9 +3,20 @@
 //!
 //! Inside the library every quantity is SI (m, kg, s, N, N/m, N s/m, rad,
 //! Hz). Units appear only at the edges: setup files, tables, the TUI and
-//! sheets. A bare number in a setup file is SI; a string carries its unit.
-//! Each [`Dimension`] has a table of accepted units with their factor to SI
-//! and one engineering *display* unit.
+//! sheets. Each [`Dimension`] has a table of accepted units with their factor
+//! to SI and one engineering *display* unit.
+//!
+//! Unit symbols are case-sensitive, as SI writes them: `mm` is a millimetre
+//! and `Mm` is refused, `MPa` is a megapascal and `mPa` is refused, `mN/m`
+//! is a millinewton per metre and `MN/m` a meganewton per metre. The only
+//! other spellings accepted are listed aliases whose case cannot mean
+//! something else (`kph`, `KPH`, `MPH`, `PSI`).
+//!
+//! A dimensional quantity needs its unit: a bare number is refused
+//! ([`UnitError::MissingUnit`], which shows the number with the unit it was
+//! probably meant in). Ratios and fractions stay bare (`0.45`, or `"45 %"`).
+//! Only the TUI reads a bare number, in the unit shown beside the field
+//! ([`parse_with_default_unit`]).
 //!
 //! [`Quantity<D>`] is an SI value tagged with its dimension at the type level,
 //! so a stiffness cannot be read where a mass is expected, and so that serde
@@ -141,6 +152,7 @@ impl Dimension {
             Dimension::Stiffness => &[
                 u!("N/m", 1.0),
                 u!("N/mm", 1e3),
+                u!("mN/m", 1e-3),
                 u!("kN/m", 1e3),
                 u!("kN/mm", 1e6),
                 u!("MN/m", 1e6),
@@ -163,15 +175,23 @@ impl Dimension {
                 u!("m/s", 1.0),
                 u!("km/h", 1.0 / 3.6),
                 u!("kph", 1.0 / 3.6),
+                u!("KPH", 1.0 / 3.6),
                 u!("mm/s", 1e-3),
                 u!("mph", 0.447_04),
+                u!("MPH", 0.447_04),
                 u!("in/s", INCH),
             ],
             Dimension::Acceleration => &[u!("m/s2", 1.0), u!("g", STANDARD_GRAVITY)],
             Dimension::Inertia => &[u!("kgm2", 1.0), u!("kgmm2", 1e-6), u!("lbft2", 0.453_592_37 * 0.3048 * 0.3048)],
-            Dimension::Pressure => {
-                &[u!("Pa", 1.0), u!("kPa", 1e3), u!("MPa", 1e6), u!("bar", 1e5), u!("psi", LBF / (INCH * INCH))]
-            }
+            Dimension::Pressure => &[
+                u!("Pa", 1.0),
+                u!("kPa", 1e3),
+                u!("MPa", 1e6),
+                u!("GPa", 1e9),
+                u!("bar", 1e5),
+                u!("psi", LBF / (INCH * INCH)),
+                u!("PSI", LBF / (INCH * INCH)),
+            ],
             Dimension::Time => &[u!("s", 1.0), u!("ms", 1e-3), u!("min", 60.0), u!("h", 3600.0)],
             Dimension::AngularStiffness => &[
                 u!("Nm/rad", 1.0),
@@ -193,8 +213,34 @@ impl Dimension {
 
     /// Comma-separated list of accepted unit spellings, for error messages.
     pub fn accepted_units(self) -> String {
-        let list: Vec<&str> = self.units().iter().map(|u| u.symbol).filter(|s| !s.is_empty()).collect();
+        let list: Vec<&str> = self.unit_symbols().collect();
         if list.is_empty() { "no unit (a plain number)".to_string() } else { list.join(", ") }
+    }
+
+    /// The accepted unit symbols (not the empty "unit" of a bare fraction).
+    pub fn unit_symbols(self) -> impl Iterator<Item = &'static str> {
+        self.units().iter().map(|u| u.symbol).filter(|s| !s.is_empty())
+    }
+
+    /// True when a bare number is a value of this dimension: a ratio or a
+    /// fraction. Every other dimension needs its unit (except in the TUI,
+    /// where a bare number is in the unit shown beside the field).
+    pub fn accepts_bare_number(self) -> bool {
+        matches!(self, Dimension::Ratio | Dimension::Fraction)
+    }
+
+    /// The unit a bare `number` was probably meant in: the first of
+    /// `preferred`, then the display unit, then every accepted unit, in
+    /// which `number` lands inside `plausible_si` (an SI range); the first
+    /// preferred unit (else the display unit) when none does.
+    pub fn probable_unit(self, number: f64, preferred: &[&'static str], plausible_si: (f64, f64)) -> &'static str {
+        let fallback = preferred.first().copied().unwrap_or(self.display_unit());
+        let candidates =
+            preferred.iter().copied().chain(std::iter::once(self.display_unit())).chain(self.unit_symbols());
+        candidates
+            .filter(|u| !u.is_empty())
+            .find(|u| self.to_si(number, u).is_some_and(|si| si.abs() >= plausible_si.0 && si.abs() <= plausible_si.1))
+            .unwrap_or(fallback)
     }
 
     /// Factor from `unit` (any accepted spelling) to SI, if `unit` is one of
@@ -206,7 +252,7 @@ impl Dimension {
 
     /// Convert an SI value to `unit` of this dimension.
     pub fn from_si(self, si: f64, unit: &str) -> Option<f64> {
-        if self == Dimension::Temperature && normalize_unit(unit) == "degc" {
+        if self == Dimension::Temperature && normalize_unit(unit) == "degC" {
             return Some(si - 273.15);
         }
         self.factor(unit).map(|f| si / f)
@@ -219,7 +265,7 @@ impl Dimension {
 
     /// Convert a value in `unit` of this dimension to SI.
     pub fn to_si(self, value: f64, unit: &str) -> Option<f64> {
-        if self == Dimension::Temperature && normalize_unit(unit) == "degc" {
+        if self == Dimension::Temperature && normalize_unit(unit) == "degC" {
             return Some(value + 273.15);
         }
         self.factor(unit).map(|f| value * f)
@@ -250,7 +296,8 @@ impl Dimension {
 }
 
 /// Canonical spelling for comparison: no spaces or multiplication dots,
-/// `^2`/`²` as `2`, `°` as `deg`, lower case.
+/// `^2`/`²` as `2`, `°` as `deg`. Case is kept: `m` (milli) and `M` (mega)
+/// are different prefixes.
 fn normalize_unit(unit: &str) -> String {
     unit.chars()
         .filter(|c| !c.is_whitespace() && !matches!(c, '·' | '*' | '×' | '^' | '⋅'))
@@ -259,7 +306,6 @@ fn normalize_unit(unit: &str) -> String {
         .replace('°', "deg")
         .replace("N.s", "Ns")
         .replace("N.m", "Nm")
-        .to_lowercase()
 }
 
 /// Why a quantity could not be read.
@@ -271,8 +317,26 @@ pub enum UnitError {
     NotFinite { text: String },
     #[error("unit {unit:?} is a {found} unit, but a {expected} is needed (units: {accepted})")]
     WrongDimension { unit: String, found: &'static str, expected: &'static str, accepted: String },
-    #[error("unknown unit {unit:?} for a {expected} (units: {accepted})")]
+    #[error("unknown unit {unit:?} for a {expected} (units: {accepted}; unit symbols are case-sensitive)")]
     UnknownUnit { unit: String, expected: &'static str, accepted: String },
+    #[error(
+        "{number} has no unit, but a {expected} needs one: write it with its unit, \
+         e.g. \"{number} {probable}\" (units: {accepted})"
+    )]
+    MissingUnit { number: String, expected: &'static str, probable: &'static str, accepted: String },
+}
+
+impl UnitError {
+    /// A bare `number` given for a quantity of `dimension`, probably meant
+    /// in `probable` (see [`Dimension::probable_unit`]).
+    pub fn missing_unit(number: &str, dimension: Dimension, probable: &'static str) -> Self {
+        UnitError::MissingUnit {
+            number: number.to_string(),
+            expected: dimension.name(),
+            probable,
+            accepted: dimension.accepted_units(),
+        }
+    }
 }
 
 /// Split `"20 N/mm"` into `(20.0, "N/mm")`; the unit may be empty.
@@ -310,10 +374,27 @@ fn next_is_exponent(rest: &[u8]) -> bool {
     }
 }
 
-/// Parse `"20 N/mm"` (or `"20"`, read in the SI unit) as a quantity of
-/// `dimension`, returning its SI value.
+/// Parse `"20 N/mm"` as a quantity of `dimension`, returning its SI value.
+/// A bare number is accepted only for a ratio or a fraction; for any other
+/// dimension it is [`UnitError::MissingUnit`], suggesting the display unit.
 pub fn parse(text: &str, dimension: Dimension) -> Result<f64, UnitError> {
+    parse_suggesting(text, dimension, &[], (0.0, f64::INFINITY))
+}
+
+/// [`parse`], with the suggestion for a bare number chosen by
+/// [`Dimension::probable_unit`] from `preferred` units and a plausible SI
+/// range (a CLI flag or a setup field knows both).
+pub fn parse_suggesting(
+    text: &str,
+    dimension: Dimension,
+    preferred: &[&'static str],
+    plausible_si: (f64, f64),
+) -> Result<f64, UnitError> {
     let (number, unit) = split_number(text)?;
+    if unit.is_empty() && !dimension.accepts_bare_number() {
+        let probable = dimension.probable_unit(number, preferred, plausible_si);
+        return Err(UnitError::missing_unit(text.trim(), dimension, probable));
+    }
     if unit.is_empty() {
         return Ok(number);
     }
@@ -335,8 +416,24 @@ pub fn parse(text: &str, dimension: Dimension) -> Result<f64, UnitError> {
     }
 }
 
-/// Parse with a default unit for bare numbers (used by the TUI, where a typed
-/// number is read in the unit the field is displayed in).
+/// A bare number as a quantity of `dimension`: itself for a ratio or a
+/// fraction, else [`UnitError::MissingUnit`].
+pub fn bare_number(
+    number: f64,
+    dimension: Dimension,
+    preferred: &[&'static str],
+    plausible_si: (f64, f64),
+) -> Result<f64, UnitError> {
+    if dimension.accepts_bare_number() {
+        Ok(number)
+    } else {
+        let probable = dimension.probable_unit(number, preferred, plausible_si);
+        Err(UnitError::missing_unit(&number.to_string(), dimension, probable))
+    }
+}
+
+/// Parse with a default unit for bare numbers. Only the TUI reads bare
+/// numbers this way: a typed number is in the unit shown beside the field.
 pub fn parse_with_default_unit(text: &str, dimension: Dimension, default_unit: &str) -> Result<f64, UnitError> {
     let (number, unit) = split_number(text)?;
     if unit.is_empty() {
@@ -382,8 +479,8 @@ pub trait Dim {
     const DIMENSION: Dimension;
 }
 
-/// An SI value of dimension `D`. Deserializes from a bare number (SI) or a
-/// string with a unit of that dimension; serializes as a string in the
+/// An SI value of dimension `D`. Deserializes from a string with a unit of
+/// that dimension (a bare number only for a ratio or a fraction); serializes as a string in the
 /// display unit, so a written setup stays readable.
 pub struct Quantity<D: Dim> {
     si: f64,
@@ -444,26 +541,25 @@ impl<'de, D: Dim> Deserialize<'de> for Quantity<D> {
             type Value = Quantity<D>;
             fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
                 let d = D::DIMENSION;
-                if d == Dimension::Ratio {
-                    write!(f, "a plain number ({})", d.name())
-                } else {
-                    write!(
-                        f,
-                        "a {}: a number in {} or a string with a unit ({})",
-                        d.name(),
-                        d.si_unit(),
-                        d.accepted_units()
-                    )
+                match d {
+                    Dimension::Ratio => write!(f, "a plain number ({})", d.name()),
+                    Dimension::Fraction => write!(f, "a fraction (0.45) or a percentage string (\"45 %\")"),
+                    _ => write!(f, "a {}: a string with a number and a unit ({})", d.name(), d.accepted_units()),
                 }
             }
             fn visit_f64<E: de::Error>(self, v: f64) -> Result<Self::Value, E> {
-                if v.is_finite() { Ok(Quantity::new(v)) } else { Err(E::custom(format!("{v} is not finite"))) }
+                if !v.is_finite() {
+                    return Err(E::custom(format!("{v} is not finite")));
+                }
+                bare_number(v, D::DIMENSION, &[], (0.0, f64::INFINITY))
+                    .map(Quantity::new)
+                    .map_err(|e| E::custom(e.to_string()))
             }
             fn visit_i64<E: de::Error>(self, v: i64) -> Result<Self::Value, E> {
-                Ok(Quantity::new(v as f64))
+                self.visit_f64(v as f64)
             }
             fn visit_u64<E: de::Error>(self, v: u64) -> Result<Self::Value, E> {
-                Ok(Quantity::new(v as f64))
+                self.visit_f64(v as f64)
             }
             fn visit_str<E: de::Error>(self, v: &str) -> Result<Self::Value, E> {
                 parse(v, D::DIMENSION).map(Quantity::new).map_err(|e| E::custom(format!("{v:?}: {e}")))
@@ -564,7 +660,7 @@ mod tests {
         assert!(close(parse("1500 N s/m", Dimension::Damping).unwrap(), 1500.0));
         assert!(close(parse("1500 N·s/m", Dimension::Damping).unwrap(), 1500.0));
         assert!(close(parse("85kPa", Dimension::Pressure).unwrap(), 85_000.0));
-        assert!(close(parse("1.2e3", Dimension::Mass).unwrap(), 1200.0));
+        assert!(close(parse("1.2e3 kg", Dimension::Mass).unwrap(), 1200.0));
         assert!(close(parse("5e-3 m", Dimension::Length).unwrap(), 0.005));
         assert!(close(parse("50 kg m^2", Dimension::Inertia).unwrap(), 50.0));
         assert!(close(parse("0.6 deg/g", Dimension::RollGradient).unwrap(), 0.6 * DEG / STANDARD_GRAVITY));
@@ -602,6 +698,180 @@ mod tests {
             assert_eq!(format_display(si, dim), text);
             assert!(close(parse(&format_display(si, dim), dim).unwrap(), si));
         }
+    }
+
+    /// Every accepted symbol of every dimension with the SI value of one of
+    /// it, written out here independently of the table (so adding a unit
+    /// means adding it here), plus the symbols that differ from an accepted
+    /// one only in case and must be refused.
+    #[test]
+    fn every_prefix_is_case_sensitive() {
+        let lbf_in = 4.448_221_615_260_5 / 0.0254;
+        let cases: &[(Dimension, &[(&str, f64)], &[&str])] = &[
+            (
+                Dimension::Mass,
+                &[("kg", 1.0), ("g", 1e-3), ("t", 1e3), ("lb", 0.453_592_37)],
+                &["KG", "Kg", "G", "T", "LB"],
+            ),
+            (
+                Dimension::Length,
+                &[("m", 1.0), ("mm", 1e-3), ("cm", 1e-2), ("km", 1e3), ("in", 0.0254), ("ft", 0.3048)],
+                &["Mm", "MM", "M", "CM", "KM", "Km", "IN", "FT"],
+            ),
+            (
+                Dimension::Force,
+                &[("N", 1.0), ("kN", 1e3), ("lbf", 4.448_221_615_260_5), ("kgf", 9.80665)],
+                &["n", "KN", "kn", "Kn", "LBF", "KGF"],
+            ),
+            (
+                Dimension::Stiffness,
+                &[
+                    ("N/m", 1.0),
+                    ("N/mm", 1e3),
+                    ("mN/m", 1e-3),
+                    ("kN/m", 1e3),
+                    ("kN/mm", 1e6),
+                    ("MN/m", 1e6),
+                    ("lbf/in", lbf_in),
+                    ("lb/in", lbf_in),
+                    ("kgf/mm", 9.80665e3),
+                ],
+                &["n/mm", "N/MM", "N/Mm", "KN/m", "kn/m", "mn/m", "Mn/m", "MN/M", "LBF/IN"],
+            ),
+            (
+                Dimension::Damping,
+                &[("Ns/m", 1.0), ("Ns/mm", 1e3), ("kNs/m", 1e3), ("lbfs/in", lbf_in), ("lbs/in", lbf_in)],
+                &["ns/m", "N s/Mm", "KN s/m", "N S/m"],
+            ),
+            (
+                Dimension::Frequency,
+                &[("Hz", 1.0), ("rad/s", 1.0 / (2.0 * std::f64::consts::PI)), ("cpm", 1.0 / 60.0)],
+                &["hz", "HZ", "RAD/S", "CPM"],
+            ),
+            (
+                Dimension::Angle,
+                &[("rad", 1.0), ("deg", DEG), ("mrad", 1e-3), ("arcmin", DEG / 60.0)],
+                &["DEG", "Deg", "RAD", "Mrad", "MRAD"],
+            ),
+            (
+                Dimension::Velocity,
+                &[
+                    ("m/s", 1.0),
+                    ("km/h", 1.0 / 3.6),
+                    ("kph", 1.0 / 3.6),
+                    ("KPH", 1.0 / 3.6),
+                    ("mm/s", 1e-3),
+                    ("mph", 0.447_04),
+                    ("MPH", 0.447_04),
+                    ("in/s", 0.0254),
+                ],
+                &["M/S", "Km/h", "KM/H", "km/H", "Mm/s", "Kph"],
+            ),
+            (Dimension::Acceleration, &[("m/s2", 1.0), ("g", 9.80665)], &["G", "M/s2"]),
+            (
+                Dimension::Inertia,
+                &[("kgm2", 1.0), ("kgmm2", 1e-6), ("lbft2", 0.453_592_37 * 0.3048 * 0.3048)],
+                &["KG m^2", "kg Mm^2", "kg M^2"],
+            ),
+            (
+                Dimension::Pressure,
+                &[
+                    ("Pa", 1.0),
+                    ("kPa", 1e3),
+                    ("MPa", 1e6),
+                    ("GPa", 1e9),
+                    ("bar", 1e5),
+                    ("psi", 4.448_221_615_260_5 / (0.0254 * 0.0254)),
+                    ("PSI", 4.448_221_615_260_5 / (0.0254 * 0.0254)),
+                ],
+                &["pa", "PA", "mPa", "kpa", "KPa", "mpa", "gpa", "BAR", "Psi"],
+            ),
+            (Dimension::Time, &[("s", 1.0), ("ms", 1e-3), ("min", 60.0), ("h", 3600.0)], &["S", "Ms", "MS", "H"]),
+            (
+                Dimension::AngularStiffness,
+                &[
+                    ("Nm/rad", 1.0),
+                    ("Nm/deg", 1.0 / DEG),
+                    ("kNm/rad", 1e3),
+                    ("kNm/deg", 1e3 / DEG),
+                    ("lbfft/deg", 4.448_221_615_260_5 * 0.3048 / DEG),
+                ],
+                &["nm/deg", "NM/deg", "KNm/deg", "N m/DEG"],
+            ),
+            (
+                Dimension::RollGradient,
+                &[("rad/(m/s2)", 1.0), ("deg/g", DEG / 9.80665), ("rad/g", 1.0 / 9.80665)],
+                &["deg/G", "DEG/g"],
+            ),
+            (Dimension::Temperature, &[("K", 1.0)], &["k", "degc", "DEGC"]),
+            (
+                Dimension::FlexuralRigidity,
+                &[("Nm2", 1.0), ("kNm2", 1e3), ("MNm2", 1e6), ("GNm2", 1e9), ("Nmm2", 1e-6)],
+                &["mNm2", "gNm2", "KNm2", "NMm2", "nm2"],
+            ),
+            (Dimension::MassPerLength, &[("kg/m", 1.0), ("t/m", 1e3)], &["KG/m", "kg/M", "T/m"]),
+        ];
+        for (dimension, accepted, refused) in cases {
+            let listed: Vec<&str> = dimension.unit_symbols().filter(|s| *s != "degC").collect();
+            let tested: Vec<&str> = accepted.iter().map(|(s, _)| *s).collect();
+            assert_eq!(listed, tested, "{dimension:?}: the test lists every accepted symbol");
+            for (symbol, one) in *accepted {
+                let si = parse(&format!("2.5 {symbol}"), *dimension).unwrap();
+                assert!(close(si, 2.5 * one), "2.5 {symbol} = {si} SI, expected {}", 2.5 * one);
+            }
+            for symbol in *refused {
+                let err = parse(&format!("2.5 {symbol}"), *dimension);
+                assert!(err.is_err(), "{dimension:?}: \"2.5 {symbol}\" must be refused, got {err:?}");
+            }
+        }
+        assert!(close(parse("25 degC", Dimension::Temperature).unwrap(), 298.15));
+        assert!(close(parse("25 °C", Dimension::Temperature).unwrap(), 298.15));
+    }
+
+    /// The issue's case: `mN/m` was folded onto `MN/m`, reading 20 N/mm as
+    /// 2e13 N/m.
+    #[test]
+    fn millinewton_per_metre_is_not_meganewton() {
+        assert!(close(parse("20000000 mN/m", Dimension::Stiffness).unwrap(), 20_000.0));
+        assert!(close(
+            parse("20000000 mN/m", Dimension::Stiffness).unwrap(),
+            parse("20 N/mm", Dimension::Stiffness).unwrap()
+        ));
+        assert!(close(parse("2 MN/m", Dimension::Stiffness).unwrap(), 2e6));
+        assert!(matches!(parse("1.2 mPa", Dimension::Pressure), Err(UnitError::UnknownUnit { .. })));
+        assert!(matches!(parse("280 Mm", Dimension::Length), Err(UnitError::UnknownUnit { .. })));
+    }
+
+    #[test]
+    fn a_bare_number_needs_a_unit_unless_it_is_a_ratio_or_a_fraction() {
+        let err = parse("20", Dimension::Stiffness).unwrap_err();
+        assert!(matches!(err, UnitError::MissingUnit { probable: "N/mm", .. }), "{err:?}");
+        let msg = err.to_string();
+        assert!(msg.contains("\"20 N/mm\"") && msg.contains("N/m, N/mm, mN/m"), "{msg}");
+        assert!(close(parse("0.45", Dimension::Fraction).unwrap(), 0.45));
+        assert!(close(parse("45 %", Dimension::Fraction).unwrap(), 0.45));
+        assert!(close(parse("0.5", Dimension::Ratio).unwrap(), 0.5));
+        let toml_bare: Result<Stiffness, _> =
+            toml::from_str::<toml::Value>("v = 20").unwrap().get("v").cloned().unwrap().try_into();
+        let msg = toml_bare.unwrap_err().to_string();
+        assert!(msg.contains("has no unit") && msg.contains("\"20 N/mm\""), "{msg}");
+    }
+
+    #[test]
+    fn the_probable_unit_is_the_one_that_makes_the_number_plausible() {
+        // A vehicle speed between 1 and 100 m/s, preferring km/h.
+        let speed = |n| Dimension::Velocity.probable_unit(n, &["km/h"], (1.0, 100.0));
+        assert_eq!(speed(60.0), "km/h");
+        assert_eq!(speed(1e7), "km/h", "nothing plausible: the preferred unit");
+        // A tyre pressure between 0.3 and 5 bar.
+        let pressure = |n| Dimension::Pressure.probable_unit(n, &[], (3e4, 5e5));
+        assert_eq!(pressure(1.2), "bar");
+        assert_eq!(pressure(85.0), "kPa");
+        assert_eq!(pressure(12.0), "psi");
+        // A CG height between 100 mm and 1 m.
+        let height = |n| Dimension::Length.probable_unit(n, &[], (0.1, 1.0));
+        assert_eq!(height(280.0), "mm");
+        assert_eq!(height(0.28), "m");
     }
 
     #[test]

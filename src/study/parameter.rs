@@ -5,8 +5,9 @@
 //!
 //! Setting a design variable writes the element directly
 //! (`optimise::Variable::set`); setting a field path rewrites that leaf of
-//! the serialized setup tree as a bare SI number (which every `Quantity`
-//! field accepts) and deserializes it again. Either way the result passes
+//! the serialized setup tree as the SI value with its SI unit (`"9e4 N/m"`,
+//! exact: the SI unit's factor is 1; a bare number for a ratio or fraction)
+//! and deserializes it again. Either way the result passes
 //! `setup::validate` or the point is infeasible, with the violation as its
 //! reason.
 
@@ -103,11 +104,11 @@ pub(crate) fn apply(
     parameters: &[Parameter],
     values: &[f64],
 ) -> Result<Setup, String> {
-    let fields: Vec<(&str, f64)> = parameters
+    let fields: Vec<(&str, Dimension, f64)> = parameters
         .iter()
         .zip(values)
         .filter_map(|(p, &x)| match &p.target {
-            Target::Field(path) => Some((path.as_str(), x)),
+            Target::Field(path) => Some((path.as_str(), p.dimension, x)),
             Target::Variable(_) => None,
         })
         .collect();
@@ -115,12 +116,16 @@ pub(crate) fn apply(
         base.clone()
     } else {
         let mut edited = tree.clone();
-        for (path, x) in fields {
+        for (path, dimension, x) in fields {
             if !x.is_finite() {
                 return Err(format!("{path} = {x}: must be finite"));
             }
             if let Some(node) = leaf_mut(&mut edited, path) {
-                *node = toml::Value::Float(x);
+                *node = if dimension.accepts_bare_number() {
+                    toml::Value::Float(x)
+                } else {
+                    toml::Value::String(format!("{x:e} {}", dimension.si_unit()))
+                };
             }
         }
         let mut setup: Setup = edited.try_into().map_err(|e: toml::de::Error| e.message().to_string())?;

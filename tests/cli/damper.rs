@@ -106,7 +106,7 @@ fn setup_damper_curves_are_read_and_validated() {
     let base = fs::read_to_string("setups/fsae_2022.toml").unwrap();
     let dir = tempfile::tempdir().unwrap();
     let good = base.clone()
-        + "\n[front.dampers.heave]\nls_bump = \"800 N s/m\"\nhs_bump = 300\nls_rebound = 1600\nhs_rebound = 700\nknee_velocity = \"50 mm/s\"\nclicks = { ls_bump = 3 }\n";
+        + "\n[front.dampers.heave]\nls_bump = \"800 N s/m\"\nhs_bump = \"300 N s/m\"\nls_rebound = \"1600 N s/m\"\nhs_rebound = \"700 N s/m\"\nknee_velocity = \"50 mm/s\"\nclicks = { ls_bump = 3 }\n";
     let path = dir.path().join("good.toml");
     fs::write(&path, &good).unwrap();
     let d = json(&[path.to_str().unwrap()]);

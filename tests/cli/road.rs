@@ -59,7 +59,7 @@ fn omega_form_and_n_form_describe_the_same_road() {
 #[test]
 fn json_of_a_generated_road() {
     let text =
-        stdout_of(&["--gd0-omega", "5.3e-6", "--w", "2.4", "--length", "100m", "--dx", "0.1", "--format", "json"]);
+        stdout_of(&["--gd0-omega", "5.3e-6", "--w", "2.4", "--length", "100m", "--dx", "0.1m", "--format", "json"]);
     let v: serde_json::Value = serde_json::from_str(&text).unwrap();
     // Table 3.2's "class A" road converts to Gd(n0) = 101.6e-6 m^3: ISO class B.
     assert_eq!(v["class"], "B");

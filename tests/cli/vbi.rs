@@ -47,7 +47,7 @@ fn flags_override_the_config() {
         "--bridge-length",
         "20m",
         "--bridge-ei",
-        "1e11",
+        "1e11 N m^2",
         "--road-class",
         "none",
         "--elements",
