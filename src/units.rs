@@ -340,7 +340,7 @@ impl UnitError {
 }
 
 /// Split `"20 N/mm"` into `(20.0, "N/mm")`; the unit may be empty.
-fn split_number(text: &str) -> Result<(f64, &str), UnitError> {
+pub fn split_number(text: &str) -> Result<(f64, &str), UnitError> {
     let t = text.trim();
     let bytes = t.as_bytes();
     let mut end = 0;
@@ -447,21 +447,31 @@ pub fn parse_with_default_unit(text: &str, dimension: Dimension, default_unit: &
 }
 
 /// Round to `digits` significant digits, to print values without binary
-/// noise (43.00000000000001 % prints as 43 %).
+/// noise (43.00000000000001 % prints as 43 %). Rounds through the decimal
+/// scientific form, so it holds over the whole range of f64 (a scale
+/// factor 10^(digits - 1 - exponent) overflows for 1e-300 and gave NaN).
 pub fn round_significant(value: f64, digits: i32) -> f64 {
     if value == 0.0 || !value.is_finite() {
         return value;
     }
-    let magnitude = value.abs().log10().floor() as i32;
-    let scale = 10f64.powi(digits - 1 - magnitude);
-    (value * scale).round() / scale
+    let decimals = digits.max(1) as usize - 1;
+    format!("{value:.decimals$e}").parse().unwrap_or(value)
 }
 
-/// Format an SI value in the dimension's display unit: `"20 N/mm"`.
+/// Format an SI value in the dimension's display unit: `"20 N/mm"`; a value
+/// below 1e-6 or from 1e16 in magnitude in scientific form (`"1e-300 N/mm"`),
+/// not as hundreds of digits.
 pub fn format_display(si: f64, dimension: Dimension) -> String {
-    let value = round_significant(dimension.to_display(si), 10);
+    let number = display_number(si, dimension);
     let unit = dimension.display_unit();
-    if unit.is_empty() { format!("{value}") } else { format!("{value} {unit}") }
+    if unit.is_empty() { number } else { format!("{number} {unit}") }
+}
+
+/// The number of [`format_display`] without its unit: 10 significant
+/// digits in the display unit, scientific below 1e-6 or from 1e16.
+pub fn display_number(si: f64, dimension: Dimension) -> String {
+    let value = round_significant(dimension.to_display(si), 10);
+    if value != 0.0 && !(1e-6..1e16).contains(&value.abs()) { format!("{value:e}") } else { format!("{value}") }
 }
 
 /// Read a value as [`format_display`] writes it (`"20 N/mm"`: a number, a
@@ -684,6 +694,20 @@ mod tests {
         assert!(matches!(parse("20 furlongs", Dimension::Length), Err(UnitError::UnknownUnit { .. })));
         assert!(matches!(parse("abc", Dimension::Length), Err(UnitError::NotANumber { .. })));
         assert!(matches!(parse("inf", Dimension::Length), Err(UnitError::NotANumber { .. })));
+    }
+
+    /// 1e-300 N/mm used to display as "NaN N/mm": the rounding's scale
+    /// factor 1e309 overflowed.
+    #[test]
+    fn tiny_and_huge_values_round_and_display() {
+        assert_eq!(round_significant(1e-300, 10), 1e-300);
+        assert_eq!(round_significant(1.234_567_891_234e300, 10), 1.234_567_891e300);
+        assert_eq!(round_significant(43.000_000_000_000_01, 10), 43.0);
+        assert_eq!(round_significant(-0.1 - 0.2, 10), -0.3);
+        assert_eq!(format_display(1e-297, Dimension::Stiffness), "1e-300 N/mm");
+        assert_eq!(format_display(2e19, Dimension::Stiffness), "2e16 N/mm");
+        assert_eq!(format_display(20_000.0, Dimension::Stiffness), "20 N/mm");
+        assert_eq!(parse_display("1e-300 N/mm"), Some((1e-297, Dimension::Stiffness)));
     }
 
     #[test]

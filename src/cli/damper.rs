@@ -17,7 +17,8 @@ use crate::damper::readout::{ModeRatios, damping_readouts};
 use crate::damper::site::{DamperSite, damper_sites, find_site};
 use crate::damper::{ClickMap, DamperCurve, DamperError, read_dyno};
 
-use crate::units::{Dimension, parse_with_default_unit};
+use super::quantity_arg::{self, Hint, parse_range, quantity};
+use crate::units::{Dimension, Velocity, dim};
 
 /// Arguments of `setupbench damper`.
 #[derive(Debug, clap::Args)]
@@ -27,12 +28,12 @@ pub struct DamperArgs {
     /// Damping ratio, or a range FROM:TO:STEP (design default 0.5:1.0:0.1; with --fit one value, default 0.5).
     #[arg(long)]
     pub zeta: Option<String>,
-    /// Largest damper velocity of the curves and of the fit (m/s unless a unit is given).
-    #[arg(long, default_value = "0.3m/s")]
-    pub vmax: String,
-    /// Knee velocity between low and high speed (m/s unless a unit is given).
-    #[arg(long, default_value = "0.05m/s")]
-    pub knee: String,
+    /// Largest damper velocity of the curves and of the fit, with its unit (0.3m/s, 300mm/s).
+    #[arg(long, default_value = "0.3m/s", value_parser = quantity::<dim::Velocity>(quantity_arg::DAMPER_VELOCITY))]
+    pub vmax: Velocity,
+    /// Knee velocity between low and high speed, with its unit (0.05m/s, 50mm/s).
+    #[arg(long, default_value = "0.05m/s", value_parser = quantity::<dim::Velocity>(quantity_arg::DAMPER_VELOCITY))]
+    pub knee: Velocity,
     /// Number of curve points from -vmax to vmax.
     #[arg(long, default_value_t = 31)]
     pub points: usize,
@@ -53,37 +54,17 @@ impl From<DamperError> for CliError {
     }
 }
 
-/// Parse `0.7` or `FROM:TO:STEP` into damping ratios.
+/// Parse `0.7` or `FROM:TO:STEP` into damping ratios (the CLI's one range parser).
 fn parse_zetas(text: &str) -> Result<Vec<f64>, CliError> {
-    let bad = |why: &str| CliError::bad(format!("--zeta {text}: {why}"));
-    let number = |s: &str| s.trim().parse::<f64>().ok().filter(|x| x.is_finite()).ok_or_else(|| bad("not a number"));
-    let parts: Vec<&str> = text.split(':').collect();
-    let values = match parts[..] {
-        [one] => vec![number(one)?],
-        [from, to, step] => {
-            let (from, to, step) = (number(from)?, number(to)?, number(step)?);
-            if step <= 0.0 || to < from {
-                return Err(bad("give FROM:TO:STEP with TO >= FROM and STEP > 0"));
-            }
-            // 1e-9 of a step absorbs decimal steps such as 0.1 not being exact in binary
-            let n = ((to - from) / step + 1e-9).floor() as usize + 1;
-            if n > 1000 {
-                return Err(bad("more than 1000 values"));
-            }
-            (0..n).map(|i| from + step * i as f64).collect()
-        }
-        _ => return Err(bad("give one value (0.7) or FROM:TO:STEP (0.5:1.0:0.1)")),
-    };
+    let values = parse_range("zeta", text, Dimension::Ratio, Hint::NONE)?;
     if values.iter().any(|z| *z <= 0.0) {
-        return Err(bad("damping ratios must be > 0"));
+        return Err(CliError::bad(format!("--zeta {text}: damping ratios must be > 0")));
     }
     Ok(values)
 }
 
-fn velocity(flag: &str, text: &str) -> Result<f64, CliError> {
-    let v = parse_with_default_unit(text, Dimension::Velocity, "m/s")
-        .map_err(|e| CliError::bad(format!("--{flag} {text}: {e}")))?;
-    if v > 0.0 { Ok(v) } else { Err(CliError::bad(format!("--{flag} {text}: must be greater than zero"))) }
+fn velocity(flag: &str, v: Velocity) -> Result<f64, CliError> {
+    if v.si() > 0.0 { Ok(v.si()) } else { Err(CliError::bad(format!("--{flag} {v}: must be greater than zero"))) }
 }
 
 #[derive(Serialize)]
@@ -139,8 +120,8 @@ fn points(curve: &DamperCurve, vmax: f64, n: usize) -> CurvePoints {
 /// Run `setupbench damper`.
 pub fn run(args: &DamperArgs, out: &mut dyn Write) -> Result<(), CliError> {
     let setup = super::load_resolved(&args.file)?;
-    let vmax = velocity("vmax", &args.vmax)?;
-    let knee = velocity("knee", &args.knee)?;
+    let vmax = velocity("vmax", args.vmax)?;
+    let knee = velocity("knee", args.knee)?;
     if args.points < 2 {
         return Err(CliError::bad(format!("--points {}: need at least 2", args.points)));
     }

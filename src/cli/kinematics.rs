@@ -23,7 +23,8 @@ use crate::kinematics::resolve::context;
 use crate::kinematics::{AxleKinematics, AxleOutputs, Layout, Limit, Sweep, SweepKind, sweep};
 use crate::ride::rate_curve::{WheelRatePoint, wheel_rates_along};
 
-use crate::units::{self, DEG_PER_RAD, Dimension, round_significant};
+use super::quantity_arg::{self, parse_flag, parse_range_parts};
+use crate::units::{DEG_PER_RAD, Dimension, round_significant};
 
 /// Which axle.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -56,11 +57,11 @@ pub struct KinematicsArgs {
     /// Sweep.
     #[arg(long, value_enum, default_value_t = SweepChoice::Bump)]
     pub sweep: SweepChoice,
-    /// START:END:STEP with units (mm if none; deg if none for roll).
+    /// START:END:STEP with units (a unit on STEP alone applies to all three).
     /// Default -30mm:30mm:1mm, or -2deg:2deg:0.1deg for roll.
     #[arg(long, allow_hyphen_values = true)]
     pub range: Option<String>,
-    /// Contact-patch force FX,FY,FZ (N if no unit): print member loads at the static position.
+    /// Contact-patch force FX,FY,FZ, each with its unit (0N,-1500N,1kN): print member loads at the static position.
     #[arg(long, allow_hyphen_values = true)]
     pub loads: Option<String>,
     /// Output format.
@@ -88,40 +89,14 @@ pub const CSV_COLUMNS: [&str; 16] = [
     "roll_motion_ratio",
 ];
 
-/// Parse `START:END:STEP`, each with a unit of `dimension` (default unit
-/// `unit`), into SI.
-pub fn parse_range(text: &str, dimension: Dimension, unit: &str) -> Result<(f64, f64, f64), CliError> {
-    let bad = |why: String| CliError::bad(format!("--range {text:?}: {why}"));
-    let parts: Vec<&str> = text.split(':').collect();
-    if parts.len() != 3 {
-        return Err(bad("give START:END:STEP, e.g. -30mm:30mm:1mm".into()));
-    }
-    let mut v = [0.0; 3];
-    for (i, p) in parts.iter().enumerate() {
-        v[i] = units::parse_with_default_unit(p.trim(), dimension, unit).map_err(|e| bad(e.to_string()))?;
-    }
-    let (start, end, step) = (v[0], v[1], v[2]);
-    if step.is_nan() || step <= 0.0 {
-        return Err(bad("STEP must be greater than zero".into()));
-    }
-    if end < start {
-        return Err(bad("END must not be below START".into()));
-    }
-    if (end - start) / step > 100_000.0 {
-        return Err(bad("more than 100001 points; use a larger STEP".into()));
-    }
-    Ok((start, end, step))
-}
-
 fn parse_force(text: &str) -> Result<V3, CliError> {
     let parts: Vec<&str> = text.split(',').collect();
     if parts.len() != 3 {
-        return Err(CliError::bad(format!("--loads {text:?}: give FX,FY,FZ, e.g. 0,-1500,1000 (N)")));
+        return Err(CliError::bad(format!("--loads {text:?}: give FX,FY,FZ, e.g. 0N,-1500N,1000N")));
     }
     let mut f = [0.0; 3];
     for (i, p) in parts.iter().enumerate() {
-        f[i] = units::parse_with_default_unit(p.trim(), Dimension::Force, "N")
-            .map_err(|e| CliError::bad(format!("--loads {text:?}: {e}")))?;
+        f[i] = parse_flag("loads", p.trim(), Dimension::Force, quantity_arg::WHEEL_FORCE)?;
     }
     Ok(V3::new(f[0], f[1], f[2]))
 }
@@ -169,13 +144,13 @@ pub fn run(args: &KinematicsArgs, out: &mut dyn Write) -> Result<(), CliError> {
             corner_loads(&k.left, &p, 0, f).map_err(|e| CliError::bad(format!("{}: {e}", args.file.display())))?;
         return write_loads(out, args, &setup.car.name, name, &loads);
     }
-    let (kind, dimension, unit, default) = match args.sweep {
-        SweepChoice::Bump => (SweepKind::Bump, Dimension::Length, "mm", "-30mm:30mm:1mm"),
-        SweepChoice::Heave => (SweepKind::Heave, Dimension::Length, "mm", "-30mm:30mm:1mm"),
-        SweepChoice::Roll => (SweepKind::Roll, Dimension::Angle, "deg", "-2deg:2deg:0.1deg"),
-        SweepChoice::Steer => (SweepKind::Steer, Dimension::Length, "mm", "-30mm:30mm:1mm"),
+    let (kind, dimension, hint, default) = match args.sweep {
+        SweepChoice::Bump => (SweepKind::Bump, Dimension::Length, quantity_arg::WHEEL_TRAVEL, "-30mm:30mm:1mm"),
+        SweepChoice::Heave => (SweepKind::Heave, Dimension::Length, quantity_arg::WHEEL_TRAVEL, "-30mm:30mm:1mm"),
+        SweepChoice::Roll => (SweepKind::Roll, Dimension::Angle, quantity_arg::ROLL_ANGLE, "-2deg:2deg:0.1deg"),
+        SweepChoice::Steer => (SweepKind::Steer, Dimension::Length, quantity_arg::WHEEL_TRAVEL, "-30mm:30mm:1mm"),
     };
-    let (start, end, step) = parse_range(args.range.as_deref().unwrap_or(default), dimension, unit)?;
+    let (start, end, step) = parse_range_parts("range", args.range.as_deref().unwrap_or(default), dimension, hint)?;
     let s = sweep(&k, &ctx, kind, start, end, step);
     if args.format != OutputFormat::Json {
         for (side, limit) in [("below", s.lower_limit), ("above", s.upper_limit)] {

@@ -11,35 +11,33 @@ use serde::Serialize;
 
 use super::CliError;
 use super::format::{OutputFormat, Table, write_csv, write_json};
+use super::quantity_arg::{self, Hint, parse_flag};
 use crate::handling::{HandlingCar, HandlingError, LoadState, WHEEL_NAMES};
 use crate::setup::SetupOrigin;
 use crate::setup::source::SourceMap;
-use crate::units::{self, DEG_PER_RAD, Dimension, STANDARD_GRAVITY, round_significant};
+use crate::units::{DEG_PER_RAD, Dimension, STANDARD_GRAVITY, round_significant};
 
 /// Arguments of `setupbench loads`.
 #[derive(Debug, clap::Args)]
 pub struct LoadsArgs {
     /// Setup file (TOML).
     pub file: PathBuf,
-    /// Lateral acceleration, positive in a left turn (m/s^2 unless a unit is given, e.g. 1.5g).
+    /// Lateral acceleration, positive in a left turn, with its unit (1.5g, 14.7m/s2).
     #[arg(long, allow_hyphen_values = true)]
     pub ay: String,
     /// Longitudinal acceleration, negative braking (e.g. -1.0g).
-    #[arg(long, allow_hyphen_values = true, default_value = "0")]
+    #[arg(long, allow_hyphen_values = true, default_value = "0g")]
     pub ax: String,
     /// Speed for the aero downforce (e.g. 20m/s, 120km/h).
-    #[arg(long, default_value = "0")]
+    #[arg(long, default_value = "0m/s")]
     pub speed: String,
     /// Output format.
     #[arg(long, value_enum, default_value_t = OutputFormat::Table)]
     pub format: OutputFormat,
 }
 
-/// Parse a command-line quantity, m/s^2-style SI when no unit is given.
-pub(super) fn flag_value(flag: &str, text: &str, dimension: Dimension, default_unit: &str) -> Result<f64, CliError> {
-    units::parse_with_default_unit(text, dimension, default_unit)
-        .map_err(|e| CliError::bad(format!("--{flag} {text:?}: {e}")))
-}
+/// A car's acceleration: g first, 0.01 g to 5 g.
+const ACCELERATION: Hint = Hint::new(&["g"], 0.098, 49.0);
 
 /// Read a setup and build its handling model; tyre file problems are
 /// located at the setup's line. Warnings go to stderr.
@@ -81,9 +79,9 @@ struct LoadsJson<'a> {
 
 /// Run `setupbench loads`.
 pub fn run(args: &LoadsArgs, out: &mut dyn Write) -> Result<(), CliError> {
-    let ay = flag_value("ay", &args.ay, Dimension::Acceleration, "m/s2")?;
-    let ax = flag_value("ax", &args.ax, Dimension::Acceleration, "m/s2")?;
-    let speed = flag_value("speed", &args.speed, Dimension::Velocity, "m/s")?;
+    let ay = parse_flag("ay", &args.ay, Dimension::Acceleration, ACCELERATION)?;
+    let ax = parse_flag("ax", &args.ax, Dimension::Acceleration, ACCELERATION)?;
+    let speed = parse_flag("speed", &args.speed, Dimension::Velocity, quantity_arg::SPEED)?;
     if speed < 0.0 {
         return Err(CliError::bad(format!("--speed {:?}: must not be negative", args.speed)));
     }

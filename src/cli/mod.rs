@@ -12,6 +12,7 @@ mod loads;
 mod modes;
 mod optimise;
 mod optimise_full_car;
+pub mod quantity_arg;
 mod response;
 mod ride;
 mod road;

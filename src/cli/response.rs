@@ -22,7 +22,7 @@ pub struct ResponseArgs {
     pub file: PathBuf,
     #[command(flatten)]
     pub road: RoadChoice,
-    /// Forward speed (bare numbers m/s); sets the wheelbase delay and the road's temporal PSD.
+    /// Forward speed, with its unit (60km/h); sets the wheelbase delay and the road's temporal PSD.
     #[arg(long, default_value = "60km/h")]
     pub speed: String,
     /// Ride model.

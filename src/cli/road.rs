@@ -8,6 +8,7 @@ use std::path::PathBuf;
 use serde::Serialize;
 
 use super::format::{Table, write_csv, write_json};
+use super::quantity_arg::{self, parse_flag};
 use super::{CliError, OutputFormat};
 use crate::road::analysis::{OctaveBand, TrackAnalysis, octave_band_levels};
 use crate::road::csv_import::read_profile_csv;
@@ -118,7 +119,8 @@ impl From<RoadError> for CliError {
 }
 
 fn parse_length(flag: &str, text: &str) -> Result<f64, CliError> {
-    units::parse(text, Dimension::Length).map_err(|e| CliError::bad(format!("{flag} `{text}`: {e}")))
+    let hint = if flag == "--dx" { quantity_arg::ROAD_STEP } else { quantity_arg::ROAD_LENGTH };
+    parse_flag(flag.trim_start_matches('-'), text, Dimension::Length, hint)
 }
 
 /// Run `setupbench road`.

@@ -17,7 +17,8 @@ use crate::dynamics::scenario_file::{NamedRun, parse_scenario};
 use crate::dynamics::time_domain::TimeHistory;
 use crate::road::FrequencyBand;
 
-use crate::units::{self, Dimension};
+use super::quantity_arg::{self, parse_flag};
+use crate::units::Dimension;
 
 /// Arguments of `setupbench simulate`.
 #[derive(Debug, clap::Args)]
@@ -26,13 +27,13 @@ pub struct SimulateArgs {
     pub file: PathBuf,
     #[command(flatten)]
     pub road: RoadChoice,
-    /// Forward speed (bare numbers m/s).
+    /// Forward speed, with its unit (60km/h, 16.7m/s).
     #[arg(long, default_value = "60km/h")]
     pub speed: String,
-    /// Road length (bare numbers m).
+    /// Road length, with its unit (500m).
     #[arg(long, default_value = "500m")]
     pub length: String,
-    /// Road sample spacing (bare numbers m).
+    /// Road sample spacing, with its unit (0.05m, 50mm).
     #[arg(long, default_value = "0.05m")]
     pub dx: String,
     /// Seed of the road's random phases.
@@ -65,7 +66,8 @@ impl From<RunError> for CliError {
 }
 
 fn length(flag: &str, text: &str) -> Result<f64, CliError> {
-    units::parse(text, Dimension::Length).map_err(|e| CliError::bad(format!("{flag} {text}: {e}")))
+    let hint = if flag == "dx" { quantity_arg::ROAD_STEP } else { quantity_arg::ROAD_LENGTH };
+    parse_flag(flag, text, Dimension::Length, hint)
 }
 
 /// The runs the arguments ask for.
@@ -119,8 +121,8 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<(), CliError> {
         &args.road,
         args.scenario.as_ref(),
         &args.speed,
-        length("--length", &args.length)?,
-        length("--dx", &args.dx)?,
+        length("length", &args.length)?,
+        length("dx", &args.dx)?,
         args.seed,
     )?;
     let mut results = Vec::new();

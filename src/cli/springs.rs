@@ -6,25 +6,26 @@ use std::path::PathBuf;
 
 use super::CliError;
 use super::format::{OutputFormat, Table, write_json};
+use super::quantity_arg::{Hint, parse_flag};
 use crate::ride::{SelectionError, SpringTargets, select_springs};
 use crate::setup::SetupDocument;
-use crate::units::{Dimension, format_display, parse_with_default_unit};
+use crate::units::{Dimension, format_display};
 
 /// Arguments of `setupbench springs`.
 #[derive(Debug, clap::Args)]
 pub struct SpringsArgs {
     /// Setup file (TOML) whose masses, geometry, layouts and motion ratios are used.
     pub file: PathBuf,
-    /// Target heave ride frequencies front,rear (Hz unless a unit is given), e.g. `4.0,4.4`.
+    /// Target heave ride frequencies front,rear, each with its unit, e.g. `4.0Hz,4.4Hz`.
     #[arg(long, value_name = "F,R")]
     pub heave_freq: String,
-    /// Target roll gradient (deg/g unless a unit is given).
-    #[arg(long, value_name = "DEG_PER_G")]
+    /// Target roll gradient, with its unit (e.g. `0.6deg/g`).
+    #[arg(long, value_name = "GRADIENT")]
     pub roll_gradient: String,
     /// Target front lateral load transfer distribution (fraction, or `48%`).
     #[arg(long, value_name = "FRACTION")]
     pub lltd: String,
-    /// Round rates to this catalogue step (N/mm unless a unit is given), e.g. `5N/mm`.
+    /// Round rates to this catalogue step, with its unit, e.g. `5N/mm`.
     #[arg(long)]
     pub step: Option<String>,
     /// Write a copy of the setup with the selected rates (comments kept).
@@ -44,8 +45,17 @@ impl From<SelectionError> for CliError {
     }
 }
 
-fn quantity(flag: &str, text: &str, dimension: Dimension, unit: &str) -> Result<f64, CliError> {
-    parse_with_default_unit(text, dimension, unit).map_err(|e| CliError::bad(format!("--{flag} {text}: {e}")))
+/// A ride frequency: Hz, 0.3 to 30 Hz.
+const RIDE_FREQUENCY: Hint = Hint::new(&["Hz"], 0.3, 30.0);
+/// A roll gradient: deg/g, 0.05 to 5 deg/g.
+const ROLL_GRADIENT: Hint = Hint::new(&["deg/g"], 0.05 * DEG_PER_G, 5.0 * DEG_PER_G);
+/// One degree per g [rad/(m/s^2)].
+const DEG_PER_G: f64 = std::f64::consts::PI / 180.0 / crate::units::STANDARD_GRAVITY;
+/// A spring-rate step: N/mm, 0.1 N/mm to 100 N/mm.
+const RATE_STEP: Hint = Hint::new(&["N/mm"], 100.0, 1e5);
+
+fn quantity(flag: &str, text: &str, dimension: Dimension, hint: Hint) -> Result<f64, CliError> {
+    parse_flag(flag, text, dimension, hint)
 }
 
 /// Parse the targets from the flags.
@@ -53,18 +63,18 @@ fn targets(args: &SpringsArgs) -> Result<SpringTargets, CliError> {
     let parts: Vec<&str> = args.heave_freq.split(',').collect();
     let [front, rear] = parts[..] else {
         return Err(CliError::bad(format!(
-            "--heave-freq {}: give two frequencies, front,rear (e.g. 4.0,4.4)",
+            "--heave-freq {}: give two frequencies, front,rear (e.g. 4.0Hz,4.4Hz)",
             args.heave_freq
         )));
     };
     Ok(SpringTargets {
         heave_frequency: [
-            quantity("heave-freq", front, Dimension::Frequency, "Hz")?,
-            quantity("heave-freq", rear, Dimension::Frequency, "Hz")?,
+            quantity("heave-freq", front.trim(), Dimension::Frequency, RIDE_FREQUENCY)?,
+            quantity("heave-freq", rear.trim(), Dimension::Frequency, RIDE_FREQUENCY)?,
         ],
-        roll_gradient: quantity("roll-gradient", &args.roll_gradient, Dimension::RollGradient, "deg/g")?,
-        lltd_front: quantity("lltd", &args.lltd, Dimension::Fraction, "")?,
-        step: args.step.as_deref().map(|s| quantity("step", s, Dimension::Stiffness, "N/mm")).transpose()?,
+        roll_gradient: quantity("roll-gradient", &args.roll_gradient, Dimension::RollGradient, ROLL_GRADIENT)?,
+        lltd_front: quantity("lltd", &args.lltd, Dimension::Fraction, Hint::NONE)?,
+        step: args.step.as_deref().map(|s| quantity("step", s, Dimension::Stiffness, RATE_STEP)).transpose()?,
     })
 }
 

@@ -8,10 +8,11 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use super::format::{Table, fixed, write_csv, write_json};
+use super::quantity_arg::{self, Hint, Range, range};
 use super::{CliError, OutputFormat};
 use crate::tyre::curves::TyreInfo;
 use crate::tyre::{EvalOptions, TyreError, TyreInput, TyreModel, TyreOutput, axes};
-use crate::units::{self, DEG_PER_RAD, Dimension};
+use crate::units::{DEG_PER_RAD, dim};
 
 /// Arguments of `setupbench tyre`.
 #[derive(Debug, clap::Args)]
@@ -21,24 +22,24 @@ pub struct TyreArgs {
     /// Print the file's summary: model version, dimensions, nominal load and pressure, limits, warnings.
     #[arg(long)]
     pub info: bool,
-    /// Vertical load [N]: a value or start:stop:step (units allowed, e.g. 4kN).
-    #[arg(long, allow_hyphen_values = true)]
-    pub fz: Option<String>,
+    /// Vertical load, with its unit: a value or start:stop:step (4kN, 500:4000:500N).
+    #[arg(long, allow_hyphen_values = true, value_parser = range::<dim::Force>(quantity_arg::WHEEL_FORCE))]
+    pub fz: Option<Range<dim::Force>>,
     /// Slip angle [deg]: a value or start:stop:step.
-    #[arg(long = "alpha-deg", allow_hyphen_values = true)]
-    pub alpha_deg: Option<String>,
+    #[arg(long = "alpha-deg", allow_hyphen_values = true, value_parser = range::<dim::Angle>(Hint::named("deg")))]
+    pub alpha_deg: Option<Range<dim::Angle>>,
     /// Longitudinal slip ratio [-]: a value or start:stop:step.
-    #[arg(long, allow_hyphen_values = true)]
-    pub kappa: Option<String>,
+    #[arg(long, allow_hyphen_values = true, value_parser = range::<dim::Ratio>(Hint::NONE))]
+    pub kappa: Option<Range<dim::Ratio>>,
     /// Inclination angle [deg]: a value or start:stop:step.
-    #[arg(long = "gamma-deg", allow_hyphen_values = true)]
-    pub gamma_deg: Option<String>,
-    /// Forward speed [m/s] (default LONGVL): a value or start:stop:step.
-    #[arg(long, allow_hyphen_values = true)]
-    pub vx: Option<String>,
-    /// Inflation pressure [kPa unless a unit is given, e.g. 85kPa, 1.2bar] (default INFLPRES).
-    #[arg(long, allow_hyphen_values = true)]
-    pub pressure: Option<String>,
+    #[arg(long = "gamma-deg", allow_hyphen_values = true, value_parser = range::<dim::Angle>(Hint::named("deg")))]
+    pub gamma_deg: Option<Range<dim::Angle>>,
+    /// Forward speed, with its unit (default LONGVL): a value or start:stop:step (16.7m/s, 60km/h).
+    #[arg(long, allow_hyphen_values = true, value_parser = range::<dim::Velocity>(quantity_arg::TYRE_SPEED))]
+    pub vx: Option<Range<dim::Velocity>>,
+    /// Inflation pressure, with its unit (85kPa, 1.2bar, 12psi; default INFLPRES): a value or start:stop:step.
+    #[arg(long, allow_hyphen_values = true, value_parser = range::<dim::Pressure>(quantity_arg::TYRE_PRESSURE))]
+    pub pressure: Option<Range<dim::Pressure>>,
     /// Read inputs and write outputs in SAE axes (y right, z down) instead of ISO-W.
     #[arg(long)]
     pub sae: bool,
@@ -55,8 +56,8 @@ pub struct TyreArgs {
     #[arg(long)]
     pub turn_slip: bool,
     /// Turn slip phit [1/m] (1/R on a path of radius R, positive turning left): a value or start:stop:step; needs --turn-slip.
-    #[arg(long, allow_hyphen_values = true)]
-    pub phit: Option<String>,
+    #[arg(long, allow_hyphen_values = true, value_parser = range::<dim::Ratio>(Hint::NONE))]
+    pub phit: Option<Range<dim::Ratio>>,
     /// Output format.
     #[arg(long, value_enum, default_value_t = OutputFormat::Table)]
     pub format: OutputFormat,
@@ -79,9 +80,16 @@ const LIMITED_COLUMN: &str = "limited";
 pub fn run(args: &TyreArgs, out: &mut dyn Write) -> Result<(), CliError> {
     let model = TyreModel::from_file(&args.file)?;
     let options = EvalOptions { apply_limits: !args.no_limits, alpha_star: args.alpha_star, turn_slip: args.turn_slip };
-    let sweeping = [&args.fz, &args.alpha_deg, &args.kappa, &args.gamma_deg, &args.vx, &args.pressure, &args.phit]
-        .iter()
-        .any(|a| a.is_some());
+    let sweeping = [
+        args.fz.is_some(),
+        args.alpha_deg.is_some(),
+        args.kappa.is_some(),
+        args.gamma_deg.is_some(),
+        args.vx.is_some(),
+        args.pressure.is_some(),
+        args.phit.is_some(),
+    ]
+    .contains(&true);
     if args.info && (sweeping || args.inputs.is_some()) || (sweeping && args.inputs.is_some()) {
         return Err(CliError::bad("give one of --info, --inputs FILE or sweep flags (--fz, --alpha-deg, ...)"));
     }
@@ -410,40 +418,6 @@ fn phit_cell(record: &csv::StringRecord, index: Option<usize>, file: &str, line:
 
 // ---------------------------------------------------------------- sweep
 
-/// Parse `start:stop:step` or one value; each part through `one`.
-pub(super) fn parse_range(
-    flag: &str,
-    text: &str,
-    one: impl Fn(&str) -> Result<f64, String>,
-) -> Result<Vec<f64>, CliError> {
-    let parts: Vec<&str> = text.split(':').collect();
-    let bad = |reason: String| CliError::bad(format!("--{flag} {text:?}: {reason}"));
-    let values: Vec<f64> = parts.iter().map(|p| one(p.trim())).collect::<Result<_, _>>().map_err(bad)?;
-    match values.as_slice() {
-        [v] => Ok(vec![*v]),
-        [start, stop, step] => {
-            if *step <= 0.0 || stop < start {
-                return Err(bad("a range is start:stop:step with step > 0 and stop >= start".into()));
-            }
-            // Half a part-per-million of a step absorbs the rounding of (stop - start) / step.
-            let count = ((stop - start) / step + 1e-6).floor() as usize + 1;
-            if count > 1_000_000 {
-                return Err(bad(format!("{count} values; at most 1000000 per range")));
-            }
-            Ok((0..count).map(|i| start + i as f64 * step).collect())
-        }
-        _ => Err(bad("expected a value or start:stop:step".into())),
-    }
-}
-
-pub(super) fn quantity(dimension: Dimension, default_unit: &'static str) -> impl Fn(&str) -> Result<f64, String> {
-    move |t| units::parse_with_default_unit(t, dimension, default_unit).map_err(|e| e.to_string())
-}
-
-fn plain(t: &str) -> Result<f64, String> {
-    t.parse::<f64>().ok().filter(|v| v.is_finite()).ok_or_else(|| format!("{t:?} is not a number"))
-}
-
 fn run_sweep(
     model: &TyreModel,
     args: &TyreArgs,
@@ -451,20 +425,19 @@ fn run_sweep(
     out: &mut dyn Write,
 ) -> Result<usize, CliError> {
     let c = &model.coefficients;
-    let list = |flag: &str, text: &Option<String>, default: f64, one: &dyn Fn(&str) -> Result<f64, String>| match text {
-        Some(t) => parse_range(flag, t, one),
-        None => Ok(vec![default]),
-    };
-    let fzs = list("fz", &args.fz, c.fnomin, &quantity(Dimension::Force, "N"))?;
-    let alphas = list("alpha-deg", &args.alpha_deg, 0.0, &quantity(Dimension::Angle, "deg"))?;
-    let kappas = list("kappa", &args.kappa, 0.0, &plain)?;
-    let gammas = list("gamma-deg", &args.gamma_deg, 0.0, &quantity(Dimension::Angle, "deg"))?;
-    let vxs = list("vx", &args.vx, c.longvl, &quantity(Dimension::Velocity, "m/s"))?;
+    fn list<D: crate::units::Dim>(range: &Option<Range<D>>, default: f64) -> Vec<f64> {
+        range.as_ref().map_or_else(|| vec![default], |r| r.si().to_vec())
+    }
+    let fzs = list(&args.fz, c.fnomin);
+    let alphas = list(&args.alpha_deg, 0.0);
+    let kappas = list(&args.kappa, 0.0);
+    let gammas = list(&args.gamma_deg, 0.0);
+    let vxs = list(&args.vx, c.longvl);
     let pressures: Vec<Option<f64>> = match &args.pressure {
-        Some(t) => parse_range("pressure", t, quantity(Dimension::Pressure, "kPa"))?.into_iter().map(Some).collect(),
+        Some(r) => r.si().iter().copied().map(Some).collect(),
         None => vec![None],
     };
-    let phits = list("phit", &args.phit, 0.0, &plain)?;
+    let phits = list(&args.phit, 0.0);
     let total = fzs.len() * alphas.len() * kappas.len() * gammas.len() * vxs.len() * pressures.len() * phits.len();
     if total > 1_000_000 {
         return Err(CliError::bad(format!("the sweep has {total} points; at most 1000000")));
@@ -709,30 +682,14 @@ mod tests {
     use super::*;
 
     #[test]
-    fn range_counts_include_the_end_despite_rounding() {
-        let v = parse_range("alpha-deg", "-12:12:0.5", plain).unwrap();
-        assert_eq!(v.len(), 49);
-        assert_eq!(v[0], -12.0);
-        assert!((v[48] - 12.0).abs() < 1e-12);
-        let v = parse_range("kappa", "0:0.3:0.1", plain).unwrap();
-        assert_eq!(v.len(), 4);
-        assert_eq!(parse_range("fz", "1000", plain).unwrap(), vec![1000.0]);
-    }
-
-    #[test]
-    fn bad_ranges_are_rejected() {
-        assert!(parse_range("fz", "1:0:1", plain).is_err());
-        assert!(parse_range("fz", "0:1:0", plain).is_err());
-        assert!(parse_range("fz", "0:1", plain).is_err());
-        assert!(parse_range("fz", "abc", plain).is_err());
-    }
-
-    #[test]
-    fn pressure_defaults_to_kpa_and_accepts_units() {
-        let q = quantity(Dimension::Pressure, "kPa");
-        assert_eq!(q("85").unwrap(), 85_000.0);
-        assert_eq!(q("85kPa").unwrap(), 85_000.0);
+    fn a_bare_pressure_is_refused_suggesting_the_plausible_unit() {
+        let pressure = range::<dim::Pressure>(quantity_arg::TYRE_PRESSURE);
+        let e = pressure("1.2").unwrap_err();
+        assert!(e.contains("\"1.2 bar\""), "{e}");
+        let e = pressure("85").unwrap_err();
+        assert!(e.contains("\"85 kPa\""), "{e}");
+        assert_eq!(pressure("85kPa").unwrap().si(), [85_000.0]);
         // 1 bar = 1e5 Pa exactly.
-        assert!((q("1.2 bar").unwrap() - 1.2e5).abs() < 1e-9);
+        assert!((pressure("1.2 bar").unwrap().si()[0] - 1.2e5).abs() < 1e-9);
     }
 }

@@ -8,12 +8,13 @@ use std::path::PathBuf;
 use serde::Serialize;
 
 use super::format::{Table, write_csv, write_json};
+use super::quantity_arg::{self, Hint, parse_flag, parse_range};
 use super::{CliError, OutputFormat};
 use crate::bridge::BridgeError;
 use crate::bridge::config::{LoadedConfig, Scenario, load_config, parse_road_class};
 use crate::bridge::outputs::{RunComparison, SpeedPoint, VbiRun, VbiSummary, compare, run, speed_sweep};
 use crate::bridge::vehicles::{Vehicle, VehicleKind};
-use crate::units::{self, Dimension, Quantity};
+use crate::units::{Dimension, Quantity};
 
 /// Arguments of `setupbench vbi`.
 #[derive(Debug, clap::Args)]
@@ -84,7 +85,12 @@ impl From<BridgeError> for CliError {
 }
 
 fn quantity(flag: &str, text: &str, dimension: Dimension) -> Result<f64, CliError> {
-    units::parse(text, dimension).map_err(|e| CliError::bad(format!("{flag} `{text}`: {e}")))
+    let hint = match dimension {
+        Dimension::Velocity => quantity_arg::SPEED,
+        Dimension::Length => quantity_arg::ROAD_LENGTH,
+        _ => Hint::NONE,
+    };
+    parse_flag(flag.trim_start_matches('-'), text, dimension, hint)
 }
 
 fn vehicle_kind(text: &str) -> Result<(VehicleKind, Option<PathBuf>), CliError> {
@@ -215,28 +221,13 @@ fn run_scenario(s: &Scenario) -> Result<VbiRun, CliError> {
     Ok(run(&s.bridge, &s.vehicle, &s.road, &s.crossing)?)
 }
 
-/// `FROM:TO:STEP[unit]` to speeds [m/s].
+/// `FROM:TO:STEP` speeds [m/s] (`20:200:10km/h`), through the CLI's one range parser.
 fn parse_sweep(spec: &str) -> Result<Vec<f64>, CliError> {
-    let bad = |why: &str| CliError::bad(format!("--sweep-speed `{spec}`: {why}; e.g. 20:200:10km/h"));
-    let parts: Vec<&str> = spec.split(':').collect();
-    if parts.len() != 3 {
-        return Err(bad("give FROM:TO:STEP"));
+    let speeds = parse_range("sweep-speed", spec, Dimension::Velocity, quantity_arg::SPEED)?;
+    if speeds.first().is_some_and(|v| *v <= 0.0) {
+        return Err(CliError::bad(format!("--sweep-speed {spec}: need 0 < FROM; e.g. 20:200:10km/h")));
     }
-    let unit: String = parts[2].trim().chars().skip_while(|c| c.is_ascii_digit() || *c == '.' || *c == 'e').collect();
-    let read = |t: &str| {
-        let text =
-            if t.trim().chars().any(|c| c.is_alphabetic() && c != 'e') { t.to_string() } else { format!("{t}{unit}") };
-        units::parse(&text, Dimension::Velocity).map_err(|e| bad(&e.to_string()))
-    };
-    let (from, to, step) = (read(parts[0])?, read(parts[1])?, read(parts[2])?);
-    if !(from > 0.0 && to >= from && step > 0.0) {
-        return Err(bad("need 0 < FROM <= TO and STEP > 0"));
-    }
-    let count = ((to - from) / step + 1e-9).floor() as usize + 1;
-    if count > 1000 {
-        return Err(bad("at most 1000 speeds"));
-    }
-    Ok((0..count).map(|i| from + i as f64 * step).collect())
+    Ok(speeds)
 }
 
 fn write_summary(s: &VbiSummary, format: OutputFormat, out: &mut dyn Write) -> Result<(), CliError> {

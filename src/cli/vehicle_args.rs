@@ -4,11 +4,12 @@
 use serde_json::{Value, json};
 
 use super::CliError;
+use super::quantity_arg::{self, parse_flag};
 use super::road::parse_class;
 use crate::dynamics::metrics::RideMetrics;
 use crate::dynamics::{ModelKind, RideModel};
 use crate::road::{ClassLevel, RoadClass, RoadPsd};
-use crate::units::{self, Dimension};
+use crate::units::Dimension;
 
 /// Which ride model (CLI form).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
@@ -66,9 +67,10 @@ impl RoadChoice {
     }
 }
 
-/// Parse a speed flag (`60km/h`, `16.7m/s`; bare numbers m/s).
+/// Parse a speed flag (`60km/h`, `16.7m/s`; a bare number is refused,
+/// suggesting km/h).
 pub fn speed(text: &str) -> Result<f64, CliError> {
-    let v = units::parse(text, Dimension::Velocity).map_err(|e| CliError::bad(format!("--speed {text}: {e}")))?;
+    let v = parse_flag("speed", text, Dimension::Velocity, quantity_arg::SPEED)?;
     if v.is_nan() || v <= 0.0 {
         return Err(CliError::bad(format!("--speed {text}: must be positive")));
     }

@@ -11,8 +11,8 @@ use serde::Serialize;
 
 use super::CliError;
 use super::format::{OutputFormat, Table, write_csv, write_json};
-use super::loads::{flag_value, handling_car, locate};
-use super::tyre::{parse_range, quantity};
+use super::loads::{handling_car, locate};
+use super::quantity_arg::{self, Hint, parse_flag, parse_range};
 use crate::handling::{Ymd, YmdComparison, YmdMode, YmdPoint, YmdRequest, YmdSummary, compare, yaw_moment_diagram};
 use crate::units::{DEG_PER_RAD, Dimension, STANDARD_GRAVITY, round_significant};
 
@@ -21,10 +21,10 @@ use crate::units::{DEG_PER_RAD, Dimension, STANDARD_GRAVITY, round_significant};
 pub struct YmdArgs {
     /// Setup file (TOML) with a `tyre_file` on both axles.
     pub file: PathBuf,
-    /// Constant-speed diagram at this speed (default 15 m/s).
+    /// Constant-speed diagram at this speed, with its unit (default 15m/s).
     #[arg(long, conflicts_with = "radius")]
     pub speed: Option<String>,
-    /// Constant-radius diagram on a left-hand circle of this radius.
+    /// Constant-radius diagram on a left-hand circle of this radius, with its unit (15m).
     #[arg(long)]
     pub radius: Option<String>,
     /// Body slip angles [deg]: start:stop:step or one value.
@@ -64,14 +64,19 @@ struct CompareJson<'a> {
     difference: YmdComparison,
 }
 
+/// A corner radius: m first, 2 m to 10 km.
+const CORNER_RADIUS: Hint = Hint::new(&["m"], 2.0, 1e4);
+
 fn request(args: &YmdArgs) -> Result<YmdRequest, CliError> {
     let mode = match (&args.speed, &args.radius) {
-        (_, Some(r)) => YmdMode::ConstantRadius { radius: flag_value("radius", r, Dimension::Length, "m")? },
-        (Some(v), None) => YmdMode::ConstantSpeed { speed: flag_value("speed", v, Dimension::Velocity, "m/s")? },
+        (_, Some(r)) => YmdMode::ConstantRadius { radius: parse_flag("radius", r, Dimension::Length, CORNER_RADIUS)? },
+        (Some(v), None) => {
+            YmdMode::ConstantSpeed { speed: parse_flag("speed", v, Dimension::Velocity, quantity_arg::SPEED)? }
+        }
         (None, None) => YmdMode::ConstantSpeed { speed: 15.0 },
     };
     mode.validate().map_err(CliError::bad)?;
-    let angles = |flag: &str, text: &str| parse_range(flag, text, quantity(Dimension::Angle, "deg"));
+    let angles = |flag: &str, text: &str| parse_range(flag, text, Dimension::Angle, Hint::named("deg"));
     let mut request = YmdRequest::new(mode, angles("beta-deg", &args.beta_deg)?, angles("delta-deg", &args.delta_deg)?);
     request.settings.turn_slip = args.turn_slip;
     Ok(request)

@@ -326,7 +326,12 @@ impl Model {
         };
         match row.dimension() {
             Some(dimension) => match parse_typed(text, dimension) {
-                Ok(si) => self.edit(id, |doc, rows| setup_rows::set_row(doc, rows, &row, si)),
+                Ok(si) => {
+                    let hint = setup_rows::percent_hint(text, dimension);
+                    self.edit(id, |doc, rows| {
+                        setup_rows::set_row(doc, rows, &row, si).map_err(|r| format!("{r}{hint}"))
+                    })
+                }
                 Err(reason) => {
                     let old = super::setup_rows::value_text(&row);
                     self.refuse(format!("refused: {reason} (kept {old})"), Some(id.to_string()));

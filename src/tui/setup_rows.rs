@@ -81,7 +81,7 @@ pub fn value_text(row: &SetupRow) -> String {
 
 /// A quantity's number in its display unit (10 significant digits) and the unit.
 pub fn number_and_unit(si: f64, dimension: Dimension) -> (String, &'static str) {
-    (format!("{}", round_significant(dimension.to_display(si), 10)), dimension.display_unit())
+    (units::display_number(si, dimension), dimension.display_unit())
 }
 
 /// Every section and value of `setup`, in the model's field order.
@@ -156,6 +156,21 @@ pub fn parse_typed(text: &str, dimension: Dimension) -> Result<f64, String> {
         units::parse_with_default_unit(text, dimension, dimension.display_unit())
     };
     result.map_err(|e| e.to_string())
+}
+
+/// For a refused edit of a percentage field typed as a bare fraction-looking
+/// number (`0.45`): the reminder that the number was read in % (the unit
+/// shown beside the field), so 0.45 is 0.45 % and 45 is 45 %. Empty
+/// otherwise.
+pub fn percent_hint(text: &str, dimension: Dimension) -> String {
+    let bare = units::split_number(text).ok().filter(|(_, unit)| unit.is_empty()).map(|(n, _)| n);
+    match bare {
+        Some(n) if dimension == Dimension::Fraction && n > 0.0 && n <= 1.0 => {
+            let percent = units::round_significant(n * 100.0, 10);
+            format!("; {n} in this field is {n} % (the unit shown): type {percent} for {percent} %")
+        }
+        _ => String::new(),
+    }
 }
 
 /// The TOML value a quantity is written as: a plain number for a ratio,

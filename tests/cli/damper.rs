@@ -18,7 +18,7 @@ fn json(args: &[&str]) -> Value {
 
 #[test]
 fn design_json_has_every_damper_for_each_zeta() {
-    let d = json(&["setups/fsae_2022.toml", "--zeta", "0.5:1.0:0.1", "--vmax", "300mm/s", "--knee", "0.05"]);
+    let d = json(&["setups/fsae_2022.toml", "--zeta", "0.5:1.0:0.1", "--vmax", "300mm/s", "--knee", "0.05m/s"]);
     let dampers = d["dampers"].as_array().unwrap();
     assert_eq!(dampers.len(), 4 * 6);
     let names: Vec<&str> = dampers.iter().map(|x| x["name"].as_str().unwrap()).collect();
@@ -93,7 +93,7 @@ fn bad_input_exits_2_with_a_located_message() {
         &["setups/fsae_2022.toml", "--zeta", "1:0.5:0.1"],
         &["setups/fsae_2022.toml", "--vmax", "3 kg"],
         &["setups/fsae_2022.toml", "--fit", "setups/dyno/example_damper.csv", "--damper", "fl"],
-        &["setups/fsae_2022.toml", "--fit", "setups/dyno/example_damper.csv", "--vmax", "0.5"],
+        &["setups/fsae_2022.toml", "--fit", "setups/dyno/example_damper.csv", "--vmax", "0.5m/s"],
         &["setups/fsae_2022.toml", "--fit", "no/such/file.csv"],
     ];
     for args in cases {
@@ -115,14 +115,15 @@ fn setup_damper_curves_are_read_and_validated() {
     assert!((fh["linear_coefficient"].as_f64().unwrap() - 1200.0).abs() < 1e-9); // (800 + 1600) / 2
     // LS bump ratio 800 / 1006.305
     assert!((d["damping_ratios"][0]["ls_bump"].as_f64().unwrap() - 800.0 / 1006.305).abs() < 1e-6);
-    let bad = base + "\n[front.dampers.heave]\nls_bump = 800\nhs_bump = 300\nls_rebound = 1600\nknee_velocity = 0.05\n";
+    let bad = base
+        + "\n[front.dampers.heave]\nls_bump = \"800 N s/m\"\nhs_bump = \"300 N s/m\"\nls_rebound = \"1600 N s/m\"\nknee_velocity = \"0.05 m/s\"\n";
     let path = dir.path().join("bad.toml");
     fs::write(&path, &bad).unwrap();
     let err = bin().args(["damper"]).arg(&path).assert().code(2).get_output().stderr.clone();
     let err = String::from_utf8(err).unwrap();
     assert!(err.contains("front.dampers.heave.hs_rebound") && err.contains("required"), "{err}");
     let corner = fs::read_to_string("setups/club_single_seater.toml").unwrap()
-        + "\n[front.dampers.heave]\ntable = { velocity = [-0.1, 0.1], force = [-100, 50] }\n";
+        + "\n[front.dampers.heave]\ntable = { velocity = [\"-0.1 m/s\", \"0.1 m/s\"], force = [\"-100 N\", \"50 N\"] }\n";
     let path = dir.path().join("corner.toml");
     fs::write(&path, &corner).unwrap();
     let err = bin().args(["check"]).arg(&path).assert().code(2).get_output().stderr.clone();

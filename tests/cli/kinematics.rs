@@ -80,7 +80,7 @@ fn roll_sweep_json_is_in_radians_and_mirrors_about_static() {
 
 #[test]
 fn loads_report_every_member_and_the_jacking_force() {
-    let text = stdout(&["kinematics", FSAE, "--loads", "0,0,1000", "--format", "json"]);
+    let text = stdout(&["kinematics", FSAE, "--loads", "0N,0N,1000N", "--format", "json"]);
     let json: Value = serde_json::from_str(&text).unwrap();
     let members: Vec<&str> =
         json["members"].as_array().unwrap().iter().map(|m| m["member"].as_str().unwrap()).collect();
@@ -92,7 +92,8 @@ fn loads_report_every_member_and_the_jacking_force() {
     let pushrod = json["members"].as_array().unwrap().iter().find(|m| m["member"] == "pushrod").unwrap();
     assert!(pushrod["force"].as_f64().unwrap() < -500.0, "a pushrod is in compression under vertical load");
     assert!(json["jacking_force"].is_number());
-    let csv = stdout(&["kinematics", "setups/club_single_seater.toml", "--loads", "0,-2000,1500N", "--format", "csv"]);
+    let csv =
+        stdout(&["kinematics", "setups/club_single_seater.toml", "--loads", "0N,-2000N,1500N", "--format", "csv"]);
     assert!(csv.starts_with("member,force,unit"));
     assert!(csv.contains("spring_force,") && csv.contains("jacking_force,"));
 }

@@ -16,4 +16,5 @@ mod sheet_render;
 mod streaming;
 mod study;
 mod tyre;
+mod units;
 mod vbi;

@@ -140,9 +140,9 @@ fn springs_write_round_trip() {
             "springs",
             "setups/fsae_2022.toml",
             "--heave-freq",
-            "4.0,4.4",
+            "4.0Hz,4.4Hz",
             "--roll-gradient",
-            "0.6",
+            "0.6deg/g",
             "--lltd",
             "0.48",
         ])
@@ -165,9 +165,9 @@ fn springs_write_round_trip() {
             "springs",
             "setups/fsae_2022.toml",
             "--heave-freq",
-            "3,3",
+            "3Hz,3Hz",
             "--roll-gradient",
-            "0.6",
+            "0.6deg/g",
             "--lltd",
             "0.48",
             "--write",
@@ -185,9 +185,9 @@ fn springs_for_corner_layouts_set_the_bar() {
             "springs",
             "setups/road_car_hatchback.toml",
             "--heave-freq",
-            "1.3,1.45",
+            "1.3Hz,1.45Hz",
             "--roll-gradient",
-            "5",
+            "5deg/g",
             "--lltd",
             "0.6",
         ])
@@ -206,17 +206,44 @@ fn springs_for_corner_layouts_set_the_bar() {
 #[test]
 fn impossible_spring_targets_exit_2() {
     bin()
-        .args(["springs", "setups/fsae_2022.toml", "--heave-freq", "9,4", "--roll-gradient", "0.6", "--lltd", "0.48"])
+        .args([
+            "springs",
+            "setups/fsae_2022.toml",
+            "--heave-freq",
+            "9Hz,4Hz",
+            "--roll-gradient",
+            "0.6deg/g",
+            "--lltd",
+            "0.48",
+        ])
         .assert()
         .code(2)
         .stderr(predicates::str::contains("ride rate must stay below the tyre rate"));
     bin()
-        .args(["springs", "setups/fsae_2022.toml", "--heave-freq", "4,4", "--roll-gradient", "0.6", "--lltd", "0.95"])
+        .args([
+            "springs",
+            "setups/fsae_2022.toml",
+            "--heave-freq",
+            "4Hz,4Hz",
+            "--roll-gradient",
+            "0.6deg/g",
+            "--lltd",
+            "0.95",
+        ])
         .assert()
         .code(2)
         .stderr(predicates::str::contains("reachable"));
     bin()
-        .args(["springs", "setups/fsae_2022.toml", "--heave-freq", "4", "--roll-gradient", "0.6", "--lltd", "0.5"])
+        .args([
+            "springs",
+            "setups/fsae_2022.toml",
+            "--heave-freq",
+            "4Hz",
+            "--roll-gradient",
+            "0.6deg/g",
+            "--lltd",
+            "0.5",
+        ])
         .assert()
         .code(2)
         .stderr(predicates::str::contains("front,rear"));

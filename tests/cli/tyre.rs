@@ -106,8 +106,8 @@ fn loads_past_fzmax_are_flagged_and_warned() {
         let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
         (v["points"][0].clone(), String::from_utf8(out.stderr).unwrap())
     };
-    let (over, warning) = run("5000");
-    let (at, quiet) = run("2000");
+    let (over, warning) = run("5000N");
+    let (at, quiet) = run("2000N");
     assert_eq!(over["fz"], 5000.0);
     assert_eq!(over["fy"], at["fy"]);
     assert_eq!(over["limited"], serde_json::json!(["Fz"]));
@@ -115,7 +115,7 @@ fn loads_past_fzmax_are_flagged_and_warned() {
     assert!(warning.contains("1 point(s) had inputs outside the file's ranges"), "{warning}");
     assert!(!quiet.contains("outside the file's ranges"), "{quiet}");
     let csv = setupbench()
-        .args(["tyre", file.to_str().unwrap(), "--fz", "1000:5000:2000", "--format", "csv"])
+        .args(["tyre", file.to_str().unwrap(), "--fz", "1000:5000:2000N", "--format", "csv"])
         .output()
         .unwrap();
     let text = String::from_utf8(csv.stdout).unwrap();
@@ -145,7 +145,7 @@ fn info_lists_the_defaulted_coefficients() {
         (Some(10.0), Some(10.0), Some(1.0), Some(0.01))
     );
     assert_eq!(v["warnings"].as_array().unwrap().len(), 1);
-    let sweep = setupbench().args(["tyre", file.to_str().unwrap(), "--fz", "4000"]).output().unwrap();
+    let sweep = setupbench().args(["tyre", file.to_str().unwrap(), "--fz", "4000N"]).output().unwrap();
     let stderr = String::from_utf8(sweep.stderr).unwrap();
     assert_eq!(stderr.matches("mfeval's defaults used").count(), 1, "{stderr}");
 }
@@ -195,7 +195,7 @@ fn sweep_json_has_one_point_per_value_and_odd_symmetry_without_shifts() {
     // FSAE_Defaults has no lateral shifts (PHY*, PVY* = 0): Fy(-alpha) = -Fy(alpha) exactly.
     let out = setupbench()
         .args(["tyre", root().join("tire_files/FSAE_Defaults.tir").to_str().unwrap()])
-        .args(["--fz", "1000", "--alpha-deg", "-12:12:0.5", "--pressure", "85kPa", "--format", "json"])
+        .args(["--fz", "1000N", "--alpha-deg", "-12:12:0.5", "--pressure", "85kPa", "--format", "json"])
         .output()
         .unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
@@ -215,7 +215,7 @@ fn sae_flag_flips_alpha_and_lateral_outputs() {
         let mut cmd = setupbench();
         cmd.args(["tyre", root().join("tire_files/MagicFormula61_Parameters.tir").to_str().unwrap()]).args([
             "--fz",
-            "4000",
+            "4000N",
             "--alpha-deg",
             "3",
             "--format",
@@ -233,7 +233,7 @@ fn sae_flag_flips_alpha_and_lateral_outputs() {
         let v: serde_json::Value = serde_json::from_slice(
             &setupbench()
                 .args(["tyre", root().join("tire_files/MagicFormula61_Parameters.tir").to_str().unwrap()])
-                .args(["--fz", "4000", "--alpha-deg", "-3", "--format", "json"])
+                .args(["--fz", "4000N", "--alpha-deg", "-3", "--format", "json"])
                 .output()
                 .unwrap()
                 .stdout,
@@ -276,7 +276,7 @@ fn bad_inputs_exit_2_with_a_message() {
         .code(2)
         .stderr(predicate::str::contains(":2: column kappa"));
     setupbench()
-        .args(["tyre", root().join("tire_files/FSAE_Defaults.tir").to_str().unwrap(), "--fz", "1000", "--vx", "3 N"])
+        .args(["tyre", root().join("tire_files/FSAE_Defaults.tir").to_str().unwrap(), "--fz", "1000N", "--vx", "3 N"])
         .assert()
         .code(2)
         .stderr(predicate::str::contains("--vx"));

@@ -94,7 +94,7 @@ fn bad_input_exits_2_naming_what_is_wrong() {
     assert!(err(&["--speed", "100kg"]).contains("velocity"));
     assert!(err(&["--road-class", "Z"]).contains("A (smoothest)"));
     assert!(err(&["--vehicle", "bus"]).contains("two-wheel"));
-    assert!(err(&["--sweep-speed", "20:10:5km/h"]).contains("FROM <= TO"));
+    assert!(err(&["--sweep-speed", "20:10:5km/h"]).contains("TO >= FROM"));
     let dir = tempfile::tempdir().unwrap();
     let bad = dir.path().join("bad.toml");
     let text = std::fs::read_to_string(CONFIG).unwrap().replacen("elements = 40", "elements = 40\nspan = 3", 1);

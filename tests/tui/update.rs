@@ -115,6 +115,31 @@ fn refused_entries_leave_the_setup_unchanged_and_say_why() {
     assert_eq!(app.model.undo_depth(), 0, "refusals are not edits");
 }
 
+/// Typed into a field, a bare number is in the unit shown beside it: 0.45
+/// in the % field `front_distribution` is 0.45 %, which the setup refuses;
+/// the refusal says how the number was read.
+#[test]
+fn a_fraction_typed_into_a_percent_field_is_read_in_percent_and_the_refusal_says_so() {
+    let mut app = app();
+    let before = app.model.doc.text();
+    assert!(!app.model.set_field_text("mass.front_distribution", "0.45"));
+    assert_eq!(app.model.doc.text(), before);
+    let text = app.model.message.clone().unwrap().text;
+    assert!(text.contains("0.45 in this field is 0.45 %") && text.contains("type 45 for 45 %"), "{text}");
+    assert!(app.model.set_field_text("mass.front_distribution", "46"));
+    assert!((app.model.setup().mass.front_distribution.si() - 0.46).abs() < 1e-15);
+}
+
+/// 1e-300 N/mm was refused as "NaN N/mm" (the display rounding overflowed).
+#[test]
+fn a_tiny_typed_value_is_not_reported_as_nan() {
+    let mut app = app();
+    app.model.set_field_text(HEAVE, "1e-300");
+    let text = app.model.message.clone().unwrap().text;
+    assert!(!text.contains("NaN"), "{text}");
+    assert!(text.contains("1e-300 N/mm"), "{text}");
+}
+
 #[test]
 fn nudge_steps_by_about_two_percent() {
     let mut app = app();
