@@ -38,12 +38,22 @@ pub use format::OutputFormat;
 /// hardpoints), printing each of its warnings on stderr. Every subcommand
 /// that analyses a setup starts here, so every one says what `check` says.
 pub fn load_resolved(path: &std::path::Path) -> Result<crate::kinematics::Resolved, CliError> {
-    let setup = crate::setup::load_setup(path)?;
-    let resolved = crate::kinematics::resolve(&setup).map_err(|e| CliError::bad(format!("{}: {e}", path.display())))?;
-    for w in resolved.warnings() {
+    let (resolved, warnings) = load_resolved_quietly(path)?;
+    for w in &warnings {
         eprintln!("setupbench: warning: {}: {w}", path.display());
     }
     Ok(resolved)
+}
+
+/// [`load_resolved`] returning its warnings instead of printing them: the
+/// resolution's (typed values against the hardpoints) and every implausible
+/// value (`setup::plausibility`).
+pub fn load_resolved_quietly(path: &std::path::Path) -> Result<(crate::kinematics::Resolved, Vec<String>), CliError> {
+    let setup = crate::setup::load_setup(path)?;
+    let resolved = crate::kinematics::resolve(&setup).map_err(|e| CliError::bad(format!("{}: {e}", path.display())))?;
+    let implausible = crate::setup::plausibility::implausible_values(&setup).into_iter().map(|w| w.to_string());
+    let warnings = resolved.warnings().iter().cloned().chain(implausible).collect();
+    Ok((resolved, warnings))
 }
 
 /// setupbench: suspension design and tuning workbench.

@@ -223,13 +223,15 @@ impl HandlingCar {
 
 /// The warnings a setup's typed tyre rates earn against its tyre files: an
 /// axle whose `tyre_rate` differs from its `.tir`'s `VERTICAL_STIFFNESS` by
-/// more than 10 % (`TYRE_RATE_WARNING`) is named with both rates.
+/// more than 10 % (`TYRE_RATE_WARNING`) is named with both rates, unless
+/// the axle states why (`tyre_rate_reason`).
 pub fn tyre_rate_warnings(setup: &Setup, tyres: &[Option<AxleTyre>; 2]) -> Vec<String> {
     let mut warnings = Vec::new();
     for (i, (name, axle)) in [("front", &setup.front), ("rear", &setup.rear)].into_iter().enumerate() {
         if let Some(file_rate) = tyres[i].as_ref().and_then(AxleTyre::vertical_rate) {
             let rate = axle.tyre_rate.si();
-            if ((rate - file_rate) / file_rate).abs() > TYRE_RATE_WARNING {
+            let stated = axle.tyre_rate_reason.as_deref().is_some_and(|r| !r.trim().is_empty());
+            if !stated && ((rate - file_rate) / file_rate).abs() > TYRE_RATE_WARNING {
                 warnings.push(format!(
                     "{name}.tyre_rate = {:.1} N/mm differs from the tyre file's VERTICAL_STIFFNESS {:.1} N/mm \
                      by {:.0} %: ride and load transfer use tyre_rate",

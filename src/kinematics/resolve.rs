@@ -27,6 +27,10 @@ const RATIO_WARNING: f64 = 1e-3;
 const RC_WARNING: f64 = 0.5e-3;
 /// Camber-gain difference that is reported [deg/deg].
 const GAIN_WARNING: f64 = 0.01;
+/// Track difference that is reported [m]: 1 mm, well below what moves the
+/// load transfer noticeably (the typed track is kept: it is what the
+/// models read).
+const TRACK_WARNING: f64 = 1e-3;
 
 /// The static kinematic values of one axle.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
@@ -37,6 +41,8 @@ pub struct KinematicAxle {
     pub roll: AxleOutputs,
     /// Camber change per unit roll towards the wheel [rad/rad].
     pub camber_gain_roll: f64,
+    /// Track between the two contact points at static [m].
+    pub track: f64,
 }
 
 /// A setup as every analysis takes it: the resolution stage run once per
@@ -182,7 +188,7 @@ pub fn static_values(k: &AxleKinematics, ctx: &AxleContext) -> Result<KinematicA
     let (_, roll_dir) = inputs_at(SweepKind::Roll, 0.0, track);
     let heave = axle_outputs(k, &p, &heave_dir, ctx, 0.0);
     let roll = axle_outputs(k, &p, &roll_dir, ctx, 0.0);
-    Ok(KinematicAxle { camber_gain_roll: -roll.camber_gain, heave, roll })
+    Ok(KinematicAxle { camber_gain_roll: -roll.camber_gain, heave, roll, track })
 }
 
 /// Resolve a validated setup through the kinematics of its hardpoints:
@@ -243,6 +249,14 @@ pub fn set_motion_ratios(axle: &mut Axle, name: &str, layout: Layout, o: &AxleOu
 /// Replace the typed roll-centre height and camber gain with roll of `axle`
 /// by the kinematic static values `v`, noting differences in `warnings`.
 fn apply_roll_geometry(axle: &mut Axle, name: &str, v: &KinematicAxle, warnings: &mut Vec<String>) {
+    if (axle.track.si() - v.track).abs() > TRACK_WARNING {
+        warnings.push(format!(
+            "{name}.track = {:.1} mm differs from the hardpoints' {:.1} mm (contact point to contact point): \
+             the typed track is used",
+            axle.track.si() * 1e3,
+            v.track * 1e3
+        ));
+    }
     let rc = v.heave.rc_height;
     if (axle.roll_centre_height.si() - rc).abs() > RC_WARNING {
         warnings.push(format!(

@@ -6,6 +6,7 @@ use std::path::Path;
 use super::error::{FieldError, SetupError};
 use super::model::Setup;
 use super::model::TyreRateSource;
+use super::plausibility::implausible_values;
 use super::source::SourceMap;
 use super::tyre_file::{SetupOrigin, read_tyre_file};
 use super::validate::{Violation, validate};
@@ -55,10 +56,25 @@ pub fn parse_setup_at(text: &str, file: &str, origin: &SetupOrigin) -> Result<Se
     }
     let violations = validate(&setup);
     if violations.is_empty() {
-        Ok(setup)
-    } else {
-        Err(SetupError::Invalid(violations.into_iter().map(|v| locate(v, &map, file)).collect()))
+        return Ok(setup);
     }
+    // A refused setup often has one cause elsewhere (`cg_height = "0.28 mm"`
+    // puts both roll centres above the CG): name each implausible value
+    // first, as the probable cause of the violations after it.
+    let causes = implausible_values(&setup)
+        .into_iter()
+        .filter(|w| !violations.iter().any(|v| v.field == w.field))
+        .map(|w| Violation {
+            reason: format!(
+                "outside the plausible range for a car, {} to {}: check the value and its unit \
+                 (the errors after this line may follow from it)",
+                w.low, w.high
+            ),
+            field: w.field,
+            value: w.value,
+        })
+        .collect::<Vec<_>>();
+    Err(SetupError::Invalid(causes.into_iter().chain(violations).map(|v| locate(v, &map, file)).collect()))
 }
 
 /// Fill each axle's absent `tyre_rate` with its tyre file's
@@ -130,17 +146,39 @@ fn serde_error(e: &toml::de::Error, map: &SourceMap, file: &str) -> FieldError {
     let message = first_line(e.message());
     let span = e.span().unwrap_or(0..0);
     let line = map.line_of(span.start);
+    let text = map.line_text(line);
     let at = map.path_at(&span).unwrap_or_default();
+    if at.is_empty()
+        && let Some(header) = text.strip_prefix("[[").and_then(|t| t.split("]]").next())
+    {
+        // An array-of-tables header where the setup has a table: toml
+        // gives no key path for it.
+        return FieldError {
+            file: file.into(),
+            line,
+            field: header.trim().to_string(),
+            value: text.to_string(),
+            reason: format!(
+                "a [[...]] header makes a list of tables, but `{0}` is one table: write [{0}]",
+                header.trim()
+            ),
+        };
+    }
     if let Some(name) = between(&message, "missing field `", "`") {
-        let field = if at.is_empty() { name.to_string() } else { format!("{at}.{name}") };
+        let field = missing_field_path(&at, name);
         return FieldError { file: file.into(), line, field, value: "(missing)".into(), reason: "required".into() };
     }
     if let Some(name) = between(&message, "unknown field `", "`") {
         let field = if at.ends_with(name) || at.is_empty() { at.clone() } else { format!("{at}.{name}") };
         let allowed = message.split_once(", expected ").map_or(String::new(), |(_, rest)| rest.to_string());
-        let reason =
-            if allowed.is_empty() { "unknown key".to_string() } else { format!("unknown key; allowed: {allowed}") };
-        return FieldError { file: file.into(), line, field, value: name.to_string(), reason };
+        let suggestion = closest_key(name, &allowed).map_or(String::new(), |k| format!("did you mean `{k}`? "));
+        let reason = if allowed.is_empty() {
+            "unknown key".to_string()
+        } else {
+            format!("unknown key; {suggestion}allowed: {allowed}")
+        };
+        let value = map.raw_value(&field).map_or_else(|| name.to_string(), str::to_string);
+        return FieldError { file: file.into(), line, field, value, reason };
     }
     if let Some(name) = between(&message, "unknown variant `", "`") {
         let allowed = message.split_once(", expected ").map_or(String::new(), |(_, rest)| rest.to_string());
@@ -155,6 +193,67 @@ fn serde_error(e: &toml::de::Error, map: &SourceMap, file: &str) -> FieldError {
     let value = map.raw_value(&at).unwrap_or("").to_string();
     let reason = message.strip_prefix(&format!("{value}: ")).unwrap_or(&message).to_string();
     FieldError { file: file.into(), line, field: at, value, reason }
+}
+
+/// The dotted path of a missing key `name` reported at key path `at`.
+///
+/// toml reports a table's missing key at the span that opened the table;
+/// a table opened only implicitly (its `[front]` header deleted, its
+/// `[front.tyre_scaling]` kept) is reported at the sub-table's header, so
+/// `at` may name a sub-table. The key belongs to the deepest prefix of
+/// `at` under which the embedded default setup has it (`front.track`, not
+/// `front.tyre_scaling.track`); `at` itself when the default has no such
+/// key (a corner-layout key, say).
+fn missing_field_path(at: &str, name: &str) -> String {
+    if at.is_empty() {
+        return name.to_string();
+    }
+    let default = SourceMap::new(EMBEDDED_DEFAULT);
+    let mut prefix = at;
+    loop {
+        let candidate = format!("{prefix}.{name}");
+        if default.raw_value(&candidate).is_some() {
+            return candidate;
+        }
+        match prefix.rfind('.') {
+            Some(i) => prefix = &prefix[..i],
+            None => break,
+        }
+    }
+    if default.raw_value(name).is_some() {
+        return name.to_string();
+    }
+    format!("{at}.{name}")
+}
+
+/// The allowed key nearest to a misspelt `name` (at most two edits), from
+/// serde's list "`a`, `b`, ...".
+fn closest_key<'a>(name: &str, allowed: &'a str) -> Option<&'a str> {
+    allowed
+        .split('`')
+        .skip(1)
+        .step_by(2)
+        .map(|k| (edit_distance(name, k), k))
+        .filter(|(d, _)| *d <= 2)
+        .min_by_key(|(d, _)| *d)
+        .map(|(_, k)| k)
+}
+
+/// Levenshtein distance between `a` and `b` (single-character inserts,
+/// deletes and substitutions).
+fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut diagonal = row[0];
+        row[0] = i + 1;
+        for (j, cb) in b.iter().enumerate() {
+            let next = (row[j + 1] + 1).min(row[j] + 1).min(diagonal + usize::from(ca != *cb));
+            diagonal = row[j + 1];
+            row[j + 1] = next;
+        }
+    }
+    row[b.len()]
 }
 
 fn between<'a>(text: &'a str, start: &str, end: &str) -> Option<&'a str> {
@@ -181,6 +280,22 @@ mod tests {
         }
     }
 
+    /// `cg_height = "0.28 mm"` was reported only as errors on the two
+    /// roll-centre lines; the implausible CG height comes first.
+    #[test]
+    fn an_implausible_value_is_named_before_the_errors_it_causes() {
+        let text = EMBEDDED_DEFAULT.replacen("cg_height = \"0.28 m\"", "cg_height = \"0.28 mm\"", 1);
+        let Err(SetupError::Invalid(errors)) = parse_setup(&text, "t.toml") else { panic!("refused") };
+        assert_eq!(errors[0].field, "mass.cg_height", "{errors:?}");
+        assert_eq!(errors[0].value, "\"0.28 mm\"");
+        assert!(
+            errors[0].reason.contains("plausible range") && errors[0].reason.contains("100 mm to 1500 mm"),
+            "{}",
+            errors[0].reason
+        );
+        assert!(errors[1..].iter().any(|e| e.field.contains("roll_centre_height")), "{errors:?}");
+    }
+
     #[test]
     fn wrong_unit_names_field_line_and_value() {
         let e = error_for(("heave_spring = \"20 N/mm\"", "heave_spring = \"20 kg\""));
@@ -189,6 +304,38 @@ mod tests {
         assert!(e.reason.contains("stiffness") && e.reason.contains("N/mm"), "{}", e.reason);
         let line = EMBEDDED_DEFAULT.lines().position(|l| l.starts_with("heave_spring")).unwrap() + 1;
         assert_eq!(e.line, line);
+    }
+
+    /// Deleting the `[front]` header reported `front.tyre_scaling.track`
+    /// (or `front.alignment.track`) missing; the key is `front.track`.
+    #[test]
+    fn a_deleted_table_header_names_the_real_missing_key() {
+        let text = EMBEDDED_DEFAULT.replacen("\n[front]\n", "\n", 1);
+        let Err(SetupError::Invalid(errors)) = parse_setup(&text, "t.toml") else { panic!("refused") };
+        assert_eq!(errors[0].field, "front.track", "{errors:?}");
+        assert_eq!(errors[0].value, "(missing)");
+    }
+
+    /// A `[[mass]]` header reported an empty key path (`t.toml:24:  = : ...`).
+    #[test]
+    fn an_array_of_tables_header_is_named() {
+        let e = error_for(("\n[mass]\n", "\n[[mass]]\n"));
+        assert_eq!(e.field, "mass");
+        assert_eq!(e.value, "[[mass]]");
+        assert!(e.reason.contains("write [mass]"), "{}", e.reason);
+    }
+
+    /// A misspelt key printed `heave_sprng = heave_sprng`: the value is the
+    /// value written, and the nearest allowed key is suggested.
+    #[test]
+    fn a_misspelt_key_shows_its_value_and_the_nearest_key() {
+        let e = error_for(("heave_spring = \"20 N/mm\"", "heave_sprng = \"20 N/mm\""));
+        assert_eq!(e.field, "front.suspension.decoupled.heave_sprng");
+        assert_eq!(e.value, "\"20 N/mm\"");
+        assert!(e.reason.contains("did you mean `heave_spring`?"), "{}", e.reason);
+        assert_eq!(edit_distance("heave_sprng", "heave_spring"), 1);
+        assert_eq!(edit_distance("", "abc"), 3);
+        assert_eq!(closest_key("zzzzzz", "`heave_spring`, `roll_spring`"), None);
     }
 
     /// VERTICAL_STIFFNESS of a shipped file read straight from its text

@@ -11,6 +11,7 @@ pub mod handling;
 pub mod hardpoints;
 pub mod load;
 pub mod model;
+pub mod plausibility;
 pub mod scenario;
 pub mod sheet_info;
 pub mod source;

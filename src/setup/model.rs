@@ -188,6 +188,11 @@ pub struct Axle {
     /// `tyre_rate` is not given (a given `tyre_rate` wins).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub tyre_file: Option<String>,
+    /// Why a typed `tyre_rate` differs from `tyre_file`'s
+    /// `VERTICAL_STIFFNESS` (`"Table 3.1 of the thesis"`): the setup states
+    /// the choice, so the difference is not warned about.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tyre_rate_reason: Option<String>,
     /// Multipliers of `tyre_file`'s Magic Formula scaling factors, keyed by
     /// the factor's name in lower case (`lmux = 0.6`, `lmuy = 0.6`, any
     /// `L*` factor the evaluator knows, `tyre::Coefficients::scaling_keys`):

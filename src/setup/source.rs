@@ -18,6 +18,7 @@ struct Entry {
 /// Index of a TOML text's keys by dotted path.
 #[derive(Debug, Clone, Default)]
 pub struct SourceMap {
+    text: String,
     line_starts: Vec<usize>,
     entries: Vec<Entry>,
 }
@@ -31,7 +32,7 @@ impl SourceMap {
         if let Ok(doc) = Document::parse(text.to_string()) {
             collect_table(doc.as_table(), "", text, &mut entries);
         }
-        SourceMap { line_starts, entries }
+        SourceMap { text: text.to_string(), line_starts, entries }
     }
 
     /// 1-based line of a byte offset.
@@ -66,6 +67,13 @@ impl SourceMap {
                 None => &p[..p.rfind('.')?],
             };
         }
+    }
+
+    /// The text of 1-based `line`, trimmed (empty past the end).
+    pub fn line_text(&self, line: usize) -> &str {
+        let Some(&start) = self.line_starts.get(line.saturating_sub(1)) else { return "" };
+        let end = self.line_starts.get(line).map_or(self.text.len(), |&e| e);
+        self.text[start..end].trim()
     }
 
     /// The value at `path` as written in the file.

@@ -124,7 +124,8 @@ pub fn warnings(setup: &Result<Resolved, String>, tyres: Option<&LoadedTyres>) -
         Some(Err(e)) => vec![e.to_string()],
         None => Vec::new(),
     };
-    setup.warnings().iter().cloned().chain(tyre_warnings).collect()
+    let implausible = crate::setup::plausibility::implausible_values(setup.source()).into_iter().map(|w| w.to_string());
+    setup.warnings().iter().cloned().chain(tyre_warnings).chain(implausible).collect()
 }
 
 /// Why a setup did not resolve.

@@ -4,6 +4,7 @@
 #[path = "../support/tools.rs"]
 mod tools;
 
+mod check;
 mod damper;
 mod dynamics;
 mod handling;

@@ -1,0 +1,92 @@
+//! `setupbench check` says what the other commands will say (issue 17):
+//! every warning they print, `--strict` turning warnings into exit 2, the
+//! shipped setups clean under `--strict`, a typed track against the
+//! hardpoints' and implausible values named with their plausible range.
+
+use assert_cmd::Command;
+
+const FSAE: &str = "setups/fsae_2022.toml";
+
+fn bin() -> Command {
+    Command::cargo_bin("setupbench").unwrap()
+}
+
+/// The FSAE setup with `from` replaced by `to`, in a temporary folder beside
+/// a copy of its tyre file.
+fn edited(from: &str, to: &str) -> (tempfile::TempDir, std::path::PathBuf) {
+    let dir = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string(FSAE).unwrap();
+    assert!(text.contains(from), "{from}");
+    let text = text.replace(from, to).replace("../tire_files/", "");
+    std::fs::copy("tire_files/FSAE_Defaults.tir", dir.path().join("FSAE_Defaults.tir")).unwrap();
+    let path = dir.path().join("setup.toml");
+    std::fs::write(&path, text).unwrap();
+    (dir, path)
+}
+
+fn stderr(cmd: &mut Command, code: i32) -> String {
+    String::from_utf8(cmd.assert().code(code).get_output().stderr.clone()).unwrap()
+}
+
+/// A new user's first commands print no warnings.
+#[test]
+fn the_shipped_setups_pass_check_strict_without_a_warning() {
+    for setup in [FSAE, "setups/club_single_seater.toml", "setups/road_car_hatchback.toml"] {
+        let err = stderr(bin().args(["check", "--strict", setup]), 0);
+        assert_eq!(err, "", "{setup}");
+        for command in ["ride", "ymd"] {
+            let err = stderr(bin().args([command, setup, "--format", "json"]), 0);
+            assert_eq!(err, "", "{command} {setup}");
+        }
+    }
+}
+
+/// Without `tyre_rate_reason` the FSAE car's 100 N/mm against the .tir's
+/// 200 N/mm is a warning on check as on ymd, and `--strict` refuses it.
+#[test]
+fn an_unstated_tyre_rate_difference_is_a_warning_that_strict_refuses() {
+    let reason = "tyre_rate_reason = \"Table 3.1 gives 100 N/mm; the generic .tir is not this car's tyre\"\n";
+    let (_d, path) = edited(reason, "");
+    let check = stderr(bin().arg("check").arg(&path), 0);
+    assert!(check.contains("front.tyre_rate = 100.0 N/mm differs from the tyre file's"), "{check}");
+    let ymd = stderr(bin().arg("ymd").arg(&path).args(["--format", "json"]), 0);
+    for line in ymd.lines().filter(|l| l.contains("warning")) {
+        assert!(check.contains(line), "check prints what ymd prints: {line}");
+    }
+    let strict = stderr(bin().args(["check", "--strict"]).arg(&path), 2);
+    assert!(strict.contains("2 warning(s), refused by --strict"), "{strict}");
+}
+
+/// The typed track is compared with the hardpoints' contact points.
+#[test]
+fn a_typed_track_that_differs_from_the_hardpoints_is_warned_about() {
+    let (_d, path) = edited("track = \"1.22 m\"", "track = \"1.25 m\"");
+    let err = stderr(bin().args(["check", "--strict"]).arg(&path), 2);
+    assert!(err.contains("front.track = 1250.0 mm differs from the hardpoints' 1220.0 mm"), "{err}");
+}
+
+/// A damper of 5 N s/m is valid but no car's: a warning naming the field,
+/// the value and the plausible range, from check and from ride alike.
+#[test]
+fn an_implausible_value_is_a_warning_with_its_range() {
+    let (_d, path) = edited("heave_damper = \"503.2 N s/m\"", "heave_damper = \"5 N s/m\"");
+    let expected = "front.suspension.decoupled.heave_damper = 5 N s/m is outside the plausible range for a car, \
+                    20 N s/m to 100000 N s/m";
+    let check = stderr(bin().arg("check").arg(&path), 0);
+    assert!(check.contains(expected), "{check}");
+    let ride = stderr(bin().arg("ride").arg(&path), 0);
+    assert!(ride.contains(expected), "{ride}");
+    stderr(bin().args(["check", "--strict"]).arg(&path), 2);
+}
+
+/// A tyre file that does not exist: check refuses what every handling
+/// command would refuse.
+#[test]
+fn a_missing_tyre_file_fails_check() {
+    let (_d, path) = edited(
+        "tyre_file = \"../tire_files/FSAE_Defaults.tir\"\ntyre_rate_reason",
+        "tyre_file = \"nope.tir\"\ntyre_rate_reason",
+    );
+    let err = stderr(bin().arg("check").arg(&path), 2);
+    assert!(err.contains("nope.tir"), "{err}");
+}
