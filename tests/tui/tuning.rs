@@ -178,7 +178,16 @@ fn a_click_selects_a_tab_and_a_row_and_the_wheel_scrolls() {
 
 #[test]
 fn warnings_are_shown_in_full() {
-    let mut app = app("fsae_2022");
+    // The FSAE car without its stated reasons warns (tyre rate against its tyre file).
+    let path = root().join("setups/fsae_2022.toml");
+    let text: String = fs::read_to_string(&path)
+        .unwrap()
+        .lines()
+        .filter(|l| !l.starts_with("tyre_rate_reason"))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let doc = SetupDocument::parse(&text, path.to_str().unwrap()).unwrap();
+    let mut app = App::new(doc, None, Keymap::defaults());
     assert!(!app.model.warnings.is_empty(), "the FSAE car warns (tyre rate against its tyre file)");
     let dumps = play(&mut app, "dump status\nkey w\ndump popup\n", (80, 24));
     let n = app.model.warnings.len();
