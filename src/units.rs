@@ -311,7 +311,7 @@ fn normalize_unit(unit: &str) -> String {
 /// Why a quantity could not be read.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum UnitError {
-    #[error("{text:?} is not a number with an optional unit")]
+    #[error("{text:?} is not a number with a unit")]
     NotANumber { text: String },
     #[error("{text:?} is not finite")]
     NotFinite { text: String },
@@ -731,7 +731,9 @@ mod tests {
     #[test]
     fn every_prefix_is_case_sensitive() {
         let lbf_in = 4.448_221_615_260_5 / 0.0254;
-        let cases: &[(Dimension, &[(&str, f64)], &[&str])] = &[
+        /// A dimension, its accepted symbols with the SI value of one, and refused spellings.
+        type Case<'a> = (Dimension, &'a [(&'a str, f64)], &'a [&'a str]);
+        let cases: &[Case] = &[
             (
                 Dimension::Mass,
                 &[("kg", 1.0), ("g", 1e-3), ("t", 1e3), ("lb", 0.453_592_37)],

@@ -127,11 +127,11 @@ fn parts_and_count(text: &str, dimension: Dimension, hint: Hint) -> Result<(f64,
                 }
             };
             let (from, to, step) = (with_unit(from)?, with_unit(to)?, with_unit(step)?);
-            if !(step > 0.0) || to < from {
+            if step.is_nan() || step <= 0.0 || to < from {
                 return Err("a range is FROM:TO:STEP with TO >= FROM and STEP > 0".into());
             }
             let count = ((to - from) / step + 1e-9).floor() + 1.0;
-            if !(count <= MAX_RANGE_POINTS as f64) {
+            if count.is_nan() || count > MAX_RANGE_POINTS as f64 {
                 return Err(format!("the range has {count:.0} points; at most {MAX_RANGE_POINTS} (use a larger STEP)"));
             }
             Ok((from, to, step, count as usize))
