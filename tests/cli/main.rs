@@ -6,6 +6,7 @@ mod binary;
 #[path = "../support/tools.rs"]
 mod tools;
 
+mod check;
 mod damper;
 mod dynamics;
 mod files;
@@ -19,5 +20,6 @@ mod sheet_render;
 mod streaming;
 mod study;
 mod tyre;
+mod units;
 mod vbi;
 mod work_bounds;
