@@ -22,6 +22,10 @@ pub const ROAD_SAMPLES: usize = 1 << 26;
 /// analyses' default of 1,200.
 pub const FREQUENCY_POINTS: usize = 100_000;
 
+/// Points of one `FROM:TO:STEP` range in a command-line flag (a sweep, a
+/// diagram axis, a speed list): 10,000.
+pub const RANGE_POINTS: usize = 10_000;
+
 /// A computation larger than its bound, refused before it started.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[error("{what} would be {}, more than the {bound} allowed; {hint}", size_text(*size))]
