@@ -6,8 +6,8 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use setupbench::setup::SetupDocument;
-use setupbench::tui::script::{redraw, test_terminal};
 use setupbench::tui::{Action, App, Keymap, update};
+use setupbench::tui::{redraw, test_terminal};
 
 const HEAVE: &str = "front.suspension.decoupled.heave_spring";
 

@@ -6,31 +6,34 @@
 //! than a frame goes to the [`worker`]. The [`script`] runner drives the
 //! same code on a `TestBackend`. See `docs/tui.md` and `docs/tui-script.md`.
 
-pub mod action;
-pub mod app;
-pub mod editor;
-pub mod error;
-pub mod keymap;
-pub mod mouse;
-pub mod optional;
-pub mod results;
-pub mod script;
-pub mod setup_rows;
-pub mod tab_bar;
-pub mod tabs;
-pub mod text;
-pub mod view;
-pub mod worker;
+pub(crate) mod action;
+pub(crate) mod app;
+pub(crate) mod editor;
+pub(crate) mod error;
+pub(crate) mod keymap;
+pub(crate) mod mouse;
+pub(crate) mod optional;
+pub(crate) mod results;
+pub(crate) mod script;
+pub(crate) mod setup_rows;
+pub(crate) mod tab_bar;
+pub(crate) mod tabs;
+pub(crate) mod text;
+pub(crate) mod view;
+pub(crate) mod worker;
 
 use std::time::Duration;
 
 use crossterm::event::{self, DisableMouseCapture, EnableMouseCapture, Event, KeyEventKind};
 
 pub use action::Action;
-pub use app::{App, Model, handle_key, update};
+pub use app::{App, EditTarget, Model, Question, handle_key, update};
 pub use error::TuiError;
 pub use keymap::{Key, Keymap};
-pub use script::{Script, render_text, run_script};
+pub use script::{Script, redraw, render_text, run_script, test_terminal};
+pub use tabs::road::RoadView;
+pub use tabs::tyre::{ALPHA_MAX, CURVE_POINTS, TyreCurves, shipped_tyre_files};
+pub use worker::JobKey;
 
 /// How long the event loop waits for input before polling the worker.
 const POLL: Duration = Duration::from_millis(50);

@@ -199,6 +199,7 @@ pub enum PanelRow {
 
 impl PanelRow {
     /// The label a row is matched by against the baseline.
+    #[cfg(test)]
     pub fn label(&self) -> &str {
         match self {
             PanelRow::Heading(t) | PanelRow::Missing(t) => t,

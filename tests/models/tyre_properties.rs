@@ -5,8 +5,8 @@ use std::path::Path;
 
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
+use setupbench::tyre::ABSENT_COEFFICIENTS;
 use setupbench::tyre::curves::{self, CurveConditions, linspace};
-use setupbench::tyre::model::ABSENT_COEFFICIENTS;
 use setupbench::tyre::{EvalOptions, MfVersion, TyreInput, TyreModel};
 
 const FILES: [&str; 6] = [

@@ -6,8 +6,8 @@ use setupbench::road::RoadClass;
 use setupbench::road::analysis::target_line;
 use setupbench::road::iso8608::FrequencyBand;
 use setupbench::setup::{EMBEDDED_DEFAULT, EMBEDDED_DEFAULT_NAME, SetupDocument};
-use setupbench::tui::tabs::road::RoadView;
-use setupbench::tui::tabs::tyre::{ALPHA_MAX, CURVE_POINTS, TyreCurves};
+use setupbench::tui::RoadView;
+use setupbench::tui::{ALPHA_MAX, CURVE_POINTS, TyreCurves};
 use setupbench::tui::{App, Key, Keymap, handle_key, render_text};
 use setupbench::tyre::curves::linspace;
 use setupbench::tyre::{EvalOptions, TyreInput, TyreModel};
@@ -110,7 +110,7 @@ fn tyre_file_cycles_through_the_shipped_files() {
     assert!(app.select_tab("Tyre"));
     // A tab computes when shown: wait for its job.
     app.model.worker.wait_idle();
-    let files = setupbench::tui::tabs::tyre::shipped_tyre_files();
+    let files = setupbench::tui::shipped_tyre_files();
     let here = files.iter().position(|f| f.ends_with("FSAE_Defaults.tir")).unwrap();
     let next = &files[(here + 1) % files.len()];
     keys(&mut app, &["F"]);

@@ -4,7 +4,7 @@
 //! zeta c_crit ratio).
 
 use assert_cmd::Command;
-use setupbench::tui::tabs::tyre::{ALPHA_MAX, CURVE_POINTS};
+use setupbench::tui::{ALPHA_MAX, CURVE_POINTS};
 use setupbench::tyre::curves::linspace;
 use setupbench::tyre::{EvalOptions, TyreInput, TyreModel};
 

@@ -3,8 +3,8 @@
 //! predicts, undo restores them, a refused entry changes nothing.
 
 use setupbench::setup::{EMBEDDED_DEFAULT, SetupDocument, Suspension};
-use setupbench::tui::app::{EditTarget, Question};
 use setupbench::tui::{Action, App, Key, Keymap, handle_key, render_text, update};
+use setupbench::tui::{EditTarget, Question};
 
 const HEAVE: &str = "front.suspension.decoupled.heave_spring";
 
@@ -206,7 +206,7 @@ fn below_the_minimum_size_it_says_so() {
 /// running: keys still work and the next job's result replaces the failure.
 #[test]
 fn a_panicking_background_job_is_shown_on_its_tab_and_the_app_keeps_running() {
-    use setupbench::tui::worker::JobKey;
+    use setupbench::tui::JobKey;
     let mut app = app();
     let tyre = app.tabs.iter().position(|t| t.title() == "Tyre").unwrap();
     app.show_tab(tyre);

@@ -33,7 +33,6 @@ pub struct Diagram {
     pub summary: YmdSummary,
     /// Steady-state loads at the tab's lateral acceleration.
     pub loads: LoadState,
-    pub warnings: Vec<String>,
 }
 
 /// The job's output: the setup's diagram and the baseline's.
@@ -70,7 +69,6 @@ pub fn compute(setup: &Resolved, origin: &SetupOrigin, speed: f64, ay: f64) -> R
         beta_lines: to_g(ymd.lines_constant_beta()),
         summary: ymd.summary.clone(),
         loads: car.load_state(ay, 0.0, speed),
-        warnings: setup.warnings().iter().chain(&car.warnings).cloned().collect(),
     })
 }
 

@@ -202,11 +202,6 @@ pub struct OptimiseTab {
 }
 
 impl OptimiseTab {
-    /// The current choices (the defaults for `setup` before the first change).
-    pub fn choices(&self) -> Option<&Choices> {
-        self.choices.as_ref()
-    }
-
     fn rows(&self, model: &Model) -> Vec<ParamRow> {
         let Some(c) = &self.choices else { return Vec::new() };
         let mut rows: Vec<ParamRow> = c

@@ -10,7 +10,7 @@ use ratatui::symbols::Marker;
 use ratatui::text::Span;
 use ratatui::widgets::{Axis, Block, Borders, Chart, Dataset, GraphType, Row, Table};
 
-use super::run_params::{ParamSet, RunPair, RunParams, RunTab, RunView, metrics_table};
+use super::run_params::{ParamSet, RunParams, RunTab, RunView, metrics_table};
 use crate::dynamics::ModelKind;
 use crate::dynamics::damped_modes::{DampedMode, damped_modes};
 use crate::dynamics::frf::road_gain_curves;
@@ -32,9 +32,6 @@ pub struct ResponseResult {
     pub modes: Vec<DampedMode>,
     pub metrics: RideMetrics,
 }
-
-/// The job's output: the setup's result and the baseline's.
-pub type ResponsePair = RunPair<ResponseResult>;
 
 /// Compute the response of `setup` for `kind` on `run`.
 pub fn compute(setup: &Resolved, kind: ModelKind, run: &RoadRun) -> Result<ResponseResult, String> {

@@ -11,7 +11,7 @@ use ratatui::symbols::Marker;
 use ratatui::text::Span;
 use ratatui::widgets::{Axis, Block, Borders, Chart, Dataset, GraphType};
 
-use super::run_params::{ParamSet, RunPair, RunParams, RunTab, RunView, metrics_table};
+use super::run_params::{ParamSet, RunParams, RunTab, RunView, metrics_table};
 use crate::dynamics::ModelKind;
 use crate::dynamics::metrics::RideMetrics;
 use crate::dynamics::scenario::{RoadRun, time_run};
@@ -33,9 +33,6 @@ pub struct SimResult {
     /// Newton steps that did not converge.
     pub unconverged_steps: usize,
 }
-
-/// The job's output: the setup's result and the baseline's.
-pub type SimPair = RunPair<SimResult>;
 
 fn thin(time: &[f64], values: &[f64], scale: f64) -> Vec<(f64, f64)> {
     let stride = (time.len() / TRACE_POINTS).max(1);

@@ -244,13 +244,6 @@ impl TyreTab {
         }
     }
 
-    /// Show the tyre at `path` and compute its curves (for wiring a setup's
-    /// `tyre_file`).
-    pub fn set_tyre_file(&mut self, model: &mut Model, path: &Path) {
-        self.open(path);
-        self.submit(model);
-    }
-
     /// Open the setup's `tyre_file` given relative to its folder (the
     /// embedded default sits in the crate's `setups/`); a shipped file opens
     /// under its shipped name, so cycling with the next-file key continues
@@ -281,11 +274,6 @@ impl TyreTab {
             crate::handling::tyres::apply_tyre_scaling(Arc::make_mut(m), axle);
             self.scaling = Some(text);
         }
-    }
-
-    /// The path of the tyre shown.
-    pub fn path(&self) -> &Path {
-        &self.path
     }
 
     /// The curve inputs of the current state.
