@@ -4,7 +4,7 @@
 //! target holds either its old or its new complete content.
 //!
 //! - The temporary file is named `.<target name>.setupbench-tmp-XXXXXX`
-//!   ([`temp_prefix`]), so one left behind by a killed process is
+//!   (`temp_prefix`), so one left behind by a killed process is
 //!   recognised and removed by the next write of the same target.
 //! - Permissions: a replaced file keeps its mode; a new file gets the
 //!   process's default (0o666 less the umask), not the 0o600 a temporary
@@ -20,10 +20,10 @@ use std::io::Write;
 use std::path::Path;
 
 /// The marker in a temporary file's name: `.<name>` + this + random.
-pub const TEMP_MARKER: &str = ".setupbench-tmp-";
+const TEMP_MARKER: &str = ".setupbench-tmp-";
 
 /// The name prefix of the temporary files of a target named `name`.
-pub fn temp_prefix(name: &str) -> String {
+fn temp_prefix(name: &str) -> String {
     format!(".{name}{TEMP_MARKER}")
 }
 
