@@ -13,7 +13,7 @@
 //!   prints ...066.3 with `{}`, ...066.2 with Ryu). A tie needs the exact
 //!   binary value to end in a 5 one decimal past the shortest digits, so
 //!   its exact decimal expansion has at most 18 significant digits; values
-//!   that short (see [`tie_possible`]) go through the standard library, as
+//!   that short (see `tie_possible`) go through the standard library, as
 //!   do zeros and non-finite values.
 //! - [`push_fixed`] is `format!("{:.d$}", v)`: the exact binary value
 //!   rounded to `d` decimals, ties to even (as the standard library's exact

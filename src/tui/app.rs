@@ -75,10 +75,16 @@ pub struct Model {
     pub ride: Result<RideReport, String>,
     /// The setup rows of the current setup (Setup tab, edits).
     pub rows: Vec<SetupRow>,
+    /// The setup marked as baseline (`b`), which the tabs compare against; `None` until marked.
     pub baseline: Option<Baseline>,
+    /// The one-line editor while text is being entered (a field value, a path, the filter).
     pub editor: Option<Editor>,
+    /// The latest status-line message (shown until another replaces it).
     pub message: Option<Message>,
+    /// The yes/no question awaiting an answer; while it is open, actions other
+    /// than confirm, cancel and quit (which cancels) are ignored.
     pub question: Option<Question>,
+    /// The key-binding help popup is open.
     pub show_help: bool,
     /// The warnings popup is open.
     pub show_warnings: bool,
@@ -95,6 +101,7 @@ pub struct Model {
     pub filter: String,
     /// Optional fields and sections the setup could add (`+` rows).
     pub addable: Vec<Addable>,
+    /// The background thread that runs the tabs' longer computations.
     pub worker: Worker,
     /// Counts baseline marks and clears, so tabs that compare against the
     /// baseline recompute when it changes.
@@ -409,10 +416,13 @@ impl Model {
 /// the others are marked stale and recompute when they are shown
 /// ([`App::show_tab`]), so a keystroke costs one tab's job, not every tab's.
 pub struct App {
+    /// Everything the views draw from, except per-tab view state.
     pub model: Model,
+    /// The tabs in display order (`tabs::registry`), each with its own view state.
     pub tabs: Vec<Box<dyn Tab>>,
     /// Index of the shown tab (change it through [`App::show_tab`]).
     pub active: usize,
+    /// The key bindings in force (the embedded defaults merged with the user's file).
     pub keymap: Keymap,
     /// Set when the user has quit.
     pub should_quit: bool,

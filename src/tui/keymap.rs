@@ -45,8 +45,11 @@ impl Mode {
 /// character itself; `shift-tab` is `backtab`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub struct Key {
+    /// The key itself (a character or a named key).
     pub code: KeyCodeName,
+    /// Control is held.
     pub ctrl: bool,
+    /// Alt is held.
     pub alt: bool,
 }
 

@@ -1,10 +1,16 @@
 //! The interactive workbench, Elm style: [`App`] is the model, [`Action`]
-//! the verbs, [`update`] the only state change, [`view::draw`] a pure
+//! the verbs, [`update`] the only state change, `view::draw` a pure
 //! function of the app. Keys come through the [`Keymap`] (data, merged
-//! from the embedded defaults and the user's file). Tabs live in
-//! [`tabs`], one module each, listed in [`tabs::registry`]. Work longer
-//! than a frame goes to the [`worker`]. The [`script`] runner drives the
-//! same code on a `TestBackend`. See `docs/tui.md` and `docs/tui-script.md`.
+//! from the embedded defaults and the user's file). Tabs live in `tabs`,
+//! one module each, listed in `tabs::registry`. Work longer than a frame
+//! goes to the worker thread (results keyed by [`JobKey`]). The script
+//! runner ([`Script`], [`run_script`]) drives the same code on a
+//! `TestBackend` ([`test_terminal`], [`render_text`]). See `docs/tui.md` and
+//! `docs/tui-script.md`.
+//!
+//! The submodules are private to the crate; what a caller needs (the
+//! terminal entry point, the script runner, and the types the tests
+//! inspect) is re-exported here.
 
 pub(crate) mod action;
 pub(crate) mod app;

@@ -42,7 +42,9 @@ pub enum Command {
 /// A parsed script: commands with their 1-based line numbers.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Script {
+    /// Name used in messages (path or label).
     pub file: String,
+    /// Each command with its 1-based line number, in file order.
     pub commands: Vec<(usize, Command)>,
 }
 

@@ -1,9 +1,9 @@
 //! Tyres: ADAMS/TNO `.tir` property files and the steady-state Magic
 //! Formula (MF 5.2, MF 6.1, MF 6.2) in ISO-W axes.
 //!
-//! - [`tir_file`] reads the text format; [`tir_units`] converts `[UNITS]`;
-//!   [`model`] turns a file into a [`TyreModel`] (version, coefficients,
-//!   warnings); [`coefficients`] lists every coefficient with its default.
+//! - `tir_file` reads the text format into a [`TirDocument`]; `tir_units`
+//!   converts `[UNITS]` ([`TirUnits`]); `model` turns a file into a
+//!   [`TyreModel`] (version, coefficients, warnings); [`coefficients`] lists every coefficient with its default.
 //! - [`magic_formula`] evaluates forces and moments ([`TyreModel::evaluate`]),
 //!   [`limits`] applies the file's input ranges and the low-speed reduction.
 //! - [`axes`] converts between ISO-W and SAE; [`curves`] builds the

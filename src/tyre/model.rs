@@ -82,6 +82,7 @@ pub const ABSENT_COEFFICIENTS: &str = "absent coefficients";
 pub struct TyreModel {
     /// Name of the file it was read from.
     pub file: String,
+    /// The Magic Formula version, from `FITTYP`, else from `PROPERTY_FILE_FORMAT`.
     pub version: MfVersion,
     /// `FITTYP` as written, if present.
     pub fittyp: Option<i64>,

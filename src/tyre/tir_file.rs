@@ -34,6 +34,7 @@ pub struct TirEntry {
     pub section: String,
     /// Key, upper case.
     pub key: String,
+    /// The value as written, in the file's units (see [`super::TirUnits`]).
     pub value: TirValue,
     /// 1-based line number in the file.
     pub line: usize,
@@ -42,8 +43,11 @@ pub struct TirEntry {
 /// One row of a table section (e.g. `[SHAPE]`).
 #[derive(Debug, Clone, PartialEq)]
 pub struct TirTableRow {
+    /// Section the row is in, upper case, without brackets.
     pub section: String,
+    /// The row's numbers, left to right, as written (no unit conversion).
     pub values: Vec<f64>,
+    /// 1-based line number in the file.
     pub line: usize,
 }
 
@@ -52,7 +56,9 @@ pub struct TirTableRow {
 pub struct TirDocument {
     /// Name used in messages (path or label).
     pub file: String,
+    /// Every `KEY = value` line, in file order.
     pub entries: Vec<TirEntry>,
+    /// Every row of numbers of a table section, in file order.
     pub table_rows: Vec<TirTableRow>,
 }
 

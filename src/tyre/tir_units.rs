@@ -18,14 +18,19 @@ use super::tir_file::{TirDocument, TirValue};
 pub enum KeyDimension {
     /// Dimensionless (all Magic Formula coefficients and scale factors).
     Ratio,
+    /// Length [m] (radii, widths, deflections).
     Length,
+    /// Speed [m/s]: file length per file time.
     Velocity,
+    /// Force [N] (loads).
     Force,
+    /// Pressure [Pa] (`[UNITS]` `PRESSURE`, else file force per file length squared).
     Pressure,
     /// Force per length [N/m].
     Stiffness,
     /// Force time per length [N s/m].
     Damping,
+    /// Angle [rad] (the slip-angle and camber limits).
     Angle,
 }
 

@@ -83,8 +83,9 @@ impl RoadInputs {
 /// A generated road and its analysis.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RoadView {
+    /// The inputs it was generated from.
     pub inputs: RoadInputs,
-    /// The first [`PROFILE_SHOWN`] m of the profile: (x [m], z [mm]).
+    /// The first `PROFILE_SHOWN` m of the profile: (x [m], z [mm]).
     pub profile: Vec<(f64, f64)>,
     /// The analysis, or why the road could not be made.
     pub analysis: Result<RoadAnalysis, String>,

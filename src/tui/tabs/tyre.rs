@@ -84,6 +84,7 @@ pub struct Peak {
 /// The curves of one tyre at one set of inputs.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TyreCurves {
+    /// The inputs they were computed for.
     pub inputs: TyreInputs,
     /// The three loads [N].
     pub loads: [f64; 3],
