@@ -40,20 +40,29 @@ pub enum Dimension {
     Ratio,
     /// A share of a whole, stored as a fraction (0.43); accepts `%`.
     Fraction,
+    /// Mass [kg].
     Mass,
+    /// Length [m].
     Length,
+    /// Force [N].
     Force,
     /// Linear spring rate [N/m].
     Stiffness,
     /// Linear damping coefficient [N s/m].
     Damping,
+    /// Frequency [Hz].
     Frequency,
+    /// Angle [rad].
     Angle,
+    /// Speed [m/s].
     Velocity,
+    /// Acceleration [m/s^2].
     Acceleration,
     /// Mass moment of inertia [kg m^2].
     Inertia,
+    /// Pressure [Pa].
     Pressure,
+    /// Time [s].
     Time,
     /// Roll or pitch stiffness [N m/rad].
     AngularStiffness,
@@ -311,19 +320,55 @@ fn normalize_unit(unit: &str) -> String {
 /// Why a quantity could not be read.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum UnitError {
+    /// The number part does not parse.
     #[error("{text:?} is not a number with a unit")]
-    NotANumber { text: String },
+    NotANumber {
+        /// The text as given.
+        text: String,
+    },
+    /// The number, or its SI value, is infinite or NaN.
     #[error("{text:?} is not finite")]
-    NotFinite { text: String },
+    NotFinite {
+        /// The text as given.
+        text: String,
+    },
+    /// The unit is known but of another dimension (`mm` for a force).
     #[error("unit {unit:?} is a {found} unit, but a {expected} is needed (units: {accepted})")]
-    WrongDimension { unit: String, found: &'static str, expected: &'static str, accepted: String },
+    WrongDimension {
+        /// The unit as written.
+        unit: String,
+        /// The dimension that unit belongs to.
+        found: &'static str,
+        /// The dimension the field needs.
+        expected: &'static str,
+        /// The field's accepted units, comma separated.
+        accepted: String,
+    },
+    /// The unit is not one the field accepts (symbols are case-sensitive).
     #[error("unknown unit {unit:?} for a {expected} (units: {accepted}; unit symbols are case-sensitive)")]
-    UnknownUnit { unit: String, expected: &'static str, accepted: String },
+    UnknownUnit {
+        /// The unit as written.
+        unit: String,
+        /// The dimension the field needs.
+        expected: &'static str,
+        /// The field's accepted units, comma separated.
+        accepted: String,
+    },
+    /// A bare number where a dimensional quantity needs its unit.
     #[error(
         "{number} has no unit, but a {expected} needs one: write it with its unit, \
          e.g. \"{number} {probable}\" (units: {accepted})"
     )]
-    MissingUnit { number: String, expected: &'static str, probable: &'static str, accepted: String },
+    MissingUnit {
+        /// The number as written.
+        number: String,
+        /// The dimension the field needs.
+        expected: &'static str,
+        /// The unit in which the number is a plausible value of the field.
+        probable: &'static str,
+        /// The field's accepted units, comma separated.
+        accepted: String,
+    },
 }
 
 impl UnitError {
@@ -486,6 +531,7 @@ pub fn parse_display(text: &str) -> Option<(f64, Dimension)> {
 
 /// Type-level tag of a [`Dimension`], so setup fields carry their dimension.
 pub trait Dim {
+    /// The dimension the tag stands for.
     const DIMENSION: Dimension;
 }
 
@@ -585,6 +631,7 @@ pub mod dim {
     macro_rules! dims {
         ($($name:ident),*) => {$(
             #[derive(Debug, Clone, Copy, PartialEq)]
+            #[doc = concat!("The [`Dimension::", stringify!($name), "`] tag.")]
             pub struct $name;
             impl Dim for $name { const DIMENSION: Dimension = Dimension::$name; }
         )*};

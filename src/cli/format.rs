@@ -22,7 +22,9 @@ pub enum OutputFormat {
 /// A text table: headers carry their unit, e.g. `"wheel rate [N/mm]"`.
 #[derive(Debug, Default, Clone)]
 pub struct Table {
+    /// Column titles, each with its unit.
     pub headers: Vec<String>,
+    /// The cells, row by row, as many as there are headers.
     pub rows: Vec<Vec<String>>,
 }
 

@@ -87,6 +87,7 @@ pub fn load_resolved_quietly(path: &std::path::Path) -> Result<(crate::kinematic
 #[derive(Debug, Parser)]
 #[command(name = "setupbench", version, about, long_about = None)]
 pub struct Cli {
+    /// The subcommand; none opens the workbench on the embedded default.
     #[command(subcommand)]
     pub command: Option<Command>,
 }

@@ -28,7 +28,9 @@ pub const MAX_RANGE_POINTS: usize = crate::work_bounds::RANGE_POINTS;
 /// and the plausible SI range (see [`Dimension::probable_unit`]).
 #[derive(Debug, Clone, Copy)]
 pub struct Hint {
+    /// Units to try first for a bare number, in order (`["km/h", "m/s"]`).
     pub preferred: &'static [&'static str],
+    /// The range [SI] a value of the flag plausibly lies in.
     pub plausible_si: (f64, f64),
     /// The unit the flag's name states (`--alpha-deg`): a bare number is in it.
     pub named_unit: Option<&'static str>,

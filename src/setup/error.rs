@@ -27,19 +27,47 @@ impl fmt::Display for FieldError {
 /// Why a setup could not be read, used or written.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SetupError {
+    /// The file could not be read.
     #[error("{file}: cannot read the file: {reason}")]
-    Read { file: String, reason: String },
+    Read {
+        /// The setup file's path.
+        file: String,
+        /// The system's reason.
+        reason: String,
+    },
+    /// The file is not valid TOML.
     #[error("{file}:{line}: not valid TOML: {reason}")]
-    Syntax { file: String, line: usize, reason: String },
+    Syntax {
+        /// The setup file's path.
+        file: String,
+        /// 1-based line of the error.
+        line: usize,
+        /// The TOML parser's reason.
+        reason: String,
+    },
+    /// One or more fields are missing or out of range, each located.
     #[error("{}", join_lines(.0))]
     Invalid(Vec<FieldError>),
+    /// The file could not be written.
     #[error("{file}: cannot write the file: {reason}")]
-    Write { file: String, reason: String },
+    Write {
+        /// The target's path.
+        file: String,
+        /// The system's reason.
+        reason: String,
+    },
     /// The target of a save exists and replacing it was not asked for.
     #[error("{file}: exists and was not replaced")]
-    Exists { file: String },
+    Exists {
+        /// The target's path.
+        file: String,
+    },
+    /// An edit named a key path the setup does not have.
     #[error("{path}: no such field in the setup file")]
-    NoSuchField { path: String },
+    NoSuchField {
+        /// The dotted key path (`front.suspension.decoupled.heave_spring`).
+        path: String,
+    },
 }
 
 fn join_lines(errors: &[FieldError]) -> String {

@@ -24,13 +24,18 @@ use crate::units::{Damping, Dim, Force, Fraction, Inertia, Length, Mass, Quantit
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Setup {
+    /// `[car]`: the car's name and description.
     pub car: CarInfo,
+    /// `[mass]`: the car's mass and inertia without driver.
     pub mass: MassProperties,
     /// Driver (or ballast) carried by the sprung mass; absent means none.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub driver: Option<Driver>,
+    /// `[geometry]`: wheelbase and CG position.
     pub geometry: Geometry,
+    /// `[front]`: the front axle.
     pub front: Axle,
+    /// `[rear]`: the rear axle.
     pub rear: Axle,
     /// Design bands the derived values are checked and coloured against.
     #[serde(default)]
@@ -60,7 +65,9 @@ pub struct Setup {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct CarInfo {
+    /// The car's name, as sheets and the TUI title show it.
     pub name: String,
+    /// Free text about the car or the setup.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub description: Option<String>,
 }
@@ -251,10 +258,13 @@ fn unresolved_tyre_rate() -> Stiffness {
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct AxleDampers {
+    /// The heave damper's curve (decoupled layout).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub heave: Option<DamperSpec>,
+    /// The roll damper's curve (decoupled layout).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub roll: Option<DamperSpec>,
+    /// Each corner damper's curve, left and right alike (corner layout).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub corner: Option<DamperSpec>,
 }
@@ -317,7 +327,9 @@ impl DamperSpec {
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct DamperTableSpec {
+    /// Damper velocities, bump positive, strictly increasing [m/s].
     pub velocity: Vec<Velocity>,
+    /// The force at each velocity, non-decreasing [N].
     pub force: Vec<Force>,
 }
 
@@ -422,7 +434,9 @@ pub struct Targets {
 /// A closed band `[min, max]` of a quantity, written as a two-element array.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Band<D: Dim> {
+    /// Lower end [SI of `D`].
     pub min: Quantity<D>,
+    /// Upper end [SI of `D`].
     pub max: Quantity<D>,
 }
 

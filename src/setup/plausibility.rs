@@ -81,8 +81,9 @@ pub struct Implausible {
     pub field: String,
     /// The value in engineering units.
     pub value: String,
-    /// The plausible range, in engineering units.
+    /// The plausible range's lower end, in engineering units.
     pub low: String,
+    /// The plausible range's upper end, in engineering units.
     pub high: String,
 }
 

@@ -93,7 +93,9 @@ pub struct AxleSheet {
 /// A quantity per side of an axle: `[left, right]`, or one value for both.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PerSide<D: Dim> {
+    /// The left side's value [SI of `D`].
     pub left: Quantity<D>,
+    /// The right side's value [SI of `D`].
     pub right: Quantity<D>,
 }
 
