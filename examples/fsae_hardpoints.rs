@@ -163,7 +163,7 @@ fn main() {
         println!("# solved: {:?} -> {:?}", d.unknowns, values(&d, &d.unknowns));
         let h = hardpoints(&d, &d.unknowns);
         println!("[{name}.hardpoints]");
-        for (key, p) in setupbench::setup::hardpoints::named_points(&h) {
+        for (key, p) in setupbench::setup::named_points(&h) {
             println!("{key} = {}", show(&p));
         }
         println!("loaded_radius = \"{:.1} mm\"\n", h.loaded_radius.si() * 1e3);

@@ -4,26 +4,28 @@
 //!
 //! File format: see `README.md` ("Setup files") and `setups/*.toml`.
 
-pub mod catalogue;
-pub mod document;
-pub mod error;
-pub mod handling;
-pub mod hardpoints;
-pub mod load;
-pub mod model;
-pub mod plausibility;
-pub mod scenario;
-pub mod sheet_info;
-pub mod source;
-pub mod tyre_file;
-pub mod validate;
+pub(crate) mod catalogue;
+pub(crate) mod document;
+pub(crate) mod error;
+pub(crate) mod handling;
+pub(crate) mod hardpoints;
+pub(crate) mod load;
+pub(crate) mod model;
+pub(crate) mod plausibility;
+pub(crate) mod scenario;
+pub(crate) mod sheet_info;
+pub(crate) mod source;
+pub(crate) mod tyre_file;
+pub(crate) mod validate;
 
 pub use document::SetupDocument;
 pub use error::{FieldError, SetupError};
+pub use hardpoints::named_points;
 pub use load::{
     EMBEDDED_DEFAULT, EMBEDDED_DEFAULT_NAME, load_setup, parse_embedded_default, parse_setup, parse_setup_at,
 };
 pub use model::*;
+pub use scenario::RoadEntryError;
 pub use tyre_file::{
     BUILTIN_PREFIX, EMBEDDED_TIR_FILES, SetupOrigin, TyreFileError, read_named_tyre, read_tyre_file, rebase_tyre_file,
     resolve_tyre_path,
