@@ -33,9 +33,32 @@ pub const STANDARD_GRAVITY: f64 = 9.80665;
 /// Degrees per radian.
 pub const DEG_PER_RAD: f64 = 180.0 / std::f64::consts::PI;
 
-/// Physical dimension of a quantity, with its accepted units.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Dimension {
+/// Declares [`Dimension`] and, in [`dim`], one marker type per dimension,
+/// from one list.
+macro_rules! dimensions {
+    ($($(#[doc = $doc:literal])* $name:ident,)*) => {
+        /// Physical dimension of a quantity, with its accepted units.
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+        pub enum Dimension {
+            $($(#[doc = $doc])* $name,)*
+        }
+
+        /// Marker types for [`Quantity`], one per [`Dimension`].
+        pub mod dim {
+            use super::{Dim, Dimension};
+            $(
+                #[derive(Debug, Clone, Copy, PartialEq)]
+                #[doc = concat!("The [`Dimension::", stringify!($name), "`] tag.")]
+                pub struct $name;
+                impl Dim for $name {
+                    const DIMENSION: Dimension = Dimension::$name;
+                }
+            )*
+        }
+    };
+}
+
+dimensions! {
     /// A pure number (motion ratio, damping ratio); no unit accepted.
     Ratio,
     /// A share of a whole, stored as a fraction (0.43); accepts `%`.
@@ -623,40 +646,6 @@ impl<'de, D: Dim> Deserialize<'de> for Quantity<D> {
         }
         deserializer.deserialize_any(QuantityVisitor(PhantomData))
     }
-}
-
-/// Marker types for [`Quantity`], one per [`Dimension`].
-pub mod dim {
-    use super::{Dim, Dimension};
-    macro_rules! dims {
-        ($($name:ident),*) => {$(
-            #[derive(Debug, Clone, Copy, PartialEq)]
-            #[doc = concat!("The [`Dimension::", stringify!($name), "`] tag.")]
-            pub struct $name;
-            impl Dim for $name { const DIMENSION: Dimension = Dimension::$name; }
-        )*};
-    }
-    dims!(
-        Ratio,
-        Fraction,
-        Mass,
-        Length,
-        Force,
-        Stiffness,
-        Damping,
-        Frequency,
-        Angle,
-        Velocity,
-        Acceleration,
-        Inertia,
-        Pressure,
-        Time,
-        AngularStiffness,
-        RollGradient,
-        Temperature,
-        FlexuralRigidity,
-        MassPerLength
-    );
 }
 
 /// Plain number (motion ratio, damping ratio).
