@@ -7,7 +7,7 @@
 //! analysis takes.
 //!
 //! Dependencies point one way (`a <- b`: `b` uses `a`):
-//! `units <- tyre, road <- setup <- kinematics <- ride <- damper <-
+//! `units <- tyre, road <- setup <- kinematics <- ride <- statics, damper <-
 //! dynamics, handling <- optimise, bridge, sheet <- study <- cli, tui`.
 //! See `docs/architecture.md`.
 
@@ -25,6 +25,7 @@ pub mod ride;
 pub mod road;
 pub mod setup;
 pub mod sheet;
+pub mod statics;
 pub mod study;
 pub mod text_output;
 #[cfg(feature = "tui")]

@@ -5,6 +5,7 @@
 pub mod error;
 pub mod format;
 
+mod adjust;
 mod check;
 mod damper;
 mod kinematics;
@@ -131,6 +132,8 @@ pub enum Command {
     Kinematics(kinematics::KinematicsArgs),
     /// Parameter sweeps (grid, Latin hypercube) over road scenarios, sensitivities; `study merge` joins shards.
     Study(study::StudyArgs),
+    /// The car on the setup pad: ride heights, corner weights, cross weight; adjuster changes, sensitivities, targets.
+    Adjust(adjust::AdjustArgs),
 }
 
 /// Run one subcommand, writing its output to `out`.
@@ -153,5 +156,6 @@ pub fn run(command: &Command, out: &mut dyn Write) -> Result<(), CliError> {
         Command::Sheet(args) => sheet::run(args, out),
         Command::Kinematics(args) => kinematics::run(args, out),
         Command::Study(args) => study::run(args, out),
+        Command::Adjust(args) => adjust::run(args, out),
     }
 }

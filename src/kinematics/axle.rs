@@ -155,13 +155,16 @@ impl AxleKinematics {
                 let e = (hl - hr).normalize();
                 Vector2::new(-e.dot(&self.rocker_point_rate(p, 0, hl)), e.dot(&self.rocker_point_rate(p, 1, hr)))
             }
-            Layout::Corner { .. } => {
-                let s = self.spring_point(p, 0);
-                let chassis = self.left.geometry.spring_chassis.unwrap_or(V3::zeros());
-                let e = (s - chassis).normalize();
-                Vector2::new(-e.dot(&self.rocker_point_rate(p, 0, s)), 0.0)
-            }
+            Layout::Corner { .. } => Vector2::new(self.corner_spring_installation(p, 0), 0.0),
         }
+    }
+
+    /// Compression of corner `i`'s spring per unit travel of its own wheel
+    /// (corner layout): -dL_i/dz_i = -e . dS/dz_i [-].
+    pub fn corner_spring_installation(&self, p: &AxlePosition, i: usize) -> f64 {
+        let s = self.spring_point(p, i);
+        let chassis = self.corners()[i].geometry.spring_chassis.unwrap_or(V3::zeros());
+        -(s - chassis).normalize().dot(&self.rocker_point_rate(p, i, s))
     }
 
     /// d(r psi_i)/dz_i for both corners, without the sign [m/m].

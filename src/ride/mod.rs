@@ -17,8 +17,10 @@ pub(crate) mod report;
 pub(crate) mod selection;
 
 pub use axle::AxleRide;
+pub use installation::{heave_element, roll_element};
 pub use load_transfer::{AxleTransfer, LoadTransfer};
 pub use mass::{MassBreakdown, mass_breakdown};
+pub use oscillator::{natural_frequency, series};
 pub use quantities::{
     AxleQuantity, BandStatus, CarQuantity, axle_quantities, car_quantities, display_value, label_with_unit,
 };

@@ -128,6 +128,37 @@ impl SetupDocument {
         })
     }
 
+    /// Set each `(path, value)` (existing keys, or new keys in existing
+    /// tables), then re-validate once: for values that must change together
+    /// (a bar position and its `bar_rate`). On error nothing changes.
+    pub fn set_all(&mut self, values: &[(String, Value)]) -> Result<(), SetupError> {
+        let mut edited = self.clone();
+        for (path, value) in values {
+            edited.edit_unchecked(path, value.clone())?;
+        }
+        let setup = parse_setup_at(&edited.doc.to_string(), &self.file, &self.origin)?;
+        self.doc = edited.doc;
+        self.setup = setup;
+        Ok(())
+    }
+
+    /// Set one value without re-validating (see [`Self::set_all`]).
+    fn edit_unchecked(&mut self, path: &str, value: Value) -> Result<(), SetupError> {
+        let no_such = || SetupError::NoSuchField { path: path.to_string() };
+        let (parents, key) = path.rsplit_once('.').ok_or_else(no_such)?;
+        let mut item = self.doc.as_item_mut();
+        for part in parents.split('.') {
+            item = item.as_table_like_mut().and_then(|t| t.get_mut(part)).ok_or_else(no_such)?;
+        }
+        let table = item.as_table_like_mut().ok_or_else(no_such)?;
+        let mut value = value;
+        if let Some(Item::Value(old)) = table.get(key) {
+            *value.decor_mut() = old.decor().clone();
+        }
+        table.insert(key, Item::Value(value));
+        Ok(())
+    }
+
     /// Add (or replace) `item` at dotted `path` — a value, or a whole
     /// section as a table — creating the missing tables on the way as
     /// `[a.b]` sections, and re-validate: an optional field or section is

@@ -4,6 +4,7 @@
 //!
 //! File format: see `README.md` ("Setup files") and `setups/*.toml`.
 
+pub(crate) mod adjusters;
 pub(crate) mod catalogue;
 pub(crate) mod document;
 pub(crate) mod error;

@@ -13,6 +13,7 @@ use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
 use std::collections::BTreeMap;
 
+pub use super::adjusters::{Adjusters, BarAdjuster, CamberShim, LengthAdjuster, Pad, ShimPoint};
 pub use super::catalogue::{ClickMapSpec, SpringCatalogue};
 pub use super::handling::{Aero, Alignment, AntiGeometry, Steering};
 pub use super::hardpoints::{Hardpoints, Point};
@@ -221,9 +222,17 @@ pub struct Axle {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub hardpoints: Option<Hardpoints>,
     /// Setup-sheet settings of the axle (tyre compound, pressures, ride
-    /// heights, corner weights...); printed on the sheet, used by no computation.
+    /// heights, corner weights...); printed on the sheet; the measured ride
+    /// heights and corner weights are shown beside the static equilibrium's.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub sheet: Option<AxleSheet>,
+    /// Pad data: the design ride height and the springs' free length
+    /// (`src/statics/`); absent means ride heights are shown as changes only.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pad: Option<Pad>,
+    /// The adjusters on this axle and their positions (`src/statics/`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub adjusters: Option<Adjusters>,
 }
 
 impl Axle {

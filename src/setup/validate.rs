@@ -308,6 +308,141 @@ fn check_axle(c: &mut Checker, name: &str, axle: &Axle, cg_height: f64) {
     if let Some(h) = &axle.hardpoints {
         check_hardpoints(c, name, axle, h);
     }
+    check_adjusters(c, name, axle);
+}
+
+/// `[axle.pad]` and `[axle.adjusters]`: ranges ordered and holding the
+/// position, pitches positive, whole turns whole, the adjusters that move
+/// the linkage only with hardpoints, the bar's rate at its position equal to
+/// `bar_rate`, one perch value on a decoupled axle and the perch agreeing
+/// with the sheet's `spring_preload` (`docs/statics.md`).
+fn check_adjusters(c: &mut Checker, name: &str, axle: &Axle) {
+    if let Some(pad) = &axle.pad {
+        if let Some(h) = pad.design_ride_height {
+            c.within(&format!("{name}.pad.design_ride_height"), h, 0.0, 0.5, "0 and 500 mm");
+        }
+        if let Some(l) = pad.spring_free_length {
+            c.within(&format!("{name}.pad.spring_free_length"), l, 1e-3, 2.0, "1 mm and 2 m");
+        }
+    }
+    let Some(a) = &axle.adjusters else { return };
+    let f = |key: &str| format!("{name}.adjusters.{key}");
+    let lengths = [("perch", a.perch.as_ref()), ("pushrod", a.pushrod.as_ref()), ("toe_link", a.toe_link.as_ref())];
+    for (key, adjuster) in lengths.into_iter().chain([("packer", a.packer.as_ref())]) {
+        let Some(adj) = adjuster else { continue };
+        check_length_adjuster(c, &f(key), adj.position, adj.range, adj.pitch, adj.whole_turns);
+    }
+    if let Some(s) = &a.camber_shim {
+        check_length_adjuster(c, &f("camber_shim"), s.position, s.range, None, false);
+    }
+    let needs_hardpoints = [("pushrod", a.pushrod.is_some()), ("toe_link", a.toe_link.is_some())];
+    for (key, given) in needs_hardpoints.into_iter().chain([("camber_shim", a.camber_shim.is_some())]) {
+        if given && axle.hardpoints.is_none() {
+            c.fail(&f(key), String::new(), format!("moves the linkage: needs [{name}.hardpoints]"));
+        }
+    }
+    if let Some(p) = &a.packer
+        && axle.bump_stop.is_none()
+    {
+        c.fail(&f("packer"), p.position.left.to_string(), format!("packers need a bump stop ([{name}.bump_stop])"));
+    }
+    if let Some(p) = &a.perch {
+        if matches!(axle.suspension, Suspension::Decoupled(_)) && p.position.left.si() != p.position.right.si() {
+            c.fail(
+                &f("perch.position"),
+                format!("[{}, {}]", p.position.left, p.position.right),
+                "a decoupled axle's perch sets its one heave spring: give one value",
+            );
+        }
+        if let Some(sheet) = axle.sheet.as_ref().and_then(|s| s.spring_preload)
+            && (sheet.left.si() != p.position.left.si() || sheet.right.si() != p.position.right.si())
+        {
+            c.fail(
+                &f("perch.position"),
+                format!("[{}, {}]", p.position.left, p.position.right),
+                format!(
+                    "differs from {name}.sheet.spring_preload [{}, {}], the same preload: give one of them",
+                    sheet.left, sheet.right
+                ),
+            );
+        }
+    }
+    if let Some(bar) = &a.bar {
+        check_bar(c, &f("bar"), axle, bar);
+    }
+}
+
+/// One length adjuster: `min <= position <= max` per side, a positive
+/// pitch, whole turns only with a pitch and at whole multiples of it.
+fn check_length_adjuster(
+    c: &mut Checker,
+    field: &str,
+    position: super::model::PerSide<crate::units::dim::Length>,
+    range: [crate::units::Length; 2],
+    pitch: Option<crate::units::Length>,
+    whole_turns: bool,
+) {
+    let [min, max] = range;
+    if !(min.si().is_finite() && max.si().is_finite() && min.si() <= max.si() && max.si() - min.si() <= 0.2) {
+        c.fail(
+            &format!("{field}.range"),
+            format!("[{min}, {max}]"),
+            "must be [min, max] with min <= max, at most 200 mm apart",
+        );
+        return;
+    }
+    for q in [position.left, position.right] {
+        if !(q.si() >= min.si() && q.si() <= max.si()) {
+            c.fail(&format!("{field}.position"), q.to_string(), format!("must lie in the range [{min}, {max}]"));
+        }
+    }
+    match pitch {
+        Some(p) if !(p.si() > 0.0 && p.si() <= 0.01) => {
+            c.fail(&format!("{field}.pitch"), p.to_string(), "must lie between 0 and 10 mm per turn")
+        }
+        Some(p) if whole_turns => {
+            for q in [position.left, position.right] {
+                let turns = q.si() / p.si();
+                if (turns - turns.round()).abs() > 1e-6 {
+                    c.fail(
+                        &format!("{field}.position"),
+                        q.to_string(),
+                        format!("is {turns} turns of {p}; this adjuster has whole turns only"),
+                    );
+                }
+            }
+        }
+        None if whole_turns => c.fail(&format!("{field}.whole_turns"), "true".into(), "needs a pitch"),
+        _ => {}
+    }
+}
+
+/// The bar's positions: on a corner axle with a bar, rates positive, the
+/// position one of them, and its rate the axle's `bar_rate`.
+fn check_bar(c: &mut Checker, field: &str, axle: &Axle, bar: &super::model::BarAdjuster) {
+    let Suspension::Corner(s) = &axle.suspension else {
+        c.fail(field, String::new(), "bar positions need the corner layout with a bar_rate");
+        return;
+    };
+    if bar.rates.is_empty() || bar.rates.iter().any(|r| !(r.si() > 0.0 && r.si().is_finite())) {
+        c.fail(&format!("{field}.rates"), String::new(), "must list one or more positive rates");
+        return;
+    }
+    let n = bar.rates.len() as i64;
+    if !(1..=n).contains(&bar.position) {
+        c.fail(&format!("{field}.position"), bar.position.to_string(), format!("must be a position from 1 to {n}"));
+        return;
+    }
+    let at = bar.rates[(bar.position - 1) as usize];
+    match s.bar_rate {
+        Some(rate) if (rate.si() - at.si()).abs() <= 1e-9 * at.si() => {}
+        Some(rate) => c.fail(
+            &format!("{field}.position"),
+            bar.position.to_string(),
+            format!("gives {at}, but suspension.corner.bar_rate is {rate}: they must agree"),
+        ),
+        None => c.fail(field, String::new(), "bar positions need suspension.corner.bar_rate"),
+    }
 }
 
 /// Hardpoints: the points the layout needs, the left corner on the left,
