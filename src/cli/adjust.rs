@@ -14,8 +14,8 @@ use super::format::{OutputFormat, Table, write_csv, write_json};
 use crate::kinematics::Resolved;
 use crate::setup::SetupDocument;
 use crate::statics::{
-    AdjustError, Adjuster, Equilibrium, Pad, PadQuantity, StaticsError, TargetSolution, corner_names, pad_quantities,
-    parse_targets, sensitivity, solve_targets,
+    AdjustError, Adjuster, Equilibrium, Pad, PadQuantity, StaticsError, TargetSolution, adjusters_for, corner_names,
+    pad_quantities, parse_targets, sensitivity, solve_targets,
 };
 use crate::units::{Dimension, STANDARD_GRAVITY, display_number};
 
@@ -35,6 +35,11 @@ pub struct AdjustArgs {
     /// (`front_ride_height=30mm,cross_weight=50%,fl_camber=-1.8deg`).
     #[arg(long, value_name = "QUANTITY=VALUE,...", conflicts_with = "change")]
     pub target: Option<String>,
+    /// The adjusters the targets may move (comma-separated names); default:
+    /// those of the kinds each target calls for (perch and pushrod for ride
+    /// heights and weights, camber_shim for camber, toe_link for toe, bar for rates).
+    #[arg(long, value_name = "NAME,...", requires = "target")]
+    pub using: Option<String>,
     /// Write a copy of the setup with the changed positions (comments kept).
     #[arg(long, value_name = "OUT.toml")]
     pub write: Option<PathBuf>,
@@ -83,7 +88,15 @@ pub fn run(args: &AdjustArgs, out: &mut dyn Write) -> Result<(), CliError> {
         }
         (None, Some(targets)) => {
             let targets = parse_targets(targets, &base, &resolved)?;
-            let solution = solve_targets(&resolved, &targets).map_err(on)?;
+            let vars = match &args.using {
+                Some(list) => list
+                    .split(',')
+                    .filter(|n| !n.trim().is_empty())
+                    .map(|n| Adjuster::parse(n.trim(), &resolved))
+                    .collect::<Result<Vec<_>, _>>()?,
+                None => adjusters_for(&resolved, &targets),
+            };
+            let solution = solve_targets(&resolved, &targets, &vars).map_err(on)?;
             let moved = adjusted(&resolved, &solution);
             write_solution(out, args.format, &solution, &base)?;
             if let Some(path) = &args.write {

@@ -280,18 +280,18 @@ impl Adjuster {
         }
     }
 
-    /// The position as text in the adjuster's terms (`"2 turns (2 mm)"`, `"3"`).
+    /// The position as text in the adjuster's terms, to 0.01 of a turn or
+    /// mm (`"1.74 turns (2.61 mm)"`, `"3"`): what a setup sheet shows.
     pub fn show(self, setup: &Setup, position: f64) -> String {
+        let short = |x: f64| {
+            let text = format!("{x:.2}");
+            let text = text.trim_end_matches('0').trim_end_matches('.');
+            if text == "-0" { "0".to_string() } else { text.to_string() }
+        };
         match self.unit(setup) {
             (_, "position") => format!("{position}"),
-            (pitch, "turn") => {
-                format!(
-                    "{} turns ({})",
-                    crate::units::round_significant(position / pitch, 10),
-                    format_display(position, Dimension::Length)
-                )
-            }
-            _ => format_display(position, Dimension::Length),
+            (pitch, "turn") => format!("{} turns ({} mm)", short(position / pitch), short(position * 1e3)),
+            _ => format!("{} mm", short(position * 1e3)),
         }
     }
 
@@ -456,7 +456,11 @@ impl Adjuster {
                         [length(l.position.left.si()), length(l.position.right.si())].into_iter().collect(),
                     )
                 };
-                keys.push((format!("{name}.adjusters.{}.position", kind.name()), value));
+                keys.push((format!("{name}.adjusters.{}.position", kind.name()), value.clone()));
+                // The sheet's record of the same preload follows the perch.
+                if kind == Kind::Perch && axle.sheet.as_ref().is_some_and(|s| s.spring_preload.is_some()) {
+                    keys.push((format!("{name}.sheet.spring_preload"), value));
+                }
                 if kind == Kind::Packer
                     && let Some(stop) = &axle.bump_stop
                 {

@@ -22,9 +22,9 @@ use clarabel::algebra::CscMatrix;
 use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus};
 use serde::Serialize;
 
-use super::adjuster::{AdjustError, Adjuster, adjusters_of};
+use super::adjuster::{AdjustError, Adjuster, Kind, adjusters_of};
 use super::equilibrium::{Equilibrium, Pad, StaticsError};
-use super::sensitivity::{pad_quantities, sensitivity};
+use super::sensitivity::{pad_quantities, sensitivity_of};
 use crate::kinematics::Resolved;
 use crate::setup::Setup;
 use crate::units::Dimension;
@@ -132,14 +132,47 @@ pub struct TargetSolution {
     pub setup: Setup,
 }
 
-/// Solve for `targets` from `resolved` as it is.
-pub fn solve_targets(resolved: &Resolved, targets: &[Target]) -> Result<TargetSolution, StaticsError> {
-    let vars = adjusters_of(resolved);
+/// The kinds of adjuster an engineer turns for a target: perches and
+/// pushrods for ride heights, loads, cross weight and rake; camber shims
+/// for camber; toe links for toe; bar positions for rates and frequencies.
+fn kinds_for(target: &str) -> &'static [Kind] {
+    if target.ends_with("_camber") {
+        &[Kind::CamberShim]
+    } else if target.ends_with("_toe") {
+        &[Kind::ToeLink]
+    } else if target.ends_with("_wheel_rate") || target.ends_with("_ride_frequency") {
+        &[Kind::Bar]
+    } else {
+        &[Kind::Perch, Kind::Pushrod]
+    }
+}
+
+/// The adjusters the targets use by default: every adjuster of the setup
+/// of a kind one of the targets calls for ([`kinds_for`]; a corner's camber
+/// or toe by that corner's shims or toe link only), so a ride-height target
+/// leaves the toe links and camber shims where they are.
+pub fn adjusters_for(setup: &Setup, targets: &[Target]) -> Vec<Adjuster> {
+    let serves = |a: &Adjuster, t: &Target| {
+        let own_corner = matches!(a.kind, Kind::CamberShim | Kind::ToeLink);
+        kinds_for(&t.quantity).contains(&a.kind) && (!own_corner || t.quantity.starts_with(&format!("{}_", a.place)))
+    };
+    adjusters_of(setup).into_iter().filter(|a| targets.iter().any(|t| serves(a, t))).collect()
+}
+
+/// Solve for `targets` from `resolved` as it is, moving `vars` only.
+pub fn solve_targets(
+    resolved: &Resolved,
+    targets: &[Target],
+    vars: &[Adjuster],
+) -> Result<TargetSolution, StaticsError> {
     if vars.is_empty() {
         return Err(StaticsError::NoEquilibrium(
-            "the setup has no adjusters ([front.adjusters], [rear.adjusters])".into(),
+            "no adjuster of the setup moves these targets (perch or pushrod for ride heights and weights, \
+             camber_shim for camber, toe_link for toe, bar for rates); name others with --using"
+                .into(),
         ));
     }
+    let vars = vars.to_vec();
     let start: Vec<f64> = vars.iter().map(|v| v.position(resolved)).collect();
     let mut x = start.clone();
     let mut held = vec![false; vars.len()];
@@ -175,7 +208,8 @@ pub fn solve_targets(resolved: &Resolved, targets: &[Target]) -> Result<TargetSo
         .collect();
     let mut changes = Vec::new();
     for (i, v) in vars.iter().enumerate() {
-        if (x[i] - start[i]).abs() > 1e-12 {
+        // Below a nanometre (or 1e-9 position) is the solver's noise, not a change.
+        if (x[i] - start[i]).abs() > 1e-9 {
             let (lo, hi) = v.range(resolved);
             let at_limit = if (x[i] - lo).abs() < 1e-9 {
                 Some("min")
@@ -238,7 +272,7 @@ fn refine(
             })
             .collect();
         let r: Vec<f64> = targets.iter().zip(&picked).map(|(t, (v, s))| (t.value - v) / s).collect();
-        let rows = sensitivity(&edited, &eq)?;
+        let rows = sensitivity_of(&edited, &eq, vars)?;
         let index: Vec<usize> =
             targets.iter().map(|t| quantities.iter().position(|q| q.name == t.quantity).expect("parsed")).collect();
         let free: Vec<usize> = (0..vars.len()).filter(|&i| !held[i]).collect();

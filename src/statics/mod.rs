@@ -16,7 +16,7 @@ pub(crate) mod sensitivity;
 pub use adjuster::{AdjustError, Adjuster, Change, Kind, Place, adjusters_of};
 pub use axle_springs::Unposable;
 pub use equilibrium::{AxleStatic, Axles, CornerStatic, Corners, Equilibrium, Pad, StaticsError, corner_names};
-pub use inverse::{AdjusterChange, Target, TargetMiss, TargetSolution, parse_targets, solve_targets};
+pub use inverse::{AdjusterChange, Target, TargetMiss, TargetSolution, adjusters_for, parse_targets, solve_targets};
 pub use sensitivity::{PadQuantity, SensitivityRow, pad_quantities, sensitivity, solve_with};
 
 #[cfg(test)]

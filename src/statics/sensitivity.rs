@@ -84,10 +84,19 @@ pub fn solve_with(
 
 /// The sensitivity of every adjuster of `resolved`, around its equilibrium `base`.
 pub fn sensitivity(resolved: &Resolved, base: &Equilibrium) -> Result<Vec<SensitivityRow>, StaticsError> {
+    sensitivity_of(resolved, base, &adjusters_of(resolved))
+}
+
+/// The sensitivity rows of `adjusters` (in their order), around `base`.
+pub fn sensitivity_of(
+    resolved: &Resolved,
+    base: &Equilibrium,
+    adjusters: &[Adjuster],
+) -> Result<Vec<SensitivityRow>, StaticsError> {
     let at = pad_quantities(base);
-    adjusters_of(resolved)
-        .into_iter()
-        .map(|adjuster| {
+    adjusters
+        .iter()
+        .map(|&adjuster| {
             let (unit, unit_name) = adjuster.unit(resolved);
             let now = adjuster.position(resolved);
             let change = if adjuster.kind == Kind::Bar {

@@ -6,6 +6,7 @@ mod binary;
 #[path = "../support/tools.rs"]
 mod tools;
 
+mod adjust;
 mod check;
 mod damper;
 mod dynamics;
