@@ -290,10 +290,11 @@ fn write_equilibrium(
             if let Some(before) = before {
                 let mut t = Table::new(["quantity", "before", "after", "change"]);
                 for (a, b) in pad_quantities(eq).iter().zip(pad_quantities(before)) {
-                    let d = a.value - b.value;
-                    if d.abs() > 1e-12 * (1.0 + b.value.abs()) {
+                    let d = shown(a.value - b.value, a.dimension);
+                    // Only what moves at the shown precision (the rates' differences carry noise).
+                    if d.trim_start_matches('-').chars().any(|c| c.is_ascii_digit() && c != '0') {
                         let label = format!("{} [{}]", a.name, unit(a.dimension));
-                        t.row([label, shown(b.value, b.dimension), shown(a.value, a.dimension), shown(d, a.dimension)]);
+                        t.row([label, shown(b.value, b.dimension), shown(a.value, a.dimension), d]);
                     }
                 }
                 write!(out, "{}", t.render())?;

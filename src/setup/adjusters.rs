@@ -25,17 +25,15 @@
 //! position = ["0 mm", "0 mm"]
 //! range = ["-3 mm", "3 mm"]
 //!
-//! [front.adjusters.bar]                 # blade positions, softest first; bar_rate is rates[position - 1]
+//! [front.adjusters.bar]                 # blade positions 1, 2, ...; the one at bar_rate is the position now
 //! rates = ["10 N/mm", "15 N/mm", "20 N/mm", "25 N/mm"]
-//! position = 3
 //! ```
 //!
 //! Which value is the truth: the length adjusters' positions (perch,
 //! pushrod, toe link, camber shim) are read by the equilibrium directly;
-//! the bar's and the packers' positions are records of a physical field the
-//! other analyses read (`suspension.corner.bar_rate`, `bump_stop.gap`), so
-//! a change of them writes both (`statics::adjuster`), and the loader
-//! checks that the bar's rate at its position is `bar_rate`.
+//! the bar's position is read from `suspension.corner.bar_rate` (its table
+//! maps positions to rates), and a packer change also moves `bump_stop.gap`
+//! (the gap the other analyses read), both written by `statics::adjuster`.
 
 use serde::{Deserialize, Serialize};
 
@@ -136,15 +134,17 @@ pub enum ShimPoint {
     LowerOuter,
 }
 
-/// Anti-roll-bar positions: the rate at each, and the position now.
+/// Anti-roll-bar positions: the rate at each. The position now is the one
+/// whose rate is `suspension.corner.bar_rate` (the one truth the ride reads;
+/// a rate between positions, as an optimiser may propose, reads as between
+/// them).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct BarAdjuster {
     /// Bar rate at position 1, 2, ... (as `bar_rate`: force at one drop link
-    /// per unit deflection of that end, the other held) [N/m].
+    /// per unit deflection of that end, the other held), strictly
+    /// increasing or strictly decreasing [N/m].
     pub rates: Vec<Stiffness>,
-    /// The position now, 1 for the first rate [-].
-    pub position: i64,
 }
 
 impl LengthAdjuster {

@@ -341,11 +341,6 @@ fn check_adjusters(c: &mut Checker, name: &str, axle: &Axle) {
             c.fail(&f(key), String::new(), format!("moves the linkage: needs [{name}.hardpoints]"));
         }
     }
-    if let Some(p) = &a.packer
-        && axle.bump_stop.is_none()
-    {
-        c.fail(&f("packer"), p.position.left.to_string(), format!("packers need a bump stop ([{name}.bump_stop])"));
-    }
     if let Some(p) = &a.perch {
         if matches!(axle.suspension, Suspension::Decoupled(_)) && p.position.left.si() != p.position.right.si() {
             c.fail(
@@ -417,31 +412,27 @@ fn check_length_adjuster(
     }
 }
 
-/// The bar's positions: on a corner axle with a bar, rates positive, the
-/// position one of them, and its rate the axle's `bar_rate`.
+/// The bar's positions: on a corner axle with a bar, rates positive and
+/// strictly monotonic (so a rate reads as one position, or between two).
 fn check_bar(c: &mut Checker, field: &str, axle: &Axle, bar: &super::model::BarAdjuster) {
     let Suspension::Corner(s) = &axle.suspension else {
         c.fail(field, String::new(), "bar positions need the corner layout with a bar_rate");
         return;
     };
-    if bar.rates.is_empty() || bar.rates.iter().any(|r| !(r.si() > 0.0 && r.si().is_finite())) {
-        c.fail(&format!("{field}.rates"), String::new(), "must list one or more positive rates");
-        return;
+    if s.bar_rate.is_none() {
+        c.fail(field, String::new(), "bar positions need suspension.corner.bar_rate");
     }
-    let n = bar.rates.len() as i64;
-    if !(1..=n).contains(&bar.position) {
-        c.fail(&format!("{field}.position"), bar.position.to_string(), format!("must be a position from 1 to {n}"));
-        return;
-    }
-    let at = bar.rates[(bar.position - 1) as usize];
-    match s.bar_rate {
-        Some(rate) if (rate.si() - at.si()).abs() <= 1e-9 * at.si() => {}
-        Some(rate) => c.fail(
-            &format!("{field}.position"),
-            bar.position.to_string(),
-            format!("gives {at}, but suspension.corner.bar_rate is {rate}: they must agree"),
-        ),
-        None => c.fail(field, String::new(), "bar positions need suspension.corner.bar_rate"),
+    let rates: Vec<f64> = bar.rates.iter().map(|r| r.si()).collect();
+    let positive = !rates.is_empty() && rates.iter().all(|r| *r > 0.0 && r.is_finite());
+    let rising = rates.windows(2).all(|w| w[1] > w[0]);
+    let falling = rates.windows(2).all(|w| w[1] < w[0]);
+    if !(positive && (rising || falling)) {
+        let shown: Vec<String> = bar.rates.iter().map(|r| r.to_string()).collect();
+        c.fail(
+            &format!("{field}.rates"),
+            format!("[{}]", shown.join(", ")),
+            "must list positive rates, strictly increasing or strictly decreasing",
+        );
     }
 }
 

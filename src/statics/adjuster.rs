@@ -165,6 +165,29 @@ fn has(axle: &Axle, kind: Kind) -> bool {
     }
 }
 
+/// The bar's position now: the 1-based index of `bar_rate` in its table,
+/// fractional between two positions (rates interpolated), clamped to the
+/// table's ends.
+fn bar_position(axle: &Axle) -> f64 {
+    let (Some(bar), Suspension::Corner(c)) = (axle.adjusters.as_ref().and_then(|a| a.bar.as_ref()), &axle.suspension)
+    else {
+        return 0.0;
+    };
+    let Some(rate) = c.bar_rate.map(|r| r.si()) else { return 0.0 };
+    let rates: Vec<f64> = bar.rates.iter().map(|r| r.si()).collect();
+    if let Some(i) = rates.iter().position(|r| (r - rate).abs() <= 1e-9 * r.abs()) {
+        return (i + 1) as f64;
+    }
+    for (i, w) in rates.windows(2).enumerate() {
+        let t = (rate - w[0]) / (w[1] - w[0]);
+        if (0.0..=1.0).contains(&t) {
+            return (i + 1) as f64 + t;
+        }
+    }
+    let rising = rates.last() >= rates.first();
+    if (rate > rates[0]) == rising { rates.len() as f64 } else { 1.0 }
+}
+
 /// Every adjuster `setup` defines, front before rear, corners left before
 /// right, kinds in [`Kind::ALL`] order.
 pub fn adjusters_of(setup: &Setup) -> Vec<Adjuster> {
@@ -288,8 +311,19 @@ impl Adjuster {
             let text = text.trim_end_matches('0').trim_end_matches('.');
             if text == "-0" { "0".to_string() } else { text.to_string() }
         };
+        let bar_rate = |p: f64| {
+            let mut s = setup.clone();
+            self.write(&mut s, p);
+            match &axle_of(&s, self.place.axle()).suspension {
+                Suspension::Corner(c) => c.bar_rate.map_or(String::new(), |r| format!(" ({r})")),
+                Suspension::Decoupled(_) => String::new(),
+            }
+        };
         match self.unit(setup) {
-            (_, "position") => format!("{position}"),
+            (_, "position") if position.fract() == 0.0 => format!("{position}{}", bar_rate(position)),
+            (_, "position") => {
+                format!("between {} and {}{}", position.floor(), position.ceil(), bar_rate(position))
+            }
             (pitch, "turn") => format!("{} turns ({} mm)", short(position / pitch), short(position * 1e3)),
             _ => format!("{} mm", short(position * 1e3)),
         }
@@ -328,10 +362,19 @@ impl Adjuster {
         }
     }
 
-    /// The position after `change` [m, or bar position].
+    /// The position after `change` [m, or bar position]; a bar between two
+    /// positions steps to the next one in the change's direction.
     pub fn apply(self, setup: &Setup, change: Change) -> f64 {
+        let now = self.position(setup);
         match change {
-            Change::By(d) => self.position(setup) + d,
+            Change::By(d) if self.kind == Kind::Bar && now.fract() != 0.0 => {
+                if d > 0.0 {
+                    now.floor() + d
+                } else {
+                    now.ceil() + d
+                }
+            }
+            Change::By(d) => now + d,
             Change::To(x) => x,
         }
     }
@@ -358,6 +401,10 @@ impl Adjuster {
                 let what = if self.kind == Kind::Bar { "whole positions" } else { "whole turns" };
                 return Err(bad(format!("{self} = {}: this adjuster has {what} only", shown(position))));
             }
+        }
+        if self.kind == Kind::Packer && axle_of(setup, self.place.axle()).bump_stop.is_none() {
+            let axle = AXLE_NAMES[self.place.axle()];
+            return Err(bad(format!("{self}: packers act on a bump stop; the setup has no [{axle}.bump_stop]")));
         }
         if self.kind == Kind::Packer
             && let Some(stop) = &axle_of(setup, self.place.axle()).bump_stop
@@ -401,7 +448,6 @@ impl Adjuster {
             Kind::Bar => adjusters.bar.as_mut().map(|bar| {
                 let last = bar.rates.len() as f64;
                 let at = position.clamp(1.0, last);
-                bar.position = at.round() as i64;
                 // Between positions (the inverse's relaxation) the rates interpolate.
                 let below = (at.floor() as usize).clamp(1, bar.rates.len());
                 let above = (below + 1).min(bar.rates.len());
@@ -421,7 +467,7 @@ impl Adjuster {
 
     fn position_of(self, axle: &Axle) -> f64 {
         match self.kind {
-            Kind::Bar => axle.adjusters.as_ref().and_then(|a| a.bar.as_ref()).map_or(0.0, |b| b.position as f64),
+            Kind::Bar => bar_position(axle),
             kind => length_adjuster(axle, kind)
                 .map_or(0.0, |l| if self.side() == 0 { l.position.left.si() } else { l.position.right.si() }),
         }
@@ -438,8 +484,6 @@ impl Adjuster {
         let mut keys = Vec::new();
         match self.kind {
             Kind::Bar => {
-                let bar = axle.adjusters.as_ref().and_then(|x| x.bar.as_ref()).expect("has");
-                keys.push((format!("{name}.adjusters.bar.position"), toml_edit::Value::from(bar.position)));
                 if let Suspension::Corner(c) = &axle.suspension
                     && let Some(rate) = c.bar_rate
                 {

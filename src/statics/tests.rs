@@ -33,6 +33,7 @@ fn weight_balance_symmetry_and_the_design_position() {
         for axle in [&mut setup.front, &mut setup.rear] {
             axle.adjusters = None;
             axle.sheet = None;
+            axle.pad = None;
         }
         let (resolved, eq) = solve(&setup);
         let weight = crate::ride::mass_breakdown(&resolved).unwrap().total * G;
@@ -115,6 +116,7 @@ fn pushrod_length_changes_ride_height_as_the_linkage_gives() {
     for axle in [&mut setup.front, &mut setup.rear] {
         axle.adjusters = None;
         axle.sheet = None;
+        axle.pad = None;
     }
     setup.front.adjusters = Some(crate::setup::Adjusters {
         pushrod: Some(LengthAdjuster::new(0.0, 0.0, -0.01, 0.01)),
@@ -172,6 +174,7 @@ fn camber_shim_turns_the_upright_as_the_kinematics_give() {
     for axle in [&mut setup.front, &mut setup.rear] {
         axle.adjusters = None;
         axle.sheet = None;
+        axle.pad = None;
     }
     setup.front.adjusters = Some(crate::setup::Adjusters {
         camber_shim: Some(crate::setup::CamberShim {
@@ -230,11 +233,11 @@ fn adjuster_positions_are_checked() {
         }),
         bar: Some(crate::setup::BarAdjuster {
             rates: [10.0, 15.0, 20.0, 25.0].map(|r| crate::units::Stiffness::new(r * 1e3)).to_vec(),
-            position: 3,
         }),
         ..Default::default()
     });
     let bar = Adjuster::parse("front_bar", &setup).unwrap();
+    assert_eq!(bar.position(&setup), 3.0, "the club car's 20 N/mm is the third rate");
     let mut edited = setup.clone();
     bar.set(&mut edited, 4.0).unwrap();
     let Suspension::Corner(c) = &edited.front.suspension else { unreachable!() };
@@ -242,6 +245,15 @@ fn adjuster_positions_are_checked() {
     let err = bar.set(&mut edited, 5.0).unwrap_err().to_string();
     assert!(err.contains("front_bar") && err.contains("range"), "{err}");
     assert!(bar.set(&mut edited, 2.5).unwrap_err().to_string().contains("whole positions"));
+    // A rate between positions (an optimiser's) reads as between them, and
+    // a step goes to the next position in its direction.
+    if let Suspension::Corner(c) = &mut edited.front.suspension {
+        c.bar_rate = Some(crate::units::Stiffness::new(17.5e3));
+    }
+    assert_eq!(bar.position(&edited), 2.5);
+    assert_eq!(bar.apply(&edited, Change::By(1.0)), 3.0);
+    assert_eq!(bar.apply(&edited, Change::By(-1.0)), 2.0);
+    assert!(bar.show(&edited, 2.5).starts_with("between 2 and 3"), "{}", bar.show(&edited, 2.5));
     let push = Adjuster::parse("fl_pushrod", &setup).unwrap();
     let change = push.parse_change(&setup, "+1.5turn").unwrap();
     let err = push.set(&mut edited, push.apply(&setup, change)).unwrap_err().to_string();
@@ -250,7 +262,7 @@ fn adjuster_positions_are_checked() {
     assert_eq!(push.parse_change(&setup, "-1 mm").unwrap(), Change::By(-1e-3));
     assert_eq!(push.parse_change(&setup, "3mm").unwrap(), Change::To(3e-3));
     assert!(push.parse_change(&setup, "+2").unwrap_err().to_string().contains("needs a unit"));
-    for bad in ["front_pushrod", "fl_spring", "xx_pushrod", "rl_pushrod", "pushrod"] {
+    for bad in ["front_pushrod", "fl_spring", "xx_pushrod", "rl_bar", "pushrod"] {
         let err = Adjuster::parse(bad, &setup).unwrap_err().to_string();
         assert!(err.contains(bad), "{err}");
     }

@@ -361,6 +361,13 @@ impl Model {
         self.edit(id, |doc, rows| setup_rows::set_row(doc, rows, &row, si))
     }
 
+    /// Set the setup keys `(dotted path, value)` as ONE undoable edit,
+    /// validated once after all are set (an adjuster's position with the
+    /// field it drives); `what` names the change in the status line.
+    pub fn set_keys(&mut self, what: &str, keys: &[(String, toml_edit::Value)]) -> bool {
+        self.edit(what, |doc, _| doc.set_all(keys).map_err(|e| e.to_string()))
+    }
+
     /// Set several quantity fields `(id, si)` [SI unit of each field] as
     /// ONE undoable edit (one undo restores them all); all or nothing: a
     /// refused value leaves the setup unchanged. `what` names the change in
@@ -680,5 +687,6 @@ fn submit(model: &mut Model, editor: Editor) {
             model.add_typed(text);
         }
         EditTarget::SavePath => model.save_to(Path::new(text), false),
+        EditTarget::PadTargets => super::tabs::pad::solve_typed_targets(model, text),
     }
 }

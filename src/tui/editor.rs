@@ -22,6 +22,8 @@ pub enum EditTarget {
     Filter,
     /// A field or section to add, typed as `PATH = VALUE`.
     AddField,
+    /// The Pad tab's targets, `quantity=value,...`.
+    PadTargets,
 }
 
 /// A cursor movement or deletion inside the entry.

@@ -159,6 +159,7 @@ fn draw_status(app: &App, frame: &mut Frame, area: Rect) {
             EditTarget::ExportPath(format) => format!("export {} sheet to (file path): ", format.extension()),
             EditTarget::Filter => "filter parameters by name: ".to_string(),
             EditTarget::AddField => "add field (PATH = VALUE, e.g. front.sheet.caster = 7 deg): ".to_string(),
+            EditTarget::PadTargets => "pad targets (e.g. front_ride_height=31mm,cross_weight=50%): ".to_string(),
         };
         let hint = match editor.target {
             EditTarget::Filter => "   enter keep, esc clear",

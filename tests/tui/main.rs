@@ -11,6 +11,7 @@ mod export;
 mod handling;
 mod kinematics;
 mod optimise;
+mod pad;
 mod screens;
 mod tabs;
 mod tabs_cli;

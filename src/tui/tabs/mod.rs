@@ -14,6 +14,7 @@ pub mod dampers;
 pub mod handling;
 pub mod kinematics;
 pub mod optimise;
+pub mod pad;
 pub mod plot;
 pub mod response;
 pub mod ride;
@@ -66,5 +67,6 @@ pub fn registry() -> Vec<Box<dyn Tab>> {
         Box::new(tyre::TyreTab::default()),
         Box::new(road::RoadTab::default()),
         Box::new(bridge::BridgeTab::default()),
+        Box::new(pad::PadTab::default()),
     ]
 }

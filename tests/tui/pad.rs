@@ -1,0 +1,58 @@
+//! The Pad tab: a nudge turns one adjuster one unit as one undoable edit
+//! and the corner weights follow the statics; typed targets solve and apply
+//! as one undoable edit.
+
+use setupbench::setup::SetupDocument;
+use setupbench::statics::Pad;
+use setupbench::tui::{Action, App, Keymap, render_text, update};
+
+fn club() -> App {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("setups/club_single_seater.toml");
+    let doc = SetupDocument::load(&path).unwrap();
+    App::new(doc, Some(path), Keymap::defaults())
+}
+
+fn cross_weight(app: &App) -> f64 {
+    Pad::new(app.model.resolved().unwrap()).unwrap().solve().unwrap().cross_weight
+}
+
+/// `+` on the first row (fl_perch, 1.5 mm a turn) adds a turn: the file's
+/// perch reads 3.5 mm, the screen shows the new cross weight the statics
+/// give for it, and one undo restores the text.
+#[test]
+fn a_nudge_is_one_undoable_adjuster_edit() {
+    let mut app = club();
+    let text = app.model.doc.text();
+    assert!(app.select_tab("Pad"));
+    let before = cross_weight(&app);
+    update(&mut app, Action::NudgeUp);
+    let perch = app.model.setup().front.adjusters.as_ref().unwrap().perch.as_ref().unwrap().position;
+    assert!((perch.left.si() - 3.5e-3).abs() < 1e-12 && (perch.right.si() - 2e-3).abs() < 1e-12);
+    let after = cross_weight(&app);
+    assert!(after < before - 1e-3, "more preload at FL loads the FL-RR diagonal: {before} -> {after}");
+    let screen = render_text(&app, 140, 40);
+    assert!(screen.contains(&format!("cross weight {:.2} %", after * 100.0)), "{screen}");
+    assert!(screen.contains("fl_perch = 2.33 turns (3.5 mm)"), "{screen}");
+    update(&mut app, Action::Undo);
+    assert_eq!(app.model.doc.text(), text);
+}
+
+/// The targets row: typed targets move the perches (and nothing else) and
+/// meet the cross weight; one undo restores every adjuster.
+#[test]
+fn typed_targets_solve_as_one_edit() {
+    let mut app = club();
+    let text = app.model.doc.text();
+    assert!(app.select_tab("Pad"));
+    update(&mut app, Action::End);
+    update(&mut app, Action::StartEdit);
+    "cross_weight=50.5%".chars().for_each(|c| update(&mut app, Action::Input(c)));
+    update(&mut app, Action::SubmitEdit);
+    assert!((cross_weight(&app) - 0.505).abs() < 1e-5, "{}", cross_weight(&app));
+    let screen = render_text(&app, 140, 40);
+    assert!(screen.contains("all met"), "{screen}");
+    let a = app.model.setup().front.adjusters.as_ref().unwrap();
+    assert_eq!(a.toe_link.as_ref().unwrap().position.left.si(), 0.0, "toe links are not for cross weight");
+    update(&mut app, Action::Undo);
+    assert_eq!(app.model.doc.text(), text);
+}
