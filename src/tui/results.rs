@@ -7,8 +7,8 @@
 //! field adds the damping ratios, a hardpoint the kinematic values it
 //! moves, a spring or mass field the rates and loads it changes.
 //!
-//! Ride heights and cross weight have no model yet: [`PENDING`] names their
-//! place in the panel; no number is shown for them.
+//! Ride heights and cross weight come from the car on the pad
+//! (`statics::Pad`, as `setupbench adjust` prints them).
 
 use crate::dynamics::ModelKind;
 use crate::dynamics::metrics::RideMetrics;
@@ -20,10 +20,6 @@ use crate::ride::RideReport;
 use crate::ride::quantities::{BandStatus, axle_quantities, car_quantities, label_with_unit};
 use crate::setup::Setup;
 use crate::units::Dimension;
-
-/// The panel's placeholder for the quantities that wait for the static
-/// ride-height model: shown as a row without a value.
-pub const PENDING: &str = "ride heights, cross weight: no model yet";
 
 /// The road the panel's comfort and grip are computed on: the car's own
 /// scenario (`dynamics::scenario_file::own_scenario`: the setup's
@@ -67,6 +63,8 @@ pub struct Results {
     pub scenario: Result<RideMetrics, String>,
     /// Static kinematic values of the axles with hardpoints, or why not.
     pub kinematics: Result<[Option<KinematicAxle>; 2], String>,
+    /// The car on the pad (as `setupbench adjust`), or why not.
+    pub pad: Result<crate::statics::Equilibrium, String>,
     /// Targets of the setup (for the band marks).
     pub targets: crate::setup::Targets,
 }
@@ -80,6 +78,7 @@ impl Results {
             scenario_title: "scenario".into(),
             scenario: Err(none()),
             kinematics: Err(none()),
+            pad: Err(none()),
             targets: Default::default(),
         }
     }
@@ -99,6 +98,7 @@ impl Results {
                 scenario_title,
                 scenario: Err(setup_error(setup)),
                 kinematics: Err(setup_error(setup)),
+                pad: Err(setup_error(setup)),
                 targets: Default::default(),
             };
         };
@@ -107,7 +107,8 @@ impl Results {
             Err(e) => Err(e.clone()),
         };
         let kinematics = Ok([setup.kinematics(0).cloned(), setup.kinematics(1).cloned()]);
-        Results { ride, scenario_title, scenario: metrics, kinematics, targets: setup.targets.clone() }
+        let pad = crate::statics::Pad::new(setup).and_then(|p| p.solve()).map_err(|e| e.to_string());
+        Results { ride, scenario_title, scenario: metrics, kinematics, pad, targets: setup.targets.clone() }
     }
 }
 
@@ -329,9 +330,28 @@ fn kinematic_values(pair: impl Fn(fn(&KinematicAxle) -> f64) -> (f64, f64), out:
     }
 }
 
+/// The pad's rows: each axle's ride height (its rise from design without a
+/// design ride height) and the cross weight.
+fn pad_rows(eq: &crate::statics::Equilibrium, out: &mut Vec<PanelRow>) {
+    let rise = |a: [&crate::statics::CornerStatic; 2]| (a[0].ride_height_change + a[1].ride_height_change) / 2.0;
+    let (front, rear) = match (eq.axles.front.ride_height, eq.axles.rear.ride_height) {
+        (Some(f), Some(r)) => (("ride height", f), r),
+        _ => (("ride height change", rise([&eq.corners.fl, &eq.corners.fr])), rise([&eq.corners.rl, &eq.corners.rr])),
+    };
+    let row = |label: &str, dimension, front, rear| PanelRow::Value {
+        label: label_with_unit(label, dimension),
+        dimension,
+        front,
+        rear,
+        status: [BandStatus::NoTarget; 2],
+    };
+    out.push(row(front.0, Dimension::Length, front.1, Some(rear)));
+    out.push(row("cross weight", Dimension::Fraction, eq.cross_weight, None));
+}
+
 /// The panel's lines for `results` with the cursor on `focus`: the
-/// watched quantities, the scenario's comfort and grip, the place of the
-/// ride heights, then the focus block.
+/// watched quantities, the scenario's comfort and grip, the pad's ride
+/// heights and cross weight, then the focus block.
 pub fn panel_rows(results: &Results, focus: Focus) -> Vec<PanelRow> {
     let mut out = vec![PanelRow::Heading("watched".into())];
     match &results.ride {
@@ -343,7 +363,11 @@ pub fn panel_rows(results: &Results, focus: Focus) -> Vec<PanelRow> {
         Ok(m) => scenario_rows(m, &mut out),
         Err(e) => out.push(PanelRow::Missing(format!("scenario: {e}"))),
     }
-    out.push(PanelRow::Missing(PENDING.into()));
+    out.push(PanelRow::Heading("on the pad".into()));
+    match &results.pad {
+        Ok(eq) => pad_rows(eq, &mut out),
+        Err(e) => out.push(PanelRow::Missing(format!("pad: {e}"))),
+    }
     if focus == Focus::Other {
         return out;
     }
@@ -403,7 +427,9 @@ mod tests {
         let f = (rr / ((208.0 - 43.15) * 0.43 / 2.0)).sqrt() / (2.0 * std::f64::consts::PI);
         assert!((front("sprung frequency [Hz]") - f).abs() < 1e-9, "{}", front("sprung frequency [Hz]"));
         assert!(rows.iter().any(|r| r.label() == "quarter-car damping ratio roll"));
-        assert!(rows.iter().any(|r| r.label() == PENDING), "ride heights keep their place");
+        // The pad's cross weight: a symmetric car without pad data stands at 50 %.
+        assert_eq!(front("cross weight [%]"), results.pad.as_ref().unwrap().cross_weight);
+        assert!((front("cross weight [%]") - 0.5).abs() < 1e-9);
         // The comfort value is the full car's Wk RMS: positive and finite on class B.
         let comfort = front("comfort: Wk body accel RMS [g]");
         assert!(comfort.is_finite() && comfort > 0.0, "{comfort}");

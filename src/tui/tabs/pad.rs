@@ -123,7 +123,7 @@ impl Tab for PadTab {
     }
 
     fn render(&self, model: &Model, frame: &mut Frame, area: Rect) {
-        let [left, right] = Layout::horizontal([Constraint::Length(46), Constraint::Min(0)]).areas(area);
+        let [left, right] = Layout::horizontal([Constraint::Length(38), Constraint::Min(0)]).areas(area);
         let setup = model.setup();
         let adjusters = adjusters_of(setup);
         let selected = Style::new().add_modifier(Modifier::REVERSED);
@@ -137,7 +137,7 @@ impl Tab for PadTab {
             .collect();
         let targets = Row::new(["targets".to_string(), "(enter: type them)".to_string()]);
         rows.push(if self.selected == adjusters.len() { targets.style(selected) } else { targets });
-        let list = Table::new(rows, [Constraint::Length(16), Constraint::Min(10)])
+        let list = Table::new(rows, [Constraint::Length(15), Constraint::Min(10)])
             .header(Row::new(["adjuster", "position"]).style(Style::new().add_modifier(Modifier::UNDERLINED)))
             .block(Block::new().borders(Borders::ALL).title(" adjusters (+/- one unit) "));
         frame.render_widget(list, left);
@@ -170,54 +170,21 @@ impl Tab for PadTab {
                     Cell::from(format!("{:.2}", height * 1e3)),
                     delta(height, b_height, 1e3, 2),
                     Cell::from(opt(c.measured_ride_height, 1e3, 2)),
-                    Cell::from(format!("{:.1}", c.spring_force)),
+                    Cell::from(format!("{:.0}", c.spring_force)),
                     Cell::from(format!("{:.3}", c.camber.to_degrees())),
                     delta(c.camber, b.map(|b| b.camber), 180.0 / std::f64::consts::PI, 3),
                     Cell::from(format!("{:.3}", c.toe.to_degrees())),
-                    delta(c.toe, b.map(|b| b.toe), 180.0 / std::f64::consts::PI, 3),
                 ])
             })
             .collect();
-        let height_title = if eq.corners.fl.ride_height.is_some() { "ride h [mm]" } else { "rise [mm]" };
+        let height_title = if eq.corners.fl.ride_height.is_some() { "rh mm" } else { "rise mm" };
         let [corners_area, totals_area] =
             Layout::vertical([Constraint::Length(corner_rows.len() as u16 + 3), Constraint::Min(0)]).areas(right);
-        let table = Table::new(
-            corner_rows,
-            [
-                Constraint::Length(6),
-                Constraint::Length(8),
-                Constraint::Length(7),
-                Constraint::Length(9),
-                Constraint::Length(11),
-                Constraint::Length(7),
-                Constraint::Length(9),
-                Constraint::Length(11),
-                Constraint::Length(8),
-                Constraint::Length(7),
-                Constraint::Length(7),
-                Constraint::Length(7),
-            ],
-        )
-        .header(
-            Row::new([
-                "corner",
-                "wt [kg]",
-                "Δ",
-                "meas.",
-                height_title,
-                "Δ",
-                "meas.",
-                "spring [N]",
-                "camber",
-                "Δ",
-                "toe",
-                "Δ",
-            ])
-            .style(Style::new().add_modifier(Modifier::UNDERLINED)),
-        )
-        .block(
-            Block::new().borders(Borders::ALL).title(" pad: corners (camber to the pad, toe to the centreline, deg) "),
-        );
+        let widths = [3, 7, 6, 7, 7, 6, 7, 7, 7, 6, 6].map(Constraint::Length);
+        let header = ["", "wt kg", "Δ", "meas.", height_title, "Δ", "meas.", "spr N", "camber", "Δ", "toe"];
+        let table = Table::new(corner_rows, widths)
+            .header(Row::new(header).style(Style::new().add_modifier(Modifier::UNDERLINED)))
+            .block(Block::new().borders(Borders::ALL).title(" pad: corners (camber to the pad, toe to the car, deg) "));
         frame.render_widget(table, corners_area);
         let measured = eq.measured_cross_weight.map_or(String::new(), |m| format!(" (measured {:.2} %)", m * 100.0));
         let cross_delta = before.map_or(String::new(), |b| {
