@@ -41,8 +41,11 @@ pub fn corners(setup: &Setup) -> Section {
         Suspension::Corner(c) => Cell::number(c.motion_ratio.si()),
         Suspension::Decoupled(_) => Cell::Absent,
     }));
+    // The perch adjuster's position is the preload when the setup has one
+    // (the sheet's spring_preload must then agree: setup validation).
     s.push(row("spring_preload", "spring preload (perch)", dim(Dimension::Length), &|a, l| {
-        side(sheet(a).spring_preload, l)
+        let perch = a.adjusters.as_ref().and_then(|x| x.perch.as_ref()).map(|p| p.position);
+        side(perch.or(sheet(a).spring_preload), l)
     }));
     s.push(row("bump_stop_gap", "bump stop gap", dim(Dimension::Length), &|a, _| {
         Cell::optional(a.bump_stop.as_ref().map(|b| b.gap.si()))
