@@ -239,6 +239,16 @@ impl Pad {
         })
     }
 
+    /// This pad with axle `a`'s springs rebuilt from `setup` (an adjuster
+    /// of that axle moved: nothing else of the car changes), at a fraction
+    /// of [`Pad::new`]'s cost.
+    pub fn with_axle_of(&self, setup: &Setup, a: usize) -> Result<Pad, StaticsError> {
+        let sprung_corner = self.mass.sprung_corner(a == 0) * G;
+        let mut pad = self.clone();
+        pad.axles[a] = AxleSprings::new(axle(setup, a), a, |s| implied_preload(s, sprung_corner))?;
+        Ok(pad)
+    }
+
     /// The car's weight [N].
     pub fn weight(&self) -> f64 {
         self.mass.total * G

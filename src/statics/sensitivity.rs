@@ -76,10 +76,22 @@ pub fn solve_with(
     position: f64,
     near: &Equilibrium,
 ) -> Result<Equilibrium, StaticsError> {
-    let edited = resolved
-        .edited(|s| adjuster.write(s, position))
-        .map_err(|e| StaticsError::NoEquilibrium(format!("{adjuster}: {e}")))?;
-    Pad::new(&edited)?.solve_near(near)
+    solve_moved(&Pad::new(resolved)?, resolved, adjuster, position, near)
+}
+
+/// [`solve_with`] from `pad` (the pad of `resolved`): only the adjuster's
+/// axle is rebuilt (an adjuster changes nothing of the car but its axle's
+/// springs and linkage).
+fn solve_moved(
+    pad: &Pad,
+    resolved: &Resolved,
+    adjuster: Adjuster,
+    position: f64,
+    near: &Equilibrium,
+) -> Result<Equilibrium, StaticsError> {
+    let mut setup = resolved.analysed().clone();
+    adjuster.write(&mut setup, position);
+    pad.with_axle_of(&setup, adjuster.place.axle())?.solve_near(near)
 }
 
 /// The sensitivity of every adjuster of `resolved`, around its equilibrium `base`.
@@ -87,31 +99,34 @@ pub fn sensitivity(resolved: &Resolved, base: &Equilibrium) -> Result<Vec<Sensit
     sensitivity_of(resolved, base, &adjusters_of(resolved))
 }
 
-/// The sensitivity rows of `adjusters` (in their order), around `base`.
+/// The sensitivity rows of `adjusters` (in their order), around `base`;
+/// the rows are independent and computed on every core.
 pub fn sensitivity_of(
     resolved: &Resolved,
     base: &Equilibrium,
     adjusters: &[Adjuster],
 ) -> Result<Vec<SensitivityRow>, StaticsError> {
+    use rayon::prelude::*;
     let at = pad_quantities(base);
+    let pad = Pad::new(resolved)?;
     adjusters
-        .iter()
+        .par_iter()
         .map(|&adjuster| {
             let (unit, unit_name) = adjuster.unit(resolved);
             let now = adjuster.position(resolved);
+            let solve = |to: f64| solve_moved(&pad, resolved, adjuster, to, base).map(|e| pad_quantities(&e));
             let change = if adjuster.kind == Kind::Bar {
                 let (_, last) = adjuster.range(resolved);
-                let (to, sign) = if now < last { (now + 1.0, 1.0) } else { (now - 1.0, -1.0) };
+                let (to, sign) = if now < last { (now.floor() + 1.0, 1.0) } else { (now.ceil() - 1.0, -1.0) };
                 if to < 1.0 {
                     vec![0.0; at.len()]
                 } else {
-                    let moved = pad_quantities(&solve_with(resolved, adjuster, to, base)?);
+                    let moved = solve(to)?;
                     moved.iter().zip(&at).map(|(m, a)| sign * (m.value - a.value)).collect()
                 }
             } else {
                 let h = 0.01 * unit;
-                let up = pad_quantities(&solve_with(resolved, adjuster, now + h, base)?);
-                let down = pad_quantities(&solve_with(resolved, adjuster, now - h, base)?);
+                let (up, down) = (solve(now + h)?, solve(now - h)?);
                 up.iter().zip(&down).map(|(u, d)| (u.value - d.value) / (2.0 * h) * unit).collect()
             };
             Ok(SensitivityRow { adjuster: adjuster.to_string(), unit: unit_name, change })
