@@ -1,24 +1,26 @@
 //! Mass breakdown: sprung and unsprung masses per axle, the sprung CG and
-//! the sprung inertias, with the driver added to the sprung mass.
+//! the sprung inertias, with the carried masses (driver, fuel) added to the
+//! sprung mass.
 //!
 //! From the setup's total mass m, front distribution f and unsprung axle
 //! masses m_uf, m_ur (given, or derived from the sprung distribution s as
 //! m_uf = m f - (m - m_u) s, see `docs/thesis-corrections.md` "What the thesis leaves
 //! open"):
 //!
-//! - sprung axle masses: m_sf = m f - m_uf (+ driver share), m_sr = m_s - m_sf
+//! - sprung axle masses: m_sf = m f - m_uf (+ each carried mass's share), m_sr = m_s - m_sf
 //! - sprung CG behind the front axle: a_s = L m_sr / m_s
-//! - sprung CG height: h_s = (m h - m_uf h_uf - m_ur h_ur + m_d h_d) / m_s
+//! - sprung CG height: h_s = (m h - m_uf h_uf - m_ur h_ur + sum_c m_c h_c) / m_s,
+//!   the sum over the carried masses c (driver, fuel; `Setup::carried_masses`)
 //! - inertias moved to the combined sprung CG by the parallel-axis theorem.
 
 use crate::setup::Setup;
 
-/// Masses and their positions, driver included [kg, m, kg m^2].
+/// Masses and their positions, driver and fuel included [kg, m, kg m^2].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MassBreakdown {
-    /// Whole vehicle mass including driver [kg].
+    /// Whole vehicle mass including driver and fuel [kg].
     pub total: f64,
-    /// Sprung mass including driver [kg].
+    /// Sprung mass including driver and fuel [kg].
     pub sprung: f64,
     /// Sprung mass carried by the front axle, both wheels [kg].
     pub sprung_front: f64,
@@ -78,23 +80,33 @@ pub fn mass_breakdown(setup: &Setup) -> Option<MassBreakdown> {
     let (huf, hur) = (setup.front.unsprung_cg_height.si(), setup.rear.unsprung_cg_height.si());
     let car_sprung_h = (car * m.cg_height.si() - uf * huf - ur * hur) / car_sprung;
 
-    let (dm, dx, dh) =
-        setup.driver.as_ref().map_or((0.0, 0.0, 0.0), |d| (d.mass.si(), d.x_from_front_axle.si(), d.cg_height.si()));
-    let sprung = car_sprung + dm;
-    let sprung_x = (car_sprung * car_sprung_x + dm * dx) / sprung;
-    let sprung_h = (car_sprung * car_sprung_h + dm * dh) / sprung;
+    // The driver and the fuel (`Setup::carried_masses`): point masses on
+    // the centreline, each added to the sprung mass by the lever rule.
+    let carried: Vec<(f64, f64, f64)> = setup
+        .carried_masses()
+        .into_iter()
+        .map(|(_, c)| (c.mass.si(), c.x_from_front_axle.si(), c.cg_height.si()))
+        .collect();
+    let carried_mass: f64 = carried.iter().map(|c| c.0).sum();
+    let sprung = car_sprung + carried_mass;
+    let sprung_x = (car_sprung * car_sprung_x + carried.iter().map(|c| c.0 * c.1).sum::<f64>()) / sprung;
+    let sprung_h = (car_sprung * car_sprung_h + carried.iter().map(|c| c.0 * c.2).sum::<f64>()) / sprung;
     let sprung_rear = sprung * sprung_x / length;
-    let total = car + dm;
+    let total = car + carried_mass;
     let cg_x = (sprung * sprung_x + ur * length) / total;
-    let cg_height = (car * m.cg_height.si() + dm * dh) / total;
+    let cg_height = (car * m.cg_height.si() + carried.iter().map(|c| c.0 * c.2).sum::<f64>()) / total;
 
     let shift = |mass: f64, dx: f64, dz: f64| mass * (dx * dx + dz * dz);
     let pitch = m.pitch_inertia.si()
         + shift(car_sprung, car_sprung_x - sprung_x, car_sprung_h - sprung_h)
-        + shift(dm, dx - sprung_x, dh - sprung_h);
-    let roll = m.roll_inertia.si() + shift(car_sprung, 0.0, car_sprung_h - sprung_h) + shift(dm, 0.0, dh - sprung_h);
+        + carried.iter().map(|&(dm, dx, dh)| shift(dm, dx - sprung_x, dh - sprung_h)).sum::<f64>();
+    let roll = m.roll_inertia.si()
+        + shift(car_sprung, 0.0, car_sprung_h - sprung_h)
+        + carried.iter().map(|&(dm, _, dh)| shift(dm, 0.0, dh - sprung_h)).sum::<f64>();
     let car_cg_x = (car_sprung * car_sprung_x + ur * length) / car;
-    let yaw = m.yaw_inertia.si() + shift(car, car_cg_x - cg_x, 0.0) + shift(dm, dx - cg_x, 0.0);
+    let yaw = m.yaw_inertia.si()
+        + shift(car, car_cg_x - cg_x, 0.0)
+        + carried.iter().map(|&(dm, dx, _)| shift(dm, dx - cg_x, 0.0)).sum::<f64>();
 
     Some(MassBreakdown {
         total,
@@ -165,5 +177,36 @@ mod tests {
         assert!(close(moved.sprung_cg_x, expected_x, 1e-12));
         // Front axle gains driver weight x (L - 0.5) / L.
         assert!(close(moved.sprung_front - bare.sprung_front, 70.0 * (1.53 - 0.5) / 1.53, 1e-9));
+    }
+    /// Fuel is carried exactly as the driver: with both given, the sprung
+    /// mass gains both, and the sprung front axle mass gains each one's
+    /// share by the lever rule, m_c (L - x_c) / L; the CG height is the
+    /// mass-weighted mean of the bare car's and the two carried masses'.
+    #[test]
+    fn fuel_by_the_lever_rule() {
+        let mut setup = parse_setup(EMBEDDED_DEFAULT, "t").unwrap();
+        let bare = mass_breakdown(&setup).unwrap();
+        let l = 1.53;
+        let carried = |mass: f64, x: f64, h: f64| crate::setup::CarriedMass {
+            mass: Mass::new(mass),
+            x_from_front_axle: Length::new(x),
+            cg_height: Length::new(h),
+        };
+        setup.driver = Some(carried(70.0, 0.6, 0.3));
+        setup.fuel = Some(carried(5.0, 1.1, 0.2));
+        let with = mass_breakdown(&setup).unwrap();
+        assert!(close(with.sprung, bare.sprung + 75.0, 1e-12));
+        assert!(close(with.total, bare.total + 75.0, 1e-12));
+        let front_gain = 70.0 * (l - 0.6) / l + 5.0 * (l - 1.1) / l;
+        assert!(close(with.sprung_front - bare.sprung_front, front_gain, 1e-9), "{}", with.sprung_front);
+        assert!(close(with.sprung_rear - bare.sprung_rear, 75.0 - front_gain, 1e-9));
+        let h = (bare.total * bare.cg_height + 70.0 * 0.3 + 5.0 * 0.2) / (bare.total + 75.0);
+        assert!(close(with.cg_height, h, 1e-12));
+        // The fuel alone moves the car as a driver of the same mass and place.
+        setup.driver = None;
+        let fuel_only = mass_breakdown(&setup).unwrap();
+        setup.fuel = None;
+        setup.driver = Some(carried(5.0, 1.1, 0.2));
+        assert_eq!(fuel_only, mass_breakdown(&setup).unwrap());
     }
 }

@@ -32,6 +32,10 @@ pub struct Setup {
     /// Driver (or ballast) carried by the sprung mass; absent means none.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub driver: Option<Driver>,
+    /// `[fuel]`: the fuel load carried by the sprung mass, as the driver
+    /// (a [`CarriedMass`]); absent means none (a dry car).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fuel: Option<CarriedMass>,
     /// `[geometry]`: wheelbase and CG position.
     pub geometry: Geometry,
     /// `[front]`: the front axle.
@@ -131,16 +135,32 @@ impl UnsprungMass {
     }
 }
 
-/// A driver or ballast carried by the sprung mass, on the car's centreline.
+/// A mass the sprung body carries on the car's centreline: the driver (or
+/// ballast, `[driver]`) or the fuel load (`[fuel]`).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct Driver {
+pub struct CarriedMass {
     /// Mass [kg].
     pub mass: Mass,
     /// Distance of its CG behind the front axle [m].
     pub x_from_front_axle: Length,
     /// Height of its CG above ground [m].
     pub cg_height: Length,
+}
+
+/// A driver or ballast carried by the sprung mass (`[driver]`).
+pub type Driver = CarriedMass;
+
+impl Setup {
+    /// The masses the sprung body carries, with their setup keys: the
+    /// driver, then the fuel, each where given. `ride::mass_breakdown` adds
+    /// every one to the sprung mass the same way.
+    pub fn carried_masses(&self) -> Vec<(&'static str, &CarriedMass)> {
+        [("driver", self.driver.as_ref()), ("fuel", self.fuel.as_ref())]
+            .into_iter()
+            .filter_map(|(key, m)| m.map(|m| (key, m)))
+            .collect()
+    }
 }
 
 /// Whole-car geometry.

@@ -41,6 +41,8 @@ const RULES: &[Rule] = &[
     rule("unsprung.front", Dimension::Mass, 2.0, 500.0),
     rule("unsprung.rear", Dimension::Mass, 2.0, 500.0),
     rule("driver.mass", Dimension::Mass, 20.0, 200.0),
+    // A race car's tank to a truck's; 0 kg is a dry car.
+    rule("fuel.mass", Dimension::Mass, 0.0, 500.0),
     rule("cg_height", Dimension::Length, 0.1, 1.5),
     rule("pitch_inertia", Dimension::Inertia, 1.0, 3e4),
     rule("roll_inertia", Dimension::Inertia, 1.0, 3e4),

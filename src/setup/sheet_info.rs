@@ -2,11 +2,11 @@
 //! with the car, beside the physics the other sections describe.
 //!
 //! - `[sheet]` (whole car): event, session, run, date, driver, engineer,
-//!   track, weather (text), track temperature, brake bias;
+//!   track, weather (text), track temperature, brake bias, notes;
 //! - `[front.sheet]`, `[rear.sheet]` (per axle): tyre compound and set,
-//!   caster, wing and bar settings (text), and per side `[left, right]` (or
-//!   one value for both sides) cold pressure, ride height, corner weight and
-//!   spring preload (perch offset).
+//!   spring part number, caster, wing and bar settings (text), and per side
+//!   `[left, right]` (or one value for both sides) cold and hot pressure,
+//!   ride height, corner weight and spring preload (perch offset).
 //!
 //! Every field is optional and changes no computation: the setup sheet
 //! (`src/sheet/`) prints it, and a dash where it is absent. Cross weight is
@@ -54,6 +54,10 @@ pub struct SheetInfo {
     /// Brake bias: share of the brake force on the front axle [fraction].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub brake_bias: Option<Fraction>,
+    /// Free-text notes for the sheet's notes box (driver feedback, what to
+    /// try next); the box is left empty to write in when absent.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub notes: Option<String>,
 }
 
 /// Per-axle sheet settings (`[front.sheet]`, `[rear.sheet]`).
@@ -69,6 +73,10 @@ pub struct AxleSheet {
     /// Cold tyre pressure, gauge [Pa], left and right.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub cold_pressure: Option<PerSide<dim::Pressure>>,
+    /// Hot tyre pressure, gauge, as read off the car after a run [Pa], left
+    /// and right.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub hot_pressure: Option<PerSide<dim::Pressure>>,
     /// Static ride height at the axle's measuring point [m], left and right.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub ride_height: Option<PerSide<dim::Length>>,
@@ -78,6 +86,10 @@ pub struct AxleSheet {
     /// Spring preload as perch offset from spring contact [m], left and right.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub spring_preload: Option<PerSide<dim::Length>>,
+    /// Spring part number as written on the spring (the axle's corner
+    /// springs, or its heave spring), e.g. `"Eibach 0700.250.0800"`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub spring_part: Option<String>,
     /// Caster angle, positive with the steering axis leaning rearwards at the top [rad].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub caster: Option<Angle>,

@@ -111,13 +111,13 @@ pub fn validate(setup: &Setup) -> Vec<Violation> {
         }
     }
 
-    if let Some(d) = &setup.driver {
-        c.non_negative("driver.mass", d.mass);
-        c.positive("driver.cg_height", d.cg_height);
+    for (key, d) in setup.carried_masses() {
+        c.non_negative(&format!("{key}.mass"), d.mass);
+        c.positive(&format!("{key}.cg_height"), d.cg_height);
         let x = d.x_from_front_axle.si();
         if x < 0.0 || x > setup.geometry.wheelbase.si() {
             c.fail(
-                "driver.x_from_front_axle",
+                &format!("{key}.x_from_front_axle"),
                 d.x_from_front_axle.to_string(),
                 "must lie between the axles (0 to the wheelbase)",
             );
@@ -199,9 +199,9 @@ fn check_sheet(c: &mut Checker, setup: &Setup) {
     for (name, axle) in [("front", &setup.front), ("rear", &setup.rear)] {
         let Some(s) = &axle.sheet else { continue };
         let f = |key: &str| format!("{name}.sheet.{key}");
-        if let Some(p) = s.cold_pressure {
-            for q in [p.left, p.right] {
-                c.within(&f("cold_pressure"), q, 0.0, 1.0e6, "0 and 1000 kPa (gauge)");
+        for (key, pressure) in [("cold_pressure", s.cold_pressure), ("hot_pressure", s.hot_pressure)] {
+            for q in pressure.iter().flat_map(|p| [p.left, p.right]) {
+                c.within(&f(key), q, 0.0, 1.0e6, "0 and 1000 kPa (gauge)");
             }
         }
         if let Some(h) = s.ride_height {
