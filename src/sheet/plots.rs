@@ -155,18 +155,73 @@ where
     Ok(())
 }
 
-/// Force-velocity curves of `sites` with curves `curves` [m/s, N].
+/// A labelled series: its legend label and its points.
+type Series = (String, Vec<(f64, f64)>);
+
+/// Series that would be drawn on top of each other merged into one with
+/// both labels (`"fl, fr"`): a series whose points have the same abscissae
+/// as an earlier one and lie within `tolerance` of it everywhere (less
+/// than a pixel: the later line would hide the earlier one) joins it, so
+/// every legend entry is a line the reader can see.
+fn merge_coincident(series: Vec<Series>, tolerance: f64) -> Vec<Series> {
+    let mut out: Vec<Series> = Vec::new();
+    for (label, points) in series {
+        let same = |other: &Series| {
+            other.1.len() == points.len()
+                && other.1.iter().zip(&points).all(|(a, b)| a.0 == b.0 && (a.1 - b.1).abs() <= tolerance)
+        };
+        match out.iter_mut().find(|o| same(o)) {
+            Some(o) => o.0 = format!("{}, {label}", o.0),
+            None => out.push((label, points)),
+        }
+    }
+    out
+}
+
+/// One pixel of the plot's height in the units of the `lo..hi` vertical range.
+fn pixel(lo: f64, hi: f64) -> f64 {
+    (hi - lo) / f64::from(SIZE.1)
+}
+
+/// Force-velocity curves of `sites` with curves `curves` [m/s, N]; dampers
+/// with the same curve (left and right of an axle) are one line.
 pub fn damper_curves(sites: &[DamperSite], curves: &[DamperCurve]) -> Result<String, SheetError> {
     let samples: Vec<(Vec<f64>, Vec<f64>)> = curves.iter().map(|c| c.sample(DAMPER_VMAX, 61)).collect();
     let (lo, hi) = bounds(samples.iter().flat_map(|(_, f)| f.iter().copied()));
-    let axes = Axes { x: "damper velocity [m/s]", y: "force [N]", y_labels: 56, legend: true };
+    let series = samples
+        .iter()
+        .zip(sites)
+        .map(|((v, f), site)| (site.name.clone(), v.iter().copied().zip(f.iter().copied()).collect()));
+    let series = merge_coincident(series.collect(), pixel(lo, hi));
+    let axes = Axes { x: "damper velocity [m/s]", y: "force [N]", y_labels: 76, legend: true };
     chart_svg(-DAMPER_VMAX..DAMPER_VMAX, lo..hi, axes, |chart| {
-        for (i, ((v, f), site)) in samples.iter().zip(sites).enumerate() {
-            let points = v.iter().copied().zip(f.iter().copied());
-            labelled_line(chart, points, COLOURS[i % COLOURS.len()], site.name.clone())?;
+        for (i, (label, points)) in series.into_iter().enumerate() {
+            labelled_line(chart, points, COLOURS[i % COLOURS.len()], label)?;
         }
         Ok(())
     })
+}
+
+/// Labelled ticks of a log frequency axis from `lo` to `hi` [Hz]: 1, 2 and
+/// 5 times the powers of ten (never two labels nearer than a factor 2,
+/// about 90 px on the sheet's axis); grid lines at every integer multiple.
+fn log_ticks(lo: f64, hi: f64) -> (Vec<f64>, Vec<f64>) {
+    let mut bold = Vec::new();
+    let mut light = Vec::new();
+    let mut decade = 10f64.powf(lo.log10().floor());
+    while decade <= hi {
+        for m in 1..10 {
+            let v = decade * f64::from(m);
+            if v >= lo * (1.0 - 1e-12) && v <= hi * (1.0 + 1e-12) {
+                light.push(v);
+                if matches!(m, 1 | 2 | 5) {
+                    bold.push(v);
+                }
+            }
+        }
+        decade *= 10.0;
+    }
+    (bold, light)
 }
 
 /// Transmissibility curves [Hz, -] on a log frequency axis.
@@ -175,10 +230,18 @@ pub fn transmissibility(curves: &[Transmissibility]) -> Result<String, SheetErro
     let (f_lo, f_hi) =
         curves.first().and_then(|c| Some((*c.frequency.first()?, *c.frequency.last()?))).unwrap_or((0.5, 30.0));
     let axes = Axes { x: "frequency [Hz]", y: "|z_body / z_road|", y_labels: 56, legend: true };
-    chart_svg((f_lo..f_hi).log_scale(), 0.0..hi, axes, |chart| {
-        for (i, c) in curves.iter().enumerate() {
-            let points = c.frequency.iter().copied().zip(c.gain.iter().copied()).filter(|(_, g)| g.is_finite());
-            labelled_line(chart, points, COLOURS[i % COLOURS.len()], c.axle.to_string())?;
+    let series = curves.iter().map(|c| {
+        let points = c.frequency.iter().copied().zip(c.gain.iter().copied()).filter(|(_, g)| g.is_finite());
+        (c.axle.to_string(), points.collect())
+    });
+    let series = merge_coincident(series.collect(), pixel(0.0, hi));
+    // plotters' own log-axis ticks label 1..10 in each decade (crowding
+    // 5-10 Hz into overlapping labels, and 10 twice): label 1-2-5 only.
+    let (bold, light) = log_ticks(f_lo, f_hi);
+    let x = (f_lo..f_hi).log_scale().with_key_points(bold).with_light_points(light);
+    chart_svg(x, 0.0..hi, axes, |chart| {
+        for (i, (label, points)) in series.into_iter().enumerate() {
+            labelled_line(chart, points, COLOURS[i % COLOURS.len()], label)?;
         }
         Ok(())
     })
@@ -209,7 +272,7 @@ pub fn yaw_moment_diagram(ymd: &Ymd) -> Result<String, SheetError> {
     let all = || delta.iter().chain(&beta).flatten();
     let (x_lo, x_hi) = bounds(all().map(|p| p.0));
     let (y_lo, y_hi) = bounds(all().map(|p| p.1));
-    let axes = Axes { x: "lateral acceleration [g]", y: "yaw moment [N m]", y_labels: 64, legend: false };
+    let axes = Axes { x: "lateral acceleration [g]", y: "yaw moment [N m]", y_labels: 80, legend: false };
     chart_svg(x_lo..x_hi, y_lo..y_hi, axes, |chart| {
         for (lines, colour) in [(&delta, COLOURS[0]), (&beta, COLOURS[1])] {
             for segment in lines.iter() {

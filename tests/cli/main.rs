@@ -16,6 +16,7 @@ mod optimise;
 mod ride;
 mod road;
 mod sheet;
+mod sheet_plots;
 mod sheet_render;
 mod streaming;
 mod study;
