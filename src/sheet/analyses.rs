@@ -4,9 +4,16 @@
 //! - static ride: [`crate::ride::ride_report`];
 //! - dampers: [`crate::damper::damper_sites`], their curves and the
 //!   effective damping ratios of [`crate::damper::damping_readouts`];
+//! - the car on the setup pad: [`crate::statics::Pad`]'s equilibrium (ride
+//!   heights, corner weights, cross weight, rake, camber and toe), or why
+//!   it has none;
+//! - caster per axle: the kinematics at the design position
+//!   ([`crate::kinematics::Resolved::kinematics`]) with hardpoints, else
+//!   the sheet's `caster`;
 //! - ride on roads: [`crate::dynamics::scenario::spectral_run`] (half car,
-//!   spectral RMS) on the thesis's chapter 3 roads
-//!   (`setups/scenarios/thesis_chapter3.toml`, 60 km/h);
+//!   spectral RMS) on the car's own road
+//!   ([`crate::dynamics::scenario_file::own_scenario`]: the setup's
+//!   `[scenario]`, else ISO 8608 class C at 60 km/h);
 //! - transmissibility: the quarter car's body-over-road displacement gain,
 //!   |z_s / z_r| = |a_s / z_r| / (2 pi f)^2 from [`crate::dynamics::frf::road_gain_curves`];
 //! - handling: [`crate::handling::yaw_moment_diagram`] at 15 m/s over
@@ -19,15 +26,18 @@ use crate::dynamics::frf::road_gain_curves;
 use crate::dynamics::metrics::RideMetrics;
 use crate::dynamics::model::build_model;
 use crate::dynamics::scenario::spectral_run;
-use crate::dynamics::scenario_file::{NamedRun, parse_scenario};
+use crate::dynamics::scenario_file::{NamedRun, own_scenario};
 use crate::handling::tyres::AxleTyre;
 use crate::handling::{HandlingCar, HandlingError, Ymd, YmdMode, YmdRequest, yaw_moment_diagram};
-use crate::ride::{RideReport, ride_report};
+use crate::ride::{MassBreakdown, RideReport, mass_breakdown, ride_report};
 use crate::setup::SetupOrigin;
+use crate::statics::{Equilibrium, Pad};
 
 use super::SheetError;
 
-/// The thesis's chapter 3 roads (three Table 3.2 roads at 60 km/h).
+/// The thesis's chapter 3 roads (three Table 3.2 roads at 60 km/h): the
+/// TUI Optimise tab's "thesis" road choice. The sheet itself runs the car's
+/// own road (`own_scenario`).
 pub const THESIS_SCENARIO: &str = include_str!("../../setups/scenarios/thesis_chapter3.toml");
 /// Name of [`THESIS_SCENARIO`] in notes and errors.
 pub const THESIS_SCENARIO_NAME: &str = "setups/scenarios/thesis_chapter3.toml";
@@ -78,9 +88,38 @@ pub struct TyreFigures {
     pub nominal_load: f64,
 }
 
+/// Where an axle's caster on the sheet comes from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Caster {
+    /// The kinematics of the axle's hardpoints at the design position [rad].
+    Kinematics(f64),
+    /// The sheet's typed `caster` (an axle without hardpoints) [rad].
+    Sheet(f64),
+    /// Neither: no hardpoints and no `sheet.caster`.
+    Absent,
+}
+
+impl Caster {
+    /// The caster angle, where known [rad].
+    pub fn angle(self) -> Option<f64> {
+        match self {
+            Caster::Kinematics(c) | Caster::Sheet(c) => Some(c),
+            Caster::Absent => None,
+        }
+    }
+}
+
 /// Every analysis of one setup.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Analyses {
+    /// The car on the setup pad, or why the statics found no equilibrium
+    /// (the sheet prints the reason instead of failing).
+    pub pad: Result<Equilibrium, String>,
+    /// Caster of the front and rear axle.
+    pub caster: [Caster; 2],
+    /// Masses with driver and fuel (`ride::mass_breakdown`); none when the
+    /// unsprung split cannot be had (validation reports it).
+    pub mass: Option<MassBreakdown>,
     /// The ride report.
     pub ride: RideReport,
     /// Every damper site of the setup.
@@ -89,7 +128,7 @@ pub struct Analyses {
     pub curves: Vec<DamperCurve>,
     /// Effective damping ratios of each body mode from the setup's own curves (`damper::damping_readouts`).
     pub readouts: Vec<ModeRatios>,
-    /// Spectral metrics on each road of the scenario.
+    /// Spectral metrics on the car's own road (one run).
     pub roads: Vec<RoadResult>,
     /// Front and rear quarter-car transmissibility.
     pub transmissibility: Vec<Transmissibility>,
@@ -111,13 +150,11 @@ pub fn analyse(setup: &crate::kinematics::Resolved, origin: &SetupOrigin) -> Res
     let sites = damper_sites(setup)?;
     let curves = sites.iter().map(|s| s.curve(LINEAR_KNEE)).collect::<Result<Vec<_>, _>>()?;
     let readouts = damping_readouts(setup, &sites, &curves, DAMPER_VMAX)?;
-    let runs =
-        parse_scenario(THESIS_SCENARIO, THESIS_SCENARIO_NAME).map_err(|e| SheetError::Internal(e.to_string()))?;
-    let mut roads = Vec::new();
-    for run in runs {
-        let (_, metrics) = spectral_run(setup, ModelKind::Half, true, &run.run)?;
-        roads.push(RoadResult { run, metrics });
-    }
+    // The loader checks `[scenario]` with the same conversion, so a failure
+    // here is a bug, not bad input.
+    let run = own_scenario(setup).map_err(|e| SheetError::Internal(format!("scenario: {e}")))?;
+    let (_, metrics) = spectral_run(setup, ModelKind::Half, true, &run.run)?;
+    let roads = vec![RoadResult { run, metrics }];
     let freqs = frequencies();
     let mut transmissibility = Vec::new();
     for (axle, front) in [("front", true), ("rear", false)] {
@@ -129,7 +166,21 @@ pub fn analyse(setup: &crate::kinematics::Resolved, origin: &SetupOrigin) -> Res
         transmissibility.push(Transmissibility { axle, frequency: freqs.clone(), gain });
     }
     let (handling, tyre_files) = handling(setup, origin)?;
-    Ok(Analyses { ride, sites, curves, readouts, roads, transmissibility, handling, tyre_files })
+    let pad = Pad::new(setup).and_then(|p| p.solve()).map_err(|e| e.to_string());
+    let caster = [0, 1].map(|a| caster(setup, a));
+    let mass = mass_breakdown(setup);
+    Ok(Analyses { pad, caster, mass, ride, sites, curves, readouts, roads, transmissibility, handling, tyre_files })
+}
+
+/// Caster of axle `a` (0 front): the hardpoints' kingpin axis at the design
+/// position, else the sheet's typed value.
+fn caster(setup: &crate::kinematics::Resolved, a: usize) -> Caster {
+    let axle = if a == 0 { &setup.front } else { &setup.rear };
+    match (setup.kinematics(a), axle.sheet.as_ref().and_then(|s| s.caster)) {
+        (Some(k), _) => Caster::Kinematics(k.heave.caster),
+        (None, Some(c)) => Caster::Sheet(c.si()),
+        (None, None) => Caster::Absent,
+    }
 }
 
 fn figures(tyre: &Option<AxleTyre>) -> Option<TyreFigures> {
@@ -200,6 +251,6 @@ mod tests {
             assert!((t.gain[0] - 1.0).abs() < 0.03, "{}: {} at {} Hz", t.axle, t.gain[0], t.frequency[0]);
         }
         assert!(matches!(a.handling, Handling::Diagram(_)), "the embedded setup's tyres resolve");
-        assert_eq!(a.roads.len(), 3);
+        assert_eq!(a.roads.len(), 1, "the car's own road only");
     }
 }

@@ -25,6 +25,7 @@ th.label, td.label { text-align: left; width: 40%; }
 td { text-align: right; font-variant-numeric: tabular-nums; }
 td.outside { color: #b00; font-weight: bold; }
 td.changed { background: #ffe9a8; font-weight: bold; }
+div.notes { border: 1px solid #444; min-height: 40mm; padding: 2mm; white-space: pre-wrap; break-inside: avoid; page-break-inside: avoid; }
 p.note { font-size: 8pt; color: #555; margin: 0.5mm 0 0 0; font-style: italic; }
 figure { margin: 3mm 0; break-inside: avoid; page-break-inside: avoid; }
 figure svg { width: 100%; height: auto; }
@@ -70,7 +71,17 @@ pub fn inline_svg(svg: &str) -> String {
     svg.replace(" xmlns=\"http://www.w3.org/2000/svg\"", "")
 }
 
+/// A boxed section (the notes): its rows' text in one bordered box with
+/// room to write in (`div.notes`, at least 40 mm high), empty when none.
+fn boxed(out: &mut String, s: &Section) {
+    let text = s.texts();
+    out.push_str(&format!("<h2>{}</h2>\n<div class=\"notes\">{}</div>\n", escape(&s.title), escape(&text.join("\n"))));
+}
+
 fn section(out: &mut String, s: &Section) {
+    if s.boxed {
+        return boxed(out, s);
+    }
     out.push_str(&format!("<h2>{}</h2>\n<table>\n<tr><th class=\"label\"></th>", escape(&s.title)));
     for c in &s.columns {
         out.push_str(&format!("<th>{}</th>", escape(&heading(c))));

@@ -24,7 +24,31 @@ pub fn heading(column: &str) -> String {
     }
 }
 
+/// Blank lines in an empty notes box, room to write by hand.
+pub(crate) const EMPTY_NOTES_LINES: usize = 6;
+
+/// A boxed section (the notes): its rows' text in one fenced block, longer
+/// fence than any backtick run in the text so the text cannot close it;
+/// blank lines to write in when it has none.
+fn boxed(out: &mut String, s: &Section) {
+    out.push_str(&format!("## {}\n\n", s.title));
+    let text = s.texts();
+    let lines: Vec<&str> =
+        if text.is_empty() { vec![""; EMPTY_NOTES_LINES] } else { text.iter().flat_map(|t| t.lines()).collect() };
+    let longest = lines.iter().flat_map(|l| l.split(|c| c != '`')).map(str::len).max().unwrap_or(0);
+    let fence = "`".repeat(longest.max(2) + 1);
+    out.push_str(&format!("{fence}text\n"));
+    for line in lines {
+        out.push_str(line);
+        out.push('\n');
+    }
+    out.push_str(&format!("{fence}\n\n"));
+}
+
 fn section(out: &mut String, s: &Section) {
+    if s.boxed {
+        return boxed(out, s);
+    }
     out.push_str(&format!("## {}\n\n", s.title));
     let single = s.columns.len() == 1;
     let headings: Vec<String> =

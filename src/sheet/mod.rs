@@ -23,7 +23,7 @@ pub(crate) mod model;
 pub(crate) mod plots;
 pub(crate) mod sections;
 
-pub use analyses::{Analyses, Handling, RoadResult, Transmissibility, TyreFigures, analyse};
+pub use analyses::{Analyses, Caster, Handling, RoadResult, Transmissibility, TyreFigures, analyse};
 pub use compare::{ComparedRow, Comparison, FlatComparedRow, compare};
 pub use export::{SheetFormat, render, write_output};
 pub use html::render as render_html;

@@ -110,6 +110,15 @@ impl Row {
         }
     }
 
+    /// The CSV/JSON unit of `cell`: the row's, except none for a text cell
+    /// (a row whose numbers have a unit may also hold a setting as text).
+    pub fn machine_unit(&self, cell: &Cell) -> &'static str {
+        match cell {
+            Cell::Text(_) => "",
+            _ => self.unit.machine_unit(),
+        }
+    }
+
     /// A cell as machine value: SI rounded to 12 significant digits, text
     /// as is, empty when absent.
     pub fn machine(&self, cell: &Cell) -> String {
@@ -134,6 +143,10 @@ pub struct Section {
     pub rows: Vec<Row>,
     /// A note printed under the section (assumptions of the analysis).
     pub note: Option<String>,
+    /// Printed as a box of free text (the notes box) rather than a table:
+    /// each row's text in one bordered box, left room to write in when
+    /// empty. CSV and JSON keep its rows as any other.
+    pub boxed: bool,
 }
 
 impl Section {
@@ -145,7 +158,20 @@ impl Section {
             columns: columns.iter().map(|c| c.to_string()).collect(),
             rows: Vec::new(),
             note: None,
+            boxed: false,
         }
+    }
+
+    /// The text cells of every row, in order (a boxed section's content).
+    pub fn texts(&self) -> Vec<&str> {
+        self.rows
+            .iter()
+            .flat_map(|r| &r.cells)
+            .filter_map(|c| match c {
+                Cell::Text(t) => Some(t.as_str()),
+                _ => None,
+            })
+            .collect()
     }
 
     /// Append a row.
@@ -215,7 +241,7 @@ impl Sheet {
                         section: section.column_section(i),
                         name: row.key.clone(),
                         value,
-                        unit: row.unit.machine_unit().to_string(),
+                        unit: row.machine_unit(cell).to_string(),
                     });
                 }
             }
@@ -233,7 +259,7 @@ impl Sheet {
                         section.column_section(i),
                         row.key.clone(),
                         row.machine(cell),
-                        row.unit.machine_unit().to_string(),
+                        row.machine_unit(cell).to_string(),
                     ]);
                 }
             }

@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 use assert_cmd::Command;
 use serde_json::Value;
 use setupbench::damper::damper_sites;
-use setupbench::dynamics::{ModelKind, parse_scenario, spectral_run};
+use setupbench::dynamics::{ModelKind, own_scenario, spectral_run};
 use setupbench::handling::{HandlingCar, YmdMode, YmdRequest, yaw_moment_diagram};
 use setupbench::ride::ride_report;
 use setupbench::setup::{SetupOrigin, Suspension, load_setup};
@@ -121,15 +121,17 @@ fn csv_values_are_the_analyses_own_outputs() {
             close(value(&rows, &section, "motion_ratio"), s.motion_ratio, &section);
         }
 
-        let scenario = fs::read_to_string("setups/scenarios/thesis_chapter3.toml").unwrap();
-        for run in parse_scenario(&scenario, "s").unwrap() {
-            let (_, m) =
-                spectral_run(&setupbench::kinematics::resolve(&setup).unwrap(), ModelKind::Half, true, &run.run)
-                    .unwrap();
-            let section = format!("ride_roads.{}", run.name.to_lowercase().replace([' ', '.'], "_"));
-            close(value(&rows, &section, "body_accel_weighted_rms"), m.body_accel_weighted_rms, &section);
-            close(value(&rows, &section, "travel_rms_front"), m.corners[0].travel_rms, &section);
-        }
+        // The car's own road: the road car's [scenario] (80 km/h), class C
+        // at 60 km/h for the two without one; one road, so one column.
+        let run = own_scenario(&setup).unwrap();
+        let speed = if setup.scenario.is_some() { 80.0 / 3.6 } else { 60.0 / 3.6 };
+        assert!((run.run.speed - speed).abs() < 1e-12, "{name}: {}", run.run.speed);
+        let (_, m) =
+            spectral_run(&setupbench::kinematics::resolve(&setup).unwrap(), ModelKind::Half, true, &run.run).unwrap();
+        close(value(&rows, "ride_roads", "speed"), speed, "speed");
+        close(value(&rows, "ride_roads", "body_accel_weighted_rms"), m.body_accel_weighted_rms, "road");
+        close(value(&rows, "ride_roads", "travel_rms_front"), m.corners[0].travel_rms, "road");
+        assert!(!rows.iter().any(|r| r.0.starts_with("ride_roads.")), "{name}: one road, no thesis roads");
 
         if setup.front.tyre_file.is_some() {
             let car = HandlingCar::from_setup(
@@ -160,7 +162,7 @@ fn csv_values_are_the_analyses_own_outputs() {
 fn sheet_fields_and_cross_weight_of_the_club_car() {
     let rows = csv_rows(&sheet(&["setups/club_single_seater.toml", "--format", "csv"]));
     // corner weights 122.0, 124.5 (front) and 162.5, 160.0 kg (rear): (FR + RL) / total
-    close(value(&rows, "car_settings", "cross_weight"), (124.5 + 162.5) / (122.0 + 124.5 + 162.5 + 160.0), "cross");
+    close(value(&rows, "pad_car", "cross_weight_measured"), (124.5 + 162.5) / (122.0 + 124.5 + 162.5 + 160.0), "cross");
     close(value(&rows, "corners.rr", "cold_pressure"), 126_000.0, "pressure"); // "126 kPa"
     close(value(&rows, "corners.fr", "cold_pressure"), 130_000.0, "pressure"); // one value, both sides
     close(value(&rows, "header", "track_temperature"), 26.0 + 273.15, "temperature"); // "26 degC"
@@ -170,10 +172,10 @@ fn sheet_fields_and_cross_weight_of_the_club_car() {
     assert_eq!(text("corners.rl", "tyre_set"), "set 2");
     // Absent values are empty in the CSV and a dash on paper.
     let fsae = csv_rows(&sheet(&["setups/fsae_2022.toml", "--format", "csv"]));
-    let row = fsae.iter().find(|r| r.0 == "car_settings" && r.1 == "cross_weight").unwrap();
-    assert_eq!((row.2.as_str(), row.3.as_str()), ("", ""));
+    let row = fsae.iter().find(|r| r.0 == "car_settings" && r.1 == "fuel_mass").unwrap();
+    assert_eq!((row.2.as_str(), row.3.as_str()), ("", "kg"));
     let md = sheet(&["setups/fsae_2022.toml"]);
-    assert!(md.contains("| cross weight (FR + RL) [%] | - |"), "{md}");
+    assert!(md.contains("| fuel load [kg] | - |"), "{md}");
 }
 
 #[test]
@@ -319,4 +321,198 @@ fn bad_input_exits_2_with_a_located_message() {
     bin().args(["sheet", "setups/fsae_2022.toml", "--format", "pdf"]).assert().code(2);
     let missing_dir = dir.path().join("no_such_dir/sheet.md");
     bin().args(["sheet", "setups/fsae_2022.toml", "-o"]).arg(&missing_dir).assert().code(2);
+}
+
+/// The pad section is the statics' equilibrium, read back by hand: corner
+/// weights are the loads over g, the cross weight (FR + RL) / total and the
+/// front weight (FL + FR) / total of those loads (not the statics' own
+/// shares), the measured rows the setup's numbers as typed, the
+/// differences computed minus measured; camber and toe the equilibrium's,
+/// caster the hardpoints' kingpin axis at design; every adjuster listed
+/// with its position and `Adjuster::show`.
+#[test]
+fn pad_rows_are_the_statics_numbers() {
+    use setupbench::statics::{Pad, adjusters_of};
+    const G: f64 = 9.80665;
+    // (setup, measured fl fr rl rr [kg], measured ride heights [m]) as the files type them
+    let measured = [
+        ("fsae_2022", [46.5, 47.1, 57.5, 56.9], [0.0305, 0.0300, 0.0350, 0.0355]),
+        ("road_car_hatchback", [437.0, 431.5, 280.5, 276.0], [0.1395, 0.1405, 0.1500, 0.1505]),
+        ("club_single_seater", [122.0, 124.5, 162.5, 160.0], [0.030, 0.030, 0.045, 0.045]),
+    ];
+    for (name, weights, heights) in measured {
+        let file = path(name);
+        let rows = csv_rows(&sheet(&[file.to_str().unwrap(), "--format", "csv"]));
+        let setup = load_setup(&file).unwrap();
+        let resolved = setupbench::kinematics::resolve(&setup).unwrap();
+        let eq = Pad::new(&resolved).unwrap().solve().unwrap();
+        let c = eq.corners.all();
+        let total: f64 = c.iter().map(|c| c.load).sum();
+        for (i, corner) in ["fl", "fr", "rl", "rr"].into_iter().enumerate() {
+            let section = format!("pad.{corner}");
+            let what = format!("{name} {corner}");
+            close(value(&rows, &section, "corner_weight"), c[i].load / G, &what);
+            close(value(&rows, &section, "corner_weight_measured"), weights[i], &what);
+            close(value(&rows, &section, "corner_weight_difference"), c[i].load / G - weights[i], &what);
+            let height = c[i].ride_height.unwrap();
+            close(value(&rows, &section, "ride_height"), height, &what);
+            close(value(&rows, &section, "ride_height_measured"), heights[i], &what);
+            close(value(&rows, &section, "ride_height_difference"), height - heights[i], &what);
+            close(value(&rows, &section, "spring_force"), c[i].spring_force, &what);
+            let alignment = format!("alignment.{corner}");
+            close(value(&rows, &alignment, "camber"), c[i].camber, &what);
+            close(value(&rows, &alignment, "toe"), c[i].toe, &what);
+            // The shipped sheets are near the equilibrium: a few kg, 1 mm.
+            assert!((c[i].load / G - weights[i]).abs() < 4.0, "{what}: {} kg", c[i].load / G);
+            assert!((height - heights[i]).abs() <= 1e-3, "{what}: {height} m");
+        }
+        close(value(&rows, "pad_car", "weight"), total / G, name);
+        close(value(&rows, "pad_car", "cross_weight"), (c[1].load + c[2].load) / total, name);
+        close(value(&rows, "pad_car", "front_weight"), (c[0].load + c[1].load) / total, name);
+        let cross = (weights[1] + weights[2]) / weights.iter().sum::<f64>();
+        close(value(&rows, "pad_car", "cross_weight_measured"), cross, name);
+        close(value(&rows, "pad_car", "rake"), eq.rake.unwrap(), name);
+
+        let caster = (0..2).map(|a| resolved.kinematics(a).map(|k| k.heave.caster));
+        for (axle, caster) in [["fl", "fr"], ["rl", "rr"]].into_iter().zip(caster) {
+            for corner in axle {
+                let row = rows.iter().find(|r| r.0 == format!("alignment.{corner}") && r.1 == "caster").unwrap();
+                match caster {
+                    Some(k) => close(row.2.parse().unwrap(), k, name),
+                    None => assert_eq!(row.2, "", "{name}: no hardpoints, no sheet.caster"),
+                }
+            }
+        }
+
+        let adjusters = adjusters_of(&setup);
+        assert!(adjusters.len() >= 4, "{name}: {} adjusters", adjusters.len());
+        for a in adjusters {
+            let key = a.to_string();
+            close(value(&rows, "adjusters.position", &key), a.position(&setup), &key);
+            let shown = rows.iter().find(|r| r.0 == "adjusters.setting" && r.1 == key).unwrap();
+            assert_eq!((shown.2.clone(), shown.3.as_str()), (a.show(&setup, a.position(&setup)), ""), "{key}");
+        }
+    }
+    // The layouts' adjusters: the decoupled FSAE car's perch is the axle's
+    // heave spring, no bar; the road car (no hardpoints) perches and bars only.
+    let names = |name: &str| -> Vec<String> {
+        adjusters_of(&load_setup(&path(name)).unwrap()).iter().map(ToString::to_string).collect()
+    };
+    let fsae = names("fsae_2022");
+    assert!(fsae.contains(&"front_perch".to_string()) && fsae.contains(&"rr_camber_shim".to_string()), "{fsae:?}");
+    assert!(!fsae.iter().any(|n| n.ends_with("_bar") || n.ends_with("_packer")), "{fsae:?}");
+    assert_eq!(names("road_car_hatchback"), ["fl_perch", "fr_perch", "front_bar", "rl_perch", "rr_perch", "rear_bar"]);
+}
+
+/// A setup copied into `dir` with `edit` applied and its tyre files named
+/// by absolute path (so it reads them from anywhere).
+fn edited_copy(dir: &Path, name: &str, edit: impl Fn(String) -> String) -> PathBuf {
+    let text = fs::read_to_string(path(name)).unwrap();
+    let tyres = fs::canonicalize("tire_files").unwrap();
+    let text = edit(text.replace("../tire_files", tyres.to_str().unwrap()));
+    let out = dir.join(format!("{name}.toml"));
+    fs::write(&out, text).unwrap();
+    out
+}
+
+/// Fuel, hot pressures, spring part numbers and notes on the sheet: the
+/// fuel adds its mass to the car on the pad and to the total; the text
+/// fields print as written; the notes are a box (Markdown fence, HTML
+/// bordered div) and an empty box with room to write when absent.
+#[test]
+fn fuel_pressures_parts_and_notes() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = edited_copy(dir.path(), "club_single_seater", |t| {
+        t.replace(
+            "[geometry]",
+            "[fuel]\nmass = \"40 kg\"\nx_from_front_axle = \"1.5 m\"\ncg_height = \"0.25 m\"\n\n[geometry]",
+        )
+        .replace(
+            "[front.sheet]\n",
+            "[front.sheet]\nhot_pressure = [\"152 kPa\", \"154 kPa\"]\nspring_part = \"7in 65N ```x```\"\n",
+        )
+        .replace(
+            "brake_bias = \"58 %\"",
+            "brake_bias = \"58 %\"\nnotes = \"understeer in T3\\nfront bar +1 ```next run```\"",
+        )
+    });
+    let rows = csv_rows(&sheet(&[file.to_str().unwrap(), "--format", "csv"]));
+    close(value(&rows, "car_settings", "fuel_mass"), 40.0, "fuel");
+    close(value(&rows, "car_settings", "fuel_x_from_front_axle"), 1.5, "fuel x");
+    // car 500 kg + driver 70 kg + fuel 40 kg, on the pad and in the total
+    close(value(&rows, "car_settings", "total_mass"), 610.0, "total");
+    assert!((value(&rows, "pad_car", "weight") - 610.0).abs() < 1e-9, "the statics carries the fuel");
+    // CG height by the lever rule: car 500 kg at its cg_height, driver 70 kg, fuel 40 kg
+    let setup = load_setup(&file).unwrap();
+    let (car_h, driver_h) = (setup.mass.cg_height.si(), setup.driver.as_ref().unwrap().cg_height.si());
+    close(
+        value(&rows, "car_settings", "cg_height_loaded"),
+        (500.0 * car_h + 70.0 * driver_h + 40.0 * 0.25) / 610.0,
+        "cg",
+    );
+    close(value(&rows, "corners.fl", "hot_pressure"), 152_000.0, "hot");
+    close(value(&rows, "corners.fr", "hot_pressure"), 154_000.0, "hot");
+    let text = |s: &str, n: &str| rows.iter().find(|r| r.0 == s && r.1 == n).unwrap().2.clone();
+    assert_eq!(text("axles.front", "spring_part"), "7in 65N ```x```");
+    assert_eq!(text("notes", "notes"), "understeer in T3\nfront bar +1 ```next run```");
+
+    let md = sheet(&[file.to_str().unwrap()]);
+    // A fence longer than the notes' own backtick runs, which cannot close it.
+    assert!(md.contains("## Notes\n\n````text\nundersteer in T3\nfront bar +1 ```next run```\n````\n"), "{md}");
+    let html = sheet(&[file.to_str().unwrap(), "--format", "html"]);
+    assert!(html.contains("<div class=\"notes\">understeer in T3\nfront bar +1 ```next run```</div>"), "{html}");
+    // Without notes: an empty box to write in.
+    let md = sheet(&["setups/fsae_2022.toml"]);
+    assert!(md.contains(&format!("## Notes\n\n```text\n{}```\n", "\n".repeat(6))), "{md}");
+    let html = sheet(&["setups/fsae_2022.toml", "--format", "html"]);
+    assert!(html.contains("<div class=\"notes\"></div>") && html.contains("min-height: 40mm"), "{html}");
+}
+
+/// The new fields are checked like the old: a fuel load outside the
+/// wheelbase, a negative fuel mass and a hot pressure out of range are
+/// exit 2 naming the field and the value.
+#[test]
+fn fuel_and_hot_pressure_are_validated() {
+    let dir = tempfile::tempdir().unwrap();
+    fn fuel(x: &'static str, m: &'static str) -> Box<dyn Fn(String) -> String> {
+        Box::new(move |t: String| {
+            let table = format!("[fuel]\nmass = \"{m}\"\nx_from_front_axle = \"{x}\"\ncg_height = \"0.25 m\"\n\n");
+            t.replace("[geometry]", &(table + "[geometry]"))
+        })
+    }
+    for (edit, expected) in [
+        (fuel("3 m", "40 kg"), "fuel.x_from_front_axle"),
+        (fuel("1.5 m", "-4 kg"), "fuel.mass"),
+        (
+            Box::new(|t: String| t.replace("[front.sheet]\n", "[front.sheet]\nhot_pressure = \"1200 kPa\"\n")),
+            "front.sheet.hot_pressure",
+        ),
+    ] {
+        let file = edited_copy(dir.path(), "club_single_seater", edit);
+        let out = bin().arg("sheet").arg(&file).assert().code(2).get_output().stderr.clone();
+        let err = String::from_utf8(out).unwrap();
+        assert!(err.contains(expected), "{expected}: {err}");
+    }
+}
+
+/// When the statics finds no equilibrium (a pushrod lengthened past what
+/// the linkage reaches) the sheet still prints, its pad section says why
+/// and leaves the computed cells empty; the measured ones remain.
+#[test]
+fn a_failed_statics_is_a_note_not_a_failed_sheet() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = edited_copy(dir.path(), "fsae_2022", |t| {
+        t.replace(
+            "[front.adjusters.pushrod]\nposition = \"0 mm\"\nrange = [\"-5 mm\", \"5 mm\"]",
+            "[front.adjusters.pushrod]\nposition = \"150 mm\"\nrange = [\"-5 mm\", \"150 mm\"]",
+        )
+    });
+    let rows = csv_rows(&sheet(&[file.to_str().unwrap(), "--format", "csv"]));
+    let cell = |s: &str, n: &str| rows.iter().find(|r| r.0 == s && r.1 == n).unwrap().2.clone();
+    assert_eq!(cell("pad.fl", "corner_weight"), "");
+    assert_eq!(cell("pad_car", "cross_weight"), "");
+    assert_eq!(cell("alignment.fl", "camber"), "");
+    close(value(&rows, "pad.fl", "corner_weight_measured"), 46.5, "measured");
+    let md = sheet(&[file.to_str().unwrap()]);
+    assert!(md.contains("_no static equilibrium: front: the linkage does not reach"), "{md}");
 }

@@ -1,8 +1,9 @@
-//! Per axle: springs and bars of the layout, steering, caster, wing, the
-//! tyre file's own figures; and the whole-car settings (brake bias, cross
-//! weight from the corner weights, aero).
+//! Per axle: track and roll-centre height, springs (with part number, free
+//! length and the pad's design ride height) and bars of the layout,
+//! steering, caster, wing, the tyre file's own figures; and the whole-car
+//! settings (brake bias, wheelbase, CG height, aero, car, driver and fuel
+//! masses).
 
-use crate::setup::sheet_info::cross_weight;
 use crate::setup::{Axle, Setup, Suspension};
 use crate::sheet::analyses::Analyses;
 use crate::sheet::model::{Cell, Row, RowUnit, Section};
@@ -24,6 +25,13 @@ pub fn axles(setup: &Setup, analyses: &Analyses) -> Section {
         Suspension::Corner(c) => Cell::optional(f(c)),
         Suspension::Decoupled(_) => Cell::Absent,
     };
+    s.push(row("track", "track", dim(Dimension::Length), &|a| Cell::number(a.track.si())));
+    s.push(row("roll_centre_height", "roll-centre height", dim(Dimension::Length), &|a| {
+        Cell::number(a.roll_centre_height.si())
+    }));
+    s.push(row("design_ride_height", "design ride height (pad)", dim(Dimension::Length), &|a| {
+        Cell::optional(a.pad.as_ref().and_then(|p| p.design_ride_height).map(|h| h.si()))
+    }));
     s.push(row("layout", "spring layout", RowUnit::Text, &|a| {
         Cell::Text(match a.suspension {
             Suspension::Decoupled(_) => "decoupled heave/roll".into(),
@@ -38,15 +46,21 @@ pub fn axles(setup: &Setup, analyses: &Analyses) -> Section {
     s.push(row("roll_motion_ratio", "roll motion ratio", dim(Dimension::Ratio), &|a| {
         decoupled(a, &|d| d.roll_motion_ratio.si())
     }));
+    let sheet = |a: &Axle| a.sheet.clone().unwrap_or_default();
+    s.push(row("spring_part", "spring part number", RowUnit::Text, &|a| Cell::text(sheet(a).spring_part.as_deref())));
+    s.push(row("spring_free_length", "spring free length", dim(Dimension::Length), &|a| {
+        Cell::optional(a.pad.as_ref().and_then(|p| p.spring_free_length).map(|l| l.si()))
+    }));
     s.push(row("bar_rate", "anti-roll bar rate", dim(Dimension::Stiffness), &|a| {
         corner(a, &|c| c.bar_rate.map(|b| b.si()))
     }));
     s.push(row("bar_motion_ratio", "bar motion ratio", dim(Dimension::Ratio), &|a| {
         corner(a, &|c| c.bar_motion_ratio.map(|b| b.si()))
     }));
-    let sheet = |a: &Axle| a.sheet.clone().unwrap_or_default();
     s.push(row("bar_setting", "bar setting", RowUnit::Text, &|a| Cell::text(sheet(a).bar_setting.as_deref())));
-    s.push(row("caster", "caster", dim(Dimension::Angle), &|a| Cell::optional(sheet(a).caster.map(|c| c.si()))));
+    s.push(row("caster", "caster (sheet.caster, as typed)", dim(Dimension::Angle), &|a| {
+        Cell::optional(sheet(a).caster.map(|c| c.si()))
+    }));
     s.push(row("camber_gain_roll", "camber gain with roll", RowUnit::Fixed("deg/deg"), &|a| {
         Cell::optional(a.alignment.map(|al| al.camber_gain_roll.si()))
     }));
@@ -84,42 +98,46 @@ pub fn axles(setup: &Setup, analyses: &Analyses) -> Section {
     s
 }
 
-/// Whole-car settings: brake bias, cross weight (derived from the corner
-/// weights, see [`cross_weight`]), aero.
-pub fn car_settings(setup: &Setup) -> Section {
+/// Whole-car settings: brake bias, wheelbase, CG heights (the car's, and
+/// with driver and fuel from the mass breakdown), aero, masses.
+pub fn car_settings(setup: &Setup, analyses: &Analyses) -> Section {
     let mut s = Section::new("car_settings", "Car settings", &["value"]);
     let info = setup.sheet.clone().unwrap_or_default();
     let one =
         |key: &str, label: &str, unit: RowUnit, v: Option<f64>| Row::new(key, label, unit, vec![Cell::optional(v)]);
+    let dim = RowUnit::Dimension;
+    s.push(one("brake_bias", "brake bias (front)", dim(Dimension::Fraction), info.brake_bias.map(|b| b.si())));
+    s.push(one("wheelbase", "wheelbase", dim(Dimension::Length), Some(setup.geometry.wheelbase.si())));
     s.push(one(
-        "brake_bias",
-        "brake bias (front)",
-        RowUnit::Dimension(Dimension::Fraction),
-        info.brake_bias.map(|b| b.si()),
+        "cg_height",
+        "CG height (car, no driver or fuel)",
+        dim(Dimension::Length),
+        Some(setup.mass.cg_height.si()),
     ));
-    let weights = (
-        setup.front.sheet.as_ref().and_then(|s| s.corner_weight),
-        setup.rear.sheet.as_ref().and_then(|s| s.corner_weight),
-    );
-    let cross = match weights {
-        (Some(f), Some(r)) => Some(cross_weight(&f, &r)),
-        _ => None,
-    };
-    s.push(one("cross_weight", "cross weight (FR + RL)", RowUnit::Dimension(Dimension::Fraction), cross));
+    let mass = analyses.mass.as_ref();
+    s.push(one(
+        "cg_height_loaded",
+        "CG height with driver and fuel",
+        dim(Dimension::Length),
+        mass.map(|m| m.cg_height),
+    ));
     let aero = setup.aero;
     s.push(one("aero_cla", "aero CLA", RowUnit::Fixed("m^2"), aero.map(|a| a.cla.si())));
     s.push(one(
         "aero_front_balance",
         "aero front balance",
-        RowUnit::Dimension(Dimension::Fraction),
+        dim(Dimension::Fraction),
         aero.map(|a| a.front_balance.si()),
     ));
-    s.push(one("car_mass", "car mass (no driver)", RowUnit::Dimension(Dimension::Mass), Some(setup.mass.total.si())));
+    s.push(one("car_mass", "car mass (no driver)", dim(Dimension::Mass), Some(setup.mass.total.si())));
+    s.push(one("driver_mass", "driver mass", dim(Dimension::Mass), setup.driver.as_ref().map(|d| d.mass.si())));
+    s.push(one("fuel_mass", "fuel load", dim(Dimension::Mass), setup.fuel.as_ref().map(|f| f.mass.si())));
     s.push(one(
-        "driver_mass",
-        "driver mass",
-        RowUnit::Dimension(Dimension::Mass),
-        setup.driver.as_ref().map(|d| d.mass.si()),
+        "fuel_x_from_front_axle",
+        "fuel CG behind the front axle",
+        dim(Dimension::Length),
+        setup.fuel.as_ref().map(|f| f.x_from_front_axle.si()),
     ));
+    s.push(one("total_mass", "total mass with driver and fuel", dim(Dimension::Mass), mass.map(|m| m.total)));
     s
 }

@@ -1,4 +1,4 @@
-//! Per corner (FL FR RL RR): tyre compound and set, pressures, alignment, ride height,
+//! Per corner (FL FR RL RR): tyre compound and set, cold and hot pressures, alignment, ride height,
 //! corner weight, spring, preload and bump stop. Left and right of an axle
 //! share the axle's fields unless the setup gives `[left, right]`.
 
@@ -27,6 +27,7 @@ pub fn corners(setup: &Setup) -> Section {
     s.push(row("tyre_compound", "tyre compound", RowUnit::Text, &|a, _| Cell::text(sheet(a).tyre_compound.as_deref())));
     s.push(row("tyre_set", "tyre set", RowUnit::Text, &|a, _| Cell::text(sheet(a).tyre_set.as_deref())));
     s.push(row("cold_pressure", "cold pressure", dim(Dimension::Pressure), &|a, l| side(sheet(a).cold_pressure, l)));
+    s.push(row("hot_pressure", "hot pressure", dim(Dimension::Pressure), &|a, l| side(sheet(a).hot_pressure, l)));
     s.push(row("static_camber", "static camber", dim(Dimension::Angle), &|a, _| {
         Cell::optional(a.alignment.map(|al| al.static_camber.si()))
     }));

@@ -8,11 +8,14 @@
 //! hardpoints (issue 11: camber/toe curves, roll centre migration) go in
 //! as `optimise.rs` and `kinematics.rs` beside these.
 
+mod adjusters;
 mod axles;
 mod corners;
 mod dampers;
 mod handling;
 mod header;
+mod notes;
+mod pad;
 mod ride;
 mod roads;
 
@@ -24,12 +27,16 @@ use crate::setup::Setup;
 pub fn sections(setup: &Setup, source: &str, analyses: &Analyses) -> Vec<Section> {
     let mut out = vec![header::header(setup, source)];
     out.push(corners::corners(setup));
+    out.extend(pad::pad(setup, analyses));
+    out.push(pad::alignment(analyses));
+    out.push(adjusters::adjusters(setup));
     out.push(axles::axles(setup, analyses));
-    out.push(axles::car_settings(setup));
+    out.push(axles::car_settings(setup, analyses));
     out.extend(ride::ride(setup, &analyses.ride));
     out.extend(dampers::dampers(setup, analyses));
-    out.push(roads::roads(&analyses.roads));
+    out.push(roads::roads(&analyses.roads, setup.scenario.is_some()));
     out.push(handling::handling(&analyses.handling));
+    out.push(notes::notes(setup));
     out
 }
 

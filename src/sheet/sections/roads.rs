@@ -1,13 +1,15 @@
-//! Ride on roads: spectral RMS estimates of the half car on the thesis's
-//! chapter 3 roads (`dynamics::scenario::spectral_run`).
+//! Ride on roads: spectral RMS estimates of the half car on the car's own
+//! road (`dynamics::scenario_file::own_scenario`: the setup's `[scenario]`,
+//! else ISO 8608 class C at 60 km/h; `dynamics::scenario::spectral_run`).
 
 use super::slug;
-use crate::sheet::analyses::{RoadResult, THESIS_SCENARIO_NAME};
+use crate::sheet::analyses::RoadResult;
 use crate::sheet::model::{Cell, Row, RowUnit, Section};
 use crate::units::Dimension;
 
-/// The `ride_roads` section, one column per road.
-pub fn roads(roads: &[RoadResult]) -> Section {
+/// The `ride_roads` section, one column per road (the car's own: one), and
+/// whether the road is the setup's `[scenario]` (else the default).
+pub fn roads(roads: &[RoadResult], own: bool) -> Section {
     let keys: Vec<String> = roads.iter().map(|r| slug(&r.run.name)).collect();
     let columns: Vec<&str> = keys.iter().map(String::as_str).collect();
     let mut s = Section::new("ride_roads", "Ride on roads (half car, spectral)", &columns);
@@ -38,6 +40,7 @@ pub fn roads(roads: &[RoadResult]) -> Section {
             &|r| find(r).map(|c| c.tyre_load_rms_ratio),
         ));
     }
-    s.note = Some(format!("roads of {THESIS_SCENARIO_NAME}; Wk: ISO 2631-1 weighting"));
+    let whose = if own { "the setup's [scenario]" } else { "no [scenario] in the setup: ISO 8608 class C at 60 km/h" };
+    s.note = Some(format!("the car's own road ({whose}); Wk: ISO 2631-1 weighting"));
     s
 }
