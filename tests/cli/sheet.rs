@@ -503,7 +503,7 @@ fn a_failed_statics_is_a_note_not_a_failed_sheet() {
     let dir = tempfile::tempdir().unwrap();
     let file = edited_copy(dir.path(), "fsae_2022", |t| {
         t.replace(
-            "[front.adjusters.pushrod]\nposition = \"0 mm\"\nrange = [\"-5 mm\", \"5 mm\"]",
+            "[front.adjusters.pushrod]\nposition = [\"0 mm\", \"0 mm\"]\nrange = [\"-5 mm\", \"5 mm\"]",
             "[front.adjusters.pushrod]\nposition = \"150 mm\"\nrange = [\"-5 mm\", \"150 mm\"]",
         )
     });
