@@ -285,7 +285,7 @@ impl Pad {
                 return Err(StaticsError::NoEquilibrium("a force is not finite".into()));
             }
             if worst <= TOLERANCE * self.weight() {
-                return Ok(self.report(&x, &forces, iteration, &mut starts)?);
+                return self.report(&x, &forces, iteration, &mut starts);
             }
             let Some(mut step) = hessian.lu().solve(&gradient) else {
                 return Err(StaticsError::NoEquilibrium(
@@ -388,8 +388,8 @@ impl Pad {
         let c = [0, 1, 2, 3].map(corner);
         let total: f64 = c.iter().map(|c| c.load).sum();
         let mut axles = Vec::with_capacity(2);
-        for a in 0..2 {
-            axles.push(self.axle_rates(x, a, &c, &mut starts[a])?);
+        for (a, start) in starts.iter_mut().enumerate() {
+            axles.push(self.axle_rates(x, a, &c, start)?);
         }
         let rake = match (axles[0].ride_height, axles[1].ride_height) {
             (Some(f), Some(r)) => Some(((r - f) / self.mass.wheelbase).atan()),

@@ -267,3 +267,36 @@ fn adjuster_positions_are_checked() {
         assert!(err.contains(bad), "{err}");
     }
 }
+
+/// Without hardpoints the typed motion ratio is the whole linkage: a perch
+/// change dp on both front corners keeps the front loads (a symmetric
+/// change on a flat pad), so each spring keeps its compression
+/// c = p + z / MR and the front rises by exactly MR dp (budget: Newton's
+/// residual over the wheel rate, below 1e-9 m); the rear stays within the
+/// pitch's share.
+#[test]
+fn perch_on_typed_motion_ratios_raises_the_corner_by_mr_times_the_change() {
+    let mut setup = shipped("road_car_hatchback");
+    for axle in [&mut setup.front, &mut setup.rear] {
+        axle.sheet = None;
+        axle.pad = None;
+        axle.adjusters = Some(crate::setup::Adjusters {
+            perch: Some(LengthAdjuster::new(0.0, 0.0, -0.05, 0.05)),
+            ..Default::default()
+        });
+    }
+    let (resolved, base) = solve(&setup);
+    let mut moved = resolved.source().clone();
+    let dp = 3e-3;
+    for name in ["fl_perch", "fr_perch"] {
+        Adjuster::parse(name, &resolved).unwrap().set(&mut moved, dp).unwrap();
+    }
+    let (_, after) = solve(&moved);
+    let Suspension::Corner(c) = &setup.front.suspension else { unreachable!() };
+    let mr = c.motion_ratio.si();
+    for (a, b) in [(&after.corners.fl, &base.corners.fl), (&after.corners.fr, &base.corners.fr)] {
+        let rise = a.ride_height_change - b.ride_height_change;
+        assert!((rise - mr * dp).abs() < 1e-9, "rose {rise} m, MR dp = {} m", mr * dp);
+        assert!((a.load - b.load).abs() < 1e-6, "front loads stay");
+    }
+}

@@ -107,9 +107,10 @@ fn walk(table: &dyn TableLike, prefix: &str, depth: usize, rows: &mut Vec<SetupR
         } else if let Some(array) = item.as_array() {
             header(rows);
             for (i, element) in array.iter().enumerate() {
-                // Two-element arrays are bands `[min, max]`, except the
-                // setup-sheet's per-side values `[left, right]` (`*.sheet.*`).
-                let sides = prefix.ends_with(".sheet");
+                // Two-element arrays are bands `[min, max]` (an adjuster's
+                // `range` too), except the per-side values `[left, right]`:
+                // the setup sheet's (`*.sheet.*`) and an adjuster's `position`.
+                let sides = prefix.ends_with(".sheet") || (prefix.contains(".adjusters.") && key == "position");
                 let label = match (array.len(), i, sides) {
                     (2, 0, false) => "min".to_string(),
                     (2, 1, false) => "max".to_string(),
@@ -265,6 +266,7 @@ mod tests {
         let side = |id: &str| club_rows.iter().find(|r| r.id() == id).map(|r| r.label.clone());
         assert_eq!(side("rear.sheet.corner_weight[1]").as_deref(), Some("right"));
         assert_eq!(side("rear.sheet.cold_pressure[0]").as_deref(), Some("left"));
+        assert_eq!(side("front.adjusters.pushrod.position[1]").as_deref(), Some("right"));
         assert_eq!(find("car.name").value, Some(RowValue::Text("FSAE 2022 (thesis Table 3.1)".into())));
         // Model field order, not alphabetical: car before mass before geometry.
         let pos = |id: &str| rows.iter().position(|r| r.id() == id).unwrap();

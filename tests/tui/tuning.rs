@@ -92,8 +92,12 @@ fn the_results_panel_changes_on_the_same_screen_after_a_nudge() {
     let wr = line_with(after, "wheel rate heave [N/mm]");
     assert!(wr.contains("41.00") && wr.contains("+1.000"), "{wr}");
     // The panel follows the cursor: on a spring field it adds the spring
-    // block; ride heights have their named place and no number.
-    assert!(after.contains("springs") && after.contains("ride heights, cross weight: no model yet"), "{after}");
+    // block. The pad block stays: with no droop given, perch 0 is the
+    // preload that holds the design position, so the car stands at the
+    // setup's design ride heights (30 mm, 35 mm) whatever the heave spring.
+    assert!(after.contains("springs"), "{after}");
+    let rh = line_with(after, "ride height [mm]");
+    assert!(rh.contains("30.00") && rh.contains("35.00"), "{rh}");
 }
 
 #[test]

@@ -1,4 +1,4 @@
-//! Per corner (FL FR RL RR): tyre compound and set, pressures, alignment, ride height,
+//! Per corner (FL FR RL RR): tyre compound and set, cold and hot pressures, alignment, ride height,
 //! corner weight, spring, preload and bump stop. Left and right of an axle
 //! share the axle's fields unless the setup gives `[left, right]`.
 
@@ -27,6 +27,7 @@ pub fn corners(setup: &Setup) -> Section {
     s.push(row("tyre_compound", "tyre compound", RowUnit::Text, &|a, _| Cell::text(sheet(a).tyre_compound.as_deref())));
     s.push(row("tyre_set", "tyre set", RowUnit::Text, &|a, _| Cell::text(sheet(a).tyre_set.as_deref())));
     s.push(row("cold_pressure", "cold pressure", dim(Dimension::Pressure), &|a, l| side(sheet(a).cold_pressure, l)));
+    s.push(row("hot_pressure", "hot pressure", dim(Dimension::Pressure), &|a, l| side(sheet(a).hot_pressure, l)));
     s.push(row("static_camber", "static camber", dim(Dimension::Angle), &|a, _| {
         Cell::optional(a.alignment.map(|al| al.static_camber.si()))
     }));
@@ -41,11 +42,20 @@ pub fn corners(setup: &Setup) -> Section {
         Suspension::Corner(c) => Cell::number(c.motion_ratio.si()),
         Suspension::Decoupled(_) => Cell::Absent,
     }));
-    // The perch adjuster's position is the preload when the setup has one
-    // (the sheet's spring_preload must then agree: setup validation).
+    // A corner spring's perch is its preload when the axle gives the droop
+    // the preload is measured at (the sheet's spring_preload must then
+    // agree: setup validation). Without a droop the perch counts from the
+    // preload that holds the design position, and a decoupled perch is the
+    // heave spring's: neither is a corner spring's preload, so the row
+    // keeps what the sheet typed and the adjusters section has the perch.
     s.push(row("spring_preload", "spring preload (perch)", dim(Dimension::Length), &|a, l| {
+        let has_droop = a.pad.as_ref().is_some_and(|p| p.droop.is_some());
         let perch = a.adjusters.as_ref().and_then(|x| x.perch.as_ref()).map(|p| p.position);
-        side(perch.or(sheet(a).spring_preload), l)
+        let preload = match &a.suspension {
+            Suspension::Corner(_) if has_droop => perch,
+            _ => None,
+        };
+        side(preload.or(sheet(a).spring_preload), l)
     }));
     s.push(row("bump_stop_gap", "bump stop gap", dim(Dimension::Length), &|a, _| {
         Cell::optional(a.bump_stop.as_ref().map(|b| b.gap.si()))
