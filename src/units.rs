@@ -538,7 +538,14 @@ pub fn format_display(si: f64, dimension: Dimension) -> String {
 /// The number of [`format_display`] without its unit: 10 significant
 /// digits in the display unit, scientific below 1e-6 or from 1e16.
 pub fn display_number(si: f64, dimension: Dimension) -> String {
-    let value = round_significant(dimension.to_display(si), 10);
+    short_number(dimension.to_display(si))
+}
+
+/// `value` to 10 significant digits, in scientific form below 1e-6 or from
+/// 1e16 in magnitude (`1e300`, not three hundred digits): the number of
+/// [`display_number`], for a value already in the unit it is shown in.
+pub fn short_number(value: f64) -> String {
+    let value = round_significant(value, 10);
     if value != 0.0 && !(1e-6..1e16).contains(&value.abs()) { format!("{value:e}") } else { format!("{value}") }
 }
 

@@ -30,6 +30,7 @@
 use nalgebra::{DMatrix, DVector, Matrix4};
 
 use super::BridgeError;
+use crate::units::short_number;
 
 /// A uniform simply supported beam and its mesh.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
@@ -149,24 +150,38 @@ pub struct BeamMatrices {
     pub stiffness: DMatrix<f64>,
 }
 
+/// The allowed span [m]: 1 m (a culvert deck) to 10 km, five times the
+/// longest bridge span built (Akashi Kaikyo, 1991 m). Outside it the mesh's
+/// h^2 and h^3 terms under- or overflow and the matrices turn singular.
+pub const LENGTH_RANGE: (f64, f64) = (1.0, 1e4);
+/// The allowed flexural rigidity [N m^2]: 1e3 (a timber plank) to 1e21, a
+/// hundred million times a large box girder's 1e13, so that the rigid-deck
+/// limit (1e20, `tests/models/bridge.rs`) stays allowed.
+pub const FLEXURAL_RIGIDITY_RANGE: (f64, f64) = (1e3, 1e21);
+/// The allowed mass per length [kg/m]: 1 (a light footbridge plank) to 1e6,
+/// twenty times the heaviest concrete decks' 5e4.
+pub const MASS_PER_LENGTH_RANGE: (f64, f64) = (1.0, 1e6);
+
 impl Beam {
-    /// A checked beam: positive finite span, EI and mass, at least two elements.
+    /// A checked beam: span, EI and mass within [`LENGTH_RANGE`],
+    /// [`FLEXURAL_RIGIDITY_RANGE`] and [`MASS_PER_LENGTH_RANGE`], 2 to 2000 elements.
     pub fn new(
         length: f64,
         flexural_rigidity: f64,
         mass_per_length: f64,
         elements: usize,
     ) -> Result<Beam, BridgeError> {
-        for (name, value, unit) in [
-            ("bridge.length", length, "m"),
-            ("bridge.flexural_rigidity", flexural_rigidity, "N m^2"),
-            ("bridge.mass_per_length", mass_per_length, "kg/m"),
+        for (name, value, unit, (low, high)) in [
+            ("bridge.length", length, "m", LENGTH_RANGE),
+            ("bridge.flexural_rigidity", flexural_rigidity, "N m^2", FLEXURAL_RIGIDITY_RANGE),
+            ("bridge.mass_per_length", mass_per_length, "kg/m", MASS_PER_LENGTH_RANGE),
         ] {
-            if !(value.is_finite() && value > 0.0) {
+            if !(value >= low && value <= high) {
+                let (low, high) = (short_number(low), short_number(high));
                 return Err(BridgeError::InvalidParameter {
                     name,
                     value,
-                    allowed: format!("a positive number of {unit}"),
+                    allowed: format!("allowed {low} {unit} to {high} {unit} (a real bridge deck)"),
                 });
             }
         }
@@ -372,6 +387,11 @@ mod tests {
         assert!((&m.stiffness - m.stiffness.transpose()).amax() == 0.0);
         assert!(Beam::new(-1.0, 1.0, 1.0, 10).is_err());
         assert!(Beam::new(1.0, f64::NAN, 1.0, 10).is_err());
-        assert!(Beam::new(1.0, 1.0, 1.0, 1).is_err());
+        assert!(Beam::new(1.0, 1e3, 1.0, 1).is_err());
+        // The ends of each range are allowed, just past them is refused.
+        assert!(Beam::new(1.0, 1e3, 1.0, 2).is_ok() && Beam::new(1e4, 1e21, 1e6, 2000).is_ok());
+        assert!(Beam::new(0.99, 1e12, 5e3, 10).is_err() && Beam::new(1.01e4, 1e12, 5e3, 10).is_err());
+        assert!(Beam::new(30.0, 9e2, 5e3, 10).is_err() && Beam::new(30.0, 1.1e21, 5e3, 10).is_err());
+        assert!(Beam::new(30.0, 1e12, 0.9, 10).is_err() && Beam::new(30.0, 1e12, 1.1e6, 10).is_err());
     }
 }

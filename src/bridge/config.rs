@@ -293,11 +293,16 @@ impl LoadedConfig {
     pub fn locate(&self, error: BridgeError) -> BridgeError {
         let BridgeError::InvalidParameter { name, value, allowed } = &error else { return error };
         if let Some((_, flag)) = self.overridden.iter().find(|(f, _)| f == name) {
-            return BridgeError::Flag { flag: flag.clone(), value: value.to_string(), reason: allowed.clone() };
+            return BridgeError::Flag {
+                flag: flag.clone(),
+                value: crate::units::short_number(*value),
+                reason: allowed.clone(),
+            };
         }
         match self.source.line_of_path(name) {
             Some(line) => {
-                let raw = self.source.raw_value(name).map_or_else(|| value.to_string(), str::to_string);
+                let raw =
+                    self.source.raw_value(name).map_or_else(|| crate::units::short_number(*value), str::to_string);
                 field_error(&self.file, line, name, &raw, allowed)
             }
             None => error,

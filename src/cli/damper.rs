@@ -57,8 +57,8 @@ impl From<DamperError> for CliError {
 /// Parse `0.7` or `FROM:TO:STEP` into damping ratios (the CLI's one range parser).
 fn parse_zetas(text: &str) -> Result<Vec<f64>, CliError> {
     let values = parse_range("zeta", text, Dimension::Ratio, Hint::NONE)?;
-    if values.iter().any(|z| *z <= 0.0) {
-        return Err(CliError::bad(format!("--zeta {text}: damping ratios must be > 0")));
+    for &zeta in &values {
+        crate::damper::check_damping_ratio(zeta).map_err(|e| CliError::bad(format!("--zeta {text}: {e}")))?;
     }
     Ok(values)
 }

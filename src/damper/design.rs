@@ -77,11 +77,31 @@ impl DesignOptions {
     }
 }
 
-/// The designed curve of damper `site` for damping ratio `zeta` [-].
-pub fn design_curve(site: &DamperSite, zeta: f64, options: &DesignOptions) -> Result<PiecewiseCurve, DamperError> {
-    if !(zeta.is_finite() && zeta > 0.0) {
-        return Err(DamperError::InvalidCurve { what: "damping ratio".into(), value: zeta, allowed: "a number > 0" });
+/// The largest design damping ratio [-]: 5, five times critical. A passive
+/// damper's useful range is about 0.2 to 2 (the thesis designs 0.5 to 1.0);
+/// past a few times critical the wheel no longer moves on its spring and
+/// the curve's forces exceed any dyno's range, so the click fit has
+/// nothing to fit (`--zeta 1e300` made its solver fail).
+pub const MAX_DESIGN_DAMPING_RATIO: f64 = 5.0;
+
+/// `zeta` when it is a design damping ratio: above 0, at most
+/// [`MAX_DESIGN_DAMPING_RATIO`].
+pub fn check_damping_ratio(zeta: f64) -> Result<f64, DamperError> {
+    if zeta > 0.0 && zeta <= MAX_DESIGN_DAMPING_RATIO {
+        Ok(zeta)
+    } else {
+        Err(DamperError::InvalidCurve {
+            what: "damping ratio".into(),
+            value: zeta,
+            allowed: "above 0 and at most 5 (five times critical damping)",
+        })
     }
+}
+
+/// The designed curve of damper `site` for damping ratio `zeta` [-]
+/// (checked by [`check_damping_ratio`]).
+pub fn design_curve(site: &DamperSite, zeta: f64, options: &DesignOptions) -> Result<PiecewiseCurve, DamperError> {
+    check_damping_ratio(zeta)?;
     let s = options.shaping(site.mode);
     let c0 = zeta * site.critical_damping;
     let branch = |ls: f64, hs: f64| Branch {
@@ -197,5 +217,9 @@ mod tests {
             assert!((b - 2.0 * a).abs() < 1e-9 * b.abs());
         }
         assert!(design_curve(site, 0.0, &DesignOptions::default()).is_err());
+        assert!(design_curve(site, MAX_DESIGN_DAMPING_RATIO, &DesignOptions::default()).is_ok());
+        for zeta in [5.000001, 1e300, f64::INFINITY, f64::NAN, -1.0] {
+            assert!(design_curve(site, zeta, &DesignOptions::default()).is_err(), "{zeta}");
+        }
     }
 }

@@ -21,7 +21,9 @@ pub(crate) mod site;
 
 pub use click_map::ClickMap;
 pub use curve::{Branch, DamperCurve, PiecewiseCurve, Slopes, TableCurve};
-pub use design::{DesignOptions, DesignedCurve, Shaping, design_curve, design_family};
+pub use design::{
+    DesignOptions, DesignedCurve, MAX_DESIGN_DAMPING_RATIO, Shaping, check_damping_ratio, design_curve, design_family,
+};
 pub use dyno::{DynoData, DynoRun, parse_dyno, read_dyno};
 pub use fit::{AdjusterClick, ClickFit, FitOutcome, brute_force_clicks, fit_clicks};
 pub use readout::{ModeRatios, damping_readouts};

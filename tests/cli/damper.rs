@@ -97,6 +97,25 @@ fn bad_input_exits_2_with_a_located_message() {
     }
 }
 
+/// A design damping ratio above five times critical is bad input naming
+/// the bound, with or without `--fit`: before, `--fit ... --zeta 1e300` made
+/// Clarabel fail and was reported as an internal error (exit 1). At the
+/// bound itself the fit still runs (its clicks at the adjusters' ends).
+#[test]
+fn a_damping_ratio_past_the_bound_is_bad_input() {
+    for zeta in ["1e300", "5.01", "0.5:6:0.5"] {
+        for fit in [&["--fit", "setups/dyno/example_damper.csv"][..], &[]] {
+            if fit.is_empty() || !zeta.contains(':') {
+                let out = bin().args(["damper", "setups/fsae_2022.toml", "--zeta", zeta]).args(fit).assert().code(2);
+                let err = String::from_utf8(out.get_output().stderr.clone()).unwrap();
+                assert!(err.contains("--zeta") && err.contains("at most 5") && !err.contains("internal"), "{err}");
+            }
+        }
+    }
+    let d = json(&["setups/fsae_2022.toml", "--fit", "setups/dyno/example_damper.csv", "--zeta", "5"]);
+    assert_eq!(d["design_damping_ratio"].as_f64(), Some(5.0), "{d}");
+}
+
 #[test]
 fn setup_damper_curves_are_read_and_validated() {
     let base = fs::read_to_string("setups/fsae_2022.toml").unwrap();

@@ -110,3 +110,33 @@ fn bad_input_exits_2_naming_what_is_wrong() {
     let message = String::from_utf8(out.get_output().stderr.clone()).unwrap();
     assert!(message.contains("bad.toml:") && message.contains("span") && message.contains("unknown key"), "{message}");
 }
+
+/// A deck outside the physical range (`bridge::beam::LENGTH_RANGE` and the
+/// others) is exit 2 with the allowed range, in the file or from a flag:
+/// before, 1e300 m and 1e-300 m spans made the mesh's h^2 over- and
+/// underflow and reached the user as "internal error: bridge mass matrix is
+/// singular" (exit 1).
+#[test]
+fn a_deck_outside_the_physical_range_is_bad_input_with_the_range() {
+    let err = |args: &[&str]| String::from_utf8(vbi(args).code(2).get_output().stderr.clone()).unwrap();
+    for (flag, value, range) in [
+        ("--bridge-length", "1e300m", "1 m to 10000 m"),
+        ("--bridge-length", "1e-300m", "1 m to 10000 m"),
+        ("--bridge-ei", "1e300 N m^2", "1000 N m^2 to 1e21 N m^2"),
+        ("--bridge-ei", "1e-300 N m^2", "1000 N m^2 to 1e21 N m^2"),
+        ("--bridge-mass-per-length", "1e300 kg/m", "1 kg/m to 1000000 kg/m"),
+    ] {
+        let message = err(&[flag, value]);
+        assert!(message.contains(flag) && message.contains(range) && !message.contains("internal"), "{message}");
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let bad = dir.path().join("long.toml");
+    let text = std::fs::read_to_string(CONFIG).unwrap().replacen("length = \"30 m\"", "length = \"1e300 m\"", 1);
+    std::fs::write(&bad, text).unwrap();
+    let out = Command::cargo_bin("setupbench").unwrap().arg("vbi").arg(&bad).assert().code(2);
+    let message = String::from_utf8(out.get_output().stderr.clone()).unwrap();
+    assert!(
+        message.contains("long.toml:8: bridge.length = \"1e300 m\"") && message.contains("1 m to 10000 m"),
+        "{message}"
+    );
+}
