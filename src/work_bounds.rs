@@ -26,6 +26,11 @@ pub const FREQUENCY_POINTS: usize = 100_000;
 /// diagram axis, a speed list): 10,000.
 pub const RANGE_POINTS: usize = 10_000;
 
+/// Points of one parameter study (`study`: the grid's product of levels,
+/// or the Latin hypercube's samples): 1e6, a hundred machines' worth of
+/// shards of the largest shipped study, and 8 MB a parameter of design.
+pub const STUDY_POINTS: usize = 1_000_000;
+
 /// A computation larger than its bound, refused before it started.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[error("{what} would be {}, more than the {bound} allowed; {hint}", size_text(*size))]

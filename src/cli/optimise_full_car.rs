@@ -61,7 +61,17 @@ fn parse_vars(text: Option<&str>, setup: &Setup, continuous: bool) -> Result<Vec
                              e.g. front_heave_spring=10N/mm..60N/mm@2.5N/mm"
                         ))
                     })?;
-                    (Some((parse(lo)?, parse(hi)?)), step)
+                    let (lo, hi) = (parse(lo)?, parse(hi)?);
+                    // A catalogue of more than the range bound's steps is a
+                    // typo (a step in the wrong unit), refused before posing.
+                    if let Some(step) = step
+                        && step > 0.0
+                        && hi >= lo
+                    {
+                        super::quantity_arg::range_count(lo, hi, step)
+                            .map_err(|e| CliError::bad(format!("--vars {item}: LOW..HIGH@STEP: {e}")))?;
+                    }
+                    (Some((lo, hi)), step)
                 }
             };
             let mut v = Variable::new(name, bounds, step)?;

@@ -133,14 +133,23 @@ fn parts_and_count(text: &str, dimension: Dimension, hint: Hint) -> Result<(f64,
             if step.is_nan() || step <= 0.0 || to < from {
                 return Err("a range is FROM:TO:STEP with TO >= FROM and STEP > 0".into());
             }
-            let count = ((to - from) / step + 1e-9).floor() + 1.0;
-            if count.is_nan() || count > MAX_RANGE_POINTS as f64 {
-                return Err(format!("the range has {count:.0} points; at most {MAX_RANGE_POINTS} (use a larger STEP)"));
-            }
-            Ok((from, to, step, count as usize))
+            Ok((from, to, step, range_count(from, to, step)?))
         }
         _ => Err("give one value or FROM:TO:STEP".into()),
     }
+}
+
+/// The number of points FROM, FROM + STEP, ... up to TO (TO >= FROM, STEP
+/// > 0, [SI]), when it is at most [`MAX_RANGE_POINTS`]: the one count and
+/// bound of every stepped range (`FROM:TO:STEP` flags, `optimise --vars
+/// NAME=LOW..HIGH@STEP`). TO is reached when within 1e-9 of a step of a
+/// point (decimal steps are not exact in binary).
+pub fn range_count(from: f64, to: f64, step: f64) -> Result<usize, String> {
+    let count = ((to - from) / step + 1e-9).floor() + 1.0;
+    if count.is_nan() || count > MAX_RANGE_POINTS as f64 {
+        return Err(format!("the range has {count:.0} points; at most {MAX_RANGE_POINTS} (use a larger STEP)"));
+    }
+    Ok(count as usize)
 }
 
 /// The points of a range flag, each a quantity of `D` [SI].

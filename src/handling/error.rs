@@ -30,7 +30,7 @@ pub enum HandlingError {
     #[error("{0}")]
     Kinematics(String),
     /// An argument outside what the model accepts.
-    #[error("{name} = {value}: {allowed}")]
+    #[error("{name} = {}: {allowed}", crate::units::short_number(*.value))]
     BadArgument {
         /// The argument, e.g. `speed`.
         name: String,

@@ -60,17 +60,27 @@ pub enum YmdMode {
     },
 }
 
+/// The speeds a steady-state diagram is posed at [m/s]: 1 m/s (below it
+/// the tyres' slip angles are undefined, the yaw rate a_y / V^2 of a
+/// cornering car unbounded: `--speed 1e-300` gave a diagram of nothing but
+/// blanks) to 150 m/s (540 km/h, past any car).
+pub const SPEED_RANGE: (f64, f64) = (1.0, 150.0);
+/// The path radii of a constant-radius diagram [m]: 1 m (inside a car's
+/// own turning circle) to 100 km (a straight).
+pub const RADIUS_RANGE: (f64, f64) = (1.0, 1e5);
+
 impl YmdMode {
-    /// Check the speed or radius is positive and finite.
+    /// Check the speed is within [`SPEED_RANGE`] or the radius within [`RADIUS_RANGE`].
     pub fn validate(&self) -> Result<(), HandlingError> {
-        let (name, value) = match *self {
-            YmdMode::ConstantSpeed { speed } => ("speed", speed),
-            YmdMode::ConstantRadius { radius } => ("radius", radius),
+        let (name, value, (low, high), unit) = match *self {
+            YmdMode::ConstantSpeed { speed } => ("speed", speed, SPEED_RANGE, "m/s"),
+            YmdMode::ConstantRadius { radius } => ("radius", radius, RADIUS_RANGE, "m"),
         };
-        if value.is_finite() && value > 0.0 {
+        if value >= low && value <= high {
             Ok(())
         } else {
-            Err(HandlingError::BadArgument { name: name.into(), value, allowed: "must be positive".into() })
+            let allowed = format!("must be {low} {unit} to {high} {unit} for a steady-state diagram");
+            Err(HandlingError::BadArgument { name: name.into(), value, allowed })
         }
     }
 

@@ -12,6 +12,12 @@ use super::profile::Profile;
 /// Relative tolerance on equal spacing (as [`Profile::new`]).
 const SPACING_TOLERANCE: f64 = 0.01;
 
+/// The largest elevation of a profile, either way [m]: 10 km, above any
+/// road (the highest pass is under 6 km) whether the file holds unevenness
+/// or altitude. Past it the car's accelerations overflow (one sample of
+/// 1e300 m printed an infinite RMS).
+pub const MAX_ELEVATION: f64 = 1e4;
+
 /// Read a profile from the CSV file at `path`.
 pub fn read_profile_csv(path: &Path) -> Result<Profile, RoadError> {
     let text = std::fs::read_to_string(path)
@@ -80,7 +86,11 @@ pub fn parse_profile_csv(text: &str, path: &Path) -> Result<Profile, RoadError> 
         let mut values = [0.0f64; 3];
         for (i, (cell, name)) in record.iter().zip(names).enumerate() {
             values[i] = match cell.parse::<f64>() {
-                Ok(v) if v.is_finite() => v,
+                Ok(v) if v.is_finite() && (i == 0 || v.abs() <= MAX_ELEVATION) => v,
+                Ok(v) if v.is_finite() => {
+                    let allowed = format!("an elevation of at most {MAX_ELEVATION} m either way (no road is higher)");
+                    return Err(field_error(line, name, cell, allowed));
+                }
                 _ => return Err(field_error(line, name, cell, "expected a finite number in metres".into())),
             };
         }
@@ -138,6 +148,20 @@ mod tests {
         assert_eq!(two.z_right, Some(vec![2e-3, 0.0]));
         let bare = parse("0,1\n1,2\n2,3\n").unwrap();
         assert_eq!(bare.x, vec![0.0, 1.0, 2.0]);
+    }
+
+    /// One elevation past 10 km is refused naming its line and column; 10 km is read.
+    #[test]
+    fn an_elevation_above_any_road_is_refused() {
+        for (text, line, column) in [("0,0\n0.1,1e300\n", 2, "z"), ("0,0,0\n0.1,0,-1.0001e4\n", 2, "z_right")] {
+            let err = parse(text).unwrap_err();
+            assert!(
+                matches!(&err, RoadError::CsvField { line: l, column: c, .. } if *l == line && c == column),
+                "{err:?}"
+            );
+            assert!(err.to_string().contains("at most 10000 m"), "{err}");
+        }
+        assert!(parse("0,0\n0.1,1e4\n").is_ok());
     }
 
     #[test]

@@ -213,6 +213,11 @@ impl Default for FrequencyBand {
     }
 }
 
+/// The largest waviness w [-]: 5, well past the 1.5 to 3.5 of measured
+/// roads (ISO 8608 takes 2). Past it (n / n0)^-w overflows at the band's
+/// ends (w = 1e12 printed a NaN RMS).
+pub const MAX_WAVINESS: f64 = 5.0;
+
 /// A road's displacement PSD `Gd(n) = gd_n0 (n / n0)^-w`.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct RoadPsd {
@@ -232,11 +237,13 @@ impl RoadPsd {
                 allowed: "Gd(n0) must be a positive number of m^3 (e.g. 32e-6)".into(),
             });
         }
-        if !(w.is_finite() && w > 0.0) {
+        if !(w > 0.0 && w <= MAX_WAVINESS) {
             return Err(RoadError::InvalidParameter {
                 name: "w",
                 value: w,
-                allowed: "waviness w must be a positive number (ISO 8608 uses 2)".into(),
+                allowed:
+                    "waviness w must be above 0 and at most 5 (ISO 8608 uses 2; measured roads lie near 1.5 to 3.5)"
+                        .into(),
             });
         }
         Ok(RoadPsd { gd_n0, w })

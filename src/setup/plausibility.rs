@@ -97,35 +97,107 @@ impl std::fmt::Display for Implausible {
     }
 }
 
+/// How far past its plausible range a value may lie before it is refused
+/// rather than warned about: a thousand times (below low / 1000 or above
+/// high x 1000; for a range that includes zero, beyond 1000 times its
+/// larger end). No vehicle's value is that far out; past it the
+/// computations leave the range where f64 keeps their answers meaningful
+/// (a 1e300 N/mm spring printed a 300-digit wheel rate, a rocker pivot at
+/// 1e23 mm made every motion ratio NaN).
+pub const POSSIBLE_FACTOR: f64 = 1000.0;
+
+/// The possible range of a value whose plausible range is `low..high`
+/// [SI] (see [`POSSIBLE_FACTOR`]).
+fn possible(low: f64, high: f64) -> (f64, f64) {
+    if low > 0.0 {
+        (low / POSSIBLE_FACTOR, high * POSSIBLE_FACTOR)
+    } else {
+        let reach = low.abs().max(high.abs()) * POSSIBLE_FACTOR;
+        (-reach, reach)
+    }
+}
+
 /// Every implausible value of `setup`, in file order.
 pub fn implausible_values(setup: &Setup) -> Vec<Implausible> {
+    ranged_values(setup, |si, low, high| !(si >= low && si <= high), |low, high| (low, high))
+}
+
+/// Every value of `setup` outside its possible range (the plausible range
+/// widened by [`POSSIBLE_FACTOR`]), in file order, as violations the
+/// loader refuses (`validate`). Zero is left to `validate`, which knows
+/// where it means "none" (no bar, no heave spring).
+pub fn impossible_values(setup: &Setup) -> Vec<super::validate::Violation> {
+    ranged_values::<Found>(setup, |si, low, high| si != 0.0 && !(si >= low && si <= high), possible)
+        .into_iter()
+        .map(|w| super::validate::Violation {
+            reason: format!(
+                "outside what any vehicle has, {} to {} (a thousand times the plausible range for a car, {} to {}): \
+             check the value and its unit",
+                w.low_possible, w.high_possible, w.low, w.high
+            ),
+            field: w.field,
+            value: w.value,
+        })
+        .collect()
+}
+
+/// A value found by [`ranged_values`], with both of its ranges.
+struct Found {
+    field: String,
+    value: String,
+    low: String,
+    high: String,
+    low_possible: String,
+    high_possible: String,
+}
+
+impl From<Found> for Implausible {
+    fn from(f: Found) -> Implausible {
+        Implausible { field: f.field, value: f.value, low: f.low, high: f.high }
+    }
+}
+
+fn ranged_values<T: From<Found>>(
+    setup: &Setup,
+    outside: impl Fn(f64, f64, f64) -> bool,
+    range: impl Fn(f64, f64) -> (f64, f64),
+) -> Vec<T> {
     let mut found = Vec::new();
     if let Ok(tree) = toml::Value::try_from(setup) {
-        walk(&tree, "", &mut found);
+        walk(&tree, "", &mut |field, value, si, dimension, (low, high)| {
+            let (a, b) = range(low, high);
+            if outside(si, a, b) {
+                let (pa, pb) = possible(low, high);
+                found.push(T::from(Found {
+                    field,
+                    value: value.to_string(),
+                    low: format_display(low, dimension),
+                    high: format_display(high, dimension),
+                    low_possible: format_display(pa, dimension),
+                    high_possible: format_display(pb, dimension),
+                }));
+            }
+        });
     }
     found
 }
 
-fn walk(node: &toml::Value, path: &str, found: &mut Vec<Implausible>) {
+/// Call `f(field, text, si, dimension, plausible range [SI])` for every
+/// value of the tree that has a plausible range.
+fn walk(node: &toml::Value, path: &str, f: &mut dyn FnMut(String, &str, f64, Dimension, (f64, f64))) {
     match node {
         toml::Value::Table(t) => {
             for (key, value) in t {
                 let child = if path.is_empty() { key.clone() } else { format!("{path}.{key}") };
-                walk(value, &child, found);
+                walk(value, &child, f);
             }
         }
         toml::Value::Array(items) if path.split('.').any(|k| k == "hardpoints") => {
             for (i, item) in items.iter().enumerate() {
                 if let toml::Value::String(s) = item
                     && let Some((si, Dimension::Length)) = parse_display(s)
-                    && si.abs() > HARDPOINT_REACH
                 {
-                    found.push(Implausible {
-                        field: format!("{path}[{i}]"),
-                        value: s.clone(),
-                        low: format_display(-HARDPOINT_REACH, Dimension::Length),
-                        high: format_display(HARDPOINT_REACH, Dimension::Length),
-                    });
+                    f(format!("{path}[{i}]"), s, si, Dimension::Length, (-HARDPOINT_REACH, HARDPOINT_REACH));
                 }
             }
         }
@@ -133,15 +205,8 @@ fn walk(node: &toml::Value, path: &str, found: &mut Vec<Implausible>) {
             let Some((si, dimension)) = parse_display(s) else { return };
             let applies =
                 |r: &&Rule| r.dimension == dimension && (path == r.suffix || path.ends_with(&format!(".{}", r.suffix)));
-            if let Some(r) = RULES.iter().find(applies)
-                && !(si >= r.low && si <= r.high)
-            {
-                found.push(Implausible {
-                    field: path.to_string(),
-                    value: s.clone(),
-                    low: format_display(r.low, dimension),
-                    high: format_display(r.high, dimension),
-                });
+            if let Some(r) = RULES.iter().find(applies) {
+                f(path.to_string(), s, si, dimension, (r.low, r.high));
             }
         }
         _ => {}
@@ -182,5 +247,38 @@ mod tests {
         let w = implausible_after(("loaded_radius = \"228.0 mm\"", "loaded_radius = \"228.0 m\""));
         assert_eq!(w.len(), 1, "{w:?}");
         assert_eq!(w[0].field, "front.hardpoints.loaded_radius");
+    }
+
+    /// Past a thousand times the plausible range a value is refused, on
+    /// both sides, for rates and for hardpoints; inside it only warned.
+    #[test]
+    fn far_past_the_plausible_range_is_impossible() {
+        let impossible_after = |edit: (&str, &str)| {
+            let text = EMBEDDED_DEFAULT.replacen(edit.0, edit.1, 1);
+            assert_ne!(text, EMBEDDED_DEFAULT, "edit {edit:?} did not apply");
+            let setup: Setup = toml::from_str(&text).unwrap();
+            impossible_values(&setup)
+        };
+        let spring = ("heave_spring = \"20 N/mm\"", "heave_spring = \"1e300 N/mm\"");
+        let v = impossible_after(spring);
+        assert_eq!(v.len(), 1, "{v:?}");
+        assert_eq!(v[0].field, "front.suspension.decoupled.heave_spring");
+        assert!(v[0].reason.contains("0.001 N/mm to 1000000 N/mm"), "{}", v[0].reason);
+        for edit in [
+            ("heave_spring = \"20 N/mm\"", "heave_spring = \"1e-300 N/mm\""),
+            ("heave_spring = \"20 N/mm\"", "heave_spring = \"1000001 N/mm\""),
+            ("loaded_radius = \"228.0 mm\"", "loaded_radius = \"1e23 mm\""),
+        ] {
+            assert_eq!(impossible_after(edit).len(), 1, "{edit:?}");
+        }
+        // At the possible bound, or a thousandth past the plausible one: a warning only.
+        for edit in [
+            ("heave_spring = \"20 N/mm\"", "heave_spring = \"1000000 N/mm\""),
+            ("heave_spring = \"20 N/mm\"", "heave_spring = \"0.001 N/mm\""),
+            ("loaded_radius = \"228.0 mm\"", "loaded_radius = \"600000 mm\""),
+        ] {
+            assert_eq!(impossible_after(edit), vec![], "{edit:?}");
+            assert_eq!(implausible_after(edit).len(), 1, "{edit:?}");
+        }
     }
 }

@@ -143,7 +143,14 @@ pub fn validate(setup: &Setup) -> Vec<Violation> {
             c.fail(&format!("scenario.{}", e.key), e.value, e.reason);
         }
     }
-    c.found
+    // A value far past anything a vehicle has comes first, as the probable
+    // cause of the others (a field already refused is not named twice).
+    let mut found: Vec<Violation> = super::plausibility::impossible_values(setup)
+        .into_iter()
+        .filter(|i| !c.found.iter().any(|v| v.field == i.field))
+        .collect();
+    found.append(&mut c.found);
+    found
 }
 
 /// Checks of the optional handling sections: alignment, steering, aero,

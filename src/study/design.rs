@@ -44,9 +44,15 @@ pub fn parse_range(range: &str, dimension: Dimension, text: &str, levels_require
     let bad = |reason: String| StudyError::BadRange { text: text.to_string(), reason };
     let (span, levels) = match range.rsplit_once(':') {
         Some((span, n)) => {
-            let n: usize = n.trim().parse().map_err(|_| bad(format!("levels `{n}` must be a whole number >= 1")))?;
+            let n: usize = n.trim().parse().map_err(|_| {
+                bad(format!("levels `{n}` must be a whole number from 1 to {}", crate::work_bounds::RANGE_POINTS))
+            })?;
             if n == 0 {
                 return Err(bad("levels must be at least 1".into()));
+            }
+            let bound = crate::work_bounds::RANGE_POINTS;
+            if n > bound {
+                return Err(bad(format!("{n} levels; at most {bound} a parameter")));
             }
             (span, n)
         }
@@ -76,9 +82,26 @@ pub enum Design {
     },
 }
 
-/// Number of grid points: the product of the levels.
+/// Number of grid points: the product of the levels (checked against
+/// `work_bounds::STUDY_POINTS` when the study is posed, so it fits).
 pub fn grid_size(ranges: &[Range]) -> usize {
     ranges.iter().map(|r| r.levels.max(1)).product()
+}
+
+/// The number of points `design` gives over `ranges`, refused past
+/// `work_bounds::STUDY_POINTS` before anything is allocated (the grid's
+/// product of levels is counted in f64, so it cannot overflow).
+pub fn check_points(ranges: &[Range], design: &Design) -> Result<usize, crate::work_bounds::TooMuchWork> {
+    use crate::work_bounds::{STUDY_POINTS, check};
+    match design {
+        Design::Grid => {
+            let size = ranges.iter().map(|r| r.levels.max(1) as f64).product();
+            check("study points (the product of the --vary levels)", size, STUDY_POINTS, "use fewer levels, or --lhs")
+        }
+        Design::Lhs { samples, .. } => {
+            check("study points (--lhs samples)", *samples as f64, STUDY_POINTS, "use fewer samples")
+        }
+    }
 }
 
 /// Values of grid point `index` [SI] (mixed radix, the last parameter fastest).
@@ -154,5 +177,21 @@ mod tests {
         assert!(parse_range("1..2", Dimension::Ratio, "x", true).is_err());
         assert!(parse_range("2..1:3", Dimension::Ratio, "x", true).is_err());
         assert!(parse_range("1..2:0", Dimension::Ratio, "x", true).is_err());
+    }
+
+    /// One range of more levels than a range may have, or a grid or
+    /// hypercube of more points than a study may have, is refused, and a
+    /// grid whose product of levels overflows usize is counted, not wrapped.
+    #[test]
+    fn levels_and_points_are_bounded() {
+        let e = parse_range("1..2:10001", Dimension::Ratio, "x=1..2:10001", true).unwrap_err();
+        assert!(e.to_string().contains("10001 levels; at most 10000"), "{e}");
+        assert_eq!(parse_range("1..2:10000", Dimension::Ratio, "x", true).unwrap().levels, 10_000);
+        let r = |levels| Range { lo: 0.0, hi: 1.0, levels };
+        assert_eq!(check_points(&[r(1000), r(1000)], &Design::Grid), Ok(1_000_000));
+        let e = check_points(&[r(1000), r(1001)], &Design::Grid).unwrap_err();
+        assert!(e.to_string().contains("would be 1001000, more than the 1000000 allowed"), "{e}");
+        assert!(check_points(&vec![r(10_000); 8], &Design::Grid).is_err());
+        assert!(check_points(&[r(1)], &Design::Lhs { samples: 1_000_001, seed: 1 }).is_err());
     }
 }

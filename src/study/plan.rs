@@ -2,7 +2,9 @@
 //! design, the scenarios, the metrics and the domain. Everything a row
 //! depends on is here, and so in the study's hash.
 
-use super::design::{Design, Range, grid_point, grid_size, latin_hypercube, parse_range, split_vary};
+use super::design::{
+    Design, Range, check_points, grid_point, grid_size, latin_hypercube, parse_range, split_vary,
+};
 use super::metric::{Domain, Metric, select};
 use super::parameter::{Parameter, setup_tree};
 use super::scenario::StudyScenario;
@@ -97,6 +99,11 @@ impl Study {
         if scenarios.is_empty() {
             return Err(StudyError::BadScenario { text: String::new(), reason: "give at least one scenario".into() });
         }
+        check_points(&ranges, &design).map_err(|e| StudyError::BadOption {
+            name: if design == Design::Grid { "--vary".into() } else { "--lhs".into() },
+            value: crate::units::short_number(e.size),
+            reason: e.to_string(),
+        })?;
         if let Domain::Time { seeds: 0 } = domain {
             return Err(StudyError::BadOption {
                 name: "--seeds".into(),

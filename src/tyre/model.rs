@@ -352,8 +352,23 @@ fn check_required(doc: &TirDocument, file: &str, version: MfVersion, c: &Coeffic
             Some(_) => {}
         }
     }
+    // Scale factors that divide: Fz0' = LFZO FNOMIN is the denominator of
+    // the normalised load change dfz = (Fz - Fz0') / Fz0' (Pacejka eq. 4.E2a),
+    // so LFZO = 0 made every force NaN.
+    for key in DIVIDING_SCALES {
+        if let (Some(value), Some((line, _))) = (c.get(key), find(doc, key))
+            && !(value.is_finite() && value > 0.0)
+        {
+            let allowed =
+                "must be a positive factor: it scales FNOMIN to the nominal load that divides every load term";
+            return Err(bad_value(file, line, key, value, allowed));
+        }
+    }
     Ok(())
 }
+
+/// Scale factors the Magic Formula divides by, which must be positive.
+const DIVIDING_SCALES: &[&str] = &["LFZO"];
 
 #[cfg(test)]
 mod tests {
@@ -434,6 +449,18 @@ mod tests {
         let text = minimal("").replace("UNLOADED_RADIUS = 0.3", "UNLOADED_RADIUS = 0");
         let err = TyreModel::from_text(&text, "m.tir").unwrap_err();
         assert!(matches!(err, TyreError::BadValue { line: 5, ref key, .. } if key == "UNLOADED_RADIUS"), "{err:?}");
+    }
+
+    /// LFZO = 0 (or negative) is refused naming its line: it made every
+    /// force NaN through dfz = (Fz - LFZO FNOMIN) / (LFZO FNOMIN).
+    #[test]
+    fn a_zero_nominal_load_scale_is_rejected() {
+        for value in ["0", "-1"] {
+            let text = minimal(&format!("[SCALING_COEFFICIENTS]\nLFZO = {value}\n"));
+            let err = TyreModel::from_text(&text, "m.tir").unwrap_err();
+            assert!(matches!(err, TyreError::BadValue { line: 12, ref key, .. } if key == "LFZO"), "{err:?}");
+        }
+        assert!(TyreModel::from_text(&minimal("[SCALING_COEFFICIENTS]\nLFZO = 0.9\n"), "m.tir").is_ok());
     }
 
     #[test]

@@ -10,6 +10,7 @@ mod check;
 mod damper;
 mod dynamics;
 mod files;
+mod finite_outputs;
 mod handling;
 mod kinematics;
 mod optimise;

@@ -178,6 +178,9 @@ fn bad_full_car_input_is_exit_2_with_a_message() {
         (vec!["--vars", "rear_spring", "--travel", "25mm"], "rear_spring"),
         (vec!["--vars", "front_heave_spring", "--travel", "25mm", "--scenario", "missing.toml"], "missing.toml"),
         (vec!["--pareto", "0"], "--pareto"),
+        // 30 N/mm in steps of 1 mN/mm is 3e7 catalogue values: past the
+        // range bound (work_bounds::RANGE_POINTS), refused before posing.
+        (vec!["--vars", "front_heave_spring=10N/mm..40N/mm@1N/m", "--travel", "25mm"], "30001 points; at most 10000"),
     ] {
         let (_, output) = sqp(&args);
         assert_eq!(output.status.code(), Some(2), "{args:?}");

@@ -203,6 +203,21 @@ fn fails_with(args: &[&str], needles: &[&str]) {
 fn bad_input_exits_2_with_a_clear_message() {
     fails_with(&["study", SETUP, "--vary", "front_heave_sprnig=1..2:2"], &["front_heave_sprnig", "front_heave_spring"]);
     fails_with(&["study", SETUP, "--vary", "front_heave_spring=80mm..160mm:3"], &["length", "stiffness", "N/mm"]);
+    // One range of more levels than a range may have, a grid or hypercube of
+    // more points than a study may have (work_bounds): exit 2 before any
+    // allocation (a grid of 1e10 x 1e10 levels overflowed the point count).
+    fails_with(
+        &["study", SETUP, "--vary", "front_heave_spring=80N/mm..160N/mm:10001"],
+        &["front_heave_spring", "10001 levels; at most 10000"],
+    );
+    fails_with(
+        &["study", SETUP, "--vary", "front_heave_spring=80N/mm..160N/mm:1001,rear_heave_spring=80N/mm..160N/mm:1000"],
+        &["--vary", "would be 1001000, more than the 1000000 allowed"],
+    );
+    fails_with(
+        &["study", SETUP, "--vary", "front_heave_spring=80N/mm..160N/mm", "--lhs", "99999999999"],
+        &["--lhs", "more than the 1000000 allowed"],
+    );
     fails_with(
         &["study", SETUP, "--vary", "front_heave_spring=80N/mm..160N/mm:3", "--shard", "3/2"],
         &["3/2", "1 <= i <= n"],

@@ -27,15 +27,23 @@ fn a_crawling_speed_is_refused_by_the_time_step_bound() {
 
 #[test]
 fn an_absurd_tyre_rate_is_refused_by_the_time_step_bound_not_an_allocation() {
-    // 1e23 N/mm puts the wheel hop near 1e12 Hz, so the step (a twentieth of
-    // its period) would be 5e-14 s: about 1e16 steps over the 500 m road.
     let dir = tempfile::tempdir().unwrap();
     let text = fs::read_to_string("setups/fsae_2022.toml").unwrap();
-    let stiff = text.replacen("tyre_rate = \"100 N/mm\"", "tyre_rate = \"1e23 N/mm\"", 1);
-    assert_ne!(stiff, text);
-    let setup = dir.path().join("stiff.toml");
-    fs::write(&setup, stiff).unwrap();
-    let e = refused(&["simulate", setup.to_str().unwrap()]);
+    let with_rate = |rate: &str| {
+        let stiff = text.replacen("tyre_rate = \"100 N/mm\"", &format!("tyre_rate = \"{rate}\""), 1);
+        assert_ne!(stiff, text);
+        let setup = dir.path().join("stiff.toml");
+        fs::write(&setup, stiff).unwrap();
+        setup.to_str().unwrap().to_string()
+    };
+    // 1e23 N/mm is past anything a vehicle has (a thousand times the
+    // plausible 2000 N/mm): refused at the input, before any work is sized.
+    let e = refused(&["simulate", &with_rate("1e23 N/mm")]);
+    assert!(e.contains("front.tyre_rate") && e.contains("outside what any vehicle has"), "{e}");
+    // 2e6 N/mm, the largest possible, puts the wheel hop near 2 kHz, so the
+    // step (a twentieth of its period) is about 2.3e-5 s: 1.3e7 steps over
+    // 5 km at 60 km/h.
+    let e = refused(&["simulate", &with_rate("2e6 N/mm"), "--length", "5km"]);
     assert!(e.contains("time steps") && e.contains("highest mode") && e.contains("tyre rate"), "{e}");
 }
 

@@ -194,3 +194,36 @@ fn without_a_terminal_it_says_so_instead_of_hanging() {
         .code(2)
         .stderr(predicate::str::contains("needs a terminal"));
 }
+
+/// Typing 99999999999999999999999 (1e23 N/mm) into the tyre-rate field
+/// aborted the whole workbench (the Ride sim tab's time step asked for
+/// terabytes). The edit is now refused by the loader's own rule, a value
+/// past anything a vehicle has (`setup::plausibility::impossible_values`),
+/// with the reason on screen, and so is the same number in the heave
+/// spring and the track (a 1e6 m track aborted too); the setup is
+/// unchanged and the workbench runs on (the Ride sim tab computes, `q` quits with nothing to save).
+#[test]
+fn an_absurd_value_typed_into_a_field_that_sizes_the_work_is_refused_with_the_reason() {
+    let dir = tempfile::tempdir().unwrap();
+    let setup = dir.path().join("fsae.toml");
+    std::fs::copy(shipped("fsae_2022.toml"), &setup).unwrap();
+    let mut script = String::new();
+    for field in ["front.tyre_rate", "rear.suspension.decoupled.heave_spring", "front.track"] {
+        script.push_str(&format!(
+            "select {field}\ntype 99999999999999999999999\nkey enter\nassert-contains outside what any vehicle has\n"
+        ));
+    }
+    script.push_str("tab Ride sim\nassert-contains Ride sim\nkey q\n");
+    let path = dir.path().join("absurd.script");
+    std::fs::write(&path, script).unwrap();
+    let out = setupbench()
+        .arg("tui")
+        .arg(&setup)
+        .arg("--script")
+        .arg(&path)
+        .timeout(std::time::Duration::from_secs(120))
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    assert_eq!(std::fs::read_to_string(&setup).unwrap(), std::fs::read_to_string(shipped("fsae_2022.toml")).unwrap());
+}
