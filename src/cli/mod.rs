@@ -3,6 +3,7 @@
 //! engineering units or JSON/CSV in SI (see `docs/cli.md`).
 
 pub mod error;
+pub mod finite_guard;
 pub mod format;
 
 mod check;
@@ -133,8 +134,17 @@ pub enum Command {
     Study(study::StudyArgs),
 }
 
-/// Run one subcommand, writing its output to `out`.
+/// Run one subcommand, writing its output to `out` through the
+/// [`finite_guard::FiniteGuard`] (no NaN or infinite number is printed).
 pub fn run(command: &Command, out: &mut dyn Write) -> Result<(), CliError> {
+    let mut guard = finite_guard::FiniteGuard::new(out);
+    let result = run_unguarded(command, &mut guard);
+    let flushed = guard.flush();
+    result?;
+    Ok(flushed?)
+}
+
+fn run_unguarded(command: &Command, out: &mut dyn Write) -> Result<(), CliError> {
     match command {
         Command::Check(args) => check::run(args, out),
         Command::Ride(args) => ride::run(args, out),

@@ -2,9 +2,7 @@
 //! design, the scenarios, the metrics and the domain. Everything a row
 //! depends on is here, and so in the study's hash.
 
-use super::design::{
-    Design, Range, check_points, grid_point, grid_size, latin_hypercube, parse_range, split_vary,
-};
+use super::design::{Design, Range, check_points, grid_point, grid_size, latin_hypercube, parse_range, split_vary};
 use super::metric::{Domain, Metric, select};
 use super::parameter::{Parameter, setup_tree};
 use super::scenario::StudyScenario;

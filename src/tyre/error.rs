@@ -76,7 +76,7 @@ pub enum TyreError {
         allowed: String,
     },
     /// An evaluator input is not usable (not finite, or out of its physical domain).
-    #[error("tyre input {field} = {value}: {allowed}")]
+    #[error("tyre input {field} = {}: {allowed}", crate::units::short_number(*.value))]
     BadInput {
         /// The input, e.g. `fz`.
         field: String,

@@ -106,3 +106,45 @@ fn a_ymd_speed_below_walking_pace_is_refused() {
         assert!(e.contains(allowed), "{flag} {value}: {e}");
     }
 }
+
+/// Found by the fuzz harness (`fuzz.rs`, seed 17): an `--inputs` row with
+/// Vx = 1.67e301 m/s, and the flags `--kappa 1e300`, `--gamma-deg 1e300`,
+/// `--vx 1e300m/s`, printed NaN forces (the output guard stopped them with
+/// exit 1). Each input now has its physical range (`tyre::INPUT_RANGES`):
+/// exit 2 naming the file's line or the input, the value and the range.
+#[test]
+fn tyre_inputs_outside_their_physical_range_are_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("inputs.csv");
+    fs::write(&csv, "Fz,kappa,alpha,gamma,Vx,p\n2300,0.01,0.02,0.01,16.7,85000\n2300,0.01,0.02,0.01,1.67e301,85000\n")
+        .unwrap();
+    let e = refused(&["tyre", "tire_files/FSAE_Defaults.tir", "--inputs", csv.to_str().unwrap()]);
+    assert!(e.contains("inputs.csv:3") && e.contains("Vx = 1.67e301") && e.contains("at most 150 m/s"), "{e}");
+    for (flag, value, allowed) in [
+        ("--kappa", "1e300", "slip ratio from -10 to 10"),
+        ("--gamma-deg", "1e300", "at most 90 deg"),
+        ("--alpha-deg", "91", "at most 90 deg"),
+        ("--vx", "1e300m/s", "at most 150 m/s"),
+        ("--pressure", "1e300Pa", "at most 5e6 Pa"),
+    ] {
+        let e = refused(&["tyre", "tire_files/FSAE_Defaults.tir", "--fz", "1kN", flag, value, "--no-limits"]);
+        assert!(e.contains(allowed), "{flag} {value}: {e}");
+    }
+    // The ends of the ranges are evaluated, to finite numbers.
+    let out = setupbench()
+        .args([
+            "tyre",
+            "tire_files/FSAE_Defaults.tir",
+            "--fz",
+            "1kN",
+            "--kappa",
+            "10",
+            "--alpha-deg",
+            "90",
+            "--vx",
+            "150m/s",
+        ])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+}

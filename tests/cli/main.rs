@@ -11,6 +11,7 @@ mod damper;
 mod dynamics;
 mod files;
 mod finite_outputs;
+mod fuzz;
 mod handling;
 mod kinematics;
 mod optimise;

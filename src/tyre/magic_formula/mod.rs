@@ -71,35 +71,44 @@ impl TyreInput {
         TyreInput { fz, kappa, alpha, gamma, vx, pressure: None, phit: 0.0 }
     }
 
-    /// Check every input is finite (and the pressure, if given, positive).
+    /// Check every input lies in its physical range ([`INPUT_RANGES`]; the
+    /// pressure, if given, above 0 and at most [`MAX_PRESSURE`]). Past
+    /// these the formula's terms overflow: a 1e301 m/s speed or a slip
+    /// ratio of 1e300 printed NaN forces, even with the file's limits on.
     pub fn validate(&self) -> Result<(), TyreError> {
-        let fields = [
-            ("Fz", self.fz),
-            ("kappa", self.kappa),
-            ("alpha", self.alpha),
-            ("gamma", self.gamma),
-            ("Vx", self.vx),
-            ("phit", self.phit),
-        ];
-        for (field, value) in fields {
-            if !value.is_finite() {
-                return Err(TyreError::BadInput {
-                    field: field.into(),
-                    value,
-                    allowed: "must be a finite number".into(),
-                });
+        let fields = [self.fz, self.kappa, self.alpha, self.gamma, self.vx, self.phit];
+        for ((field, bound, allowed), value) in INPUT_RANGES.iter().zip(fields) {
+            if !(value.abs() <= *bound) {
+                return Err(TyreError::BadInput { field: (*field).into(), value, allowed: (*allowed).into() });
             }
         }
         match self.pressure {
-            Some(p) if !(p.is_finite() && p > 0.0) => Err(TyreError::BadInput {
+            Some(p) if !(p > 0.0 && p <= MAX_PRESSURE) => Err(TyreError::BadInput {
                 field: "p".into(),
                 value: p,
-                allowed: "must be a positive pressure [Pa]".into(),
+                allowed: "must be a positive pressure of at most 5e6 Pa (50 bar, past any tyre)".into(),
             }),
             _ => Ok(()),
         }
     }
 }
+
+/// The physical range of each input, as (name, largest magnitude [SI],
+/// what is allowed): a load of 1 MN (a mining truck's tyre carries about
+/// that), a slip ratio of 10 (the wheel spinning eleven times faster than
+/// it rolls), slip and inclination angles of 90 deg, 150 m/s (540 km/h,
+/// past any tyre's rating) and a turn slip of 1000 1/m (a 1 mm radius).
+pub const INPUT_RANGES: [(&str, f64, &str); 6] = [
+    ("Fz", 1e6, "must be a load of at most 1e6 N either way"),
+    ("kappa", 10.0, "must be a slip ratio from -10 to 10"),
+    ("alpha", std::f64::consts::FRAC_PI_2, "must be a slip angle of at most 90 deg (pi/2 rad) either way"),
+    ("gamma", std::f64::consts::FRAC_PI_2, "must be an inclination of at most 90 deg (pi/2 rad) either way"),
+    ("Vx", 150.0, "must be a speed of at most 150 m/s (540 km/h) either way"),
+    ("phit", 1e3, "must be a turn slip of at most 1000 1/m either way"),
+];
+
+/// The largest inflation pressure [Pa]: 5e6 (50 bar; aircraft tyres run about 15 bar).
+pub const MAX_PRESSURE: f64 = 5e6;
 
 /// How to evaluate.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
