@@ -11,11 +11,11 @@ use serde::Serialize;
 
 use super::CliError;
 use super::format::{OutputFormat, Table, write_csv, write_json};
-use super::quantity_arg::{self, Hint, parse_flag};
+use super::quantity_arg::{self, Hint, quantity};
 use crate::handling::{HandlingCar, HandlingError, LoadState, WHEEL_NAMES};
 use crate::setup::SetupOrigin;
 use crate::setup::source::SourceMap;
-use crate::units::{DEG_PER_RAD, Dimension, STANDARD_GRAVITY, round_significant};
+use crate::units::{Acceleration, DEG_PER_RAD, STANDARD_GRAVITY, Velocity, dim, round_significant};
 
 /// Arguments of `setupbench loads`.
 #[derive(Debug, clap::Args)]
@@ -23,14 +23,14 @@ pub struct LoadsArgs {
     /// Setup file (TOML).
     pub file: PathBuf,
     /// Lateral acceleration, positive in a left turn, with its unit (1.5g, 14.7m/s2).
-    #[arg(long, allow_hyphen_values = true)]
-    pub ay: String,
+    #[arg(long, allow_hyphen_values = true, value_parser = quantity::<dim::Acceleration>(ACCELERATION))]
+    pub ay: Acceleration,
     /// Longitudinal acceleration, negative braking (e.g. -1.0g).
-    #[arg(long, allow_hyphen_values = true, default_value = "0g")]
-    pub ax: String,
+    #[arg(long, allow_hyphen_values = true, default_value = "0g", value_parser = quantity::<dim::Acceleration>(ACCELERATION))]
+    pub ax: Acceleration,
     /// Speed for the aero downforce (e.g. 20m/s, 120km/h).
-    #[arg(long, default_value = "0m/s")]
-    pub speed: String,
+    #[arg(long, default_value = "0m/s", value_parser = quantity::<dim::Velocity>(quantity_arg::SPEED))]
+    pub speed: Velocity,
     /// Output format.
     #[arg(long, value_enum, default_value_t = OutputFormat::Table)]
     pub format: OutputFormat,
@@ -79,11 +79,9 @@ struct LoadsJson<'a> {
 
 /// Run `setupbench loads`.
 pub fn run(args: &LoadsArgs, out: &mut dyn Write) -> Result<(), CliError> {
-    let ay = parse_flag("ay", &args.ay, Dimension::Acceleration, ACCELERATION)?;
-    let ax = parse_flag("ax", &args.ax, Dimension::Acceleration, ACCELERATION)?;
-    let speed = parse_flag("speed", &args.speed, Dimension::Velocity, quantity_arg::SPEED)?;
+    let (ay, ax, speed) = (args.ay.si(), args.ax.si(), args.speed.si());
     if speed < 0.0 {
-        return Err(CliError::bad(format!("--speed {:?}: must not be negative", args.speed)));
+        return Err(CliError::bad(format!("--speed {}: must not be negative", args.speed)));
     }
     let car = handling_car(&args.file)?;
     let s = car.load_state(ay, ax, speed);

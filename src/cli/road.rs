@@ -8,7 +8,7 @@ use std::path::PathBuf;
 use serde::Serialize;
 
 use super::format::{Table, write_csv, write_json};
-use super::quantity_arg::{self, parse_flag};
+use super::quantity_arg::{self, quantity};
 use super::{CliError, OutputFormat};
 use crate::road::analysis::{OctaveBand, TrackAnalysis, octave_band_levels};
 use crate::road::csv_import::read_profile_csv;
@@ -16,7 +16,7 @@ use crate::road::iso8608::{ClassLevel, FrequencyBand, RoadClass, RoadPsd};
 use crate::road::{
     AnalysisOptions, IsotropicCoherence, Method, Profile, RoadAnalysis, RoadError, RoadSpec, Tracks, analyze, generate,
 };
-use crate::units::{self, Dimension};
+use crate::units::{self, Length, dim};
 
 /// Arguments of `setupbench road`.
 #[derive(Debug, clap::Args)]
@@ -42,22 +42,24 @@ pub struct RoadArgs {
     /// Highest spatial frequency of the band [cycles/m].
     #[arg(long = "n-max", default_value_t = FrequencyBand::ISO.n_max, allow_negative_numbers = true)]
     pub n_max: f64,
-    /// Road length, with a unit (bare number: m).
-    #[arg(long, default_value = "256m", allow_hyphen_values = true, conflicts_with = "analyze")]
-    pub length: String,
-    /// Sample spacing, with a unit (bare number: m).
-    #[arg(long, default_value = "0.05m", allow_hyphen_values = true, conflicts_with = "analyze")]
-    pub dx: String,
+    /// Road length, with its unit (256m, 1km).
+    #[arg(long, default_value = "256m", allow_hyphen_values = true, conflicts_with = "analyze",
+          value_parser = quantity::<dim::Length>(quantity_arg::ROAD_LENGTH))]
+    pub length: Length,
+    /// Sample spacing, with its unit (0.05m, 50mm).
+    #[arg(long, default_value = "0.05m", allow_hyphen_values = true, conflicts_with = "analyze",
+          value_parser = quantity::<dim::Length>(quantity_arg::ROAD_STEP))]
+    pub dx: Length,
     /// Seed of the random phases (same seed, same road).
     #[arg(long, default_value_t = 1, conflicts_with = "analyze")]
     pub seed: u64,
     /// Number of wheel paths, 1 or 2.
     #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u8).range(1..=2), conflicts_with = "analyze")]
     pub tracks: u8,
-    /// Distance between the two wheel paths, with a unit (bare number: m). With --analyze, adds the
+    /// Distance between the two wheel paths, with its unit (1.2m). With --analyze, adds the
     /// isotropic model's coherence for comparison.
-    #[arg(long = "track-width", allow_hyphen_values = true)]
-    pub track_width: Option<String>,
+    #[arg(long = "track-width", allow_hyphen_values = true, value_parser = quantity::<dim::Length>(quantity_arg::ROAD_LENGTH))]
+    pub track_width: Option<Length>,
     /// Synthesis method (same road either way; ifft is O(N log N), cosines O(N M)).
     #[arg(long, value_enum, default_value_t = MethodArg::Ifft, conflicts_with = "analyze")]
     pub method: MethodArg,
@@ -116,11 +118,6 @@ impl From<RoadError> for CliError {
             | RoadError::CsvField { .. } => CliError::BadInput(e.to_string()),
         }
     }
-}
-
-fn parse_length(flag: &str, text: &str) -> Result<f64, CliError> {
-    let hint = if flag == "--dx" { quantity_arg::ROAD_STEP } else { quantity_arg::ROAD_LENGTH };
-    parse_flag(flag.trim_start_matches('-'), text, Dimension::Length, hint)
 }
 
 /// Run `setupbench road`.
@@ -187,10 +184,9 @@ fn rms_of_period(z: &[f64]) -> f64 {
 
 fn run_generation(args: &RoadArgs, band: FrequencyBand, out: &mut dyn Write) -> Result<(), CliError> {
     let psd = target_psd(args)?;
-    let length = parse_length("--length", &args.length)?;
-    let dx = parse_length("--dx", &args.dx)?;
-    let tracks = match (args.tracks, &args.track_width) {
-        (2, width) => Tracks::Two { track_width: parse_length("--track-width", width.as_deref().unwrap_or("1.2m"))? },
+    let (length, dx) = (args.length.si(), args.dx.si());
+    let tracks = match (args.tracks, args.track_width) {
+        (2, width) => Tracks::Two { track_width: width.map_or(1.2, |w| w.si()) },
         (_, Some(_)) => return Err(CliError::bad("--track-width needs --tracks 2")),
         _ => Tracks::Single,
     };
@@ -354,10 +350,7 @@ fn run_analysis(
     out: &mut dyn Write,
 ) -> Result<(), CliError> {
     let profile = read_profile_csv(file)?;
-    let model = match &args.track_width {
-        Some(width) => Some(parse_length("--track-width", width)?),
-        None => None,
-    };
+    let model = args.track_width.map(|w| w.si());
     let analysis = analyze(&profile, &AnalysisOptions { band, segment_len: args.segment })?;
     let summary = &analysis.summary;
     let octaves = octave_band_levels(&summary.spectrum, summary.fit.psd.w, &band);

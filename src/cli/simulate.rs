@@ -17,8 +17,8 @@ use crate::dynamics::scenario_file::{NamedRun, parse_scenario};
 use crate::dynamics::time_domain::TimeHistory;
 use crate::road::FrequencyBand;
 
-use super::quantity_arg::{self, parse_flag};
-use crate::units::Dimension;
+use super::quantity_arg::{self, quantity};
+use crate::units::{Length, dim};
 
 /// Arguments of `setupbench simulate`.
 #[derive(Debug, clap::Args)]
@@ -31,11 +31,11 @@ pub struct SimulateArgs {
     #[arg(long, default_value = "60km/h")]
     pub speed: String,
     /// Road length, with its unit (500m).
-    #[arg(long, default_value = "500m")]
-    pub length: String,
+    #[arg(long, default_value = "500m", value_parser = quantity::<dim::Length>(quantity_arg::ROAD_LENGTH))]
+    pub length: Length,
     /// Road sample spacing, with its unit (0.05m, 50mm).
-    #[arg(long, default_value = "0.05m")]
-    pub dx: String,
+    #[arg(long, default_value = "0.05m", value_parser = quantity::<dim::Length>(quantity_arg::ROAD_STEP))]
+    pub dx: Length,
     /// Seed of the road's random phases.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
@@ -66,11 +66,6 @@ impl From<RunError> for CliError {
     fn from(e: RunError) -> Self {
         CliError::BadInput(e.to_string())
     }
-}
-
-fn length(flag: &str, text: &str) -> Result<f64, CliError> {
-    let hint = if flag == "dx" { quantity_arg::ROAD_STEP } else { quantity_arg::ROAD_LENGTH };
-    parse_flag(flag, text, Dimension::Length, hint)
 }
 
 /// The runs the arguments ask for.
@@ -123,14 +118,7 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<(), CliError> {
             }
         };
     }
-    let list = runs(
-        &args.road,
-        args.scenario.as_ref(),
-        &args.speed,
-        length("length", &args.length)?,
-        length("dx", &args.dx)?,
-        args.seed,
-    )?;
+    let list = runs(&args.road, args.scenario.as_ref(), &args.speed, args.length.si(), args.dx.si(), args.seed)?;
     let mut results = Vec::new();
     for named in &list {
         let (model, history, metrics) = time_run(&setup, kind, args.axle == AxleArg::Front, &named.run)?;

@@ -8,13 +8,13 @@ use std::path::PathBuf;
 use serde::Serialize;
 
 use super::format::{Table, write_csv, write_json};
-use super::quantity_arg::{self, Hint, parse_flag, parse_range};
+use super::quantity_arg::{self, Hint, Range, parse_flag, quantity, range};
 use super::{CliError, OutputFormat};
 use crate::bridge::BridgeError;
 use crate::bridge::config::{LoadedConfig, Scenario, load_config, parse_road_class};
 use crate::bridge::outputs::{RunComparison, SpeedPoint, VbiRun, VbiSummary, compare, run, speed_sweep};
 use crate::bridge::vehicles::{Vehicle, VehicleKind};
-use crate::units::{Dimension, Quantity};
+use crate::units::{Dimension, FlexuralRigidity, Force, Length, Mass, MassPerLength, Stiffness, Velocity, dim};
 
 /// Arguments of `setupbench vbi`.
 #[derive(Debug, clap::Args)]
@@ -24,9 +24,9 @@ pub struct VbiArgs {
     /// Vehicle: force, sprung-mass, one-wheel, two-wheel, or setup:FILE (half car of a setup).
     #[arg(long)]
     pub vehicle: Option<String>,
-    /// Speed, with a unit (bare number: m/s), e.g. 100km/h.
-    #[arg(long, allow_hyphen_values = true)]
-    pub speed: Option<String>,
+    /// Speed, with its unit, e.g. 100km/h.
+    #[arg(long, allow_hyphen_values = true, value_parser = quantity::<dim::Velocity>(quantity_arg::SPEED))]
+    pub speed: Option<Velocity>,
     /// ISO 8608 road class A..H, or none (smooth).
     #[arg(long = "road-class")]
     pub road_class: Option<String>,
@@ -36,27 +36,27 @@ pub struct VbiArgs {
     /// Gravity (vehicle weight and bridge self-weight): on or off.
     #[arg(long, value_parser = ["on", "off"])]
     pub gravity: Option<String>,
-    /// Bridge span, with a unit (bare number: m).
-    #[arg(long = "bridge-length", allow_hyphen_values = true)]
-    pub bridge_length: Option<String>,
-    /// Bridge EI, with a unit (bare number: N m^2).
-    #[arg(long = "bridge-ei", allow_hyphen_values = true)]
-    pub bridge_ei: Option<String>,
-    /// Bridge mass per length, with a unit (bare number: kg/m).
-    #[arg(long = "bridge-mass-per-length", allow_hyphen_values = true)]
-    pub bridge_mass_per_length: Option<String>,
+    /// Bridge span, with its unit (30m; 1 m to 10 km).
+    #[arg(long = "bridge-length", allow_hyphen_values = true, value_parser = quantity::<dim::Length>(quantity_arg::ROAD_LENGTH))]
+    pub bridge_length: Option<Length>,
+    /// Bridge EI, with its unit ("2.5e12 N m^2"; 1e3 to 1e21 N m^2).
+    #[arg(long = "bridge-ei", allow_hyphen_values = true, value_parser = quantity::<dim::FlexuralRigidity>(Hint::NONE))]
+    pub bridge_ei: Option<FlexuralRigidity>,
+    /// Bridge mass per length, with its unit (5000kg/m; 1 to 1e6 kg/m).
+    #[arg(long = "bridge-mass-per-length", allow_hyphen_values = true, value_parser = quantity::<dim::MassPerLength>(Hint::NONE))]
+    pub bridge_mass_per_length: Option<MassPerLength>,
     /// Bridge damping ratio at both Rayleigh modes [-].
     #[arg(long = "bridge-damping", allow_hyphen_values = true)]
     pub bridge_damping: Option<f64>,
-    /// Moving force (vehicle force), with a unit (bare number: N).
-    #[arg(long, allow_hyphen_values = true)]
-    pub force: Option<String>,
-    /// Sprung mass (vehicle sprung-mass), with a unit (bare number: kg).
-    #[arg(long = "vehicle-mass", allow_hyphen_values = true)]
-    pub vehicle_mass: Option<String>,
-    /// Sprung-mass stiffness (vehicle sprung-mass), with a unit (bare number: N/m).
-    #[arg(long = "vehicle-stiffness", allow_hyphen_values = true)]
-    pub vehicle_stiffness: Option<String>,
+    /// Moving force (vehicle force), with its unit (100kN).
+    #[arg(long, allow_hyphen_values = true, value_parser = quantity::<dim::Force>(quantity_arg::WHEEL_FORCE))]
+    pub force: Option<Force>,
+    /// Sprung mass (vehicle sprung-mass), with its unit (5750kg).
+    #[arg(long = "vehicle-mass", allow_hyphen_values = true, value_parser = quantity::<dim::Mass>(Hint::NONE))]
+    pub vehicle_mass: Option<Mass>,
+    /// Sprung-mass stiffness (vehicle sprung-mass), with its unit (1595kN/m).
+    #[arg(long = "vehicle-stiffness", allow_hyphen_values = true, value_parser = quantity::<dim::Stiffness>(Hint::NONE))]
+    pub vehicle_stiffness: Option<Stiffness>,
     /// Number of beam elements.
     #[arg(long)]
     pub elements: Option<usize>,
@@ -68,8 +68,8 @@ pub struct VbiArgs {
     #[arg(long)]
     pub overwrite: bool,
     /// Speed sweep FROM:TO:STEP with a unit, e.g. 20:200:10km/h: DAF and maxima against speed.
-    #[arg(long = "sweep-speed", conflicts_with = "compare")]
-    pub sweep_speed: Option<String>,
+    #[arg(long = "sweep-speed", conflicts_with = "compare", value_parser = range::<dim::Velocity>(quantity_arg::SPEED))]
+    pub sweep_speed: Option<Range<dim::Velocity>>,
     /// Thesis comparisons: vehicles (one-wheel vs two-wheel, Figs. 2.38-2.40), gravity (on vs off),
     /// classes (road.classes of the config), ei:LIST (e.g. ei:1e11,2.5e12,1e13 N m^2).
     #[arg(long)]
@@ -86,15 +86,6 @@ impl From<BridgeError> for CliError {
             _ => CliError::BadInput(e.to_string()),
         }
     }
-}
-
-fn quantity(flag: &str, text: &str, dimension: Dimension) -> Result<f64, CliError> {
-    let hint = match dimension {
-        Dimension::Velocity => quantity_arg::SPEED,
-        Dimension::Length => quantity_arg::ROAD_LENGTH,
-        _ => Hint::NONE,
-    };
-    parse_flag(flag.trim_start_matches('-'), text, dimension, hint)
 }
 
 fn vehicle_kind(text: &str) -> Result<(VehicleKind, Option<PathBuf>), CliError> {
@@ -114,10 +105,6 @@ fn vehicle_kind(text: &str) -> Result<(VehicleKind, Option<PathBuf>), CliError> 
     })
 }
 
-fn set<D: crate::units::Dim>(target: &mut Quantity<D>, si: f64) {
-    *target = Quantity::new(si);
-}
-
 /// Apply the flags to the config; returns the vehicle's setup file from `--vehicle setup:FILE`.
 fn apply_flags(args: &VbiArgs, loaded: &mut LoadedConfig) -> Result<Option<PathBuf>, CliError> {
     let mut setup_file = None;
@@ -128,8 +115,8 @@ fn apply_flags(args: &VbiArgs, loaded: &mut LoadedConfig) -> Result<Option<PathB
     }
     let mut marks: Vec<(&str, &str)> = Vec::new();
     let c = &mut loaded.config;
-    if let Some(s) = &args.speed {
-        set(&mut c.run.speed, quantity("--speed", s, Dimension::Velocity)?);
+    if let Some(s) = args.speed {
+        c.run.speed = s;
         marks.push(("run.speed", "--speed"));
     }
     if let Some(class) = &args.road_class {
@@ -142,16 +129,16 @@ fn apply_flags(args: &VbiArgs, loaded: &mut LoadedConfig) -> Result<Option<PathB
     if let Some(g) = &args.gravity {
         c.run.gravity = g == "on";
     }
-    if let Some(s) = &args.bridge_length {
-        set(&mut c.bridge.length, quantity("--bridge-length", s, Dimension::Length)?);
+    if let Some(s) = args.bridge_length {
+        c.bridge.length = s;
         marks.push(("bridge.length", "--bridge-length"));
     }
-    if let Some(s) = &args.bridge_ei {
-        set(&mut c.bridge.flexural_rigidity, quantity("--bridge-ei", s, Dimension::FlexuralRigidity)?);
+    if let Some(s) = args.bridge_ei {
+        c.bridge.flexural_rigidity = s;
         marks.push(("bridge.flexural_rigidity", "--bridge-ei"));
     }
-    if let Some(s) = &args.bridge_mass_per_length {
-        set(&mut c.bridge.mass_per_length, quantity("--bridge-mass-per-length", s, Dimension::MassPerLength)?);
+    if let Some(s) = args.bridge_mass_per_length {
+        c.bridge.mass_per_length = s;
         marks.push(("bridge.mass_per_length", "--bridge-mass-per-length"));
     }
     if let Some(z) = args.bridge_damping {
@@ -162,21 +149,20 @@ fn apply_flags(args: &VbiArgs, loaded: &mut LoadedConfig) -> Result<Option<PathB
         c.bridge.elements = n;
         marks.push(("bridge.elements", "--elements"));
     }
-    if let Some(s) = &args.force {
-        let force = quantity("--force", s, Dimension::Force)?;
-        c.vehicles.force = Some(crate::bridge::config::ForceConfig { force: Quantity::new(force) });
+    if let Some(force) = args.force {
+        c.vehicles.force = Some(crate::bridge::config::ForceConfig { force });
         marks.push(("vehicles.force.force", "--force"));
     }
     if args.vehicle_mass.is_some() || args.vehicle_stiffness.is_some() {
         let mut s = c.vehicles.sprung_mass.clone().ok_or_else(|| {
             CliError::bad("--vehicle-mass/--vehicle-stiffness: the config has no [vehicles.sprung_mass] table")
         })?;
-        if let Some(m) = &args.vehicle_mass {
-            set(&mut s.mass, quantity("--vehicle-mass", m, Dimension::Mass)?);
+        if let Some(m) = args.vehicle_mass {
+            s.mass = m;
             marks.push(("vehicles.sprung_mass.mass", "--vehicle-mass"));
         }
-        if let Some(k) = &args.vehicle_stiffness {
-            set(&mut s.stiffness, quantity("--vehicle-stiffness", k, Dimension::Stiffness)?);
+        if let Some(k) = args.vehicle_stiffness {
+            s.stiffness = k;
             marks.push(("vehicles.sprung_mass.stiffness", "--vehicle-stiffness"));
         }
         c.vehicles.sprung_mass = Some(s);
@@ -210,7 +196,10 @@ pub fn run_vbi(args: &VbiArgs, out: &mut dyn Write) -> Result<(), CliError> {
     let vehicle = build_vehicle(&loaded, &setup_file)?;
     let scenario = loaded.scenario_with(vehicle, loaded.road_class()?)?;
     if let Some(spec) = &args.sweep_speed {
-        let speeds = parse_sweep(spec)?;
+        let speeds = spec.si().to_vec();
+        if speeds.first().is_some_and(|v| *v <= 0.0) {
+            return Err(CliError::bad("--sweep-speed: need 0 < FROM; e.g. 20:200:10km/h"));
+        }
         let points = speed_sweep(&scenario.bridge, &scenario.vehicle, &scenario.road, &scenario.crossing, &speeds)?;
         return write_sweep(&points, args.format, out);
     }
@@ -229,14 +218,6 @@ fn run_scenario(s: &Scenario) -> Result<VbiRun, CliError> {
 }
 
 /// `FROM:TO:STEP` speeds [m/s] (`20:200:10km/h`), through the CLI's one range parser.
-fn parse_sweep(spec: &str) -> Result<Vec<f64>, CliError> {
-    let speeds = parse_range("sweep-speed", spec, Dimension::Velocity, quantity_arg::SPEED)?;
-    if speeds.first().is_some_and(|v| *v <= 0.0) {
-        return Err(CliError::bad(format!("--sweep-speed {spec}: need 0 < FROM; e.g. 20:200:10km/h")));
-    }
-    Ok(speeds)
-}
-
 fn write_summary(s: &VbiSummary, format: OutputFormat, out: &mut dyn Write) -> Result<(), CliError> {
     match format {
         OutputFormat::Json => write_json(out, s),
@@ -432,9 +413,9 @@ fn run_compare(
                 )));
             };
             for item in list.split(',') {
-                let ei = quantity("--compare ei", item.trim(), Dimension::FlexuralRigidity)?;
+                let ei = parse_flag("compare ei", item.trim(), Dimension::FlexuralRigidity, Hint::NONE)?;
                 let mut l = loaded.clone();
-                l.config.bridge.flexural_rigidity = Quantity::new(ei);
+                l.config.bridge.flexural_rigidity = FlexuralRigidity::new(ei);
                 l.mark_overridden("bridge.flexural_rigidity", "--compare ei");
                 let s = l.scenario_with(build_vehicle(&l, setup_file)?, class)?;
                 runs.push((format!("ei_{item}"), run_scenario(&s)?));

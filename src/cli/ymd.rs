@@ -12,9 +12,9 @@ use serde::Serialize;
 use super::CliError;
 use super::format::{OutputFormat, Table, write_csv, write_json};
 use super::loads::{handling_car, locate};
-use super::quantity_arg::{self, Hint, parse_flag, parse_range};
+use super::quantity_arg::{self, Hint, Range, quantity, range};
 use crate::handling::{Ymd, YmdComparison, YmdMode, YmdPoint, YmdRequest, YmdSummary, compare, yaw_moment_diagram};
-use crate::units::{DEG_PER_RAD, Dimension, STANDARD_GRAVITY, round_significant};
+use crate::units::{DEG_PER_RAD, Length, STANDARD_GRAVITY, Velocity, dim, round_significant};
 
 /// Arguments of `setupbench ymd`.
 #[derive(Debug, clap::Args)]
@@ -22,17 +22,17 @@ pub struct YmdArgs {
     /// Setup file (TOML) with a `tyre_file` on both axles.
     pub file: PathBuf,
     /// Constant-speed diagram at this speed, with its unit (default 15m/s).
-    #[arg(long, conflicts_with = "radius")]
-    pub speed: Option<String>,
+    #[arg(long, conflicts_with = "radius", value_parser = quantity::<dim::Velocity>(quantity_arg::SPEED))]
+    pub speed: Option<Velocity>,
     /// Constant-radius diagram on a left-hand circle of this radius, with its unit (15m).
-    #[arg(long)]
-    pub radius: Option<String>,
+    #[arg(long, value_parser = quantity::<dim::Length>(CORNER_RADIUS))]
+    pub radius: Option<Length>,
     /// Body slip angles [deg]: start:stop:step or one value.
-    #[arg(long, allow_hyphen_values = true, default_value = "-8:8:1")]
-    pub beta_deg: String,
+    #[arg(long, allow_hyphen_values = true, default_value = "-8:8:1", value_parser = range::<dim::Angle>(Hint::named("deg")))]
+    pub beta_deg: Range<dim::Angle>,
     /// Road-wheel steer angles [deg]: start:stop:step or one value.
-    #[arg(long, allow_hyphen_values = true, default_value = "-12:12:1")]
-    pub delta_deg: String,
+    #[arg(long, allow_hyphen_values = true, default_value = "-12:12:1", value_parser = range::<dim::Angle>(Hint::named("deg")))]
+    pub delta_deg: Range<dim::Angle>,
     /// Replace each axle's tyre by its cornering stiffness at the static load.
     #[arg(long)]
     pub linear_tyres: bool,
@@ -68,16 +68,13 @@ struct CompareJson<'a> {
 const CORNER_RADIUS: Hint = Hint::new(&["m"], 2.0, 1e4);
 
 fn request(args: &YmdArgs) -> Result<YmdRequest, CliError> {
-    let mode = match (&args.speed, &args.radius) {
-        (_, Some(r)) => YmdMode::ConstantRadius { radius: parse_flag("radius", r, Dimension::Length, CORNER_RADIUS)? },
-        (Some(v), None) => {
-            YmdMode::ConstantSpeed { speed: parse_flag("speed", v, Dimension::Velocity, quantity_arg::SPEED)? }
-        }
+    let mode = match (args.speed, args.radius) {
+        (_, Some(r)) => YmdMode::ConstantRadius { radius: r.si() },
+        (Some(v), None) => YmdMode::ConstantSpeed { speed: v.si() },
         (None, None) => YmdMode::ConstantSpeed { speed: 15.0 },
     };
     mode.validate().map_err(CliError::bad)?;
-    let angles = |flag: &str, text: &str| parse_range(flag, text, Dimension::Angle, Hint::named("deg"));
-    let mut request = YmdRequest::new(mode, angles("beta-deg", &args.beta_deg)?, angles("delta-deg", &args.delta_deg)?);
+    let mut request = YmdRequest::new(mode, args.beta_deg.si().to_vec(), args.delta_deg.si().to_vec());
     request.settings.turn_slip = args.turn_slip;
     Ok(request)
 }
