@@ -283,7 +283,12 @@ pub fn time_step(bridge: &Bridge, vehicle: &Vehicle, road: &RoadPath, crossing: 
 
 fn check(crossing: &Crossing) -> Result<(), BridgeError> {
     let checks: [(&'static str, f64, bool, &str); 3] = [
-        ("run.speed", crossing.speed, crossing.speed > 0.0, "a positive speed"),
+        (
+            "run.speed",
+            crossing.speed,
+            crossing.speed > 0.0 && crossing.speed <= crate::road::MAX_SPEED,
+            "a speed above 0 and at most 150 m/s (540 km/h)",
+        ),
         ("run.approach", crossing.approach, crossing.approach >= 0.0, "zero or a positive length"),
         ("run.exit", crossing.exit, crossing.exit >= 0.0, "zero or a positive length"),
     ];

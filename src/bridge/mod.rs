@@ -40,7 +40,7 @@ pub use vehicles::{OneWheel, TwoWheel, Vehicle, VehicleKind};
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum BridgeError {
     /// A parameter outside its allowed range.
-    #[error("{name} = {value}: {allowed}")]
+    #[error("{name} = {}: {allowed}", crate::units::short_number(*.value))]
     InvalidParameter {
         /// Parameter name as in the config file (dotted path).
         name: &'static str,

@@ -139,8 +139,8 @@ fn parts_and_count(text: &str, dimension: Dimension, hint: Hint) -> Result<(f64,
     }
 }
 
-/// The number of points FROM, FROM + STEP, ... up to TO (TO >= FROM, STEP
-/// > 0, [SI]), when it is at most [`MAX_RANGE_POINTS`]: the one count and
+/// The number of points FROM, FROM + STEP, ... up to TO (TO at least FROM,
+/// STEP above 0, [SI]), when it is at most [`MAX_RANGE_POINTS`]: the one count and
 /// bound of every stepped range (`FROM:TO:STEP` flags, `optimise --vars
 /// NAME=LOW..HIGH@STEP`). TO is reached when within 1e-9 of a step of a
 /// point (decimal steps are not exact in binary).

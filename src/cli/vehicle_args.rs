@@ -71,9 +71,8 @@ impl RoadChoice {
 /// suggesting km/h).
 pub fn speed(text: &str) -> Result<f64, CliError> {
     let v = parse_flag("speed", text, Dimension::Velocity, quantity_arg::SPEED)?;
-    if v.is_nan() || v <= 0.0 {
-        return Err(CliError::bad(format!("--speed {text}: must be positive")));
-    }
+    crate::road::check_speed(v)
+        .map_err(|_| CliError::bad(format!("--speed {text}: must be above 0 and at most 540 km/h")))?;
     Ok(v)
 }
 

@@ -64,7 +64,7 @@ pub enum YmdMode {
 /// the tyres' slip angles are undefined, the yaw rate a_y / V^2 of a
 /// cornering car unbounded: `--speed 1e-300` gave a diagram of nothing but
 /// blanks) to 150 m/s (540 km/h, past any car).
-pub const SPEED_RANGE: (f64, f64) = (1.0, 150.0);
+pub const SPEED_RANGE: (f64, f64) = (1.0, crate::road::MAX_SPEED);
 /// The path radii of a constant-radius diagram [m]: 1 m (inside a car's
 /// own turning circle) to 100 km (a straight).
 pub const RADIUS_RANGE: (f64, f64) = (1.0, 1e5);

@@ -35,6 +35,6 @@ pub use error::RoadError;
 pub use iso8608::{ClassBand, ClassLevel, FrequencyBand, N0, RoadClass, RoadPsd, class_bands};
 pub use profile::{Profile, TrackHeights};
 pub use synthesis::{Grid, Method, RoadSpec, Tracks, generate};
-pub use temporal::{TimeSeries, temporal_band};
+pub use temporal::{MAX_SPEED, TimeSeries, check_speed, temporal_band};
 pub use two_track::IsotropicCoherence;
 pub use welch::{Coherence, CrossSpectrum, Spectrum, welch_cross, welch_psd};

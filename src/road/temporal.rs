@@ -20,14 +20,22 @@ use super::profile::{Profile, TrackHeights};
 #[cfg(test)]
 use super::welch::Spectrum;
 
-fn check_speed(speed: f64) -> Result<(), RoadError> {
-    if speed.is_finite() && speed > 0.0 {
+/// The fastest a vehicle may drive a road [m/s]: 150 (540 km/h, past any
+/// car or train). The one bound of every road speed (`simulate`,
+/// `response`, scenario files and a setup's `[scenario]`, `vbi`): a speed
+/// of 1e302 km/h gave NaN accelerations (the road's temporal frequencies
+/// overflow).
+pub const MAX_SPEED: f64 = 150.0;
+
+/// `speed` [m/s] when it is above 0 and at most [`MAX_SPEED`].
+pub fn check_speed(speed: f64) -> Result<(), RoadError> {
+    if speed > 0.0 && speed <= MAX_SPEED {
         Ok(())
     } else {
         Err(RoadError::InvalidParameter {
             name: "speed",
             value: speed,
-            allowed: "speed must be a positive number of m/s".into(),
+            allowed: "speed must be above 0 and at most 150 m/s (540 km/h)".into(),
         })
     }
 }

@@ -182,9 +182,12 @@ fn ranged_values<T: From<Found>>(
     found
 }
 
+/// A visitor of [`walk`]: `(field, text, si, dimension, plausible range [SI])`.
+type Visit<'a> = dyn FnMut(String, &str, f64, Dimension, (f64, f64)) + 'a;
+
 /// Call `f(field, text, si, dimension, plausible range [SI])` for every
 /// value of the tree that has a plausible range.
-fn walk(node: &toml::Value, path: &str, f: &mut dyn FnMut(String, &str, f64, Dimension, (f64, f64))) {
+fn walk(node: &toml::Value, path: &str, f: &mut Visit<'_>) {
     match node {
         toml::Value::Table(t) => {
             for (key, value) in t {

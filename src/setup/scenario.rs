@@ -104,10 +104,10 @@ impl RoadEntry {
     /// top-level speed); it must be positive.
     pub fn speed_or(&self, default: Option<f64>) -> Result<f64, RoadEntryError> {
         let speed = self.speed.map(|v| v.si()).or(default);
-        speed.filter(|v| v.is_finite() && *v > 0.0).ok_or_else(|| RoadEntryError {
+        speed.filter(|v| crate::road::check_speed(*v).is_ok()).ok_or_else(|| RoadEntryError {
             key: "speed",
-            value: speed.map_or_else(|| "(missing)".to_string(), |v| format!("{v} m/s")),
-            reason: "needs a positive speed (e.g. \"60 km/h\")".into(),
+            value: speed.map_or_else(|| "(missing)".to_string(), |v| format!("{} m/s", crate::units::short_number(v))),
+            reason: "needs a speed above 0 and at most 540 km/h (e.g. \"60 km/h\")".into(),
         })
     }
 

@@ -191,7 +191,7 @@ mod tests {
         assert_eq!(check_points(&[r(1000), r(1000)], &Design::Grid), Ok(1_000_000));
         let e = check_points(&[r(1000), r(1001)], &Design::Grid).unwrap_err();
         assert!(e.to_string().contains("would be 1001000, more than the 1000000 allowed"), "{e}");
-        assert!(check_points(&vec![r(10_000); 8], &Design::Grid).is_err());
+        assert!(check_points(&[r(10_000); 8], &Design::Grid).is_err());
         assert!(check_points(&[r(1)], &Design::Lhs { samples: 1_000_001, seed: 1 }).is_err());
     }
 }

@@ -367,8 +367,10 @@ fn check_required(doc: &TirDocument, file: &str, version: MfVersion, c: &Coeffic
     Ok(())
 }
 
-/// Scale factors the Magic Formula divides by, which must be positive.
-const DIVIDING_SCALES: &[&str] = &["LFZO"];
+/// Scale factors the Magic Formula divides by, which must be positive:
+/// LFZO (the nominal load) and the friction scales LMUX, LMUY (B = K / (C D)
+/// with D = mu Fz: LMUY = 0 made the cornering forces NaN, and `ymd` with them).
+const DIVIDING_SCALES: &[&str] = &["LFZO", "LMUX", "LMUY"];
 
 #[cfg(test)]
 mod tests {
@@ -461,6 +463,8 @@ mod tests {
             assert!(matches!(err, TyreError::BadValue { line: 12, ref key, .. } if key == "LFZO"), "{err:?}");
         }
         assert!(TyreModel::from_text(&minimal("[SCALING_COEFFICIENTS]\nLFZO = 0.9\n"), "m.tir").is_ok());
+        let err = TyreModel::from_text(&minimal("[SCALING_COEFFICIENTS]\nLMUY = 0\n"), "m.tir").unwrap_err();
+        assert!(matches!(err, TyreError::BadValue { line: 12, ref key, .. } if key == "LMUY"), "{err:?}");
     }
 
     #[test]

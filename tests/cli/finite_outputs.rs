@@ -148,3 +148,27 @@ fn tyre_inputs_outside_their_physical_range_are_refused() {
         .unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
 }
+
+/// Found by the full-size fuzz run (seed 17, cases 218, 993 and 1401): a
+/// road speed of 6e301 km/h (`simulate`) or 1e302 km/h (`vbi`) gave NaN
+/// accelerations, and `LMUY = 0` in a .tir NaN in `ymd`; the output guard
+/// stopped them with exit 1. Every road speed now has one bound,
+/// `road::MAX_SPEED` (540 km/h), and the friction scales must be positive.
+#[test]
+fn a_speed_past_any_vehicle_and_a_frictionless_tyre_are_refused() {
+    let e = refused(&["simulate", "setups/fsae_2022.toml", "--length", "100m", "--speed", "6e301km/h"]);
+    assert!(e.contains("--speed") && e.contains("at most 540 km/h"), "{e}");
+    let e = refused(&["vbi", "setups/vbi_table_2_3.toml", "--elements", "10", "--speed", "1e302km/h"]);
+    assert!(e.contains("run.speed = 2.777777778e301") && e.contains("at most 150 m/s"), "{e}");
+    let dir = tempfile::tempdir().unwrap();
+    let text = fs::read_to_string("tire_files/FSAE_Defaults.tir").unwrap();
+    let edited: String = text
+        .lines()
+        .map(|l| if l.starts_with("LMUY ") { "LMUY = 0\n".to_string() } else { format!("{l}\n") })
+        .collect();
+    assert_ne!(edited, text);
+    let tir = dir.path().join("lmuy.tir");
+    fs::write(&tir, edited).unwrap();
+    let e = refused(&["tyre", tir.to_str().unwrap(), "--fz", "1kN", "--alpha-deg", "2"]);
+    assert!(e.contains("LMUY") && e.contains("positive factor"), "{e}");
+}

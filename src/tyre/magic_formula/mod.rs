@@ -78,7 +78,7 @@ impl TyreInput {
     pub fn validate(&self) -> Result<(), TyreError> {
         let fields = [self.fz, self.kappa, self.alpha, self.gamma, self.vx, self.phit];
         for ((field, bound, allowed), value) in INPUT_RANGES.iter().zip(fields) {
-            if !(value.abs() <= *bound) {
+            if value.is_nan() || value.abs() > *bound {
                 return Err(TyreError::BadInput { field: (*field).into(), value, allowed: (*allowed).into() });
             }
         }
