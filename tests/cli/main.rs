@@ -11,6 +11,8 @@ mod check;
 mod damper;
 mod dynamics;
 mod files;
+mod finite_outputs;
+mod fuzz;
 mod handling;
 mod kinematics;
 mod optimise;
