@@ -12,5 +12,6 @@ mod optimise_verify;
 mod road_psd;
 mod study;
 mod time_domain_fast;
+mod tyre_previous;
 mod tyre_properties;
 mod tyre_reference;
