@@ -125,6 +125,8 @@ pub(crate) struct OperatingPoint {
     pub kappa_unclipped: f64,
     /// Slip angle used by the forces [rad].
     pub alpha: f64,
+    /// tan(alpha) of the slip angle used by the forces [-] (computed once per point).
+    pub tan_alpha: f64,
     /// Inclination angle [rad].
     pub gamma: f64,
     /// Forward speed of the wheel centre [m/s].
@@ -144,6 +146,7 @@ pub(crate) struct OperatingPoint {
 pub(crate) fn prepare(c: &Coefficients, apply_limits: bool, input: &TyreInput, pressure: f64) -> OperatingPoint {
     let TyreInput { fz, kappa, alpha, gamma, vx, phit, .. } = *input;
     let fz_unclipped = fz.max(0.0);
+    let tan_alpha = alpha.tan();
     let mut op = OperatingPoint {
         fz: fz_unclipped,
         fz_unclipped,
@@ -153,6 +156,7 @@ pub(crate) fn prepare(c: &Coefficients, apply_limits: bool, input: &TyreInput, p
         kappa,
         kappa_unclipped: kappa,
         alpha,
+        tan_alpha,
         gamma,
         vx,
         pressure,
@@ -173,16 +177,23 @@ pub(crate) fn prepare(c: &Coefficients, apply_limits: bool, input: &TyreInput, p
     if vx < 0.0 {
         op.phit = -op.phit;
     }
-    let speed_sum = vx.abs() + (alpha.tan() * vx).abs();
+    let speed_sum = vx.abs() + (tan_alpha * vx).abs();
     if speed_sum < vxlow {
         op.alpha *= speed_sum / vxlow;
     }
-    op.phit *= op.alpha.cos();
+    // (Skipped without turn slip input: zero either way.)
+    if op.phit != 0.0 {
+        op.phit *= op.alpha.cos();
+    }
     let clip = |value: f64, low: f64, high: f64| (value.clamp(low, high), !(low..=high).contains(&value));
     let (alpha, alpha_limited) = clip(op.alpha, c.alpmin, c.alpmax);
     let (gamma, gamma_limited) = clip(gamma, c.cammin, c.cammax);
     let (kappa, kappa_limited) = clip(op.kappa, c.kpumin, c.kpumax);
     let (pressure, pressure_limited) = clip(pressure, c.presmin, c.presmax);
+    // The low-speed reduction or the range changed alpha: its tangent too.
+    if alpha.to_bits() != input.alpha.to_bits() {
+        op.tan_alpha = alpha.tan();
+    }
     (op.alpha, op.gamma, op.kappa, op.pressure) = (alpha, gamma, kappa, pressure);
     op.limited = LimitedInputs {
         fz: fz_unclipped > c.fzmax || (fz_unclipped > 0.0 && fz_unclipped < c.fzmin),

@@ -22,7 +22,7 @@
 //! t and Mzr are scaled by the low-speed factor.
 
 use super::lateral::{self, PureLateral};
-use super::{EPSILON, EvalOptions, Shared, dfz, sign, sign_or_zero};
+use super::{EPSILON, EvalOptions, Shared, cos_atan, dfz, sign, sign_or_zero};
 use crate::tyre::Coefficients;
 use crate::tyre::limits::OperatingPoint;
 use crate::tyre::model::MfVersion;
@@ -73,6 +73,9 @@ pub(crate) fn evaluate(
     let (zeta7, zeta8) =
         s.spin.map_or((1.0, 1.0), |spin| spin.zeta7_zeta8(c, fz, s.fz0_prime, dfz(op.fz, s.fz0_prime), py.muy, f.gyk));
     let kya_prime = py.kya + EPSILON * sign(py.kya);
+    // cos(alpha*) of Dr; for the plain slip angle within +-pi/2 from its tangent.
+    let cos_a =
+        if !options.alpha_star && a.abs() < std::f64::consts::FRAC_PI_2 { cos_atan(op.tan_alpha) } else { a.cos() };
     let alpha_r = a + py.shy + py.svy / kya_prime;
     let alpha_t = a + c.qhz1 + c.qhz2 * dfz_mz + (c.qhz3 + c.qhz4 * dfz_mz) * g;
 
@@ -101,10 +104,12 @@ pub(crate) fn evaluate(
                 * zeta0)
         * s.lmuy_star
         * sign_or_zero(op.vx)
-        * a.cos()
+        * cos_a
         + zeta8
         - 1.0;
     let trail_at = |x: f64| dt * (ct * (bt * x - et * (bt * x - (bt * x).atan())).atan()).cos() * s.cos_alpha_prime;
+    // cos(Cr atan(y)); Cr = zeta7 is 1 without turn slip, and then cos(atan(y)).
+    let residual_shape = |y: f64| if cr == 1.0 { cos_atan(y) } else { (cr * y.atan()).cos() };
 
     // Fy0 at zero camber, same load and slip (Fy0' of 4.E32 and 4.E74).
     let fy0_no_camber = match version {
@@ -120,13 +125,13 @@ pub(crate) fn evaluate(
         }
     };
     let t0 = trail_at(alpha_t);
-    let mzr0 = dr * (cr * (br * alpha_r).atan()).cos() * s.cos_alpha_prime;
+    let mzr0 = dr * residual_shape(br * alpha_r) * s.cos_alpha_prime;
     let mz0 = -t0 * fy0_no_camber.fy0 + mzr0;
 
     let slip_term = (f.kxk / kya_prime).powi(2) * op.kappa * op.kappa;
     let equivalent = |x: f64| (x.tan().powi(2) + slip_term).sqrt().atan() * sign_or_zero(x);
     let trail = trail_at(equivalent(alpha_t)) * c.lfzo * op.reduction_smooth;
-    let mzr = dr * (cr * (br * equivalent(alpha_r)).atan()).cos() * op.reduction_smooth;
+    let mzr = dr * residual_shape(br * equivalent(alpha_r)) * op.reduction_smooth;
     let arm = c.unloaded_radius * (c.ssz1 + c.ssz2 * (f.fy / c.fnomin) + (c.ssz3 + c.ssz4 * dfz_mz) * gamma) * c.ls;
     let mz = match version {
         MfVersion::Mf52 => -trail * (f.fy - f.svyk) + mzr + arm * f.fx,

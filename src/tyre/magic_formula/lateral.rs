@@ -16,7 +16,7 @@
 //! Byk = (RBY1 + RBY4 g*^2) cos(atan(RBY2 (alpha* - RBY3))) LYKA; Cyk = RCY1; Eyk = REY1 + REY2 dfz <= 1
 //! SHyk = RHY1 + RHY2 dfz; SVyk = muy Fz (RVY1 + RVY2 dfz + RVY3 g*) cos(atan(RVY4 alpha*)) sin(RVY5 atan(RVY6 kappa)) LVYKA
 
-use super::{EPSILON, Shared, magic_cosine, magic_sine, sign};
+use super::{EPSILON, Shared, cos_atan, magic_cosine, magic_sine, sign};
 use crate::tyre::Coefficients;
 use crate::tyre::model::MfVersion;
 
@@ -110,7 +110,7 @@ pub(crate) fn combined_weight(c: &Coefficients, kappa: f64, alpha_star: f64, gam
     let cyk = c.rcy1;
     let eyk = (c.rey1 + c.rey2 * dfz).min(1.0);
     let shyk = c.rhy1 + c.rhy2 * dfz;
-    let byk = (c.rby1 + c.rby4 * gamma_star * gamma_star) * (c.rby2 * (alpha_star - c.rby3)).atan().cos() * c.lyka;
+    let byk = (c.rby1 + c.rby4 * gamma_star * gamma_star) * cos_atan(c.rby2 * (alpha_star - c.rby3)) * c.lyka;
     magic_cosine(byk, cyk, eyk, kappa + shyk) / magic_cosine(byk, cyk, eyk, shyk)
 }
 
@@ -124,6 +124,6 @@ pub(crate) fn kappa_induced_shift(
     alpha_star: f64,
     gamma_star: f64,
 ) -> f64 {
-    let dvyk = muy * fz * (c.rvy1 + c.rvy2 * dfz + c.rvy3 * gamma_star) * (c.rvy4 * alpha_star).atan().cos();
+    let dvyk = muy * fz * (c.rvy1 + c.rvy2 * dfz + c.rvy3 * gamma_star) * cos_atan(c.rvy4 * alpha_star);
     dvyk * (c.rvy5 * (c.rvy6 * kappa).atan()).sin() * c.lvyka
 }

@@ -11,7 +11,7 @@
 //! Bxa = (RBX1 + RBX3 gamma*^2) cos(atan(RBX2 kappa)) LXAL; Cxa = RCX1; Exa = REX1 + REX2 dfz <= 1; SHxa = RHX1
 //! MF 5.2 is the same with its absent coefficients (PDX3 aside, PPX*, RBX3) zero.
 
-use super::{EPSILON, Shared, magic_cosine, magic_sine, sign};
+use super::{EPSILON, Shared, cos_atan, magic_cosine, magic_sine, sign};
 use crate::tyre::Coefficients;
 use crate::tyre::limits::OperatingPoint;
 
@@ -61,6 +61,6 @@ pub(crate) fn combined_weight(c: &Coefficients, kappa: f64, alpha_star: f64, gam
     let cxa = c.rcx1;
     let exa = (c.rex1 + c.rex2 * dfz).min(1.0);
     let shxa = c.rhx1;
-    let bxa = (c.rbx1 + c.rbx3 * gamma_star * gamma_star) * (c.rbx2 * kappa).atan().cos() * c.lxal;
+    let bxa = (c.rbx1 + c.rbx3 * gamma_star * gamma_star) * cos_atan(c.rbx2 * kappa) * c.lxal;
     magic_cosine(bxa, cxa, exa, alpha_star + shxa) / magic_cosine(bxa, cxa, exa, shxa)
 }

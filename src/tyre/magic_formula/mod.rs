@@ -213,6 +213,15 @@ pub(crate) fn magic_sine(b: f64, c: f64, d: f64, e: f64, x: f64) -> f64 {
     d * (c * (bx - e * (bx - bx.atan())).atan()).sin()
 }
 
+/// cos(atan(x)) = 1 / sqrt(1 + x^2): one square root instead of an atan
+/// and a cos (the libm calls are most of an evaluation). It differs from
+/// the composition by a few ulp, and is the more accurate of the two for
+/// large |x|, where atan's rounding to pi/2 is 1e-16 absolute; 0 for |x|
+/// above 1e154, where the exact value is below 1e-154.
+pub(crate) fn cos_atan(x: f64) -> f64 {
+    1.0 / (1.0 + x * x).sqrt()
+}
+
 /// The combined-slip weighting cos(C atan(B x - E (B x - atan(B x)))) (4.E51).
 pub(crate) fn magic_cosine(b: f64, c: f64, e: f64, x: f64) -> f64 {
     let bx = b * x;
@@ -223,10 +232,10 @@ fn shared(c: &Coefficients, version: MfVersion, op: &OperatingPoint, options: &E
     let fz0_prime = c.fnomin * c.lfzo;
     let dpi = if version.is_mf6() { (op.pressure - c.nompres) / c.nompres } else { 0.0 };
     let (alpha_star, gamma_star) =
-        if options.alpha_star { (op.alpha.tan() * sign(op.vx), op.gamma.sin()) } else { (op.alpha, op.gamma) };
+        if options.alpha_star { (op.tan_alpha * sign(op.vx), op.gamma.sin()) } else { (op.alpha, op.gamma) };
     // Slip velocities (4.E5, 2.12): Vsx = -kappa |Vx|, Vsy = tan(alpha) |Vx|; Vcy = Vsy.
     let vsx = -op.kappa * op.vx.abs();
-    let vsy = op.alpha.tan() * op.vx.abs();
+    let vsy = op.tan_alpha * op.vx.abs();
     let vc = op.vx.hypot(vsy);
     let vc_prime = vc + EPSILON * sign(vc);
     let cos_alpha_prime = (op.vx / vc_prime).clamp(-1.0, 1.0);

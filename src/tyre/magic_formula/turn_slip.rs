@@ -26,7 +26,7 @@
 //!   Mzp90 = Mzp_inf (2/pi) atan(QCRP2 R0 |phit|) Gyk.
 //!   At phi = 0 (Drp = 0) zeta7 is taken as 1, the no-spin value.
 
-use super::{EPSILON, sign};
+use super::{EPSILON, cos_atan, sign};
 use crate::tyre::Coefficients;
 use crate::tyre::limits::OperatingPoint;
 
@@ -48,7 +48,7 @@ pub(crate) struct Spin {
 /// Spin at the prepared point; `omega` is the wheel speed [rad/s], `dfz` the load increment [-].
 pub(crate) fn spin(c: &Coefficients, op: &OperatingPoint, omega: f64, dfz: f64) -> Spin {
     let eps_gamma = c.pecp1 * (1.0 + c.pecp2 * dfz);
-    let vsy = -op.alpha.tan() * op.vx.abs();
+    let vsy = -op.tan_alpha * op.vx.abs();
     let vc = op.vx.hypot(vsy);
     let vc_prime = if op.vx.abs() < c.vxlow { c.vxlow * sign(op.vx) } else { vc };
     let psi_dot = -op.phit * vc_prime;
@@ -59,20 +59,20 @@ pub(crate) fn spin(c: &Coefficients, op: &OperatingPoint, omega: f64, dfz: f64) 
 impl Spin {
     /// Peak Fx reduction zeta1 [-] (4.105) at slip `kappa` [-].
     pub fn zeta1(&self, c: &Coefficients, kappa: f64, dfz: f64) -> f64 {
-        let bxp = c.pdxp1 * (1.0 + c.pdxp2 * dfz) * (c.pdxp3 * kappa).atan().cos();
-        (bxp * c.unloaded_radius * self.phi).atan().cos()
+        let bxp = c.pdxp1 * (1.0 + c.pdxp2 * dfz) * cos_atan(c.pdxp3 * kappa);
+        cos_atan(bxp * c.unloaded_radius * self.phi)
     }
 
     /// Peak Fy reduction zeta2 [-] (4.77).
     pub fn zeta2(&self, c: &Coefficients, dfz: f64) -> f64 {
-        let byp = c.pdyp1 * (1.0 + c.pdyp2 * dfz) * (c.pdyp3 * self.alpha.tan()).atan().cos();
+        let byp = c.pdyp1 * (1.0 + c.pdyp2 * dfz) * cos_atan(c.pdyp3 * self.alpha.tan());
         let r0_phi = c.unloaded_radius * self.phi.abs();
-        (byp * (r0_phi + c.pdyp4 * r0_phi.sqrt())).atan().cos()
+        cos_atan(byp * (r0_phi + c.pdyp4 * r0_phi.sqrt()))
     }
 
     /// Cornering stiffness reduction zeta3 [-] (4.79).
     pub fn zeta3(&self, c: &Coefficients) -> f64 {
-        (c.pkyp1 * c.unloaded_radius.powi(2) * self.phi * self.phi).atan().cos()
+        cos_atan(c.pkyp1 * c.unloaded_radius.powi(2) * self.phi * self.phi)
     }
 
     /// The spin part of the Fy horizontal shift, zeta4 - 1 [rad] (4.84):
@@ -94,12 +94,12 @@ impl Spin {
 
     /// Pneumatic trail reduction zeta5 [-] (4.91).
     pub fn zeta5(&self, c: &Coefficients) -> f64 {
-        (c.qdtp1 * c.unloaded_radius * self.phi).atan().cos()
+        cos_atan(c.qdtp1 * c.unloaded_radius * self.phi)
     }
 
     /// Residual torque reduction zeta6 [-] (4.102).
     pub fn zeta6(&self, c: &Coefficients) -> f64 {
-        (c.qbrp1 * c.unloaded_radius * self.phi).atan().cos()
+        cos_atan(c.qbrp1 * c.unloaded_radius * self.phi)
     }
 
     /// Residual torque shape zeta7 and offset zeta8 [-] (4.93-4.104) at load
