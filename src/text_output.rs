@@ -43,7 +43,7 @@ pub fn push_csv_field(out: &mut Vec<u8>, field: &[u8]) {
 }
 
 /// Rows formatted per parallel task by [`write_rows`].
-const ROWS_PER_TASK: usize = 4096;
+const ROWS_PER_TASK: usize = 1024;
 /// Tasks per round of [`write_rows`]: the text held at once is at most
 /// this many tasks' rows, whatever the number of rows.
 const TASKS_PER_ROUND: usize = 16;

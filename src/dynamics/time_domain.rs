@@ -323,32 +323,32 @@ fn run(
 /// Ride metrics of a history, skipping the first `warmup` seconds.
 pub fn metrics(model: &RideModel, history: &TimeHistory, warmup: f64) -> RideMetrics {
     let start = history.time.iter().position(|t| *t >= warmup).unwrap_or(0);
-    let tail = |v: &[f64]| v[start..].to_vec();
-    let body = tail(&history.body_accel);
+    // The series after the warm-up are borrowed: a copy would double the peak memory of a long run.
+    let body = &history.body_accel[start..];
     let corners = model
         .corners
         .iter()
         .enumerate()
         .map(|(i, c)| {
-            let travel = tail(&history.travel[i]);
-            let load = tail(&history.tyre_load[i]);
+            let travel = &history.travel[i][start..];
+            let load = &history.tyre_load[i][start..];
             let low = load.iter().filter(|l| **l + c.static_load < 0.1 * c.static_load).count();
             CornerMetrics {
                 name: c.name.to_string(),
-                travel_rms: rms(&travel),
-                travel_max: Some(peak(&travel)),
-                tyre_load_rms: rms(&load),
-                tyre_load_rms_ratio: rms(&load) / c.static_load,
+                travel_rms: rms(travel),
+                travel_max: Some(peak(travel)),
+                tyre_load_rms: rms(load),
+                tyre_load_rms_ratio: rms(load) / c.static_load,
                 lift_off_fraction: low as f64 / load.len().max(1) as f64,
             }
         })
         .collect();
     RideMetrics {
-        body_accel_rms: rms(&body),
-        body_accel_peak: Some(peak(&body)),
-        body_accel_weighted_rms: weighted_rms(&body, history.dt),
-        pitch_accel_rms: rms(&tail(&history.pitch_accel)),
-        roll_accel_rms: rms(&tail(&history.roll_accel)),
+        body_accel_rms: rms(body),
+        body_accel_peak: Some(peak(body)),
+        body_accel_weighted_rms: weighted_rms(body, history.dt),
+        pitch_accel_rms: rms(&history.pitch_accel[start..]),
+        roll_accel_rms: rms(&history.roll_accel[start..]),
         corners,
     }
 }

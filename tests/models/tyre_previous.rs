@@ -115,7 +115,7 @@ fn the_evaluator_reproduces_its_previous_outputs_on_every_shipped_file_and_mode(
             if s > 0.0 {
                 worst = worst.max(err / s);
             }
-            if !(err <= BUDGET * s) {
+            if err.is_nan() || err > BUDGET * s {
                 failures.push(format!(
                     "row {} ({file} {mode}) {c}: got {} expected {expected} (|err| {err:e}, scale {s:e})",
                     i + 2,
