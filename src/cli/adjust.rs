@@ -175,8 +175,14 @@ fn shown(si: f64, dimension: Dimension) -> String {
         Dimension::Force => format!("{:.2}", si),
         Dimension::Stiffness => format!("{:.3}", si / 1e3),
         Dimension::Frequency => format!("{:.4}", si),
+        Dimension::Ratio => format!("{:.4}", si),
         d => display_number(si, d),
     }
+}
+
+/// A quantity's name with its unit in brackets (none for a bare ratio).
+fn labelled(name: &str, unit: &str) -> String {
+    if unit.is_empty() { name.to_string() } else { format!("{name} [{unit}]") }
 }
 
 fn unit(dimension: Dimension) -> &'static str {
@@ -293,7 +299,7 @@ fn write_equilibrium(
                     let d = shown(a.value - b.value, a.dimension);
                     // Only what moves at the shown precision (the rates' differences carry noise).
                     if d.trim_start_matches('-').chars().any(|c| c.is_ascii_digit() && c != '0') {
-                        let label = format!("{} [{}]", a.name, unit(a.dimension));
+                        let label = labelled(&a.name, unit(a.dimension));
                         t.row([label, shown(b.value, b.dimension), shown(a.value, a.dimension), d]);
                     }
                 }
@@ -344,7 +350,9 @@ fn write_sensitivity(
             write_csv(out, &["adjuster", "unit", "quantity", "change_per_unit_si"], lines)
         }
         OutputFormat::Table => {
-            // The garage-wall columns: ride heights, corner weights, cross weight, camber, toe.
+            // The garage-wall columns: ride heights, corner weights, cross
+            // weight, camber, toe; the heave damping ratios where clicks move them.
+            let clicks = rows.iter().any(|r| r.unit == "click");
             let wanted: Vec<usize> = quantities
                 .iter()
                 .enumerate()
@@ -354,6 +362,7 @@ fn write_sensitivity(
                         && q.name.as_bytes()[2] == b'_'
                         || q.name == "cross_weight"
                         || q.name == "rake"
+                        || clicks && q.name.ends_with("_heave_damping_ratio")
                 })
                 .map(|(i, _)| i)
                 .collect();
@@ -361,7 +370,7 @@ fn write_sensitivity(
             headers.extend(wanted.iter().map(|&i| {
                 let q = &quantities[i];
                 let unit = if q.dimension == Dimension::Force { "kg" } else { unit(q.dimension) };
-                format!("{} [{unit}]", q.name)
+                labelled(&q.name, unit)
             }));
             let mut t = Table::new(headers);
             for r in rows {
@@ -417,7 +426,7 @@ fn write_solution(
             for miss in &s.misses {
                 let d = quantities.iter().find(|q| q.name == miss.quantity).map_or(Dimension::Ratio, |q| q.dimension);
                 m.row([
-                    format!("{} [{}]", miss.quantity, unit(d)),
+                    labelled(&miss.quantity, unit(d)),
                     shown(miss.target, d),
                     shown(miss.achieved, d),
                     shown(miss.miss, d),

@@ -20,7 +20,7 @@ pub use axle::AxleRide;
 pub use installation::{heave_element, roll_element};
 pub use load_transfer::{AxleTransfer, LoadTransfer};
 pub use mass::{MassBreakdown, mass_breakdown};
-pub use oscillator::{natural_frequency, series};
+pub use oscillator::{critical_damping, natural_frequency, series};
 pub use quantities::{
     AxleQuantity, BandStatus, CarQuantity, axle_quantities, car_quantities, display_value, label_with_unit,
 };

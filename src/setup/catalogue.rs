@@ -1,7 +1,8 @@
 //! What a team can fit: an axle's spring catalogue and a damper adjuster's
 //! click map. Both are data about the parts, used by no ride computation;
-//! the optimiser rounds to them (`optimise::posing::default_step`), and a
-//! click setting can be read back from a coefficient ([`ClickMapSpec::nearest_click`]).
+//! the optimiser rounds to them (`optimise::posing::default_step`), a
+//! click setting can be read back from a coefficient ([`ClickMapSpec::nearest_click`]),
+//! and a click map makes the damper's clicks a pad adjuster (`docs/statics.md`).
 //!
 //! ```toml
 //! [front.spring_catalogue]            # the rates on the shelf...

@@ -6,17 +6,21 @@
 //! `where` is a corner (`fl`, `fr`, `rl`, `rr`) for the adjusters each
 //! corner has (perch of a corner spring, pushrod, toe link, camber shim,
 //! packer) and an axle (`front`, `rear`) for an axle's one element (the
-//! perch of a decoupled heave spring, the anti-roll bar).
+//! perch of a decoupled heave spring, the anti-roll bar, the clicks of the
+//! corner dampers: the ride models give an axle one damper coefficient, so
+//! both corners click together). A decoupled axle's dampers are
+//! `front_heave`, `front_roll` (`front_heave_clicks`).
 //!
 //! Positions are SI lengths [m], except the bar's, a position number
-//! (1 for its first rate). A change with an explicit sign is relative to
-//! the position now (`+1turn`, `-2mm`, `+1`); without a sign it is the
-//! new position (`3`, `2mm`). Lengths take any length unit, and `turn` /
-//! `turns` where the adjuster has a pitch.
+//! (1 for its first rate), and a damper's, its click (0 for the map's
+//! first). A change with an explicit sign is relative to the position now
+//! (`+1turn`, `-2mm`, `+1`); without a sign it is the new position (`3`,
+//! `2mm`). Lengths take any length unit, and `turn` / `turns` where the
+//! adjuster has a pitch.
 
 use std::fmt;
 
-use crate::setup::{Axle, LengthAdjuster, Setup, Suspension};
+use crate::setup::{Axle, DamperSpec, LengthAdjuster, Setup, Suspension};
 use crate::units::{Dimension, format_display};
 
 /// An axle index: 0 front, 1 rear.
@@ -37,11 +41,28 @@ pub enum Kind {
     Packer,
     /// Anti-roll-bar position [-].
     Bar,
+    /// Clicks of a damper's bump adjuster (its click map counts `bump`) [-].
+    BumpClicks,
+    /// Clicks of a damper's rebound adjuster (its click map counts `rebound`) [-].
+    ReboundClicks,
+    /// Clicks of a damper's one adjuster of another name (a single
+    /// adjuster acting both ways, such as `ls`) [-].
+    Clicks,
 }
 
 impl Kind {
     /// Every kind, in the order tables list them.
-    pub const ALL: [Kind; 6] = [Kind::Perch, Kind::Pushrod, Kind::ToeLink, Kind::CamberShim, Kind::Packer, Kind::Bar];
+    pub const ALL: [Kind; 9] = [
+        Kind::Perch,
+        Kind::Pushrod,
+        Kind::ToeLink,
+        Kind::CamberShim,
+        Kind::Packer,
+        Kind::Bar,
+        Kind::BumpClicks,
+        Kind::ReboundClicks,
+        Kind::Clicks,
+    ];
 
     /// The kind's name in adjuster names and setup keys.
     pub fn name(self) -> &'static str {
@@ -52,6 +73,49 @@ impl Kind {
             Kind::CamberShim => "camber_shim",
             Kind::Packer => "packer",
             Kind::Bar => "bar",
+            Kind::BumpClicks => "bump_clicks",
+            Kind::ReboundClicks => "rebound_clicks",
+            Kind::Clicks => "clicks",
+        }
+    }
+
+    /// The click kind of a click map that counts the adjuster `name`.
+    fn of_click_adjuster(name: &str) -> Kind {
+        match name {
+            "bump" => Kind::BumpClicks,
+            "rebound" => Kind::ReboundClicks,
+            _ => Kind::Clicks,
+        }
+    }
+
+    /// Whether the kind counts a damper's clicks.
+    pub fn is_clicks(self) -> bool {
+        matches!(self, Kind::BumpClicks | Kind::ReboundClicks | Kind::Clicks)
+    }
+
+    /// Whether the positions are the entries of a table (bar positions,
+    /// damper clicks): whole steps, read from the rate or coefficient the
+    /// setup gives.
+    pub fn is_table(self) -> bool {
+        self == Kind::Bar || self.is_clicks()
+    }
+}
+
+/// A decoupled axle's damper.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum DamperElement {
+    /// The heave damper.
+    Heave,
+    /// The roll damper.
+    Roll,
+}
+
+impl DamperElement {
+    /// The element's name in setup keys (`dampers.heave`) and adjuster names.
+    pub fn name(self) -> &'static str {
+        match self {
+            DamperElement::Heave => "heave",
+            DamperElement::Roll => "roll",
         }
     }
 }
@@ -63,6 +127,8 @@ pub enum Place {
     Corner(AxleIndex, usize),
     /// An axle's one element.
     Axle(AxleIndex),
+    /// One damper of a decoupled axle.
+    Damper(AxleIndex, DamperElement),
 }
 
 /// Corner names, [axle][side].
@@ -74,7 +140,7 @@ impl Place {
     /// The axle the place is on.
     pub fn axle(self) -> AxleIndex {
         match self {
-            Place::Corner(a, _) | Place::Axle(a) => a,
+            Place::Corner(a, _) | Place::Axle(a) | Place::Damper(a, _) => a,
         }
     }
 }
@@ -84,6 +150,7 @@ impl fmt::Display for Place {
         match *self {
             Place::Corner(a, s) => f.write_str(CORNER_NAMES[a][s]),
             Place::Axle(a) => f.write_str(AXLE_NAMES[a]),
+            Place::Damper(a, e) => write!(f, "{}_{}", AXLE_NAMES[a], e.name()),
         }
     }
 }
@@ -112,8 +179,8 @@ fn bad(message: impl Into<String>) -> AdjustError {
     AdjustError(message.into())
 }
 
-/// A change of one adjuster: by an amount or to a position (SI lengths [m]
-/// or bar positions).
+/// A change of one adjuster: by an amount or to a position (SI lengths [m],
+/// bar positions or clicks).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Change {
     /// Add this to the position now.
@@ -125,7 +192,7 @@ pub enum Change {
 /// Whether the kind acts per corner on an axle of `axle`'s layout.
 fn per_corner(kind: Kind, axle: &Axle) -> bool {
     match kind {
-        Kind::Bar => false,
+        Kind::Bar | Kind::BumpClicks | Kind::ReboundClicks | Kind::Clicks => false,
         Kind::Perch => matches!(axle.suspension, Suspension::Corner(_)),
         _ => true,
     }
@@ -154,52 +221,127 @@ fn length_adjuster(axle: &Axle, kind: Kind) -> Option<LengthAdjuster> {
             pitch: None,
             whole_turns: false,
         }),
-        Kind::Bar => None,
+        Kind::Bar | Kind::BumpClicks | Kind::ReboundClicks | Kind::Clicks => None,
     }
 }
 
 fn has(axle: &Axle, kind: Kind) -> bool {
     match kind {
         Kind::Bar => axle.adjusters.as_ref().is_some_and(|a| a.bar.is_some()),
+        // (The places' axle index does not enter what the axle's dampers are.)
+        k if k.is_clicks() => click_places(axle, 0).iter().any(|&p| click_kind(axle, p) == Some(k)),
         _ => length_adjuster(axle, kind).is_some(),
     }
+}
+
+/// The 0-based position of `value` in the strictly monotonic `table`: its
+/// index, fractional between two entries (linear), clamped to the ends.
+fn table_position(table: &[f64], value: f64) -> f64 {
+    if let Some(i) = table.iter().position(|t| (t - value).abs() <= 1e-9 * t.abs()) {
+        return i as f64;
+    }
+    for (i, w) in table.windows(2).enumerate() {
+        let t = (value - w[0]) / (w[1] - w[0]);
+        if (0.0..=1.0).contains(&t) {
+            return i as f64 + t;
+        }
+    }
+    let rising = table.last() >= table.first();
+    if (value > table[0]) == rising { (table.len() - 1) as f64 } else { 0.0 }
+}
+
+/// The value at 0-based `position` of `table`: linear between entries (the
+/// inverse's relaxation passes between them), clamped to the ends.
+fn table_value(table: &[f64], position: f64) -> f64 {
+    let at = position.clamp(0.0, (table.len() - 1) as f64);
+    let below = at.floor() as usize;
+    let above = (below + 1).min(table.len() - 1);
+    let w = at - below as f64;
+    table[below] * (1.0 - w) + table[above] * w
+}
+
+/// The bar's rates [N/m], softest first as the setup lists them.
+fn bar_rates(axle: &Axle) -> Option<Vec<f64>> {
+    let bar = axle.adjusters.as_ref()?.bar.as_ref()?;
+    Some(bar.rates.iter().map(|r| r.si()).collect())
 }
 
 /// The bar's position now: the 1-based index of `bar_rate` in its table,
 /// fractional between two positions (rates interpolated), clamped to the
 /// table's ends.
 fn bar_position(axle: &Axle) -> f64 {
-    let (Some(bar), Suspension::Corner(c)) = (axle.adjusters.as_ref().and_then(|a| a.bar.as_ref()), &axle.suspension)
-    else {
+    let (Some(rates), Suspension::Corner(c)) = (bar_rates(axle), &axle.suspension) else {
         return 0.0;
     };
     let Some(rate) = c.bar_rate.map(|r| r.si()) else { return 0.0 };
-    let rates: Vec<f64> = bar.rates.iter().map(|r| r.si()).collect();
-    if let Some(i) = rates.iter().position(|r| (r - rate).abs() <= 1e-9 * r.abs()) {
-        return (i + 1) as f64;
-    }
-    for (i, w) in rates.windows(2).enumerate() {
-        let t = (rate - w[0]) / (w[1] - w[0]);
-        if (0.0..=1.0).contains(&t) {
-            return (i + 1) as f64 + t;
+    1.0 + table_position(&rates, rate)
+}
+
+/// The places of `axle`'s (index `a`) dampers whose clicks are adjusters:
+/// the corner dampers (one axle element) or a decoupled axle's heave and
+/// roll dampers, each with a click map of two or more clicks and no
+/// force-velocity curve (the map gives the linear coefficient at each
+/// click; a curve's shape at other clicks is not known).
+fn click_places(axle: &Axle, a: AxleIndex) -> Vec<Place> {
+    let candidates = match axle.suspension {
+        Suspension::Corner(_) => vec![Place::Axle(a)],
+        Suspension::Decoupled(_) => {
+            vec![Place::Damper(a, DamperElement::Heave), Place::Damper(a, DamperElement::Roll)]
         }
+    };
+    candidates.into_iter().filter(|&p| click_map(axle, p).is_some()).collect()
+}
+
+/// The damper spec of a click place, its key (`corner`, `heave`, `roll`),
+/// and its click map's coefficients [N s/m], when its clicks are an adjuster.
+fn click_map(axle: &Axle, place: Place) -> Option<(&'static str, &DamperSpec, Vec<f64>)> {
+    let dampers = axle.dampers.as_ref()?;
+    let (key, spec) = match (place, &axle.suspension) {
+        (Place::Axle(_), Suspension::Corner(_)) => ("corner", dampers.corner.as_ref()?),
+        (Place::Damper(_, DamperElement::Heave), Suspension::Decoupled(_)) => ("heave", dampers.heave.as_ref()?),
+        (Place::Damper(_, DamperElement::Roll), Suspension::Decoupled(_)) => ("roll", dampers.roll.as_ref()?),
+        _ => return None,
+    };
+    let coefficients = spec.click_map.as_ref()?.coefficients();
+    (coefficients.len() >= 2 && !spec.has_curve()).then_some((key, spec, coefficients))
+}
+
+/// The click kind at `place` (from the name of the adjuster its map counts).
+fn click_kind(axle: &Axle, place: Place) -> Option<Kind> {
+    let (_, spec, _) = click_map(axle, place)?;
+    spec.click_map.as_ref().map(|m| Kind::of_click_adjuster(&m.adjuster))
+}
+
+/// The linear damper coefficient a click place sets [N s/m], and its key
+/// under `suspension` (`corner.damper`, `decoupled.heave_damper`).
+fn damper_coefficient(axle: &Axle, place: Place) -> Option<(f64, &'static str)> {
+    match (&axle.suspension, place) {
+        (Suspension::Corner(c), Place::Axle(_)) => Some((c.damper.si(), "corner.damper")),
+        (Suspension::Decoupled(d), Place::Damper(_, DamperElement::Heave)) => {
+            Some((d.heave_damper.si(), "decoupled.heave_damper"))
+        }
+        (Suspension::Decoupled(d), Place::Damper(_, DamperElement::Roll)) => {
+            Some((d.roll_damper.si(), "decoupled.roll_damper"))
+        }
+        _ => None,
     }
-    let rising = rates.last() >= rates.first();
-    if (rate > rates[0]) == rising { rates.len() as f64 } else { 1.0 }
 }
 
 /// Every adjuster `setup` defines, front before rear, corners left before
-/// right, kinds in [`Kind::ALL`] order.
+/// right, kinds in [`Kind::ALL`] order, an axle's damper clicks last.
 pub fn adjusters_of(setup: &Setup) -> Vec<Adjuster> {
     let mut all = Vec::new();
     for a in 0..2 {
         let axle = axle_of(setup, a);
-        for kind in Kind::ALL.into_iter().filter(|&k| has(axle, k)) {
+        for kind in Kind::ALL.into_iter().filter(|&k| !k.is_clicks() && has(axle, k)) {
             if per_corner(kind, axle) {
                 all.extend((0..2).map(|s| Adjuster { place: Place::Corner(a, s), kind }));
             } else {
                 all.push(Adjuster { place: Place::Axle(a), kind });
             }
+        }
+        for place in click_places(axle, a) {
+            all.extend(click_kind(axle, place).map(|kind| Adjuster { place, kind }));
         }
     }
     all
@@ -208,6 +350,9 @@ pub fn adjusters_of(setup: &Setup) -> Vec<Adjuster> {
 impl Adjuster {
     /// The adjuster `name` of `setup`, or why there is none.
     pub fn parse(name: &str, setup: &Setup) -> Result<Adjuster, AdjustError> {
+        if let Some(found) = adjusters_of(setup).into_iter().find(|a| a.to_string() == name) {
+            return Ok(found);
+        }
         let known = || adjusters_of(setup).iter().map(ToString::to_string).collect::<Vec<_>>().join(", ");
         let (place_name, kind_name) = name.split_once('_').ok_or_else(|| {
             bad(format!(
@@ -232,6 +377,15 @@ impl Adjuster {
         };
         let axle = axle_of(setup, place.axle());
         let axle_name = AXLE_NAMES[place.axle()];
+        if kind.is_clicks() {
+            return Err(bad(format!(
+                "adjuster {name:?}: no damper of the setup's {axle_name} axle has a click map counting this \
+                 adjuster (a [{axle_name}.dampers.corner|heave|roll.click_map] without a force-velocity curve; \
+                 its adjuster \"bump\" gives bump_clicks, \"rebound\" rebound_clicks, another name clicks); \
+                 it has: {}",
+                known()
+            )));
+        }
         if !has(axle, kind) {
             return Err(bad(format!(
                 "adjuster {name:?}: the setup has no [{axle_name}.adjusters.{}]; it has: {}",
@@ -260,31 +414,41 @@ impl Adjuster {
     fn side(self) -> usize {
         match self.place {
             Place::Corner(_, s) => s,
-            Place::Axle(_) => 0,
+            Place::Axle(_) | Place::Damper(..) => 0,
         }
     }
 
-    /// The position now: a length [m], or the bar's position number.
+    /// The table a bar or clicks adjuster's positions index (rates [N/m],
+    /// coefficients [N s/m]) and the position of its first entry (1 for
+    /// the bar, 0 for clicks).
+    fn table(self, axle: &Axle) -> Option<(Vec<f64>, f64)> {
+        match self.kind {
+            Kind::Bar => bar_rates(axle).map(|r| (r, 1.0)),
+            k if k.is_clicks() => click_map(axle, self.place).map(|(_, _, c)| (c, 0.0)),
+            _ => None,
+        }
+    }
+
+    /// The position now: a length [m], the bar's position number or a click.
     pub fn position(self, setup: &Setup) -> f64 {
         self.position_of(axle_of(setup, self.place.axle()))
     }
 
-    /// Smallest and largest position [m, or bar positions].
+    /// Smallest and largest position [m, bar positions or clicks].
     pub fn range(self, setup: &Setup) -> (f64, f64) {
         let axle = axle_of(setup, self.place.axle());
-        match self.kind {
-            Kind::Bar => {
-                (1.0, axle.adjusters.as_ref().and_then(|a| a.bar.as_ref()).map_or(1, |b| b.rates.len()) as f64)
-            }
-            kind => length_adjuster(axle, kind).map_or((0.0, 0.0), |l| (l.range[0].si(), l.range[1].si())),
+        match (self.table(axle), self.kind) {
+            (Some((table, first)), _) => (first, first + (table.len() - 1) as f64),
+            (None, k) if k.is_table() => (0.0, 0.0),
+            (None, kind) => length_adjuster(axle, kind).map_or((0.0, 0.0), |l| (l.range[0].si(), l.range[1].si())),
         }
     }
 
     /// The adjuster's step, when it has discrete positions: one bar
-    /// position, or one turn of a whole-turn adjuster [m].
+    /// position or click, or one turn of a whole-turn adjuster [m].
     pub fn step(self, setup: &Setup) -> Option<f64> {
         match self.kind {
-            Kind::Bar => Some(1.0),
+            k if k.is_table() => Some(1.0),
             kind => length_adjuster(axle_of(setup, self.place.axle()), kind)
                 .filter(|l| l.whole_turns)
                 .and_then(|l| l.pitch.map(|p| p.si())),
@@ -292,10 +456,11 @@ impl Adjuster {
     }
 
     /// One unit of the adjuster, in its own terms: a turn where it has a
-    /// pitch, else 1 mm, or one bar position; with the unit's name.
+    /// pitch, else 1 mm, one bar position or one click; with the unit's name.
     pub fn unit(self, setup: &Setup) -> (f64, &'static str) {
         match self.kind {
             Kind::Bar => (1.0, "position"),
+            k if k.is_clicks() => (1.0, "click"),
             kind => match length_adjuster(axle_of(setup, self.place.axle()), kind).and_then(|l| l.pitch) {
                 Some(p) => (p.si(), "turn"),
                 None => (1e-3, "mm"),
@@ -311,21 +476,30 @@ impl Adjuster {
             let text = text.trim_end_matches('0').trim_end_matches('.');
             if text == "-0" { "0".to_string() } else { text.to_string() }
         };
-        let bar_rate = |p: f64| {
-            let mut s = setup.clone();
-            self.write(&mut s, p);
-            match &axle_of(&s, self.place.axle()).suspension {
-                Suspension::Corner(c) => c.bar_rate.map_or(String::new(), |r| format!(" ({r})")),
-                Suspension::Decoupled(_) => String::new(),
-            }
+        // The rate or coefficient of a table position, as the setup writes it.
+        let value_at = |p: f64| {
+            let dimension = if self.kind == Kind::Bar { Dimension::Stiffness } else { Dimension::Damping };
+            self.table(axle_of(setup, self.place.axle())).map_or(String::new(), |(table, first)| {
+                format!(" ({})", format_display(table_value(&table, p - first), dimension))
+            })
         };
         match self.unit(setup) {
-            (_, "position") if position.fract() == 0.0 => format!("{position}{}", bar_rate(position)),
-            (_, "position") => {
-                format!("between {} and {}{}", position.floor(), position.ceil(), bar_rate(position))
+            (_, "position" | "click") if position.fract() == 0.0 => format!("{position}{}", value_at(position)),
+            (_, "position" | "click") => {
+                format!("between {} and {}{}", position.floor(), position.ceil(), value_at(position))
             }
             (pitch, "turn") => format!("{} turns ({} mm)", short(position / pitch), short(position * 1e3)),
             _ => format!("{} mm", short(position * 1e3)),
+        }
+    }
+
+    /// [`Self::show`] in at most 20 characters for a list: a bar or
+    /// damper between two positions as `"10-11 (503.2 N s/m)"`.
+    pub fn show_short(self, setup: &Setup, position: f64) -> String {
+        let long = self.show(setup, position);
+        match long.strip_prefix("between ") {
+            Some(rest) if self.kind.is_table() => rest.replacen(" and ", "-", 1),
+            _ => long,
         }
     }
 
@@ -346,8 +520,9 @@ impl Adjuster {
         let (number, unit) = crate::units::split_number(body).map_err(|e| problem(e.to_string()))?;
         let unit = unit.trim();
         match (self.kind, self.unit(setup)) {
-            (Kind::Bar, _) if unit.is_empty() => Ok(number),
+            (k, _) if k.is_table() && unit.is_empty() => Ok(number),
             (Kind::Bar, _) => Err(problem("a bar position is a plain number (3, +1)".into())),
+            (k, _) if k.is_clicks() => Err(problem("clicks are a plain number (6, +2)".into())),
             (_, (pitch, "turn")) if matches!(unit, "turn" | "turns") => Ok(number * pitch),
             (_, (_, own)) => {
                 if unit.is_empty() {
@@ -362,12 +537,13 @@ impl Adjuster {
         }
     }
 
-    /// The position after `change` [m, or bar position]; a bar between two
-    /// positions steps to the next one in the change's direction.
+    /// The position after `change` [m, bar position or click]; a bar or
+    /// damper between two positions steps to the next one in the change's
+    /// direction.
     pub fn apply(self, setup: &Setup, change: Change) -> f64 {
         let now = self.position(setup);
         match change {
-            Change::By(d) if self.kind == Kind::Bar && now.fract() != 0.0 => {
+            Change::By(d) if self.kind.is_table() && now.fract() != 0.0 => {
                 if d > 0.0 {
                     now.floor() + d
                 } else {
@@ -380,9 +556,10 @@ impl Adjuster {
     }
 
     /// Set the adjuster to `position`, and the fields it drives (the bar's
-    /// `bar_rate`, the packers' `bump_stop.gap`); refused outside its range,
-    /// off its whole turns or bar positions, naming the adjuster, the value
-    /// and what is allowed.
+    /// `bar_rate`, the packers' `bump_stop.gap`, the clicks' damper
+    /// coefficient); refused outside its range, off its whole turns, bar
+    /// positions or clicks, naming the adjuster, the value and what is
+    /// allowed.
     pub fn set(self, setup: &mut Setup, position: f64) -> Result<(), AdjustError> {
         let (min, max) = self.range(setup);
         let shown = |x: f64| self.show(setup, x);
@@ -398,7 +575,11 @@ impl Adjuster {
         if let Some(step) = self.step(setup) {
             let steps = position / step;
             if (steps - steps.round()).abs() > 1e-6 {
-                let what = if self.kind == Kind::Bar { "whole positions" } else { "whole turns" };
+                let what = match self.kind {
+                    Kind::Bar => "whole positions",
+                    k if k.is_clicks() => "whole clicks",
+                    _ => "whole turns",
+                };
                 return Err(bad(format!("{self} = {}: this adjuster has {what} only", shown(position))));
             }
         }
@@ -423,8 +604,12 @@ impl Adjuster {
 
     /// Write `position` and the fields it drives without the checks of
     /// [`Self::set`] (the sensitivities' small steps may pass the range; a
-    /// bar position is clamped to its table).
+    /// bar position or click is clamped to its table).
     pub fn write(self, setup: &mut Setup, position: f64) {
+        if self.kind.is_clicks() {
+            self.write_clicks(axle_of_mut(setup, self.place.axle()), position);
+            return;
+        }
         let side = self.side();
         let both = matches!(self.place, Place::Axle(_));
         let axle = axle_of_mut(setup, self.place.axle());
@@ -446,17 +631,13 @@ impl Adjuster {
             Kind::CamberShim => adjusters.camber_shim.as_mut().map(|a| put(&mut a.position)),
             Kind::Packer => adjusters.packer.as_mut().map(|a| put(&mut a.position)),
             Kind::Bar => adjusters.bar.as_mut().map(|bar| {
-                let last = bar.rates.len() as f64;
-                let at = position.clamp(1.0, last);
-                // Between positions (the inverse's relaxation) the rates interpolate.
-                let below = (at.floor() as usize).clamp(1, bar.rates.len());
-                let above = (below + 1).min(bar.rates.len());
-                let w = at - below as f64;
-                let rate = bar.rates[below - 1].si() * (1.0 - w) + bar.rates[above - 1].si() * w;
+                let rates: Vec<f64> = bar.rates.iter().map(|r| r.si()).collect();
+                let rate = table_value(&rates, position - 1.0);
                 if let Suspension::Corner(c) = &mut axle.suspension {
                     c.bar_rate = Some(crate::units::Stiffness::new(rate));
                 }
             }),
+            Kind::BumpClicks | Kind::ReboundClicks | Kind::Clicks => None,
         };
         if self.kind == Kind::Packer
             && let Some(stop) = axle.bump_stop.as_mut()
@@ -465,9 +646,39 @@ impl Adjuster {
         }
     }
 
+    /// Clicks at `position`: the damper coefficient the map gives there
+    /// (interpolated between clicks, clamped to the map), and the damper's
+    /// record of its clicks (`clicks.<adjuster>`) where it keeps one and
+    /// the position is a whole click.
+    fn write_clicks(self, axle: &mut Axle, position: f64) {
+        let Some((_, _, table)) = click_map(axle, self.place) else { return };
+        let coefficient = crate::units::Damping::new(table_value(&table, position));
+        match (&mut axle.suspension, self.place) {
+            (Suspension::Corner(c), _) => c.damper = coefficient,
+            (Suspension::Decoupled(d), Place::Damper(_, DamperElement::Heave)) => d.heave_damper = coefficient,
+            (Suspension::Decoupled(d), _) => d.roll_damper = coefficient,
+        }
+        let spec = match self.place {
+            Place::Damper(_, DamperElement::Heave) => axle.dampers.as_mut().and_then(|d| d.heave.as_mut()),
+            Place::Damper(_, DamperElement::Roll) => axle.dampers.as_mut().and_then(|d| d.roll.as_mut()),
+            _ => axle.dampers.as_mut().and_then(|d| d.corner.as_mut()),
+        };
+        if let Some(spec) = spec
+            && let Some(map) = &spec.click_map
+            && let Some(click) = spec.clicks.as_mut().and_then(|c| c.get_mut(&map.adjuster))
+            && position.fract() == 0.0
+        {
+            *click = position as i64;
+        }
+    }
+
     fn position_of(self, axle: &Axle) -> f64 {
         match self.kind {
             Kind::Bar => bar_position(axle),
+            k if k.is_clicks() => match (self.table(axle), damper_coefficient(axle, self.place)) {
+                (Some((table, _)), Some((c, _))) => table_position(&table, c),
+                _ => 0.0,
+            },
             kind => length_adjuster(axle, kind)
                 .map_or(0.0, |l| if self.side() == 0 { l.position.left.si() } else { l.position.right.si() }),
         }
@@ -483,6 +694,19 @@ impl Adjuster {
         let length = |si: f64| toml_edit::Value::from(format_display(si, Dimension::Length));
         let mut keys = Vec::new();
         match self.kind {
+            k if k.is_clicks() => {
+                if let Some((c, key)) = damper_coefficient(axle, self.place) {
+                    let text = format_display(c, Dimension::Damping);
+                    keys.push((format!("{name}.suspension.{key}"), toml_edit::Value::from(text)));
+                }
+                if let Some((element, spec, _)) = click_map(axle, self.place)
+                    && let Some(map) = &spec.click_map
+                    && let Some(click) = spec.clicks.as_ref().and_then(|c| c.get(&map.adjuster))
+                {
+                    let key = format!("{name}.dampers.{element}.clicks.{}", map.adjuster);
+                    keys.push((key, toml_edit::Value::from(*click)));
+                }
+            }
             Kind::Bar => {
                 if let Suspension::Corner(c) = &axle.suspension
                     && let Some(rate) = c.bar_rate

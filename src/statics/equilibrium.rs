@@ -31,7 +31,7 @@ use serde::Serialize;
 use super::adjuster::CORNER_NAMES;
 use super::axle_springs::{AxleForces, AxleSprings, Unposable};
 use crate::kinematics::{CornerState, Resolved};
-use crate::ride::{MassBreakdown, mass_breakdown, natural_frequency, series};
+use crate::ride::{MassBreakdown, critical_damping, mass_breakdown, natural_frequency, series};
 use crate::setup::{Axle, Setup};
 use crate::units::STANDARD_GRAVITY as G;
 
@@ -75,7 +75,18 @@ pub struct Pad {
     free_length: [Option<f64>; 2],
     /// Typed static camber, toe and camber gain in roll, per axle (without hardpoints).
     alignment: [(f64, f64, f64); 2],
+    /// Damping at the wheel per wheel in heave and in roll, per axle [N s/m]
+    /// (`ride`'s, at the design position: the dampers are linear).
+    wheel_damping: [(f64, f64); 2],
     measured: Measured,
+}
+
+/// Damping at the wheel, per wheel, in heave and roll [N s/m]: what `ride`
+/// refers the axle's linear dampers to the wheel with (`docs/ride.md`).
+fn wheel_damping(axle: &Axle) -> (f64, f64) {
+    use crate::ride::installation::{AxleInstallation, heave_rate, roll_rate};
+    let c = AxleInstallation::of(axle).damping_matrix();
+    (heave_rate(&c), roll_rate(&c))
 }
 
 /// Measured values from the setup sheet, fl fr rl rr.
@@ -148,6 +159,12 @@ pub struct AxleStatic {
     /// Heave ride frequency of the corner: the heave wheel rate in series
     /// with the tyre, on the corner's sprung mass [Hz].
     pub ride_frequency: f64,
+    /// Quarter-car damping ratio in heave: the wheel damping over the
+    /// critical damping 2 sqrt(k m) of the heave ride rate (the tangent
+    /// wheel rate in series with the tyre) on the corner's sprung mass [-].
+    pub heave_damping_ratio: f64,
+    /// The same in roll, with the roll wheel rate and roll wheel damping [-].
+    pub roll_damping_ratio: f64,
 }
 
 /// The two axles by name.
@@ -235,6 +252,7 @@ impl Pad {
             design_ride_height: [0, 1].map(|a| pad_of(a).and_then(|p| p.design_ride_height).map(|h| h.si())),
             free_length: [0, 1].map(|a| pad_of(a).and_then(|p| p.spring_free_length).map(|l| l.si())),
             alignment,
+            wheel_damping: [wheel_damping(&setup.front), wheel_damping(&setup.rear)],
             measured,
         })
     }
@@ -246,6 +264,7 @@ impl Pad {
         let sprung_corner = self.mass.sprung_corner(a == 0) * G;
         let mut pad = self.clone();
         pad.axles[a] = AxleSprings::new(axle(setup, a), a, |s| implied_preload(s, sprung_corner))?;
+        pad.wheel_damping[a] = wheel_damping(axle(setup, a));
         Ok(pad)
     }
 
@@ -442,11 +461,15 @@ impl Pad {
             _ => None,
         };
         let sprung_corner = self.mass.sprung_corner(a == 0);
+        let (ride_heave, ride_roll) = (series(heave, self.tyre_rate[a]), series(roll, self.tyre_rate[a]));
+        let (c_heave, c_roll) = self.wheel_damping[a];
         Ok(AxleStatic {
             ride_height,
             heave_wheel_rate: heave,
             roll_wheel_rate: roll,
-            ride_frequency: natural_frequency(series(heave, self.tyre_rate[a]), sprung_corner),
+            ride_frequency: natural_frequency(ride_heave, sprung_corner),
+            heave_damping_ratio: c_heave / critical_damping(ride_heave, sprung_corner),
+            roll_damping_ratio: c_roll / critical_damping(ride_roll, sprung_corner),
         })
     }
 }

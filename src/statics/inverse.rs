@@ -22,7 +22,7 @@ use clarabel::algebra::CscMatrix;
 use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus};
 use serde::Serialize;
 
-use super::adjuster::{AdjustError, Adjuster, Kind, adjusters_of};
+use super::adjuster::{AXLE_NAMES, AdjustError, Adjuster, Kind, Place, adjusters_of};
 use super::equilibrium::{Equilibrium, Pad, StaticsError};
 use super::sensitivity::{pad_quantities, sensitivity_of};
 use crate::kinematics::Resolved;
@@ -134,9 +134,12 @@ pub struct TargetSolution {
 
 /// The kinds of adjuster an engineer turns for a target: perches and
 /// pushrods for ride heights, loads, cross weight and rake; camber shims
-/// for camber; toe links for toe; bar positions for rates and frequencies.
+/// for camber; toe links for toe; bar positions for rates and frequencies;
+/// damper clicks for damping ratios.
 fn kinds_for(target: &str) -> &'static [Kind] {
-    if target.ends_with("_camber") {
+    if target.ends_with("_damping_ratio") {
+        &[Kind::BumpClicks, Kind::ReboundClicks, Kind::Clicks]
+    } else if target.ends_with("_camber") {
         &[Kind::CamberShim]
     } else if target.ends_with("_toe") {
         &[Kind::ToeLink]
@@ -154,7 +157,14 @@ fn kinds_for(target: &str) -> &'static [Kind] {
 pub fn adjusters_for(setup: &Setup, targets: &[Target]) -> Vec<Adjuster> {
     let serves = |a: &Adjuster, t: &Target| {
         let own_corner = matches!(a.kind, Kind::CamberShim | Kind::ToeLink);
-        kinds_for(&t.quantity).contains(&a.kind) && (!own_corner || t.quantity.starts_with(&format!("{}_", a.place)))
+        let own_place = t.quantity.starts_with(&format!("{}_", a.place));
+        // A damping ratio by its axle's dampers: a decoupled axle's heave
+        // damper for heave, its roll damper for roll, corner dampers for both.
+        let own_damper = match a.place {
+            Place::Damper(axle, e) => t.quantity == format!("{}_{}_damping_ratio", AXLE_NAMES[axle], e.name()),
+            place => t.quantity.starts_with(&format!("{}_", AXLE_NAMES[place.axle()])),
+        };
+        kinds_for(&t.quantity).contains(&a.kind) && (!own_corner || own_place) && (!a.kind.is_clicks() || own_damper)
     };
     adjusters_of(setup).into_iter().filter(|a| targets.iter().any(|t| serves(a, t))).collect()
 }
@@ -168,7 +178,7 @@ pub fn solve_targets(
     if vars.is_empty() {
         return Err(StaticsError::NoEquilibrium(
             "no adjuster of the setup moves these targets (perch or pushrod for ride heights and weights, \
-             camber_shim for camber, toe_link for toe, bar for rates); name others with --using"
+             camber_shim for camber, toe_link for toe, bar for rates, clicks for damping ratios); name others with --using"
                 .into(),
         ));
     }
@@ -177,20 +187,30 @@ pub fn solve_targets(
     let mut x = start.clone();
     let mut held = vec![false; vars.len()];
     let mut current = refine(resolved, &vars, &mut x, &held, targets)?;
+    // What the adjusters can reach, all of them free (before rounding holds
+    // the discrete ones).
+    let rank = current.2;
     // Round the discrete adjusters, hold them, solve the others again.
-    let mut rounded = false;
+    let mut rounded = Vec::new();
     for (i, v) in vars.iter().enumerate() {
         if let Some(step) = v.step(resolved) {
             let (lo, hi) = v.range(resolved);
+            let continuous = x[i];
             x[i] = ((x[i] / step).round() * step).clamp((lo / step).ceil() * step, (hi / step).floor() * step);
             held[i] = true;
-            rounded = true;
+            if (continuous - x[i]).abs() > 1e-6 * step {
+                rounded.push(format!(
+                    "{v} rounded from {} to {}",
+                    v.show(resolved, continuous),
+                    v.show(resolved, x[i])
+                ));
+            }
         }
     }
-    if rounded {
+    if held.iter().any(|&h| h) {
         current = refine(resolved, &vars, &mut x, &held, targets)?;
     }
-    let (setup, eq, rank) = current;
+    let (setup, eq, _) = current;
     let quantities = pad_quantities(&eq);
     let misses: Vec<TargetMiss> = targets
         .iter()
@@ -236,6 +256,9 @@ pub fn solve_targets(
             targets.len()
         ));
     }
+    if !rounded.is_empty() {
+        notes.push(format!("whole turns, positions and clicks only: {}", rounded.join(", ")));
+    }
     for m in misses.iter().filter(|m| !m.met) {
         let limited: Vec<String> = changes
             .iter()
@@ -243,7 +266,8 @@ pub fn solve_targets(
             .map(|c| format!("{} at its {}", c.adjuster, c.at_limit.unwrap_or("")))
             .collect();
         let why = if limited.is_empty() { String::new() } else { format!(" ({})", limited.join(", ")) };
-        notes.push(format!("{} missed by {:e} (SI){why}", m.quantity, m.miss));
+        let dimension = quantities.iter().find(|q| q.name == m.quantity).map_or(Dimension::Ratio, |q| q.dimension);
+        notes.push(format!("{} missed by {}{why}", m.quantity, crate::units::format_display(m.miss, dimension)));
     }
     Ok(TargetSolution { changes, misses, notes, equilibrium: eq, setup })
 }

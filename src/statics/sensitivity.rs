@@ -4,13 +4,14 @@
 //!
 //! A continuous adjuster's row is the central difference of the
 //! equilibrium over +-1 % of its unit, scaled to one unit (a turn where it
-//! has a pitch, else 1 mm): the tangent at the setup as it is. The bar's row
-//! is the change to the next position (the previous one, sign reversed, at
-//! the last). Each solve starts from the setup's own equilibrium.
+//! has a pitch, else 1 mm): the tangent at the setup as it is. A bar's or
+//! damper's row is the change to the next position or click (the previous
+//! one, sign reversed, at the last). Each solve starts from the setup's own
+//! equilibrium.
 
 use serde::Serialize;
 
-use super::adjuster::{AXLE_NAMES, Adjuster, Kind, adjusters_of};
+use super::adjuster::{AXLE_NAMES, Adjuster, adjusters_of};
 use super::equilibrium::{Equilibrium, Pad, StaticsError, corner_names};
 use crate::kinematics::Resolved;
 use crate::units::Dimension;
@@ -30,11 +31,12 @@ pub struct PadQuantity {
 /// The quantities of an equilibrium, corners first: load, ride height
 /// (the change from design without a design ride height), spring force,
 /// camber and toe of each corner; then each axle's ride height, heave and
-/// roll wheel rates and ride frequency; then cross weight, front weight and
-/// rake (the body's pitch without design ride heights).
+/// roll wheel rates, ride frequency and heave and roll damping ratios; then
+/// cross weight, front weight and rake (the body's pitch without design
+/// ride heights).
 pub fn pad_quantities(eq: &Equilibrium) -> Vec<PadQuantity> {
     let q = |name: String, value: f64, dimension: Dimension| PadQuantity { name, value, dimension };
-    let mut all = Vec::with_capacity(36);
+    let mut all = Vec::with_capacity(39);
     for (name, c) in corner_names().into_iter().zip(eq.corners.all()) {
         all.push(q(format!("{name}_load"), c.load, Dimension::Force));
         all.push(q(format!("{name}_ride_height"), c.ride_height.unwrap_or(c.ride_height_change), Dimension::Length));
@@ -49,6 +51,8 @@ pub fn pad_quantities(eq: &Equilibrium) -> Vec<PadQuantity> {
         all.push(q(format!("{name}_heave_wheel_rate"), a.heave_wheel_rate, Dimension::Stiffness));
         all.push(q(format!("{name}_roll_wheel_rate"), a.roll_wheel_rate, Dimension::Stiffness));
         all.push(q(format!("{name}_ride_frequency"), a.ride_frequency, Dimension::Frequency));
+        all.push(q(format!("{name}_heave_damping_ratio"), a.heave_damping_ratio, Dimension::Ratio));
+        all.push(q(format!("{name}_roll_damping_ratio"), a.roll_damping_ratio, Dimension::Ratio));
     }
     all.push(q("cross_weight".into(), eq.cross_weight, Dimension::Fraction));
     all.push(q("front_weight".into(), eq.front_weight, Dimension::Fraction));
@@ -115,10 +119,10 @@ pub fn sensitivity_of(
             let (unit, unit_name) = adjuster.unit(resolved);
             let now = adjuster.position(resolved);
             let solve = |to: f64| solve_moved(&pad, resolved, adjuster, to, base).map(|e| pad_quantities(&e));
-            let change = if adjuster.kind == Kind::Bar {
-                let (_, last) = adjuster.range(resolved);
+            let change = if adjuster.kind.is_table() {
+                let (first, last) = adjuster.range(resolved);
                 let (to, sign) = if now < last { (now.floor() + 1.0, 1.0) } else { (now.ceil() - 1.0, -1.0) };
-                if to < 1.0 {
+                if to < first {
                     vec![0.0; at.len()]
                 } else {
                     let moved = solve(to)?;

@@ -300,3 +300,126 @@ fn perch_on_typed_motion_ratios_raises_the_corner_by_mr_times_the_change() {
         assert!((a.load - b.load).abs() < 1e-6, "front loads stay");
     }
 }
+
+/// Damper clicks: the club car's corner dampers click together (one
+/// coefficient per axle in the ride models). Its map lists the coefficient
+/// at each click and the setup's 3800 N s/m is click 6; one click more is
+/// click 7, 4050 N s/m. The statics do not see dampers (nothing on the pad
+/// moves), and a damping ratio c / (2 sqrt(k m)) is linear in the
+/// coefficient, so both of the axle's ratios scale by 4050 / 3800 exactly
+/// (1e-12: the division's rounding).
+#[test]
+fn a_damper_click_moves_the_damping_ratios_by_the_click_map_and_nothing_on_the_pad() {
+    let setup = shipped("club_single_seater");
+    let clicks = Adjuster::parse("front_clicks", &setup).unwrap();
+    assert_eq!(clicks.kind, Kind::Clicks);
+    assert_eq!(clicks.position(&setup), 6.0);
+    assert_eq!(clicks.range(&setup), (0.0, 11.0));
+    assert_eq!(clicks.show(&setup, 6.0), "6 (3800 N s/m)");
+    let (_, before) = solve(&setup);
+    let mut moved = setup.clone();
+    let to = clicks.apply(&setup, clicks.parse_change(&setup, "+1").unwrap());
+    clicks.set(&mut moved, to).unwrap();
+    let Suspension::Corner(c) = &moved.front.suspension else { panic!("corner layout") };
+    assert_eq!(c.damper.si(), 4050.0);
+    let spec = moved.front.dampers.as_ref().unwrap().corner.as_ref().unwrap();
+    assert_eq!(spec.clicks.as_ref().unwrap()["ls"], 7, "the damper's record of its clicks follows");
+    let (_, after) = solve(&moved);
+    for (b, a) in [
+        (before.axles.front.heave_damping_ratio, after.axles.front.heave_damping_ratio),
+        (before.axles.front.roll_damping_ratio, after.axles.front.roll_damping_ratio),
+    ] {
+        assert!((a / b - 4050.0 / 3800.0).abs() < 1e-12, "{b} -> {a}");
+    }
+    assert_eq!(before.axles.rear, after.axles.rear);
+    assert_eq!(loads(&before), loads(&after));
+    assert_eq!(before.corners.fl.ride_height, after.corners.fl.ride_height);
+    // Whole clicks, inside the map, plain numbers.
+    let refused = |text: &str| {
+        let change = clicks.parse_change(&setup, text);
+        change.and_then(|c| clicks.set(&mut setup.clone(), clicks.apply(&setup, c))).unwrap_err().to_string()
+    };
+    assert!(refused("6.5").contains("whole clicks only"), "{}", refused("6.5"));
+    assert!(refused("12").contains("runs out of its range [0 (2600 N s/m), 11 (5200 N s/m)]"), "{}", refused("12"));
+    assert!(refused("+1mm").contains("clicks are a plain number"), "{}", refused("+1mm"));
+}
+
+/// The FSAE car's dampers (decoupled: a heave and a roll damper per axle)
+/// were designed for a damping ratio and lie between clicks of a ratio map
+/// (300 N s/m at click 0, 5 % a click): 503.2 N s/m is click
+/// ln(503.2 / 300) / ln(1.05) = 10.6, between 10 and 11. A click up goes to
+/// click 11, 300 * 1.05^11 N s/m. On typed motion ratios (no hardpoints:
+/// constant installation ratios, so the springs' preload adds no geometric
+/// stiffness) the pad's damping ratio is the Ride tab's quarter-car one:
+/// the pad's wheel rate is then a central difference of forces linear in
+/// the travel, exact but for rounding (1e-6 leaves room for the Newton
+/// residual's 1e-9 m g over the rate). With hardpoints the pad's tangent
+/// rate adds the preload times the change of the installation ratio with
+/// travel (0.7 % on this car's front), as `docs/statics.md` says.
+#[test]
+fn decoupled_dampers_click_from_between_clicks_and_match_the_ride_damping_ratio() {
+    let setup = shipped("fsae_2022");
+    let heave = Adjuster::parse("front_heave_clicks", &setup).unwrap();
+    let now = heave.position(&setup);
+    assert!(now > 10.0 && now < 11.0, "{now}");
+    assert!(heave.show(&setup, now).starts_with("between 10 and 11"), "{}", heave.show(&setup, now));
+    let mut moved = setup.clone();
+    heave.set(&mut moved, heave.apply(&setup, Change::By(1.0))).unwrap();
+    let Suspension::Decoupled(d) = &moved.front.suspension else { panic!("decoupled layout") };
+    assert!((d.heave_damper.si() - 300.0 * 1.05f64.powi(11)).abs() < 1e-9, "{}", d.heave_damper);
+    assert!(
+        Adjuster::parse("front_roll_clicks", &setup).is_ok() && Adjuster::parse("rear_heave_clicks", &setup).is_ok()
+    );
+    let e = Adjuster::parse("front_clicks", &setup).unwrap_err().to_string();
+    assert!(e.contains("front_heave_clicks"), "{e}");
+
+    let mut typed = setup.clone();
+    for axle in [&mut typed.front, &mut typed.rear] {
+        axle.hardpoints = None;
+        axle.adjusters = None;
+    }
+    let (resolved, eq) = solve(&typed);
+    let ride = crate::ride::ride_report(&resolved).unwrap();
+    for (pad, ride) in [(&eq.axles.front, &ride.front), (&eq.axles.rear, &ride.rear)] {
+        let rel = |a: f64, b: f64| ((a - b) / b).abs();
+        assert!(
+            rel(pad.heave_damping_ratio, ride.damping_ratio) < 1e-6,
+            "{} {}",
+            pad.heave_damping_ratio,
+            ride.damping_ratio
+        );
+        assert!(
+            rel(pad.roll_damping_ratio, ride.damping_ratio_roll) < 1e-6,
+            "{} {}",
+            pad.roll_damping_ratio,
+            ride.damping_ratio_roll
+        );
+    }
+}
+
+/// With hardpoints, the pad's tangent heave rate is k g^2 + F dg/dz per
+/// wheel (g: spring compression per wheel travel): Ride's wheel rate k g^2
+/// plus the preload's geometric stiffness. The preload F carries the car's
+/// weight whatever the spring, so the difference does not change with k:
+/// doubling and quadrupling the FSAE front heave spring leaves it where it
+/// is (within 1e-8 of the stiffest rate: the central difference's
+/// truncation and rounding over 1e-5 m), and it is not zero (the linkage's
+/// ratio changes with travel).
+#[test]
+fn the_pad_rate_adds_the_preloads_geometric_stiffness_to_the_ride_rate() {
+    let difference = |factor: f64| {
+        let mut setup = shipped("fsae_2022");
+        if let Suspension::Decoupled(d) = &mut setup.front.suspension {
+            d.heave_spring = crate::units::Stiffness::new(d.heave_spring.si() * factor);
+        }
+        let (resolved, eq) = solve(&setup);
+        let ride = crate::ride::ride_report(&resolved).unwrap();
+        (eq.axles.front.heave_wheel_rate - ride.front.wheel_rate_heave, ride.front.wheel_rate_heave)
+    };
+    let (d1, _) = difference(1.0);
+    assert!(d1.abs() > 1e-3 * 40_000.0, "{d1}");
+    for factor in [2.0, 4.0] {
+        let (d, rate) = difference(factor);
+        assert!((d - d1).abs() < 1e-8 * rate, "x{factor}: {d} against {d1}");
+    }
+}

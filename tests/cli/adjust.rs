@@ -136,6 +136,9 @@ fn bad_adjuster_input_is_exit_2_naming_it() {
         ("fl_perch=+2", "needs a unit"),
         ("rear_bar=7", "runs out of its range"),
         ("rear_bar=2.5", "whole positions"),
+        ("front_clicks=6.5", "whole clicks"),
+        ("front_clicks=12", "runs out of its range"),
+        ("fl_bump_clicks=+1", "no damper of the setup's front axle has a click map counting this adjuster"),
         ("fl_pushrod", "name=value"),
     ] {
         let out = setupbench().args(["adjust", CLUB, "--change", change]).assert().code(2);
@@ -153,4 +156,33 @@ fn bad_adjuster_input_is_exit_2_naming_it() {
     let out = setupbench().args(["adjust", "--target", "front_ride_height=31mm"]).arg(&file).assert().code(2);
     let err = String::from_utf8_lossy(&out.get_output().stderr).to_string();
     assert!(err.contains("front.pad.design_ride_height"), "{err}");
+}
+
+/// A damper click from the command line: the club car's front dampers at
+/// click 6 of their map (3800 N s/m) go to click 7 (4050 N s/m, the map's
+/// next entry); the damping ratios scale by 4050 / 3800 (linear in the
+/// coefficient; 1e-12 for the rounding of the divisions) and nothing on
+/// the pad moves. `--write` keeps the file's comments and writes the
+/// coefficient and the damper's record of its clicks.
+#[test]
+fn a_damper_click_scales_the_damping_ratios_and_is_written() {
+    let dir = tempfile::tempdir().unwrap();
+    let out_file = dir.path().join("clicked.toml");
+    let out = json_stdout(
+        setupbench()
+            .args(["adjust", CLUB, "--change", "front_clicks=+1", "--format", "json", "--write"])
+            .arg(&out_file),
+    );
+    let ratio = |eq: &serde_json::Value, key: &str| eq["axles"]["front"][key].as_f64().unwrap();
+    for key in ["heave_damping_ratio", "roll_damping_ratio"] {
+        let scale = ratio(&out, key) / ratio(&out["before"], key);
+        assert!((scale - 4050.0 / 3800.0).abs() < 1e-12, "{key}: {scale}");
+    }
+    assert_eq!(out["corners"], out["before"]["corners"]);
+    let text = std::fs::read_to_string(&out_file).unwrap();
+    assert!(text.contains("# On the setup pad"), "comments kept");
+    let doc: toml::Value = toml::from_str(&text).unwrap();
+    assert_eq!(doc["front"]["suspension"]["corner"]["damper"].as_str(), Some("4050 N s/m"));
+    assert_eq!(doc["front"]["dampers"]["corner"]["clicks"]["ls"].as_integer(), Some(7));
+    assert_eq!(doc["rear"]["suspension"]["corner"]["damper"].as_str(), Some("5850 N s/m"), "the rear stays");
 }

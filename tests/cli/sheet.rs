@@ -394,14 +394,19 @@ fn pad_rows_are_the_statics_numbers() {
         }
     }
     // The layouts' adjusters: the decoupled FSAE car's perch is the axle's
-    // heave spring, no bar; the road car (no hardpoints) perches and bars only.
+    // heave spring, no bar, clicks on its heave and roll dampers; the road
+    // car (no hardpoints) perches, bars and the clicks of its corner dampers.
     let names = |name: &str| -> Vec<String> {
         adjusters_of(&load_setup(&path(name)).unwrap()).iter().map(ToString::to_string).collect()
     };
     let fsae = names("fsae_2022");
     assert!(fsae.contains(&"front_perch".to_string()) && fsae.contains(&"rr_camber_shim".to_string()), "{fsae:?}");
     assert!(!fsae.iter().any(|n| n.ends_with("_bar") || n.ends_with("_packer")), "{fsae:?}");
-    assert_eq!(names("road_car_hatchback"), ["fl_perch", "fr_perch", "front_bar", "rl_perch", "rr_perch", "rear_bar"]);
+    assert!(fsae.contains(&"front_heave_clicks".to_string()) && fsae.contains(&"rear_roll_clicks".to_string()));
+    assert_eq!(
+        names("road_car_hatchback"),
+        ["fl_perch", "fr_perch", "front_bar", "front_clicks", "rl_perch", "rr_perch", "rear_bar", "rear_clicks"]
+    );
 }
 
 /// A setup copied into `dir` with `edit` applied and its tyre files named

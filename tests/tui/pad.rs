@@ -56,3 +56,34 @@ fn typed_targets_solve_as_one_edit() {
     update(&mut app, Action::Undo);
     assert_eq!(app.model.doc.text(), text);
 }
+
+/// Damper clicks on the Pad tab: `+` on `front_clicks` (the club car's
+/// front dampers, click 6 = 3800 N s/m) is click 7, the map's 4050 N s/m,
+/// written to the file as one undoable edit; the panel's heave damping
+/// ratio follows (linear in the coefficient: x 4050 / 3800, shown to 3
+/// decimals) and the corner weights stay.
+#[test]
+fn a_click_nudge_moves_the_damping_ratio_and_not_the_weights() {
+    let mut app = club();
+    let text = app.model.doc.text();
+    assert!(app.select_tab("Pad"));
+    let row = setupbench::statics::adjusters_of(app.model.setup())
+        .iter()
+        .position(|a| a.to_string() == "front_clicks")
+        .expect("the club car's front dampers have a click map");
+    let pad = |app: &App| Pad::new(app.model.resolved().unwrap()).unwrap().solve().unwrap();
+    let before = pad(&app);
+    (0..row).for_each(|_| update(&mut app, Action::Down));
+    update(&mut app, Action::NudgeUp);
+    let setupbench::setup::Suspension::Corner(c) = &app.model.setup().front.suspension else { panic!("corner") };
+    assert_eq!(c.damper.si(), 4050.0);
+    let after = pad(&app);
+    let zeta = before.axles.front.heave_damping_ratio * 4050.0 / 3800.0;
+    assert!((after.axles.front.heave_damping_ratio - zeta).abs() < 1e-12);
+    assert_eq!(after.corners, before.corners);
+    let screen = render_text(&app, 140, 40);
+    assert!(screen.contains(&format!("damping ratio heave front {zeta:.3}")), "{screen}");
+    assert!(screen.contains("front_clicks = 7 (4050 N s/m)"), "{screen}");
+    update(&mut app, Action::Undo);
+    assert_eq!(app.model.doc.text(), text);
+}

@@ -16,6 +16,7 @@ pub fn adjusters(setup: &Setup) -> Section {
         let position = adjuster.position(setup);
         let unit = match adjuster.kind {
             Kind::Bar => RowUnit::Fixed("position"),
+            k if k.is_clicks() => RowUnit::Fixed("click"),
             _ => RowUnit::Dimension(Dimension::Length),
         };
         let name = adjuster.to_string();
@@ -27,7 +28,7 @@ pub fn adjusters(setup: &Setup) -> Section {
     } else {
         format!(
             "perch: {} (+ compresses); pushrod, toe link: length from the hardpoints' (+ lengthens); \
-             bar: position 1 softest",
+             bar: position 1 softest; clicks: click 0 the click map's first",
             perch_reference(setup)
         )
     });

@@ -123,21 +123,23 @@ impl Tab for PadTab {
     }
 
     fn render(&self, model: &Model, frame: &mut Frame, area: Rect) {
-        let [left, right] = Layout::horizontal([Constraint::Length(38), Constraint::Min(0)]).areas(area);
         let setup = model.setup();
         let adjusters = adjusters_of(setup);
+        // The names whole ("front_heave_clicks"), 20 columns for the position.
+        let name_width = adjusters.iter().map(|a| a.to_string().len() + 1).max().unwrap_or(0).max(15) as u16;
+        let [left, right] = Layout::horizontal([Constraint::Length(name_width + 23), Constraint::Min(0)]).areas(area);
         let selected = Style::new().add_modifier(Modifier::REVERSED);
         let mut rows: Vec<Row> = adjusters
             .iter()
             .enumerate()
             .map(|(i, a)| {
-                let row = Row::new([a.to_string(), a.show(setup, a.position(setup))]);
+                let row = Row::new([a.to_string(), a.show_short(setup, a.position(setup))]);
                 if i == self.selected { row.style(selected) } else { row }
             })
             .collect();
         let targets = Row::new(["targets".to_string(), "(enter: type them)".to_string()]);
         rows.push(if self.selected == adjusters.len() { targets.style(selected) } else { targets });
-        let list = Table::new(rows, [Constraint::Length(15), Constraint::Min(10)])
+        let list = Table::new(rows, [Constraint::Length(name_width), Constraint::Min(10)])
             .header(Row::new(["adjuster", "position"]).style(Style::new().add_modifier(Modifier::UNDERLINED)))
             .block(Block::new().borders(Borders::ALL).title(" adjusters (+/- one unit) "));
         frame.render_widget(list, left);
@@ -180,7 +182,7 @@ impl Tab for PadTab {
         let height_title = if eq.corners.fl.ride_height.is_some() { "rh mm" } else { "rise mm" };
         let [corners_area, totals_area] =
             Layout::vertical([Constraint::Length(corner_rows.len() as u16 + 3), Constraint::Min(0)]).areas(right);
-        let widths = [3, 7, 6, 7, 7, 6, 7, 7, 7, 6, 6].map(Constraint::Length);
+        let widths = [3, 7, 6, 6, 7, 6, 6, 6, 7, 6, 6].map(Constraint::Length);
         let header = ["", "wt kg", "Δ", "meas.", height_title, "Δ", "meas.", "spr N", "camber", "Δ", "toe"];
         let table = Table::new(corner_rows, widths)
             .header(Row::new(header).style(Style::new().add_modifier(Modifier::UNDERLINED)))
@@ -193,11 +195,16 @@ impl Tab for PadTab {
         });
         let rake = eq.rake.map_or("rake: -".to_string(), |r| format!("rake {:.3} deg", r.to_degrees()));
         let text = format!(
-            "cross weight {:.2} %{cross_delta}{measured}\nfront weight {:.2} %\n{rake}\nfront heave wheel rate {:.2} N/mm, rear {:.2} N/mm",
+            "cross weight {:.2} %{cross_delta}{measured}\nfront weight {:.2} %\n{rake}\nfront heave wheel rate {:.2} N/mm, rear {:.2} N/mm\n\
+             damping ratio heave front {:.3}, rear {:.3}; roll front {:.3}, rear {:.3}",
             eq.cross_weight * 100.0,
             eq.front_weight * 100.0,
             eq.axles.front.heave_wheel_rate / 1e3,
             eq.axles.rear.heave_wheel_rate / 1e3,
+            eq.axles.front.heave_damping_ratio,
+            eq.axles.rear.heave_damping_ratio,
+            eq.axles.front.roll_damping_ratio,
+            eq.axles.rear.roll_damping_ratio,
         );
         let block = Block::new().borders(Borders::ALL).title(" pad: car ");
         frame.render_widget(Paragraph::new(text).block(block), totals_area);
