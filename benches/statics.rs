@@ -1,8 +1,9 @@
 //! Speed of the pad the TUI re-solves on every adjuster nudge: one static
 //! equilibrium of the club car (hardpoints, corner springs, bars: four
 //! linkages solved per Newton step), building the pad model from a resolved
-//! setup, and the full sensitivity table (22 adjusters, two equilibria
-//! each from the base state; target under 50 ms so the table follows typing).
+//! setup, and the full sensitivity table (24 adjusters: two equilibria
+//! each from the base state, one for a bar or clicks; target under 50 ms so
+//! the table follows typing).
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use setupbench::kinematics::resolve;

@@ -186,3 +186,56 @@ fn a_damper_click_scales_the_damping_ratios_and_is_written() {
     assert_eq!(doc["front"]["dampers"]["corner"]["clicks"]["ls"].as_integer(), Some(7));
     assert_eq!(doc["rear"]["suspension"]["corner"]["damper"].as_str(), Some("5850 N s/m"), "the rear stays");
 }
+
+/// Every mode in every format on the three shipped setups: the equilibrium
+/// (its loads sum to the total, within the Newton residual of 1e-9 m g per
+/// equation), a change (with `before`), the sensitivity table (one row per
+/// adjuster, every entry a number) and a target solve; CSV with its rows.
+#[test]
+fn every_mode_and_format_works_on_the_shipped_setups() {
+    for (file, change) in [
+        ("setups/club_single_seater.toml", "fl_pushrod=+1turn,front_clicks=+1"),
+        ("setups/fsae_2022.toml", "front_perch=+1turn,rear_heave_clicks=+1"),
+        ("setups/road_car_hatchback.toml", "rear_bar=3,front_clicks=-1"),
+    ] {
+        let eq = json_stdout(setupbench().args(["adjust", file, "--format", "json"]));
+        let loads: f64 = ["fl", "fr", "rl", "rr"].iter().map(|c| eq["corners"][c]["load"].as_f64().unwrap()).sum();
+        let total = eq["total_load"].as_f64().unwrap();
+        assert!((loads - total).abs() < 1e-8 * total, "{file}: {loads} against {total}");
+        let csv = setupbench().args(["adjust", file, "--format", "csv"]).assert().success();
+        assert_eq!(
+            String::from_utf8_lossy(&csv.get_output().stdout).lines().count(),
+            5,
+            "{file}: header and 4 corners"
+        );
+        setupbench().args(["adjust", file]).assert().success();
+
+        let changed = json_stdout(setupbench().args(["adjust", file, "--change", change, "--format", "json"]));
+        assert!(changed["before"]["corners"]["fl"]["load"].is_number(), "{file}");
+        setupbench().args(["adjust", file, "--change", change]).assert().success();
+        setupbench().args(["adjust", file, "--change", change, "--format", "csv"]).assert().success();
+
+        let s = json_stdout(setupbench().args(["adjust", file, "--sensitivity", "--format", "json"]));
+        let rows = s["sensitivity"].as_object().unwrap();
+        assert!(rows.len() >= 6, "{file}: {} adjusters", rows.len());
+        for (adjuster, row) in rows {
+            for (quantity, v) in row.as_object().unwrap() {
+                assert!(v.as_f64().is_some_and(f64::is_finite), "{file}: {adjuster} -> {quantity} = {v}");
+            }
+        }
+        setupbench().args(["adjust", file, "--sensitivity"]).assert().success();
+        setupbench().args(["adjust", file, "--sensitivity", "--format", "csv"]).assert().success();
+
+        let target = json_stdout(setupbench().args([
+            "adjust",
+            file,
+            "--target",
+            "front_ride_height=31mm,cross_weight=50%",
+            "--format",
+            "json",
+        ]));
+        assert_eq!(target["misses"].as_array().unwrap().len(), 2, "{file}");
+        setupbench().args(["adjust", file, "--target", "front_ride_height=31mm"]).assert().success();
+        setupbench().args(["adjust", file, "--target", "front_ride_height=31mm", "--format", "csv"]).assert().success();
+    }
+}
