@@ -423,3 +423,29 @@ fn the_pad_rate_adds_the_preloads_geometric_stiffness_to_the_ride_rate() {
         assert!((d - d1).abs() < 1e-8 * rate, "x{factor}: {d} against {d1}");
     }
 }
+
+/// The click kind is the adjuster the map counts: `bump` and `rebound` give
+/// `bump_clicks` and `rebound_clicks` (the names), another name
+/// `clicks`; a damper with a force-velocity curve has no click adjuster
+/// (the map gives only the linear coefficient at each click).
+#[test]
+fn click_kinds_follow_the_maps_adjuster_and_a_curve_has_none() {
+    let mut setup = shipped("club_single_seater");
+    let spec = setup.front.dampers.as_mut().unwrap().corner.as_mut().unwrap();
+    spec.click_map.as_mut().unwrap().adjuster = "rebound".into();
+    spec.clicks = Some([("rebound".to_string(), 6)].into_iter().collect());
+    let rebound = Adjuster::parse("front_rebound_clicks", &setup).unwrap();
+    assert_eq!((rebound.kind, rebound.position(&setup)), (Kind::ReboundClicks, 6.0));
+    let e = Adjuster::parse("front_clicks", &setup).unwrap_err().to_string();
+    assert!(e.contains("front_rebound_clicks"), "{e}");
+    let mut written = setup.clone();
+    rebound.set(&mut written, 8.0).unwrap();
+    let keys = rebound.keys(&written);
+    let shown: Vec<String> = keys.iter().map(|(k, v)| format!("{k}={v}")).collect();
+    assert_eq!(shown, ["front.suspension.corner.damper=\"4300 N s/m\"", "front.dampers.corner.clicks.rebound=8"]);
+    setup.rear.dampers.as_mut().unwrap().corner.as_mut().unwrap().click_map.as_mut().unwrap().adjuster = "bump".into();
+    assert_eq!(Adjuster::parse("rear_bump_clicks", &setup).unwrap().kind, Kind::BumpClicks);
+    let rear = setup.rear.dampers.as_mut().unwrap().corner.as_mut().unwrap();
+    rear.ls_bump = Some(crate::units::Damping::new(5000.0));
+    assert!(!adjusters_of(&setup).iter().any(|a| a.to_string() == "rear_bump_clicks"), "a curve: no clicks");
+}
