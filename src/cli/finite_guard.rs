@@ -47,50 +47,83 @@ impl<'a> FiniteGuard<'a> {
 /// `infinite` are words of their own, not matches), outside double quotes
 /// and backticks (quoted text is text: a refusal quoting what the user
 /// typed, `"nan" is not a number`, or a name in a JSON string).
+///
+/// One pass, no allocation; every one of the three words holds an `n`, so
+/// a line without one (most numeric lines) is passed on a vectorised scan.
 pub fn has_non_finite_word(line: &[u8]) -> bool {
-    let mut quote = None;
-    let mut unquoted = Vec::with_capacity(line.len());
-    for &b in line {
-        match quote {
-            Some(q) if b == q => quote = None,
-            Some(_) => {}
-            None if b == b'"' || b == b'`' => {
-                quote = Some(b);
-                unquoted.push(b' ');
+    if memchr::memchr2(b'n', b'N', line).is_none() {
+        return false;
+    }
+    let is_word_byte = |b: u8| b.is_ascii_alphanumeric() || b == b'_';
+    let non_finite = |w: &[u8]| {
+        w.eq_ignore_ascii_case(b"nan") || w.eq_ignore_ascii_case(b"inf") || w.eq_ignore_ascii_case(b"infinity")
+    };
+    let mut quote: Option<u8> = None;
+    let mut word_start: Option<usize> = None;
+    for (i, &b) in line.iter().enumerate() {
+        if let Some(q) = quote {
+            if b == q {
+                quote = None;
             }
-            None => unquoted.push(b),
+            continue;
+        }
+        if is_word_byte(b) {
+            word_start.get_or_insert(i);
+            continue;
+        }
+        if let Some(s) = word_start.take()
+            && non_finite(&line[s..i])
+        {
+            return true;
+        }
+        if b == b'"' || b == b'`' {
+            quote = Some(b);
         }
     }
-    unquoted.split(|b| !(b.is_ascii_alphanumeric() || *b == b'_')).any(|w| {
-        w.eq_ignore_ascii_case(b"nan") || w.eq_ignore_ascii_case(b"inf") || w.eq_ignore_ascii_case(b"infinity")
-    })
+    word_start.is_some_and(|s| non_finite(&line[s..]))
 }
 
 impl Write for FiniteGuard<'_> {
+    /// Checks every line the write completes and passes them on in one
+    /// write (a line-buffered stdout then makes one system call, not one a
+    /// line); the unfinished rest waits for its newline.
     fn write(&mut self, buf: &[u8]) -> io::Result<usize> {
-        let Some(last_newline) = buf.iter().rposition(|b| *b == b'\n') else {
+        let Some(last_newline) = memchr::memrchr(b'\n', buf) else {
             self.pending.extend_from_slice(buf);
             return Ok(buf.len());
         };
-        let (complete, rest) = buf.split_at(last_newline + 1);
-        let mut first = true;
-        for line in complete[..complete.len() - 1].split(|b| *b == b'\n') {
-            if first && !self.pending.is_empty() {
-                let mut joined = std::mem::take(&mut self.pending);
-                joined.extend_from_slice(line);
-                self.check(&joined)?;
-                self.inner.write_all(&joined)?;
-                self.inner.write_all(b"\n")?;
-                self.lines += 1;
-                first = false;
-                continue;
-            }
-            first = false;
-            self.check(line)?;
-            self.inner.write_all(line)?;
-            self.inner.write_all(b"\n")?;
+        let (mut complete, rest) = buf.split_at(last_newline + 1);
+        if !self.pending.is_empty() {
+            // The first line ends what an earlier write began.
+            let end = memchr::memchr(b'\n', complete).expect("complete ends in a newline");
+            let mut joined = std::mem::take(&mut self.pending);
+            joined.extend_from_slice(&complete[..=end]);
+            self.check(&joined[..joined.len() - 1])?;
+            self.inner.write_all(&joined)?;
             self.lines += 1;
+            joined.clear();
+            self.pending = joined;
+            complete = &complete[end + 1..];
         }
+        if memchr::memchr2(b'n', b'N', complete).is_none() {
+            // No line of the block can hold one (see `has_non_finite_word`).
+            self.lines += memchr::memchr_iter(b'\n', complete).count();
+            self.inner.write_all(complete)?;
+            self.pending.extend_from_slice(rest);
+            return Ok(buf.len());
+        }
+        let mut start = 0;
+        while start < complete.len() {
+            let end = start + memchr::memchr(b'\n', &complete[start..]).expect("ends in a newline");
+            if let Err(e) = self.check(&complete[start..end]) {
+                // The lines before it are written; this one is not.
+                self.inner.write_all(&complete[..start])?;
+                return Err(e);
+            }
+            self.lines += 1;
+            start = end + 1;
+        }
+        self.inner.write_all(complete)?;
         self.pending.extend_from_slice(rest);
         Ok(buf.len())
     }
@@ -147,5 +180,63 @@ mod tests {
         assert!(!has_non_finite_word(b"refused: \"nan\" is not a number with a unit (kept 100 N/mm)"));
         assert!(!has_non_finite_word(b"  \"name\": \"Inf racing\", `-inf` typed"));
         assert!(has_non_finite_word(b"\"fy\": NaN, \"name\": \"x\""));
+    }
+
+    /// The one-pass scan against the plain definition (quoted spans
+    /// blanked, split into words, each word compared), on random lines of
+    /// the letters, quotes and delimiters that matter.
+    #[test]
+    fn the_scan_agrees_with_the_definition() {
+        fn by_definition(line: &[u8]) -> bool {
+            let mut quote = None;
+            let mut unquoted = Vec::new();
+            for &b in line {
+                match quote {
+                    Some(q) if b == q => quote = None,
+                    Some(_) => {}
+                    None if b == b'"' || b == b'`' => {
+                        quote = Some(b);
+                        unquoted.push(b' ');
+                    }
+                    None => unquoted.push(b),
+                }
+            }
+            unquoted
+                .split(|b| !(b.is_ascii_alphanumeric() || *b == b'_'))
+                .any(|w| [&b"nan"[..], b"inf", b"infinity"].iter().any(|word| w.eq_ignore_ascii_case(word)))
+        }
+        use proptest::prelude::*;
+        let alphabet = proptest::sample::select(b"nNaAiIfFtTyY\"`_1 ,.-e".to_vec());
+        proptest!(ProptestConfig::with_cases(20_000), |(line in proptest::collection::vec(alphabet, 0..24))| {
+            prop_assert_eq!(has_non_finite_word(&line), by_definition(&line), "{:?}", String::from_utf8_lossy(&line));
+        });
+    }
+
+    /// A block of finite lines reaches the inner writer in one write (a
+    /// line-buffered stdout: one system call), the unfinished line after it
+    /// with the next newline.
+    #[test]
+    fn complete_lines_pass_in_one_write() {
+        struct Counting(Vec<Vec<u8>>);
+        impl Write for Counting {
+            fn write(&mut self, buf: &[u8]) -> io::Result<usize> {
+                self.0.push(buf.to_vec());
+                Ok(buf.len())
+            }
+            fn flush(&mut self) -> io::Result<()> {
+                Ok(())
+            }
+        }
+        let mut inner = Counting(Vec::new());
+        {
+            let mut guard = FiniteGuard::new(&mut inner);
+            let block: String = (0..1000).map(|i| format!("{i},0.5,{}\n", i as f64 * 1.5)).collect();
+            guard.write_all(format!("{block}12,3").as_bytes()).unwrap();
+            guard.write_all(b"4\nlast").unwrap();
+            guard.flush().unwrap();
+        }
+        assert_eq!(inner.0.len(), 3, "the block, the joined line, the last");
+        assert_eq!(inner.0[1], b"12,34\n");
+        assert_eq!(inner.0[2], b"last");
     }
 }
