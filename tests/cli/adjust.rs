@@ -239,3 +239,28 @@ fn every_mode_and_format_works_on_the_shipped_setups() {
         setupbench().args(["adjust", file, "--target", "front_ride_height=31mm", "--format", "csv"]).assert().success();
     }
 }
+
+/// The table shows the measured sheet beside the statics with the
+/// difference: on each corner row, weight - measured and ride height -
+/// measured agree with the two columns before them (to the 0.01 shown,
+/// plus one rounding of each: 0.015).
+#[test]
+fn the_table_gives_computed_minus_measured() {
+    let out = setupbench().args(["adjust", CLUB]).assert().success();
+    let text = String::from_utf8_lossy(&out.get_output().stdout).to_string();
+    let header = text.lines().next().unwrap();
+    assert!(header.contains("- measured [kg]") && header.contains("- measured [mm]"), "{header}");
+    for corner in ["fl", "fr", "rl", "rr"] {
+        let row: Vec<f64> = text
+            .lines()
+            .find(|l| l.starts_with(corner))
+            .unwrap()
+            .split_whitespace()
+            .skip(1)
+            .take(6)
+            .map(|c| c.parse().unwrap())
+            .collect();
+        assert!((row[0] - row[1] - row[2]).abs() < 0.015, "{corner}: {row:?}");
+        assert!((row[3] - row[4] - row[5]).abs() < 0.015, "{corner}: {row:?}");
+    }
+}
