@@ -40,6 +40,10 @@ struct Design {
     /// arm, tie-rod inner z [mm].
     unknowns: [f64; N],
     rear: bool,
+    /// Caster [deg]: the upper ball joint sits behind the lower (at x = 0)
+    /// by its height above it times tan(caster), the upper wishbone's inner
+    /// pivots moved back with it (front view unchanged).
+    caster_deg: f64,
 }
 
 fn pt(x: f64, y: f64, z: f64) -> Point {
@@ -65,10 +69,11 @@ fn hardpoints(d: &Design, u: &[f64; N]) -> Hardpoints {
     let arm = (dir.1 / n * 40.0, -dir.0 / n * 40.0);
     let pivot = (pi.0 - arm.0, pi.1 - arm.1);
     let drop = (pivot.0 + u[3], pivot.1);
+    let upper_x = -(up_bj.1 - lo_bj.1) * d.caster_deg.to_radians().tan();
     Hardpoints {
-        upper_front: pt(130.0, up_y, u[1] + up_tilt),
-        upper_rear: pt(-130.0, up_y, u[1] - up_tilt),
-        upper_outer: pt(-5.0, up_bj.0, up_bj.1),
+        upper_front: pt(135.0 + upper_x, up_y, u[1] + up_tilt),
+        upper_rear: pt(-125.0 + upper_x, up_y, u[1] - up_tilt),
+        upper_outer: pt(upper_x, up_bj.0, up_bj.1),
         lower_front: pt(130.0, lo_y, u[0] + lo_tilt),
         lower_rear: pt(-130.0, lo_y, u[0] - lo_tilt),
         lower_outer: pt(0.0, lo_bj.0, lo_bj.1),
@@ -141,6 +146,8 @@ fn main() {
         targets: if rear { [0.5, 0.5, 50.0, 0.7, 0.0] } else { [0.5, 0.5, 30.0, 0.6, 0.0] },
         unknowns: if rear { [128.0, 298.0, 55.0, 55.0, 135.0] } else { [112.5, 277.0, 55.0, 55.0, 140.0] },
         rear,
+        // The upper joint 5 mm behind the lower, as designed first.
+        caster_deg: (5.0f64 / if rear { 200.0 } else { 205.0 }).atan().to_degrees(),
     };
     let club_axle = |rear: bool| Design {
         setup: club,
@@ -155,6 +162,8 @@ fn main() {
         targets: if rear { [1.25, 1.5, 45.0, 0.65, 0.0] } else { [1.2, 1.5, 20.0, 0.55, 0.0] },
         unknowns: if rear { [140.0, 400.0, 35.0, 30.0, 145.0] } else { [135.0, 390.0, 35.0, 30.0, 145.0] },
         rear,
+        // Front: 8 deg, as the sheet and camber_gain_steer (about sin 8 deg) say.
+        caster_deg: if rear { (5.0f64 / 290.0).atan().to_degrees() } else { 8.0 },
     };
     let which = std::env::args().nth(1).unwrap_or_else(|| "fsae".into());
     let axles = if which == "club" { [club_axle(false), club_axle(true)] } else { [fsae(false), fsae(true)] };

@@ -31,6 +31,9 @@ const GAIN_WARNING: f64 = 0.01;
 /// load transfer noticeably (the typed track is kept: it is what the
 /// models read).
 const TRACK_WARNING: f64 = 1e-3;
+/// Caster difference that is reported [rad]: 0.5 deg, twice what a caster
+/// gauge reads to.
+const CASTER_WARNING: f64 = 0.5 * std::f64::consts::PI / 180.0;
 
 /// The static kinematic values of one axle.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
@@ -257,6 +260,16 @@ fn apply_roll_geometry(axle: &mut Axle, name: &str, v: &KinematicAxle, warnings:
              the typed track is used",
             axle.track.si() * 1e3,
             v.track * 1e3
+        ));
+    }
+    if let Some(typed) = axle.sheet.as_ref().and_then(|s| s.caster)
+        && (typed.si() - v.heave.caster).abs() > CASTER_WARNING
+    {
+        warnings.push(format!(
+            "{name}.sheet.caster = {:.2} deg differs from the hardpoints' {:.2} deg (the kingpin axis at the \
+             design position): the sheet prints the kinematic value",
+            typed.si().to_degrees(),
+            v.heave.caster.to_degrees()
         ));
     }
     let rc = v.heave.rc_height;

@@ -166,8 +166,13 @@ fn pushrod_length_changes_ride_height_as_the_linkage_gives() {
 /// travel the pad found, gives the camber the pad must show (to the pad:
 /// turned by the body's pitch and roll); budget: the two Newton solves'
 /// 1e-12 m residuals, 1e-9 rad. And the closed form: the upright turns
-/// about the lower joint by t / h (h the joints' height apart), within 5 %
-/// (the wishbone arcs and the wheel centre held at its height).
+/// about the lower joint L, the shimmed upper joint U moving out by t. For
+/// a small rotation w, U moves by w x (U - L); with r = U - L = (dx, 0, h)
+/// (dx < 0: caster), its outward part is w_z dx - w_x h = -t. The tie rod
+/// (outer end T) holds T's outward motion at nil: w_z (T - L)_x = w_x
+/// (T - L)_z. So the camber, w_x, is t / (h - dx (T - L)_z / (T - L)_x):
+/// t / h without caster; the club car's 8 deg make it 5 % less. Within 5 %
+/// (the wishbone arcs, the wheel centre held at its height).
 #[test]
 fn camber_shim_turns_the_upright_as_the_kinematics_give() {
     let mut setup = shipped("club_single_seater");
@@ -212,9 +217,11 @@ fn camber_shim_turns_the_upright_as_the_kinematics_give() {
         moved.corners.fl.camber
     );
 
-    let height = h.upper_outer[2].si() - h.lower_outer[2].si();
+    let (u, l, tie) = (h.upper_outer.map(|c| c.si()), h.lower_outer.map(|c| c.si()), h.tie_rod_outer.map(|c| c.si()));
+    let (dx, height) = (u[0] - l[0], u[2] - l[2]);
+    let lever = height - dx * (tie[2] - l[2]) / (tie[0] - l[0]);
     let gain = moved.corners.fl.camber - base.corners.fl.camber;
-    assert!((gain - t / height).abs() < 0.05 * t / height, "camber gained {gain} rad, t/h = {}", t / height);
+    assert!((gain - t / lever).abs() < 0.05 * t / lever, "camber gained {gain} rad, t / lever = {}", t / lever);
 }
 
 /// A bar position writes the bar rate from its table; a change past the

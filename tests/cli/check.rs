@@ -65,6 +65,20 @@ fn a_typed_track_that_differs_from_the_hardpoints_is_warned_about() {
     assert!(err.contains("front.track = 1250.0 mm differs from the hardpoints' 1220.0 mm"), "{err}");
 }
 
+/// A typed caster (the sheet's) is compared with the hardpoints' kingpin
+/// axis: the FSAE car's front gives 1.40 deg (its sheet's alignment
+/// section prints the same), so a typed 5 deg is a warning and --strict
+/// refuses it; a typed 1.4 deg is within the 0.5 deg a gauge reads to.
+#[test]
+fn a_typed_caster_that_differs_from_the_hardpoints_is_warned_about() {
+    let line = "corner_weight = [\"46.5 kg\", \"47.1 kg\"]";
+    let (_d, path) = edited(line, &format!("{line}\ncaster = \"5 deg\""));
+    let err = stderr(bin().args(["check", "--strict"]).arg(&path), 2);
+    assert!(err.contains("front.sheet.caster = 5.00 deg differs from the hardpoints' 1.40 deg"), "{err}");
+    let (_d, path) = edited(line, &format!("{line}\ncaster = \"1.4 deg\""));
+    stderr(bin().args(["check", "--strict"]).arg(&path), 0);
+}
+
 /// A damper of 5 N s/m is valid but no car's: a warning naming the field,
 /// the value and the plausible range, from check and from ride alike.
 #[test]
