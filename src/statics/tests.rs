@@ -10,6 +10,18 @@ fn shipped(name: &str) -> Setup {
     crate::setup::load_setup(std::path::Path::new(&path)).unwrap()
 }
 
+/// A shipped setup without its adjusters, pad data and sheet: the car at
+/// its hardpoints, each test adding the adjuster it studies.
+fn bare(name: &str) -> Setup {
+    let mut setup = shipped(name);
+    for axle in [&mut setup.front, &mut setup.rear] {
+        axle.adjusters = None;
+        axle.sheet = None;
+        axle.pad = None;
+    }
+    setup
+}
+
 fn solve(setup: &Setup) -> (Resolved, Equilibrium) {
     let resolved = resolve(setup).unwrap();
     let eq = Pad::new(&resolved).unwrap().solve().unwrap();
@@ -29,12 +41,7 @@ fn loads(eq: &Equilibrium) -> [f64; 4] {
 #[test]
 fn weight_balance_symmetry_and_the_design_position() {
     for name in ["fsae_2022", "club_single_seater", "road_car_hatchback"] {
-        let mut setup = shipped(name);
-        for axle in [&mut setup.front, &mut setup.rear] {
-            axle.adjusters = None;
-            axle.sheet = None;
-            axle.pad = None;
-        }
+        let setup = bare(name);
         let (resolved, eq) = solve(&setup);
         let weight = crate::ride::mass_breakdown(&resolved).unwrap().total * G;
         assert!((loads(&eq).iter().sum::<f64>() - weight).abs() <= 1e-8 * weight, "{name}");
@@ -112,12 +119,7 @@ fn perch_change_moves_cross_weight_by_the_warp_stiffness() {
 /// change at the real rate (measured), so 2e-5 of it at x1000; 1e-4.
 #[test]
 fn pushrod_length_changes_ride_height_as_the_linkage_gives() {
-    let mut setup = shipped("club_single_seater");
-    for axle in [&mut setup.front, &mut setup.rear] {
-        axle.adjusters = None;
-        axle.sheet = None;
-        axle.pad = None;
-    }
+    let mut setup = bare("club_single_seater");
     setup.front.adjusters = Some(crate::setup::Adjusters {
         pushrod: Some(LengthAdjuster::new(0.0, 0.0, -0.01, 0.01)),
         ..Default::default()
@@ -175,12 +177,7 @@ fn pushrod_length_changes_ride_height_as_the_linkage_gives() {
 /// (the wishbone arcs, the wheel centre held at its height).
 #[test]
 fn camber_shim_turns_the_upright_as_the_kinematics_give() {
-    let mut setup = shipped("club_single_seater");
-    for axle in [&mut setup.front, &mut setup.rear] {
-        axle.adjusters = None;
-        axle.sheet = None;
-        axle.pad = None;
-    }
+    let mut setup = bare("club_single_seater");
     setup.front.adjusters = Some(crate::setup::Adjusters {
         camber_shim: Some(crate::setup::CamberShim {
             point: crate::setup::ShimPoint::UpperOuter,

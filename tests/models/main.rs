@@ -12,6 +12,7 @@ mod optimise_verify;
 mod road_psd;
 mod study;
 mod time_domain_fast;
+mod tyre_columns;
 mod tyre_previous;
 mod tyre_properties;
 mod tyre_reference;

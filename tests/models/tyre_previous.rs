@@ -20,35 +20,14 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
-use setupbench::tyre::{EvalOptions, TyreInput, TyreModel, TyreOutput};
+use super::tyre_columns::value;
+use setupbench::tyre::{EvalOptions, TyreInput, TyreModel};
 
 /// Relative to the column's largest magnitude over one file and mode (see the module comment).
 const BUDGET: f64 = 1e-12;
 
 const OUTPUTS: [&str; 16] =
     ["Fx", "Fy", "Mz", "Mx", "My", "t", "Mzr", "mux", "muy", "Kya", "Kxk", "Re", "omega", "Fx0", "Fy0", "Mz0"];
-
-fn value(o: &TyreOutput, column: &str) -> f64 {
-    match column {
-        "Fx" => o.fx,
-        "Fy" => o.fy,
-        "Mz" => o.mz,
-        "Mx" => o.mx,
-        "My" => o.my,
-        "t" => o.trail,
-        "Mzr" => o.mzr,
-        "mux" => o.mux,
-        "muy" => o.muy,
-        "Kya" => o.kya,
-        "Kxk" => o.kxk,
-        "Re" => o.re,
-        "omega" => o.omega,
-        "Fx0" => o.fx0,
-        "Fy0" => o.fy0,
-        "Mz0" => o.mz0,
-        _ => unreachable!("unknown column {column}"),
-    }
-}
 
 fn options(mode: &str) -> EvalOptions {
     match mode {

@@ -10,29 +10,11 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
-use setupbench::tyre::{EvalOptions, TyreInput, TyreModel, TyreOutput};
+use super::tyre_columns::value;
+use setupbench::tyre::{EvalOptions, TyreInput, TyreModel};
 
 const OUTPUTS: [&str; 13] = ["Fx", "Fy", "Mz", "Mx", "My", "t", "Mzr", "mux", "muy", "Kya", "Kxk", "Re", "omega"];
 const RELATIVE_TOLERANCE: f64 = 1e-6;
-
-fn value(o: &TyreOutput, column: &str) -> f64 {
-    match column {
-        "Fx" => o.fx,
-        "Fy" => o.fy,
-        "Mz" => o.mz,
-        "Mx" => o.mx,
-        "My" => o.my,
-        "t" => o.trail,
-        "Mzr" => o.mzr,
-        "mux" => o.mux,
-        "muy" => o.muy,
-        "Kya" => o.kya,
-        "Kxk" => o.kxk,
-        "Re" => o.re,
-        "omega" => o.omega,
-        _ => unreachable!("unknown column {column}"),
-    }
-}
 
 fn check(tir: &str, csv: &str, options: EvalOptions) {
     check_columns(tir, csv, options, &OUTPUTS);
