@@ -267,14 +267,20 @@ fn ride_rows(r: &RideReport, targets: &crate::setup::Targets, axle: &[&str], car
     }
 }
 
-fn scenario_rows(m: &RideMetrics, out: &mut Vec<PanelRow>) {
-    let value = |label: &str, dimension, front, rear| PanelRow::Value {
+/// A value row without a target band: front and, where the axles differ,
+/// rear [SI of `dimension`].
+fn untargeted_row(label: &str, dimension: Dimension, front: f64, rear: Option<f64>) -> PanelRow {
+    PanelRow::Value {
         label: label_with_unit(label, dimension),
         dimension,
         front,
         rear,
         status: [BandStatus::NoTarget; 2],
-    };
+    }
+}
+
+fn scenario_rows(m: &RideMetrics, out: &mut Vec<PanelRow>) {
+    let value = untargeted_row;
     out.push(value("comfort: Wk body accel RMS", Dimension::Acceleration, m.body_accel_weighted_rms, None));
     // Front-left and rear-left corners (the full car's `fl`, `rl`).
     let corner = |prefix: char| m.corners.iter().find(|c| c.name.starts_with(prefix));
@@ -338,13 +344,7 @@ fn pad_rows(eq: &crate::statics::Equilibrium, out: &mut Vec<PanelRow>) {
         (Some(f), Some(r)) => (("ride height", f), r),
         _ => (("ride height change", rise([&eq.corners.fl, &eq.corners.fr])), rise([&eq.corners.rl, &eq.corners.rr])),
     };
-    let row = |label: &str, dimension, front, rear| PanelRow::Value {
-        label: label_with_unit(label, dimension),
-        dimension,
-        front,
-        rear,
-        status: [BandStatus::NoTarget; 2],
-    };
+    let row = untargeted_row;
     out.push(row(front.0, Dimension::Length, front.1, Some(rear)));
     out.push(row("cross weight", Dimension::Fraction, eq.cross_weight, None));
 }
