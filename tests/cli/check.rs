@@ -90,3 +90,19 @@ fn a_missing_tyre_file_fails_check() {
     let err = stderr(bin().arg("check").arg(&path), 2);
     assert!(err.contains("nope.tir"), "{err}");
 }
+
+/// Pad data the linkage cannot reach (150 mm of droop on a car with 25 mm
+/// of travel): `adjust` refuses the setup, so `check` does too, with the
+/// same reason (before, check said ok).
+#[test]
+fn pad_data_that_adjust_refuses_fails_check() {
+    let (_d, path) = edited(
+        "spring_free_length = \"63.5 mm\"      # the heave spring",
+        "spring_free_length = \"63.5 mm\"\ndroop = \"150 mm\"",
+    );
+    let adjust = stderr(bin().arg("adjust").arg(&path), 2);
+    let check = stderr(bin().arg("check").arg(&path), 2);
+    assert!(check.contains("front: the linkage does not reach wheel travels -150.00 mm"), "{check}");
+    let reason = adjust.trim().rsplit(": front: ").next().unwrap();
+    assert!(check.contains(reason), "check says what adjust says: {adjust} / {check}");
+}
