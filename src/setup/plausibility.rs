@@ -71,6 +71,28 @@ const RULES: &[Rule] = &[
     rule("hardpoints.loaded_radius", Dimension::Length, 0.15, 0.6),
     rule("static_camber", Dimension::Angle, -10.0 * DEG, 10.0 * DEG),
     rule("toe", Dimension::Angle, -5.0 * DEG, 5.0 * DEG),
+    // What a team can fit: the same ranges as the parts the ride reads.
+    rule("spring_catalogue.rates", Dimension::Stiffness, SPRING.0, SPRING.1),
+    rule("spring_catalogue.step", Dimension::Stiffness, 0.01 * SPRING.0, 0.1 * SPRING.1),
+    rule("click_map.coefficients", Dimension::Damping, DAMPER.0, DAMPER.1),
+    rule("adjusters.bar.rates", Dimension::Stiffness, SPRING.0, SPRING.1),
+    // The pad: a floor from a Formula Student car's 20-30 mm to an
+    // off-roader's; springs from a short bump spring to a long road-car
+    // coil; threads from M3 (0.5 mm) to a coarse collar.
+    rule("pad.design_ride_height", Dimension::Length, 5e-3, 0.4),
+    rule("pad.spring_free_length", Dimension::Length, 0.02, 0.8),
+    rule("pad.droop", Dimension::Length, 0.0, 0.3),
+    rule("pitch", Dimension::Length, 0.2e-3, 6e-3),
+    // The sheet: what an engineer measures on the car.
+    rule("sheet.ride_height", Dimension::Length, 5e-3, 0.4),
+    rule("sheet.corner_weight", Dimension::Mass, 10.0, 2000.0),
+    rule("sheet.spring_preload", Dimension::Length, -0.1, 0.1),
+    // Gauge pressures, a racing slick's 0.5 bar to a truck tyre's 9 bar.
+    rule("cold_pressure", Dimension::Pressure, 20e3, 1e6),
+    rule("hot_pressure", Dimension::Pressure, 20e3, 1e6),
+    rule("sheet.caster", Dimension::Angle, -5.0 * DEG, 20.0 * DEG),
+    // Track surface, -40 degC to 80 degC [K].
+    rule("track_temperature", Dimension::Temperature, 233.15, 353.15),
 ];
 
 /// A hardpoint coordinate further than this from the origin [m] is not on a car.
@@ -206,15 +228,28 @@ fn walk(node: &toml::Value, path: &str, f: &mut Visit<'_>) {
                 }
             }
         }
-        toml::Value::String(s) => {
-            let Some((si, dimension)) = parse_display(s) else { return };
-            let applies =
-                |r: &&Rule| r.dimension == dimension && (path == r.suffix || path.ends_with(&format!(".{}", r.suffix)));
-            if let Some(r) = RULES.iter().find(applies) {
-                f(path.to_string(), s, si, dimension, (r.low, r.high));
+        toml::Value::String(s) => visit_ranged(path.to_string(), path, s, f),
+        // A list of values of one field (`[left, right]`, a catalogue's
+        // rates): each element by the field's rule, named `field[i]`.
+        toml::Value::Array(items) => {
+            for (i, item) in items.iter().enumerate() {
+                if let toml::Value::String(s) = item {
+                    visit_ranged(format!("{path}[{i}]"), path, s, f);
+                }
             }
         }
         _ => {}
+    }
+}
+
+/// Call `f` for the value `text` of the field at `path` (named `field`)
+/// when a rule gives its dimension a plausible range.
+fn visit_ranged(field: String, path: &str, text: &str, f: &mut Visit<'_>) {
+    let Some((si, dimension)) = parse_display(text) else { return };
+    let applies =
+        |r: &&Rule| r.dimension == dimension && (path == r.suffix || path.ends_with(&format!(".{}", r.suffix)));
+    if let Some(r) = RULES.iter().find(applies) {
+        f(field, text, si, dimension, (r.low, r.high));
     }
 }
 
@@ -245,6 +280,53 @@ mod tests {
         let w = implausible_after(("heave_damper = \"503.2 N s/m\"", "heave_damper = \"5 N s/m\""));
         assert_eq!(w.len(), 1, "{w:?}");
         assert!(w[0].to_string().contains("front.suspension.decoupled.heave_damper = 5 N s/m"), "{}", w[0]);
+    }
+
+    /// The pad, adjuster and sheet fields follow the same rule as the
+    /// ride's (before, none of them had a range, and values in a list were
+    /// never looked at): a unit slip in each is a warning naming the field
+    /// (with the element of a list), the value and the range.
+    #[test]
+    fn a_unit_slip_in_the_pad_adjusters_or_sheet_is_named() {
+        for (edit, field, value) in [
+            (
+                ("design_ride_height = \"30 mm\"", "design_ride_height = \"0.03 mm\""),
+                "front.pad.design_ride_height",
+                "0.03 mm",
+            ),
+            (
+                ("spring_free_length = \"63.5 mm\"      # the heave spring", "spring_free_length = \"6.35 mm\""),
+                "front.pad.spring_free_length",
+                "6.35 mm",
+            ),
+            (("pitch = \"1.5 mm\"", "pitch = \"0.0015 mm\""), "front.adjusters.perch.pitch", "0.0015 mm"),
+            (
+                ("corner_weight = [\"46.5 kg\", \"47.1 kg\"]", "corner_weight = [\"46.5 kg\", \"47.1 g\"]"),
+                "front.sheet.corner_weight[1]",
+                "0.0471 kg",
+            ),
+            (
+                ("ride_height = [\"30.5 mm\", \"30.0 mm\"]", "ride_height = [\"0.5 mm\", \"30.0 mm\"]"),
+                "front.sheet.ride_height[0]",
+                "0.5 mm",
+            ),
+            (
+                ("[front.sheet]\n", "[front.sheet]\ncold_pressure = \"0.8 kPa\"\ncaster = \"-8 deg\"\n"),
+                "front.sheet.cold_pressure[0]",
+                "0.8 kPa",
+            ),
+            (("step = \"2.5 N/mm\"", "step = \"2.5 N/m\""), "front.spring_catalogue.step", "0.0025 N/mm"),
+            (
+                ("step = \"2.5 N/mm\"", "rates = [\"20 N/m\", \"25 N/mm\"]"),
+                "front.spring_catalogue.rates[0]",
+                "0.02 N/mm",
+            ),
+        ] {
+            let w = implausible_after(edit);
+            assert!(w.iter().any(|w| w.field == field && w.value == value), "{edit:?}: {w:?}");
+        }
+        let w = implausible_after(("[front.sheet]\n", "[front.sheet]\ncaster = \"-8 deg\"\n"));
+        assert_eq!(w.iter().map(|w| w.field.as_str()).collect::<Vec<_>>(), ["front.sheet.caster"], "{w:?}");
     }
 
     #[test]
