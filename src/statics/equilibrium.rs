@@ -57,6 +57,23 @@ pub enum StaticsError {
     /// Newton did not converge or the car has no stiffness somewhere.
     #[error("no static equilibrium found: {0}")]
     NoEquilibrium(String),
+    /// A spring's free length is less than its compression at the static
+    /// position: its length there, free length less compression, would be
+    /// negative (a coil is solid long before).
+    #[error(
+        "{axle}.pad.spring_free_length = {:.1} mm is less than the spring's compression at the static position, \
+         {:.1} mm: the spring would be shorter than nothing; give its real free length (or less preload)",
+        free * 1e3,
+        compression * 1e3
+    )]
+    SpringTooShort {
+        /// `front` or `rear`.
+        axle: &'static str,
+        /// The free length [m].
+        free: f64,
+        /// The compression at the static position [m].
+        compression: f64,
+    },
 }
 
 /// The car on the pad, ready to solve: built once per setup (or edit).
@@ -386,6 +403,14 @@ impl Pad {
             }
         };
         let c = [0, 1, 2, 3].map(corner);
+        for (k, corner) in c.iter().enumerate() {
+            if let (Some(free), Some(length)) = (self.free_length[k / 2], corner.spring_length)
+                && length <= 0.0
+            {
+                let axle = ["front", "rear"][k / 2];
+                return Err(StaticsError::SpringTooShort { axle, free, compression: corner.spring_compression });
+            }
+        }
         let total: f64 = c.iter().map(|c| c.load).sum();
         let mut axles = Vec::with_capacity(2);
         for (a, start) in starts.iter_mut().enumerate() {

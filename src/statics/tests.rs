@@ -300,3 +300,23 @@ fn perch_on_typed_motion_ratios_raises_the_corner_by_mr_times_the_change() {
         assert!((a.load - b.load).abs() < 1e-6, "front loads stay");
     }
 }
+
+/// A spring free length shorter than the spring's compression at the
+/// static position would give a negative spring length (the hatchback's
+/// front coil, 3.7 kN on 28 N/mm, is compressed about 131 mm: a 100 mm free
+/// length printed -31 mm with exit 0). It is refused, naming the field, the
+/// free length and the compression; the shipped 330 mm stands.
+#[test]
+fn a_free_length_shorter_than_the_compression_is_refused() {
+    let mut setup = shipped("road_car_hatchback");
+    let (_, eq) = solve(&setup);
+    let compression = eq.corners.fl.spring_compression;
+    assert!((compression - 0.131).abs() < 2e-3, "{compression}");
+    setup.front.pad.as_mut().unwrap().spring_free_length = Some(crate::units::Length::new(0.100));
+    let resolved = resolve(&setup).unwrap();
+    let e = Pad::new(&resolved).unwrap().solve().unwrap_err().to_string();
+    assert!(
+        e.contains("front.pad.spring_free_length = 100.0 mm") && e.contains("131.2 mm"),
+        "names the field, the free length and the compression: {e}"
+    );
+}
