@@ -24,7 +24,7 @@ const SPRINGS: [&str; 7] = ["--heave-freq", "4.0Hz,4.4Hz", "--roll-gradient", "0
 
 /// Each command that writes a file: its arguments up to the output path,
 /// the flag that lets it replace an existing file, and the output's
-/// extension. springs, optimize and simulate first.
+/// extension.
 fn writers(setup: &Path) -> Vec<(Vec<String>, &'static str, &'static str)> {
     let setup = setup.display().to_string();
     let args = |words: &[&str]| -> Vec<String> {
@@ -67,6 +67,7 @@ fn writers(setup: &Path) -> Vec<(Vec<String>, &'static str, &'static str)> {
             "--force",
             "csv",
         ),
+        (args(&["adjust", "--change", "front_perch=+1mm", "--write"]), "--force", "toml"),
     ]
 }
 
@@ -94,6 +95,29 @@ fn springs_write_to_another_folder_keeps_the_tyre_file_found() {
     assert_eq!(resolved, expected);
     bin().arg("check").arg(&out).assert().success();
     bin().arg("ymd").arg(&out).args(["--format", "json"]).assert().success();
+}
+
+/// `adjust --write` (the newest writer) follows the same rules as the
+/// others: into another folder the tyre file is rebased and the copy
+/// checks, and replacing a file with `--force` keeps its mode.
+#[cfg(unix)]
+#[test]
+fn adjust_write_rebases_the_tyre_file_and_keeps_the_mode() {
+    use std::os::unix::fs::PermissionsExt;
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("pad").join("car.toml");
+    std::fs::create_dir_all(out.parent().unwrap()).unwrap();
+    let adjust = || {
+        let mut c = bin();
+        c.arg("adjust").arg(shipped("fsae_2022.toml")).args(["--change", "front_perch=+1mm", "--write"]).arg(&out);
+        c
+    };
+    adjust().assert().success();
+    bin().args(["check", "--strict"]).arg(&out).assert().success();
+    bin().arg("ymd").arg(&out).args(["--format", "json"]).assert().success();
+    std::fs::set_permissions(&out, std::fs::Permissions::from_mode(0o640)).unwrap();
+    adjust().arg("--force").assert().success();
+    assert_eq!(std::fs::metadata(&out).unwrap().permissions().mode() & 0o7777, 0o640);
 }
 
 /// An existing output is refused without `--force` (exit 2, one line, the
@@ -127,7 +151,6 @@ fn an_unwritable_output_is_bad_input_in_one_line() {
     let setup = shipped("fsae_2022.toml");
     let cases: Vec<Vec<String>> = writers(&setup)
         .into_iter()
-        .take(3)
         .map(|(mut args, _, extension)| {
             args.push(nowhere.join(format!("a.{extension}")).display().to_string());
             args
