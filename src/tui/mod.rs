@@ -56,14 +56,7 @@ pub fn run_interactive(app: &mut App) -> Result<(), TuiError> {
     let mut signals = signal_hook::iterator::Signals::new(TERMINATING_SIGNALS)
         .map_err(|e| TuiError::io("cannot watch for termination signals", e))?;
     let mut terminal = ratatui::try_init().map_err(|e| TuiError::io("cannot set up the terminal", e))?;
-    let ratatui_hook = std::panic::take_hook();
-    std::panic::set_hook(Box::new(move |info| {
-        if std::thread::current().name() == Some(worker::THREAD_NAME) {
-            return;
-        }
-        restore_terminal();
-        ratatui_hook(info);
-    }));
+    install_panic_hook();
     // Without mouse reporting (a terminal that refuses it) the keyboard still does everything.
     let _ = crossterm::execute!(std::io::stdout(), EnableMouseCapture);
     #[cfg(unix)]
@@ -85,6 +78,27 @@ pub fn run_interactive(app: &mut App) -> Result<(), TuiError> {
     }
     result
 }
+
+/// Install the interactive workbench's panic hook over the current one: a
+/// panic on any thread but the worker's restores the terminal (mouse
+/// reporting off, alternate screen left, cursor shown, raw mode off), then
+/// the current hook prints the message on the shell's screen. A panic on
+/// the worker thread ([`WORKER_THREAD_NAME`]) is left to the worker, which
+/// catches it and shows it on its tab: the hook does nothing, so the
+/// workbench's screen stays as it is.
+pub fn install_panic_hook() {
+    let previous = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        if std::thread::current().name() == Some(worker::THREAD_NAME) {
+            return;
+        }
+        restore_terminal();
+        previous(info);
+    }));
+}
+
+/// The name of the worker thread, whose panics the worker catches.
+pub const WORKER_THREAD_NAME: &str = worker::THREAD_NAME;
 
 /// The signals that end the workbench, after the terminal is restored.
 #[cfg(unix)]

@@ -12,6 +12,7 @@ mod handling;
 mod kinematics;
 mod optimise;
 mod pad;
+mod panic;
 mod screens;
 mod tabs;
 mod tabs_cli;
