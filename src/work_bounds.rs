@@ -46,8 +46,16 @@ pub struct TooMuchWork {
     pub hint: String,
 }
 
+/// A count as text: whole digits up to 1e16, short scientific form beyond
+/// (`7.59e309`, not three hundred digits), `unbounded` when not finite.
 fn size_text(size: f64) -> String {
-    if size.is_finite() { format!("{size:.0}") } else { "unbounded".into() }
+    if !size.is_finite() {
+        "unbounded".into()
+    } else if size < 1e16 {
+        format!("{size:.0}")
+    } else {
+        format!("{size:.3e}")
+    }
 }
 
 /// `size` as a count when it is finite and at most `bound`; otherwise the

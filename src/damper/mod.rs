@@ -33,7 +33,7 @@ pub use site::{DamperMode, DamperSite, damper_sites, find_site};
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum DamperError {
     /// A curve parameter outside its allowed range.
-    #[error("damper curve: {what} = {value}: must be {allowed}")]
+    #[error("damper curve: {what} = {}: must be {allowed}", crate::units::short_number(*value))]
     InvalidCurve {
         /// The parameter, e.g. `damping ratio`.
         what: String,

@@ -262,10 +262,10 @@ fn run(
         (options.duration / dt).ceil(),
         work_bounds::TIME_STEPS,
         &format!(
-            "the run lasts {:.4} s and the step is {dt:.3e} s, a twentieth of the period of the highest mode \
+            "the run lasts {} s and the step is {dt:.3e} s, a twentieth of the period of the highest mode \
              ({f_max:.4e} Hz): shorten the road, raise the speed, or check the stiffest spring (tyre rate, \
              spring and bar rates, track)",
-            options.duration
+            crate::units::short_number(options.duration)
         ),
     )?;
     let n = model.n();

@@ -323,11 +323,12 @@ fn check_limits(doc: &TirDocument, file: &str, c: &Coefficients) -> Result<(), T
         }
         if lo > hi {
             let (key, value) = if line_of(lo_key).is_some() { (lo_key, lo) } else { (hi_key, hi) };
+            let (lo, hi) = (crate::units::short_number(lo), crate::units::short_number(hi));
             let allowed = format!(
                 "{lo_key} ({lo} {unit}, SI) must not exceed {hi_key} ({hi} {unit}, SI); \
                  the range [{lo_key}, {hi_key}] is where the fit holds"
             );
-            return Err(bad_value(file, line_of(key).unwrap_or(0), key, value, &allowed));
+            return Err(bad_value(file, line_of(key).unwrap_or(0), key, crate::units::short_number(value), &allowed));
         }
     }
     Ok(())

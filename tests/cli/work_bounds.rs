@@ -62,3 +62,31 @@ fn too_many_response_points_are_refused() {
     let e = refused(&["response", "setups/fsae_2022.toml", "--frequencies", "0.5:inf"]);
     assert!(e.contains("--frequencies"), "{e}");
 }
+
+/// The longest run of digits in `text`.
+fn longest_digit_run(text: &str) -> usize {
+    text.split(|c: char| !c.is_ascii_digit()).map(str::len).max().unwrap_or(0)
+}
+
+/// An absurd value is named in short form (`1e303`), not as the hundreds of
+/// digits `{}` and `{:.0}` print for it: a crawling speed's step count and
+/// duration, a damping ratio of 1e300, a .tir slip-angle limit of 1e30.
+#[test]
+fn absurd_values_are_named_in_short_form_not_hundreds_of_digits() {
+    let dir = tempfile::tempdir().unwrap();
+    let tir = fs::read_to_string("tire_files/FSAE_Defaults.tir").unwrap();
+    let inverted = tir.lines().map(|l| if l.starts_with("ALPMIN") { "ALPMIN = 1e30" } else { l }).collect::<Vec<_>>();
+    let tir_path = dir.path().join("inverted.tir");
+    fs::write(&tir_path, inverted.join("\n")).unwrap();
+    let tir_path = tir_path.to_str().unwrap();
+    let fit = ["damper", "setups/fsae_2022.toml", "--fit", "setups/dyno/example_damper.csv", "--zeta", "1e300"];
+    for (args, named) in [
+        (&["simulate", "setups/fsae_2022.toml", "--speed", "1e-300 km/h"][..], "more than the 5000000 allowed"),
+        (&fit[..], "1e300"),
+        (&["tyre", "--info", tir_path][..], "1e30 rad"),
+    ] {
+        let e = refused(args);
+        assert!(e.contains(named), "{args:?}: {e}");
+        assert!(longest_digit_run(&e) <= 20, "{args:?}: a number in short form: {e}");
+    }
+}
