@@ -81,7 +81,8 @@ pub fn load_resolved_quietly(path: &std::path::Path) -> Result<(crate::kinematic
     let setup = crate::setup::load_setup(path)?;
     let resolved = crate::kinematics::resolve(&setup).map_err(|e| CliError::bad(format!("{}: {e}", path.display())))?;
     let implausible = crate::setup::plausibility::implausible_values(&setup).into_iter().map(|w| w.to_string());
-    let warnings = resolved.warnings().iter().cloned().chain(implausible).collect();
+    let adjusters = crate::setup::adjuster_warnings(&setup);
+    let warnings = resolved.warnings().iter().cloned().chain(implausible).chain(adjusters).collect();
     Ok((resolved, warnings))
 }
 

@@ -158,3 +158,37 @@ impl LengthAdjuster {
         }
     }
 }
+
+/// What the adjusters say that passes validation but another field
+/// contradicts: a corner axle's `bar_rate` outside the rates of its bar's
+/// positions is a rate no position gives, so the pad and the sheet read the
+/// nearest end of the table while the ride uses the rate as typed. (A rate
+/// between two positions, as an optimiser may propose, reads as between
+/// them and is not warned about.)
+pub fn warnings(setup: &super::model::Setup) -> Vec<String> {
+    use crate::units::{Dimension, format_display};
+    let mut found = Vec::new();
+    for (name, axle) in [("front", &setup.front), ("rear", &setup.rear)] {
+        let (Some(bar), super::model::Suspension::Corner(c)) =
+            (axle.adjusters.as_ref().and_then(|a| a.bar.as_ref()), &axle.suspension)
+        else {
+            continue;
+        };
+        let Some(rate) = c.bar_rate.map(|r| r.si()) else { continue };
+        let rates = bar.rates.iter().map(|r| r.si());
+        let (low, high) = rates.fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), r| (l.min(r), h.max(r)));
+        // Relative 1e-9: a rate written and read back in N/mm (10
+        // significant digits) still matches its position.
+        if low.is_finite() && (rate < low * (1.0 - 1e-9) || rate > high * (1.0 + 1e-9)) {
+            let shown = |si| format_display(si, Dimension::Stiffness);
+            found.push(format!(
+                "{name}.suspension.corner.bar_rate = {} is outside the rates of {name}.adjusters.bar, {} to {}: \
+                 the pad and the sheet read the nearest position, the ride the rate as typed",
+                shown(rate),
+                shown(low),
+                shown(high)
+            ));
+        }
+    }
+    found
+}

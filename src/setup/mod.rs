@@ -19,6 +19,7 @@ pub(crate) mod source;
 pub(crate) mod tyre_file;
 pub(crate) mod validate;
 
+pub use adjusters::warnings as adjuster_warnings;
 pub use document::SetupDocument;
 pub use error::{FieldError, SetupError};
 pub use hardpoints::named_points;

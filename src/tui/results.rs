@@ -126,7 +126,8 @@ pub fn warnings(setup: &Result<Resolved, String>, tyres: Option<&LoadedTyres>) -
         None => Vec::new(),
     };
     let implausible = crate::setup::plausibility::implausible_values(setup.source()).into_iter().map(|w| w.to_string());
-    setup.warnings().iter().cloned().chain(tyre_warnings).chain(implausible).collect()
+    let adjusters = crate::setup::adjuster_warnings(setup.source());
+    setup.warnings().iter().cloned().chain(tyre_warnings).chain(implausible).chain(adjusters).collect()
 }
 
 /// Why a setup did not resolve.

@@ -106,3 +106,27 @@ fn pad_data_that_adjust_refuses_fails_check() {
     let reason = adjust.trim().rsplit(": front: ").next().unwrap();
     assert!(check.contains(reason), "check says what adjust says: {adjust} / {check}");
 }
+
+/// A `bar_rate` outside the rates of the bar's positions is a rate no
+/// position gives: the pad reads it as the table's end, the ride uses it as
+/// typed. A warning on check and ride alike, naming both fields (before,
+/// check --strict said ok and the sheet showed "position 3 (6 N/mm)" beside
+/// a ride on 12 N/mm).
+#[test]
+fn a_bar_rate_no_bar_position_gives_is_warned_about() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string("setups/road_car_hatchback.toml").unwrap();
+    let from = "rates = [\"8 N/mm\", \"10 N/mm\", \"12 N/mm\", \"14 N/mm\"]";
+    assert!(text.contains(from));
+    let text = text.replace(from, "rates = [\"2 N/mm\", \"4 N/mm\", \"6 N/mm\"]").replace("../tire_files/", "");
+    std::fs::copy("tire_files/Sedan_Pac02Tire.tir", dir.path().join("Sedan_Pac02Tire.tir")).unwrap();
+    let path = dir.path().join("setup.toml");
+    std::fs::write(&path, text).unwrap();
+    let expected = "front.suspension.corner.bar_rate = 12 N/mm is outside the rates of front.adjusters.bar, \
+                    2 N/mm to 6 N/mm";
+    let check = stderr(bin().arg("check").arg(&path), 0);
+    assert!(check.contains(expected), "{check}");
+    let ride = stderr(bin().arg("ride").arg(&path), 0);
+    assert!(ride.contains(expected), "{ride}");
+    stderr(bin().args(["check", "--strict"]).arg(&path), 2);
+}
