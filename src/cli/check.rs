@@ -30,14 +30,15 @@ pub fn run(args: &CheckArgs, out: &mut dyn Write) -> Result<(), CliError> {
     let car = HandlingCar::from_setup(&setup, &SetupOrigin::File(args.file.clone()))
         .map_err(|e| CliError::bad(format!("{}: {e}", args.file.display())))?;
     warnings.extend(car.warnings.iter().cloned());
-    // The car on the pad, solved as `adjust`, the sheet and the Pad tab
-    // solve it: pad data the linkage cannot reach is refused here too.
-    crate::statics::Pad::new(&setup)
-        .and_then(|pad| pad.solve())
-        .map_err(|e| CliError::bad(format!("{}: {e}", args.file.display())))?;
     for w in &warnings {
         eprintln!("setupbench: warning: {}: {w}", args.file.display());
     }
+    // The car on the pad, solved as `adjust`, the sheet and the Pad tab
+    // solve it: pad data the linkage cannot reach is refused here too,
+    // after the warnings (an implausible value is often its cause).
+    crate::statics::Pad::new(&setup)
+        .and_then(|pad| pad.solve())
+        .map_err(|e| CliError::bad(format!("{}: {e}", args.file.display())))?;
     if args.strict && !warnings.is_empty() {
         return Err(CliError::bad(format!(
             "{}: {} warning(s), refused by --strict",

@@ -130,3 +130,18 @@ fn a_bar_rate_no_bar_position_gives_is_warned_about() {
     assert!(ride.contains(expected), "{ride}");
     stderr(bin().args(["check", "--strict"]).arg(&path), 2);
 }
+
+/// When the pad cannot be solved, the warnings come first: a fuel load of
+/// 30 t (a unit slip for kg) is named as the probable cause before the
+/// pad error it leads to (before, only the pad error was printed).
+#[test]
+fn a_pad_failure_is_preceded_by_the_warnings_that_explain_it() {
+    let (_d, path) = edited(
+        "[geometry]",
+        "[fuel]\nmass = \"30 t\"\nx_from_front_axle = \"0.8 m\"\ncg_height = \"0.25 m\"\n\n[geometry]",
+    );
+    let err = stderr(bin().arg("check").arg(&path), 2);
+    let warning = err.find("fuel.mass = 30000 kg is outside the plausible range").unwrap_or_else(|| panic!("{err}"));
+    let failure = err.find("compression at the static position").unwrap_or_else(|| panic!("{err}"));
+    assert!(warning < failure, "{err}");
+}
