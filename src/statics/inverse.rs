@@ -83,9 +83,52 @@ pub fn parse_targets(text: &str, eq: &Equilibrium, setup: &Setup) -> Result<Vec<
             }
             let value = crate::units::parse(value.trim(), q.dimension)
                 .map_err(|e| AdjustError(format!("--target {name} = {:?}: {e}", value.trim())))?;
+            check_target(name, q.dimension, value)?;
             Ok(Target { quantity: name.to_string(), value })
         })
         .collect()
+}
+
+/// A target a car on a pad can have: fractions (cross and front weight)
+/// strictly between 0 and 1, a bare number being a fraction (50.5 is
+/// 5050 %, so the refusal suggests `"50.5 %"`); ride heights from 0 to
+/// 500 mm (the range of `pad.design_ride_height`); angles (camber, toe,
+/// rake) within 20 deg, past anything a wheel or a body sits at on a pad;
+/// rates and frequencies above 0; loads and spring forces not negative.
+/// Refused before any solve, naming the target, its value and the range.
+fn check_target(name: &str, dimension: Dimension, value: f64) -> Result<(), AdjustError> {
+    let shown = crate::units::format_display(value, dimension);
+    let fail = |allowed: String| AdjustError(format!("--target {name} = {shown}: {allowed}"));
+    let within = |low: f64, high: f64, open: bool| {
+        let inside = if open { value > low && value < high } else { value >= low && value <= high };
+        if inside {
+            Ok(())
+        } else {
+            let (a, b) = (crate::units::format_display(low, dimension), crate::units::format_display(high, dimension));
+            Err(fail(format!("must lie between {a} and {b}")))
+        }
+    };
+    match dimension {
+        Dimension::Fraction => within(0.0, 1.0, true).map_err(|e| {
+            if value > 1.0 && value < 100.0 {
+                AdjustError(format!(
+                    "{}; a bare number is a fraction: for {} percent write \"{} %\"",
+                    e.0,
+                    crate::units::short_number(value),
+                    crate::units::short_number(value)
+                ))
+            } else {
+                e
+            }
+        }),
+        Dimension::Length => within(0.0, 0.5, false),
+        Dimension::Angle => within(-20f64.to_radians(), 20f64.to_radians(), false),
+        Dimension::Force if !(value >= 0.0 && value.is_finite()) => Err(fail("must not be negative".into())),
+        Dimension::Stiffness | Dimension::Frequency if !(value > 0.0 && value.is_finite()) => {
+            Err(fail("must be above 0".into()))
+        }
+        _ => Ok(()),
+    }
 }
 
 /// One adjuster's change.

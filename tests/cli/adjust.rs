@@ -154,3 +154,26 @@ fn bad_adjuster_input_is_exit_2_naming_it() {
     let err = String::from_utf8_lossy(&out.get_output().stderr).to_string();
     assert!(err.contains("front.pad.design_ride_height"), "{err}");
 }
+
+/// A target no car on a pad can have is exit 2 with the allowed range,
+/// before any solve: a bare cross weight of 50.5 is a fraction, 5050 %
+/// (before, it ran and reported 80 % and a miss with exit 0), as is a front
+/// weight of 1.5; a camber of -90 deg and a negative ride height.
+#[test]
+fn a_target_outside_what_a_car_can_reach_is_refused_with_the_range() {
+    for (target, expect) in [
+        ("cross_weight=50.5", "cross_weight = 5050 %: must lie between 0 % and 100 %"),
+        ("front_weight=1.5", "front_weight = 150 %: must lie between 0 % and 100 %"),
+        ("fl_camber=-90deg", "fl_camber = -90 deg: must lie between -20 deg and 20 deg"),
+        ("front_ride_height=-5mm", "front_ride_height = -5 mm: must lie between 0 mm and 500 mm"),
+        ("front_heave_wheel_rate=0N/mm", "front_heave_wheel_rate = 0 N/mm: must be above 0"),
+    ] {
+        let out = setupbench().args(["adjust", CLUB, "--target", target]).assert().code(2);
+        let err = String::from_utf8_lossy(&out.get_output().stderr).to_string();
+        assert!(err.contains(expect), "{target}: {err}");
+        assert_eq!(out.get_output().stdout, b"", "{target}: refused before any output");
+    }
+    let out = setupbench().args(["adjust", CLUB, "--target", "cross_weight=50.5"]).assert().code(2);
+    let err = String::from_utf8_lossy(&out.get_output().stderr).to_string();
+    assert!(err.contains("\"50.5 %\""), "suggests the percent: {err}");
+}
