@@ -151,17 +151,21 @@ fn serde_error(e: &toml::de::Error, map: &SourceMap, file: &str) -> FieldError {
     if at.is_empty()
         && let Some(header) = text.strip_prefix("[[").and_then(|t| t.split("]]").next())
     {
-        // An array-of-tables header where the setup has a table: toml
-        // gives no key path for it.
+        // An array-of-tables header: toml gives no key path for it. Where
+        // the setup has that table, the brackets are wrong; where it has
+        // none, the name is.
+        let reason = match between(&message, "unknown field `", "`") {
+            Some(name) => unknown_key_reason(name, &message),
+            None => {
+                format!("a [[...]] header makes a list of tables, but `{0}` is one table: write [{0}]", header.trim())
+            }
+        };
         return FieldError {
             file: file.into(),
             line,
             field: header.trim().to_string(),
             value: text.to_string(),
-            reason: format!(
-                "a [[...]] header makes a list of tables, but `{0}` is one table: write [{0}]",
-                header.trim()
-            ),
+            reason,
         };
     }
     if let Some(name) = between(&message, "missing field `", "`") {
@@ -170,13 +174,7 @@ fn serde_error(e: &toml::de::Error, map: &SourceMap, file: &str) -> FieldError {
     }
     if let Some(name) = between(&message, "unknown field `", "`") {
         let field = if at.ends_with(name) || at.is_empty() { at.clone() } else { format!("{at}.{name}") };
-        let allowed = message.split_once(", expected ").map_or(String::new(), |(_, rest)| rest.to_string());
-        let suggestion = closest_key(name, &allowed).map_or(String::new(), |k| format!("did you mean `{k}`? "));
-        let reason = if allowed.is_empty() {
-            "unknown key".to_string()
-        } else {
-            format!("unknown key; {suggestion}allowed: {allowed}")
-        };
+        let reason = unknown_key_reason(name, &message);
         let value = map.raw_value(&field).map_or_else(|| name.to_string(), str::to_string);
         return FieldError { file: file.into(), line, field, value, reason };
     }
@@ -193,6 +191,14 @@ fn serde_error(e: &toml::de::Error, map: &SourceMap, file: &str) -> FieldError {
     let value = map.raw_value(&at).unwrap_or("").to_string();
     let reason = message.strip_prefix(&format!("{value}: ")).unwrap_or(&message).to_string();
     FieldError { file: file.into(), line, field: at, value, reason }
+}
+
+/// Why the unknown key `name` is refused, from serde's `message`: the
+/// nearest allowed key when one is close, and the allowed keys.
+fn unknown_key_reason(name: &str, message: &str) -> String {
+    let allowed = message.split_once(", expected ").map_or(String::new(), |(_, rest)| rest.to_string());
+    let suggestion = closest_key(name, &allowed).map_or(String::new(), |k| format!("did you mean `{k}`? "));
+    if allowed.is_empty() { "unknown key".to_string() } else { format!("unknown key; {suggestion}allowed: {allowed}") }
 }
 
 /// The dotted path of a missing key `name` reported at key path `at`.
@@ -323,6 +329,19 @@ mod tests {
         assert_eq!(e.field, "mass");
         assert_eq!(e.value, "[[mass]]");
         assert!(e.reason.contains("write [mass]"), "{}", e.reason);
+    }
+
+    /// A `[[table]]` header naming no table of a setup is an unknown key
+    /// (it was told "`table` is one table: write [table]", and `[table]`
+    /// is then refused as unknown); a misspelt one gets the nearest name.
+    #[test]
+    fn an_unknown_array_of_tables_header_is_an_unknown_key() {
+        let e = error_for(("\n[geometry]\n", "\n[[table]]\nx = 1\n\n[geometry]\n"));
+        assert_eq!((e.field.as_str(), e.value.as_str()), ("table", "[[table]]"));
+        assert!(e.reason.starts_with("unknown key") && !e.reason.contains("one table"), "{}", e.reason);
+        assert!(e.reason.contains("`geometry`"), "lists the allowed keys: {}", e.reason);
+        let e = error_for(("\n[geometry]\n", "\n[[geometri]]\nx = 1\n\n[geometry]\n"));
+        assert!(e.reason.contains("did you mean `geometry`?"), "{}", e.reason);
     }
 
     /// A misspelt key printed `heave_sprng = heave_sprng`: the value is the
