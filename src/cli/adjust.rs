@@ -87,7 +87,8 @@ pub fn run(args: &AdjustArgs, out: &mut dyn Write) -> Result<(), CliError> {
             (Some((setup, eq)), moved)
         }
         (None, Some(targets)) => {
-            let targets = parse_targets(targets, &base, &resolved)?;
+            let targets =
+                parse_targets(targets, &base, &resolved).map_err(|e| CliError::bad(format!("--target {}", e.0)))?;
             let vars = match &args.using {
                 Some(list) => list
                     .split(',')

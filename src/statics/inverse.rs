@@ -65,24 +65,24 @@ pub fn parse_targets(text: &str, eq: &Equilibrium, setup: &Setup) -> Result<Vec<
         .filter(|p| !p.trim().is_empty())
         .map(|part| {
             let (name, value) = part.split_once('=').ok_or_else(|| {
-                AdjustError(format!("--target {part:?}: give name=value (front_ride_height=30mm, cross_weight=50%)"))
+                AdjustError(format!("{part:?}: give name=value (front_ride_height=30mm, cross_weight=50%)"))
             })?;
             let name = name.trim();
             let q = known.iter().find(|q| q.name == name).ok_or_else(|| {
                 let names: Vec<&str> = known.iter().map(|q| q.name.as_str()).collect();
-                AdjustError(format!("--target {name:?}: unknown quantity; known: {}", names.join(", ")))
+                AdjustError(format!("{name:?}: unknown quantity; known: {}", names.join(", ")))
             })?;
             if name.contains("ride_height") {
                 let axle = if name.starts_with('f') { &setup.front } else { &setup.rear };
                 if axle.pad.as_ref().and_then(|p| p.design_ride_height).is_none() {
                     let which = if name.starts_with('f') { "front" } else { "rear" };
                     return Err(AdjustError(format!(
-                        "--target {name}: needs {which}.pad.design_ride_height (the ride height at the hardpoints' position)"
+                        "{name}: needs {which}.pad.design_ride_height (the ride height at the hardpoints' position)"
                     )));
                 }
             }
             let value = crate::units::parse(value.trim(), q.dimension)
-                .map_err(|e| AdjustError(format!("--target {name} = {:?}: {e}", value.trim())))?;
+                .map_err(|e| AdjustError(format!("{name} = {:?}: {e}", value.trim())))?;
             check_target(name, q.dimension, value)?;
             Ok(Target { quantity: name.to_string(), value })
         })
@@ -96,9 +96,11 @@ pub fn parse_targets(text: &str, eq: &Equilibrium, setup: &Setup) -> Result<Vec<
 /// rake) within 20 deg, past anything a wheel or a body sits at on a pad;
 /// rates and frequencies above 0; loads and spring forces not negative.
 /// Refused before any solve, naming the target, its value and the range.
+/// (Messages name the target alone; `adjust` adds its flag, the Pad tab
+/// its prompt.)
 fn check_target(name: &str, dimension: Dimension, value: f64) -> Result<(), AdjustError> {
     let shown = crate::units::format_display(value, dimension);
-    let fail = |allowed: String| AdjustError(format!("--target {name} = {shown}: {allowed}"));
+    let fail = |allowed: String| AdjustError(format!("{name} = {shown}: {allowed}"));
     let within = |low: f64, high: f64, open: bool| {
         let inside = if open { value > low && value < high } else { value >= low && value <= high };
         if inside {

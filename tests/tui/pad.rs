@@ -56,3 +56,19 @@ fn typed_targets_solve_as_one_edit() {
     update(&mut app, Action::Undo);
     assert_eq!(app.model.doc.text(), text);
 }
+
+/// A refused target on the Pad tab is worded for the tab, not for the
+/// command line: no `--target` flag in the message (it said `targets not
+/// solved: --target front_ride_height = "31": 31 has no unit...`).
+#[test]
+fn a_refused_target_names_the_target_not_a_flag() {
+    let mut app = club();
+    assert!(app.select_tab("Pad"));
+    update(&mut app, Action::End);
+    update(&mut app, Action::StartEdit);
+    "front_ride_height=31".chars().for_each(|c| update(&mut app, Action::Input(c)));
+    update(&mut app, Action::SubmitEdit);
+    let screen = render_text(&app, 140, 40);
+    assert!(screen.contains("front_ride_height = \"31\": 31 has no unit"), "{screen}");
+    assert!(!screen.contains("--target"), "{screen}");
+}
