@@ -33,6 +33,12 @@ pub fn run(args: &CheckArgs, out: &mut dyn Write) -> Result<(), CliError> {
     for w in &warnings {
         eprintln!("setupbench: warning: {}: {w}", args.file.display());
     }
+    // The car on the pad, solved as `adjust`, the sheet and the Pad tab
+    // solve it: pad data the linkage cannot reach is refused here too,
+    // after the warnings (an implausible value is often its cause).
+    crate::statics::Pad::new(&setup)
+        .and_then(|pad| pad.solve())
+        .map_err(|e| CliError::bad(format!("{}: {e}", args.file.display())))?;
     if args.strict && !warnings.is_empty() {
         return Err(CliError::bad(format!(
             "{}: {} warning(s), refused by --strict",

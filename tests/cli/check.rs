@@ -104,3 +104,58 @@ fn a_missing_tyre_file_fails_check() {
     let err = stderr(bin().arg("check").arg(&path), 2);
     assert!(err.contains("nope.tir"), "{err}");
 }
+
+/// Pad data the linkage cannot reach (150 mm of droop on a car with 25 mm
+/// of travel): `adjust` refuses the setup, so `check` does too, with the
+/// same reason (before, check said ok).
+#[test]
+fn pad_data_that_adjust_refuses_fails_check() {
+    let (_d, path) = edited(
+        "spring_free_length = \"63.5 mm\"      # the heave spring",
+        "spring_free_length = \"63.5 mm\"\ndroop = \"150 mm\"",
+    );
+    let adjust = stderr(bin().arg("adjust").arg(&path), 2);
+    let check = stderr(bin().arg("check").arg(&path), 2);
+    assert!(check.contains("front: the linkage does not reach wheel travels -150.00 mm"), "{check}");
+    let reason = adjust.trim().rsplit(": front: ").next().unwrap();
+    assert!(check.contains(reason), "check says what adjust says: {adjust} / {check}");
+}
+
+/// A `bar_rate` outside the rates of the bar's positions is a rate no
+/// position gives: the pad reads it as the table's end, the ride uses it as
+/// typed. A warning on check and ride alike, naming both fields (before,
+/// check --strict said ok and the sheet showed "position 3 (6 N/mm)" beside
+/// a ride on 12 N/mm).
+#[test]
+fn a_bar_rate_no_bar_position_gives_is_warned_about() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string("setups/road_car_hatchback.toml").unwrap();
+    let from = "rates = [\"8 N/mm\", \"10 N/mm\", \"12 N/mm\", \"14 N/mm\"]";
+    assert!(text.contains(from));
+    let text = text.replace(from, "rates = [\"2 N/mm\", \"4 N/mm\", \"6 N/mm\"]").replace("../tire_files/", "");
+    std::fs::copy("tire_files/Sedan_Pac02Tire.tir", dir.path().join("Sedan_Pac02Tire.tir")).unwrap();
+    let path = dir.path().join("setup.toml");
+    std::fs::write(&path, text).unwrap();
+    let expected = "front.suspension.corner.bar_rate = 12 N/mm is outside the rates of front.adjusters.bar, \
+                    2 N/mm to 6 N/mm";
+    let check = stderr(bin().arg("check").arg(&path), 0);
+    assert!(check.contains(expected), "{check}");
+    let ride = stderr(bin().arg("ride").arg(&path), 0);
+    assert!(ride.contains(expected), "{ride}");
+    stderr(bin().args(["check", "--strict"]).arg(&path), 2);
+}
+
+/// When the pad cannot be solved, the warnings come first: a fuel load of
+/// 30 t (a unit slip for kg) is named as the probable cause before the
+/// pad error it leads to (before, only the pad error was printed).
+#[test]
+fn a_pad_failure_is_preceded_by_the_warnings_that_explain_it() {
+    let (_d, path) = edited(
+        "[geometry]",
+        "[fuel]\nmass = \"30 t\"\nx_from_front_axle = \"0.8 m\"\ncg_height = \"0.25 m\"\n\n[geometry]",
+    );
+    let err = stderr(bin().arg("check").arg(&path), 2);
+    let warning = err.find("fuel.mass = 30000 kg is outside the plausible range").unwrap_or_else(|| panic!("{err}"));
+    let failure = err.find("compression at the static position").unwrap_or_else(|| panic!("{err}"));
+    assert!(warning < failure, "{err}");
+}
