@@ -1,6 +1,8 @@
 //! Numbers as text into reused buffers, byte for byte what the standard library
 //! prints, for the streaming CSV writers (`tyre --inputs`, `road`,
-//! `simulate --time-series`).
+//! `simulate --time-series`); and [`has_non_finite_word`], the text that
+//! reads as a number that is not finite (the output guard refuses it, the
+//! setup loader refuses it in free text).
 //!
 //! - [`push_shortest`] is `format!("{}", v)`: the shortest digits that read
 //!   back to the same `f64`, laid out without an exponent. The digits come
@@ -209,6 +211,47 @@ fn fixed_integer(v: f64, decimals: usize) -> Option<(bool, u128)> {
     let half = 1u128 << (shift - 1);
     let rounded = if remainder > half || (remainder == half && quotient & 1 == 1) { quotient + 1 } else { quotient };
     Some((negative, rounded))
+}
+
+/// True when `line` holds `nan`, `inf` or `infinity` (any case) as a word:
+/// delimited by anything but letters, digits and `_` (so `info` and
+/// `infinite` are words of their own, not matches), outside double quotes
+/// and backticks (quoted text is text: a refusal quoting what the user
+/// typed, `"nan" is not a number`, or a name in a JSON string).
+///
+/// One pass, no allocation; every one of the three words holds an `n`, so
+/// a line without one (most numeric lines) is passed on a vectorised scan.
+pub fn has_non_finite_word(line: &[u8]) -> bool {
+    if memchr::memchr2(b'n', b'N', line).is_none() {
+        return false;
+    }
+    let is_word_byte = |b: u8| b.is_ascii_alphanumeric() || b == b'_';
+    let non_finite = |w: &[u8]| {
+        w.eq_ignore_ascii_case(b"nan") || w.eq_ignore_ascii_case(b"inf") || w.eq_ignore_ascii_case(b"infinity")
+    };
+    let mut quote: Option<u8> = None;
+    let mut word_start: Option<usize> = None;
+    for (i, &b) in line.iter().enumerate() {
+        if let Some(q) = quote {
+            if b == q {
+                quote = None;
+            }
+            continue;
+        }
+        if is_word_byte(b) {
+            word_start.get_or_insert(i);
+            continue;
+        }
+        if let Some(s) = word_start.take()
+            && non_finite(&line[s..i])
+        {
+            return true;
+        }
+        if b == b'"' || b == b'`' {
+            quote = Some(b);
+        }
+    }
+    word_start.is_some_and(|s| non_finite(&line[s..]))
 }
 
 #[cfg(test)]

@@ -42,46 +42,7 @@ impl<'a> FiniteGuard<'a> {
     }
 }
 
-/// True when `line` holds `nan`, `inf` or `infinity` (any case) as a word:
-/// delimited by anything but letters, digits and `_` (so `info` and
-/// `infinite` are words of their own, not matches), outside double quotes
-/// and backticks (quoted text is text: a refusal quoting what the user
-/// typed, `"nan" is not a number`, or a name in a JSON string).
-///
-/// One pass, no allocation; every one of the three words holds an `n`, so
-/// a line without one (most numeric lines) is passed on a vectorised scan.
-pub fn has_non_finite_word(line: &[u8]) -> bool {
-    if memchr::memchr2(b'n', b'N', line).is_none() {
-        return false;
-    }
-    let is_word_byte = |b: u8| b.is_ascii_alphanumeric() || b == b'_';
-    let non_finite = |w: &[u8]| {
-        w.eq_ignore_ascii_case(b"nan") || w.eq_ignore_ascii_case(b"inf") || w.eq_ignore_ascii_case(b"infinity")
-    };
-    let mut quote: Option<u8> = None;
-    let mut word_start: Option<usize> = None;
-    for (i, &b) in line.iter().enumerate() {
-        if let Some(q) = quote {
-            if b == q {
-                quote = None;
-            }
-            continue;
-        }
-        if is_word_byte(b) {
-            word_start.get_or_insert(i);
-            continue;
-        }
-        if let Some(s) = word_start.take()
-            && non_finite(&line[s..i])
-        {
-            return true;
-        }
-        if b == b'"' || b == b'`' {
-            quote = Some(b);
-        }
-    }
-    word_start.is_some_and(|s| non_finite(&line[s..]))
-}
+pub use crate::number_text::has_non_finite_word;
 
 impl Write for FiniteGuard<'_> {
     /// Checks every line the write completes and passes them on in one

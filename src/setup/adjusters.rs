@@ -162,13 +162,30 @@ impl LengthAdjuster {
 /// What the adjusters say that passes validation but another field
 /// contradicts: a corner axle's `bar_rate` outside the rates of its bar's
 /// positions is a rate no position gives, so the pad and the sheet read the
-/// nearest end of the table while the ride uses the rate as typed. (A rate
-/// between two positions, as an optimiser may propose, reads as between
-/// them and is not warned about.)
+/// nearest end of the table while the ride uses the rate as typed; the same
+/// for a damper coefficient outside the click map that makes its clicks an
+/// adjuster (`docs/statics.md`, Damper clicks). (A value between two
+/// positions or clicks, as an optimiser may propose, reads as between them
+/// and is not warned about.)
 pub fn warnings(setup: &super::model::Setup) -> Vec<String> {
     use crate::units::{Dimension, format_display};
     let mut found = Vec::new();
     for (name, axle) in [("front", &setup.front), ("rear", &setup.rear)] {
+        for (key, element, coefficient, spec) in click_dampers(axle) {
+            let map = spec.click_map.as_ref().map(|m| m.coefficients()).unwrap_or_default();
+            let (low, high) = map.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &c| (l.min(c), h.max(c)));
+            // Relative 1e-9 as for the bar below.
+            if map.len() >= 2 && (coefficient < low * (1.0 - 1e-9) || coefficient > high * (1.0 + 1e-9)) {
+                let shown = |si| format_display(si, Dimension::Damping);
+                found.push(format!(
+                    "{name}.suspension.{key} = {} is outside the click map of {name}.dampers.{element}, {} to {}: \
+                     the pad and the sheet read the nearest click, the ride the coefficient as typed",
+                    shown(coefficient),
+                    shown(low),
+                    shown(high)
+                ));
+            }
+        }
         let (Some(bar), super::model::Suspension::Corner(c)) =
             (axle.adjusters.as_ref().and_then(|a| a.bar.as_ref()), &axle.suspension)
         else {
@@ -191,4 +208,25 @@ pub fn warnings(setup: &super::model::Setup) -> Vec<String> {
         }
     }
     found
+}
+
+/// The dampers of `axle` whose clicks are adjusters (a click map and no
+/// force-velocity curve): the key of the coefficient under `suspension`,
+/// the damper's key under `dampers`, the coefficient [N s/m] and its spec.
+fn click_dampers(axle: &super::model::Axle) -> Vec<(&'static str, &'static str, f64, &super::model::DamperSpec)> {
+    use super::model::Suspension;
+    let Some(dampers) = &axle.dampers else { return Vec::new() };
+    let candidates = match &axle.suspension {
+        Suspension::Corner(c) => vec![("corner.damper", "corner", c.damper.si(), dampers.corner.as_ref())],
+        Suspension::Decoupled(d) => vec![
+            ("decoupled.heave_damper", "heave", d.heave_damper.si(), dampers.heave.as_ref()),
+            ("decoupled.roll_damper", "roll", d.roll_damper.si(), dampers.roll.as_ref()),
+        ],
+    };
+    candidates
+        .into_iter()
+        .filter_map(|(key, element, c, spec)| {
+            spec.filter(|s| s.click_map.is_some() && !s.has_curve()).map(|s| (key, element, c, s))
+        })
+        .collect()
 }

@@ -357,6 +357,22 @@ mod tests {
         assert_eq!(closest_key("zzzzzz", "`heave_spring`, `roll_spring`"), None);
     }
 
+    /// Free text that reads as a number that is not finite is refused at
+    /// the field (the fuzz harness's `tyre_set = "set NaN"` stopped the
+    /// sheet at the output guard with an internal error); a word that only
+    /// contains the letters (`Nankang`, `info`) stands.
+    #[test]
+    fn free_text_that_reads_as_a_non_finite_number_is_refused() {
+        for (text, value) in [("NaN racer", "\"NaN racer\""), ("set inf", "\"set inf\""), ("Infinity", "\"Infinity\"")]
+        {
+            let e = error_for(("name = \"FSAE 2022 (thesis Table 3.1)\"", &format!("name = \"{text}\"")));
+            assert_eq!((e.field.as_str(), e.value.as_str()), ("car.name", value));
+            assert!(e.reason.contains("may not hold NaN, inf or infinity as a word"), "{}", e.reason);
+        }
+        let text = EMBEDDED_DEFAULT.replacen("name = \"FSAE 2022 (thesis Table 3.1)\"", "name = \"Nankang info\"", 1);
+        assert!(parse_setup(&text, "x.toml").is_ok());
+    }
+
     /// VERTICAL_STIFFNESS of a shipped file read straight from its text
     /// (SI units in these files), independent of the `.tir` reader.
     fn file_vertical_stiffness(name: &str) -> f64 {

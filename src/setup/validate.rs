@@ -143,6 +143,7 @@ pub fn validate(setup: &Setup) -> Vec<Violation> {
             c.fail(&format!("scenario.{}", e.key), e.value, e.reason);
         }
     }
+    check_text_words(&mut c, setup);
     // A value far past anything a vehicle has comes first, as the probable
     // cause of the others (a field already refused is not named twice).
     let mut found: Vec<Violation> = super::plausibility::impossible_values(setup)
@@ -151,6 +152,43 @@ pub fn validate(setup: &Setup) -> Vec<Violation> {
         .collect();
     found.append(&mut c.found);
     found
+}
+
+/// Free text (names, tyre sets, notes) holding `NaN`, `inf` or `infinity`
+/// as a word: every command's output is checked for numbers that are not
+/// finite (`cli::finite_guard`), and such a word in a sheet's text cell
+/// reads as one (the fuzz harness's `tyre_set = "set NaN"` stopped the
+/// sheet with an internal error). Refused here, naming the field.
+fn check_text_words(c: &mut Checker, setup: &Setup) {
+    fn walk(node: &toml::Value, path: &str, c: &mut Checker) {
+        match node {
+            toml::Value::Table(t) => {
+                for (key, value) in t {
+                    walk(value, &if path.is_empty() { key.clone() } else { format!("{path}.{key}") }, c);
+                }
+            }
+            toml::Value::Array(items) => {
+                for (i, item) in items.iter().enumerate() {
+                    walk(item, &format!("{path}[{i}]"), c);
+                }
+            }
+            toml::Value::String(text)
+                if crate::units::parse_display(text).is_none()
+                    && crate::number_text::has_non_finite_word(text.as_bytes()) =>
+            {
+                c.fail(
+                    path,
+                    format!("{text:?}"),
+                    "text may not hold NaN, inf or infinity as a word: outputs refuse what reads as a number \
+                     that is not finite; write it otherwise (\"n/a\", \"infinite\")",
+                );
+            }
+            _ => {}
+        }
+    }
+    if let Ok(tree) = toml::Value::try_from(setup) {
+        walk(&tree, "", c);
+    }
 }
 
 /// Checks of the optional handling sections: alignment, steering, aero,

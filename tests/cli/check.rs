@@ -145,6 +145,19 @@ fn a_bar_rate_no_bar_position_gives_is_warned_about() {
     stderr(bin().args(["check", "--strict"]).arg(&path), 2);
 }
 
+/// Likewise a damper coefficient outside the click map that makes its
+/// clicks an adjuster: the FSAE front heave damper at 200 N s/m, below the
+/// map's click 0 (300 N s/m, 5 % a click to click 25).
+#[test]
+fn a_damper_coefficient_no_click_gives_is_warned_about() {
+    let (_d, path) = edited("heave_damper = \"503.2 N s/m\"", "heave_damper = \"200 N s/m\"");
+    let expected = "front.suspension.decoupled.heave_damper = 200 N s/m is outside the click map of \
+                    front.dampers.heave, 300 N s/m to ";
+    let check = stderr(bin().arg("check").arg(&path), 0);
+    assert!(check.contains(expected), "{check}");
+    stderr(bin().args(["check", "--strict"]).arg(&path), 2);
+}
+
 /// When the pad cannot be solved, the warnings come first: a fuel load of
 /// 30 t (a unit slip for kg) is named as the probable cause before the
 /// pad error it leads to (before, only the pad error was printed).
