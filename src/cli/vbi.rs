@@ -49,8 +49,8 @@ pub struct VbiArgs {
     #[arg(long = "bridge-damping", allow_hyphen_values = true)]
     pub bridge_damping: Option<f64>,
     /// Moving force (vehicle force), with its unit (100kN).
-    #[arg(long, allow_hyphen_values = true, value_parser = quantity::<dim::Force>(quantity_arg::WHEEL_FORCE))]
-    pub force: Option<Force>,
+    #[arg(long = "moving-force", allow_hyphen_values = true, value_parser = quantity::<dim::Force>(quantity_arg::WHEEL_FORCE))]
+    pub moving_force: Option<Force>,
     /// Sprung mass (vehicle sprung-mass), with its unit (5750kg).
     #[arg(long = "vehicle-mass", allow_hyphen_values = true, value_parser = quantity::<dim::Mass>(Hint::NONE))]
     pub vehicle_mass: Option<Mass>,
@@ -63,10 +63,10 @@ pub struct VbiArgs {
     /// Write the time histories to this CSV file.
     #[arg(long = "time-series")]
     pub time_series: Option<PathBuf>,
-    /// Replace the --time-series file if it exists (`--force` is the moving
-    /// force here, so this flag keeps `optimize`'s older name).
-    #[arg(long)]
-    pub overwrite: bool,
+    /// Replace the --time-series file if it exists (`--overwrite`, the
+    /// older name, also works).
+    #[arg(long, visible_alias = "overwrite")]
+    pub force: bool,
     /// Speed sweep FROM:TO:STEP with a unit, e.g. 20:200:10km/h: DAF and maxima against speed.
     #[arg(long = "sweep-speed", conflicts_with = "compare", value_parser = range::<dim::Velocity>(quantity_arg::SPEED))]
     pub sweep_speed: Option<Range<dim::Velocity>>,
@@ -149,9 +149,9 @@ fn apply_flags(args: &VbiArgs, loaded: &mut LoadedConfig) -> Result<Option<PathB
         c.bridge.elements = n;
         marks.push(("bridge.elements", "--elements"));
     }
-    if let Some(force) = args.force {
+    if let Some(force) = args.moving_force {
         c.vehicles.force = Some(crate::bridge::config::ForceConfig { force });
-        marks.push(("vehicles.force.force", "--force"));
+        marks.push(("vehicles.force.force", "--moving-force"));
     }
     if args.vehicle_mass.is_some() || args.vehicle_stiffness.is_some() {
         let mut s = c.vehicles.sprung_mass.clone().ok_or_else(|| {
@@ -189,7 +189,7 @@ fn build_vehicle(loaded: &LoadedConfig, setup_file: &Option<PathBuf>) -> Result<
 /// Run `setupbench vbi`.
 pub fn run_vbi(args: &VbiArgs, out: &mut dyn Write) -> Result<(), CliError> {
     if let Some(path) = &args.time_series {
-        super::refuse_existing_flag(path, args.overwrite, "--overwrite")?;
+        super::refuse_existing_flag(path, args.force, "--force")?;
     }
     let mut loaded = load_config(&args.config)?;
     let setup_file = apply_flags(args, &mut loaded)?;
@@ -208,7 +208,7 @@ pub fn run_vbi(args: &VbiArgs, out: &mut dyn Write) -> Result<(), CliError> {
     }
     let result = run_scenario(&scenario)?;
     if let Some(path) = &args.time_series {
-        write_time_series(path, &result, args.overwrite)?;
+        write_time_series(path, &result, args.force)?;
     }
     write_summary(&result.summary, args.format, out)
 }

@@ -263,3 +263,28 @@ fn kill_during_save_leaves_old_or_new_content() {
     assert_eq!(leftovers(dir.path()), 0);
     assert_eq!(std::fs::read(&target).unwrap(), b"next");
 }
+
+/// `vbi --time-series` follows the writers' rule too: an existing file is
+/// refused naming `--force`, replaced with `--force` or the older
+/// `--overwrite` (the moving force, once `--force`, is `--moving-force`;
+/// the old `--force 100kN` is a usage error, exit 2, not a silent change).
+#[test]
+fn vbi_replaces_its_time_series_only_with_force() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("vbi.csv");
+    let vbi = || {
+        let mut c = bin();
+        c.args(["vbi", "setups/vbi_table_2_3.toml", "--elements", "10", "--time-series"]).arg(&out);
+        c
+    };
+    std::fs::write(&out, "keep me").unwrap();
+    let err = stderr_of(&vbi().assert().code(2));
+    assert!(err.contains("exists") && err.contains("--force"), "{err}");
+    assert_eq!(std::fs::read_to_string(&out).unwrap(), "keep me");
+    for flag in ["--force", "--overwrite"] {
+        std::fs::write(&out, "keep me").unwrap();
+        vbi().arg(flag).assert().success();
+        assert!(std::fs::read_to_string(&out).unwrap().starts_with("time,"), "{flag}");
+    }
+    bin().args(["vbi", "setups/vbi_table_2_3.toml", "--vehicle", "force", "--force", "100kN"]).assert().code(2);
+}

@@ -49,7 +49,7 @@ fn flags_override_the_config() {
     let v = json(&[
         "--vehicle",
         "force",
-        "--force",
+        "--moving-force",
         "50kN",
         "--bridge-length",
         "20m",
