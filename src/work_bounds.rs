@@ -11,7 +11,9 @@
 
 /// Time steps of one time-domain run: the car over a road, or a vehicle
 /// over a bridge. 5e6 steps are 83 min of driving at a 1 ms step, and hold
-/// about 0.5 GB of a full car's histories (12 samples of 8 bytes a step).
+/// about 0.5 GB of a full car's histories (12 samples of 8 bytes a step);
+/// with the road and the metrics' FFT scratch, a run at the bound peaks at
+/// about 1.2 GB (measured: `simulate --dx 1e-4m` on the default 500 m).
 pub const TIME_STEPS: usize = 5_000_000;
 
 /// Samples of one generated road track (length / spacing): 2^26, a 670 km
