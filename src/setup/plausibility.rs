@@ -71,6 +71,9 @@ const RULES: &[Rule] = &[
     rule("hardpoints.loaded_radius", Dimension::Length, 0.15, 0.6),
     rule("static_camber", Dimension::Angle, -10.0 * DEG, 10.0 * DEG),
     rule("toe", Dimension::Angle, -5.0 * DEG, 5.0 * DEG),
+    // The front share of the brake force: a rear-engined car's 50 % to a
+    // front-heavy saloon's 80 %, with room either way.
+    rule("sheet.brake_bias", Dimension::Fraction, 0.3, 0.9),
     // What a team can fit: the same ranges as the parts the ride reads.
     rule("spring_catalogue.rates", Dimension::Stiffness, SPRING.0, SPRING.1),
     rule("spring_catalogue.step", Dimension::Stiffness, 0.01 * SPRING.0, 0.1 * SPRING.1),
@@ -280,6 +283,22 @@ mod tests {
         let w = implausible_after(("heave_damper = \"503.2 N s/m\"", "heave_damper = \"5 N s/m\""));
         assert_eq!(w.len(), 1, "{w:?}");
         assert!(w[0].to_string().contains("front.suspension.decoupled.heave_damper = 5 N s/m"), "{}", w[0]);
+    }
+
+    /// A brake bias of 5 % (a slip for 55 %) is named with its range; the
+    /// club car's 58 % stands.
+    #[test]
+    fn an_implausible_brake_bias_is_named() {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/setups/club_single_seater.toml");
+        let text = std::fs::read_to_string(path).unwrap();
+        let club = parse_setup(&text, "club.toml").unwrap();
+        assert_eq!(implausible_values(&club), vec![]);
+        let edited = text.replacen("brake_bias = \"58 %\"", "brake_bias = \"5 %\"", 1);
+        assert_ne!(edited, text);
+        let w = implausible_values(&parse_setup(&edited, "club.toml").unwrap());
+        assert_eq!(w.len(), 1, "{w:?}");
+        assert_eq!((w[0].field.as_str(), w[0].value.as_str()), ("sheet.brake_bias", "5 %"));
+        assert_eq!((w[0].low.as_str(), w[0].high.as_str()), ("30 %", "90 %"));
     }
 
     /// The pad, adjuster and sheet fields follow the same rule as the
