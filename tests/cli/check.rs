@@ -24,6 +24,17 @@ fn edited(from: &str, to: &str) -> (tempfile::TempDir, std::path::PathBuf) {
     (dir, path)
 }
 
+/// The FSAE setup with `from` replaced by `to` warns with `expected` on
+/// `check` (exit 0) and on `ride`, and `check --strict` refuses it.
+fn warned_everywhere_and_refused_by_strict(from: &str, to: &str, expected: &str) {
+    let (_d, path) = edited(from, to);
+    let check = stderr(bin().arg("check").arg(&path), 0);
+    assert!(check.contains(expected), "{check}");
+    let ride = stderr(bin().arg("ride").arg(&path), 0);
+    assert!(ride.contains(expected), "{ride}");
+    stderr(bin().args(["check", "--strict"]).arg(&path), 2);
+}
+
 fn stderr(cmd: &mut Command, code: i32) -> String {
     String::from_utf8(cmd.assert().code(code).get_output().stderr.clone()).unwrap()
 }
@@ -83,14 +94,12 @@ fn a_typed_caster_that_differs_from_the_hardpoints_is_warned_about() {
 /// the value and the plausible range, from check and from ride alike.
 #[test]
 fn an_implausible_value_is_a_warning_with_its_range() {
-    let (_d, path) = edited("heave_damper = \"503.2 N s/m\"", "heave_damper = \"5 N s/m\"");
-    let expected = "front.suspension.decoupled.heave_damper = 5 N s/m is outside the plausible range for a car, \
-                    20 N s/m to 100000 N s/m";
-    let check = stderr(bin().arg("check").arg(&path), 0);
-    assert!(check.contains(expected), "{check}");
-    let ride = stderr(bin().arg("ride").arg(&path), 0);
-    assert!(ride.contains(expected), "{ride}");
-    stderr(bin().args(["check", "--strict"]).arg(&path), 2);
+    warned_everywhere_and_refused_by_strict(
+        "heave_damper = \"503.2 N s/m\"",
+        "heave_damper = \"5 N s/m\"",
+        "front.suspension.decoupled.heave_damper = 5 N s/m is outside the plausible range for a car, \
+         20 N s/m to 100000 N s/m",
+    );
 }
 
 /// A tyre file that does not exist: check refuses what every handling
@@ -150,12 +159,12 @@ fn a_bar_rate_no_bar_position_gives_is_warned_about() {
 /// map's click 0 (300 N s/m, 5 % a click to click 25).
 #[test]
 fn a_damper_coefficient_no_click_gives_is_warned_about() {
-    let (_d, path) = edited("heave_damper = \"503.2 N s/m\"", "heave_damper = \"200 N s/m\"");
-    let expected = "front.suspension.decoupled.heave_damper = 200 N s/m is outside the click map of \
-                    front.dampers.heave, 300 N s/m to ";
-    let check = stderr(bin().arg("check").arg(&path), 0);
-    assert!(check.contains(expected), "{check}");
-    stderr(bin().args(["check", "--strict"]).arg(&path), 2);
+    warned_everywhere_and_refused_by_strict(
+        "heave_damper = \"503.2 N s/m\"",
+        "heave_damper = \"200 N s/m\"",
+        "front.suspension.decoupled.heave_damper = 200 N s/m is outside the click map of front.dampers.heave, \
+         300 N s/m to ",
+    );
 }
 
 /// When the pad cannot be solved, the warnings come first: a fuel load of
