@@ -35,12 +35,6 @@ use crate::statics::{Equilibrium, Pad};
 
 use super::SheetError;
 
-/// The thesis's chapter 3 roads (three Table 3.2 roads at 60 km/h): the
-/// TUI Optimise tab's "thesis" road choice. The sheet itself runs the car's
-/// own road (`own_scenario`).
-pub const THESIS_SCENARIO: &str = include_str!("../../setups/scenarios/thesis_chapter3.toml");
-/// Name of [`THESIS_SCENARIO`] in notes and errors.
-pub const THESIS_SCENARIO_NAME: &str = "setups/scenarios/thesis_chapter3.toml";
 /// Speed of the sheet's yaw moment diagram [m/s].
 pub const YMD_SPEED: f64 = 15.0;
 /// Velocity range of the damper curves and where table curves are read

@@ -39,11 +39,16 @@ use crate::optimise::sqp::SqpOptions;
 use crate::optimise::{FullCarOutcome, FullCarProblem, Limits, ObjectiveWeights, SolveStatus, Variable, optimise};
 use crate::road::{RoadClass, RoadPsd};
 use crate::setup::Setup;
-use crate::sheet::analyses::{THESIS_SCENARIO, THESIS_SCENARIO_NAME};
 use crate::tui::action::Action;
 use crate::tui::app::Model;
 use crate::tui::worker::JobKey;
 use crate::units::{self, Dimension};
+
+/// The thesis's chapter 3 roads (three Table 3.2 roads at 60 km/h): the
+/// "thesis" road choice (the sheet runs the car's own road instead).
+const THESIS_SCENARIO: &str = include_str!("../../../setups/scenarios/thesis_chapter3.toml");
+/// Name of [`THESIS_SCENARIO`] in notes and errors.
+const THESIS_SCENARIO_NAME: &str = "setups/scenarios/thesis_chapter3.toml";
 
 const TITLE: &str = "Optimise";
 
