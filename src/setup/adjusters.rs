@@ -171,11 +171,10 @@ pub fn warnings(setup: &super::model::Setup) -> Vec<String> {
     use crate::units::{Dimension, format_display};
     let mut found = Vec::new();
     for (name, axle) in [("front", &setup.front), ("rear", &setup.rear)] {
-        for (key, element, coefficient, spec) in click_dampers(axle) {
-            let map = spec.click_map.as_ref().map(|m| m.coefficients()).unwrap_or_default();
-            let (low, high) = map.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &c| (l.min(c), h.max(c)));
+        for ClickDamper { coefficient_key: key, element, coefficient, clicks, .. } in click_dampers(axle) {
+            let (low, high) = clicks.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &c| (l.min(c), h.max(c)));
             // Relative 1e-9 as for the bar below.
-            if map.len() >= 2 && (coefficient < low * (1.0 - 1e-9) || coefficient > high * (1.0 + 1e-9)) {
+            if coefficient < low * (1.0 - 1e-9) || coefficient > high * (1.0 + 1e-9) {
                 let shown = |si| format_display(si, Dimension::Damping);
                 found.push(format!(
                     "{name}.suspension.{key} = {} is outside the click map of {name}.dampers.{element}, {} to {}: \
@@ -210,10 +209,25 @@ pub fn warnings(setup: &super::model::Setup) -> Vec<String> {
     found
 }
 
-/// The dampers of `axle` whose clicks are adjusters (a click map and no
-/// force-velocity curve): the key of the coefficient under `suspension`,
-/// the damper's key under `dampers`, the coefficient [N s/m] and its spec.
-fn click_dampers(axle: &super::model::Axle) -> Vec<(&'static str, &'static str, f64, &super::model::DamperSpec)> {
+/// A damper whose clicks are an adjuster (`docs/statics.md`, Damper
+/// clicks): a click map of two or more clicks and no force-velocity curve
+/// (the map gives the linear coefficient at each click, not a curve's shape).
+pub struct ClickDamper<'a> {
+    /// The key of its linear coefficient under `suspension`
+    /// (`corner.damper`, `decoupled.heave_damper`).
+    pub coefficient_key: &'static str,
+    /// Its key under `dampers` (`corner`, `heave`, `roll`).
+    pub element: &'static str,
+    /// The linear coefficient the analyses read [N s/m].
+    pub coefficient: f64,
+    /// Its spec (the click map, the `clicks` record).
+    pub spec: &'a super::model::DamperSpec,
+    /// The coefficient at each click, click 0 first [N s/m].
+    pub clicks: Vec<f64>,
+}
+
+/// The dampers of `axle` whose clicks are adjusters, in `dampers` order.
+pub fn click_dampers(axle: &super::model::Axle) -> Vec<ClickDamper<'_>> {
     use super::model::Suspension;
     let Some(dampers) = &axle.dampers else { return Vec::new() };
     let candidates = match &axle.suspension {
@@ -225,8 +239,10 @@ fn click_dampers(axle: &super::model::Axle) -> Vec<(&'static str, &'static str, 
     };
     candidates
         .into_iter()
-        .filter_map(|(key, element, c, spec)| {
-            spec.filter(|s| s.click_map.is_some() && !s.has_curve()).map(|s| (key, element, c, s))
+        .filter_map(|(coefficient_key, element, coefficient, spec)| {
+            let spec = spec.filter(|s| !s.has_curve())?;
+            let clicks = spec.click_map.as_ref()?.coefficients();
+            (clicks.len() >= 2).then_some(ClickDamper { coefficient_key, element, coefficient, spec, clicks })
         })
         .collect()
 }

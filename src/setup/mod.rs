@@ -20,6 +20,7 @@ pub(crate) mod tyre_file;
 pub(crate) mod validate;
 
 pub use adjusters::warnings as adjuster_warnings;
+pub use adjusters::{ClickDamper, click_dampers};
 pub use document::SetupDocument;
 pub use error::{FieldError, SetupError};
 pub use hardpoints::named_points;

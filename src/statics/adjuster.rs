@@ -20,7 +20,7 @@
 
 use std::fmt;
 
-use crate::setup::{Axle, DamperSpec, LengthAdjuster, Setup, Suspension};
+use crate::setup::{Axle, ClickDamper, LengthAdjuster, Setup, Suspension, click_dampers};
 use crate::units::{Dimension, format_display};
 
 /// An axle index: 0 front, 1 rear.
@@ -228,8 +228,7 @@ fn length_adjuster(axle: &Axle, kind: Kind) -> Option<LengthAdjuster> {
 fn has(axle: &Axle, kind: Kind) -> bool {
     match kind {
         Kind::Bar => axle.adjusters.as_ref().is_some_and(|a| a.bar.is_some()),
-        // (The places' axle index does not enter what the axle's dampers are.)
-        k if k.is_clicks() => click_places(axle, 0).iter().any(|&p| click_kind(axle, p) == Some(k)),
+        // Damper clicks are found by their places (`click_places`).
         _ => length_adjuster(axle, kind).is_some(),
     }
 }
@@ -277,54 +276,33 @@ fn bar_position(axle: &Axle) -> f64 {
     1.0 + table_position(&rates, rate)
 }
 
-/// The places of `axle`'s (index `a`) dampers whose clicks are adjusters:
-/// the corner dampers (one axle element) or a decoupled axle's heave and
-/// roll dampers, each with a click map of two or more clicks and no
-/// force-velocity curve (the map gives the linear coefficient at each
-/// click; a curve's shape at other clicks is not known).
+/// The places of `axle`'s (index `a`) dampers whose clicks are adjusters
+/// (`setup::click_dampers`): the corner dampers (one axle element) or a
+/// decoupled axle's heave and roll dampers.
 fn click_places(axle: &Axle, a: AxleIndex) -> Vec<Place> {
-    let candidates = match axle.suspension {
-        Suspension::Corner(_) => vec![Place::Axle(a)],
-        Suspension::Decoupled(_) => {
-            vec![Place::Damper(a, DamperElement::Heave), Place::Damper(a, DamperElement::Roll)]
-        }
-    };
-    candidates.into_iter().filter(|&p| click_map(axle, p).is_some()).collect()
+    click_dampers(axle)
+        .iter()
+        .map(|d| match d.element {
+            "heave" => Place::Damper(a, DamperElement::Heave),
+            "roll" => Place::Damper(a, DamperElement::Roll),
+            _ => Place::Axle(a),
+        })
+        .collect()
 }
 
-/// The damper spec of a click place, its key (`corner`, `heave`, `roll`),
-/// and its click map's coefficients [N s/m], when its clicks are an adjuster.
-fn click_map(axle: &Axle, place: Place) -> Option<(&'static str, &DamperSpec, Vec<f64>)> {
-    let dampers = axle.dampers.as_ref()?;
-    let (key, spec) = match (place, &axle.suspension) {
-        (Place::Axle(_), Suspension::Corner(_)) => ("corner", dampers.corner.as_ref()?),
-        (Place::Damper(_, DamperElement::Heave), Suspension::Decoupled(_)) => ("heave", dampers.heave.as_ref()?),
-        (Place::Damper(_, DamperElement::Roll), Suspension::Decoupled(_)) => ("roll", dampers.roll.as_ref()?),
-        _ => return None,
+/// The damper of a click place, when its clicks are an adjuster.
+fn click_map(axle: &Axle, place: Place) -> Option<ClickDamper<'_>> {
+    let element = match place {
+        Place::Axle(_) => "corner",
+        Place::Damper(_, e) => e.name(),
+        Place::Corner(..) => return None,
     };
-    let coefficients = spec.click_map.as_ref()?.coefficients();
-    (coefficients.len() >= 2 && !spec.has_curve()).then_some((key, spec, coefficients))
+    click_dampers(axle).into_iter().find(|d| d.element == element)
 }
 
 /// The click kind at `place` (from the name of the adjuster its map counts).
 fn click_kind(axle: &Axle, place: Place) -> Option<Kind> {
-    let (_, spec, _) = click_map(axle, place)?;
-    spec.click_map.as_ref().map(|m| Kind::of_click_adjuster(&m.adjuster))
-}
-
-/// The linear damper coefficient a click place sets [N s/m], and its key
-/// under `suspension` (`corner.damper`, `decoupled.heave_damper`).
-fn damper_coefficient(axle: &Axle, place: Place) -> Option<(f64, &'static str)> {
-    match (&axle.suspension, place) {
-        (Suspension::Corner(c), Place::Axle(_)) => Some((c.damper.si(), "corner.damper")),
-        (Suspension::Decoupled(d), Place::Damper(_, DamperElement::Heave)) => {
-            Some((d.heave_damper.si(), "decoupled.heave_damper"))
-        }
-        (Suspension::Decoupled(d), Place::Damper(_, DamperElement::Roll)) => {
-            Some((d.roll_damper.si(), "decoupled.roll_damper"))
-        }
-        _ => None,
-    }
+    click_map(axle, place)?.spec.click_map.as_ref().map(|m| Kind::of_click_adjuster(&m.adjuster))
 }
 
 /// Every adjuster `setup` defines, front before rear, corners left before
@@ -424,7 +402,7 @@ impl Adjuster {
     fn table(self, axle: &Axle) -> Option<(Vec<f64>, f64)> {
         match self.kind {
             Kind::Bar => bar_rates(axle).map(|r| (r, 1.0)),
-            k if k.is_clicks() => click_map(axle, self.place).map(|(_, _, c)| (c, 0.0)),
+            k if k.is_clicks() => click_map(axle, self.place).map(|d| (d.clicks, 0.0)),
             _ => None,
         }
     }
@@ -471,6 +449,18 @@ impl Adjuster {
     /// The position as text in the adjuster's terms, to 0.01 of a turn or
     /// mm (`"1.74 turns (2.61 mm)"`, `"3"`): what a setup sheet shows.
     pub fn show(self, setup: &Setup, position: f64) -> String {
+        self.shown(setup, position, |below, above| format!("between {below} and {above}"))
+    }
+
+    /// [`Self::show`] in at most 20 characters for a list: a bar or
+    /// damper between two positions as `"10-11 (503.2 N s/m)"`.
+    pub fn show_short(self, setup: &Setup, position: f64) -> String {
+        self.shown(setup, position, |below, above| format!("{below}-{above}"))
+    }
+
+    /// The position as text, `between(below, above)` naming a bar or damper
+    /// position that lies between two.
+    fn shown(self, setup: &Setup, position: f64, between: impl Fn(f64, f64) -> String) -> String {
         let short = |x: f64| {
             let text = format!("{x:.2}");
             let text = text.trim_end_matches('0').trim_end_matches('.');
@@ -486,20 +476,10 @@ impl Adjuster {
         match self.unit(setup) {
             (_, "position" | "click") if position.fract() == 0.0 => format!("{position}{}", value_at(position)),
             (_, "position" | "click") => {
-                format!("between {} and {}{}", position.floor(), position.ceil(), value_at(position))
+                format!("{}{}", between(position.floor(), position.ceil()), value_at(position))
             }
             (pitch, "turn") => format!("{} turns ({} mm)", short(position / pitch), short(position * 1e3)),
             _ => format!("{} mm", short(position * 1e3)),
-        }
-    }
-
-    /// [`Self::show`] in at most 20 characters for a list: a bar or
-    /// damper between two positions as `"10-11 (503.2 N s/m)"`.
-    pub fn show_short(self, setup: &Setup, position: f64) -> String {
-        let long = self.show(setup, position);
-        match long.strip_prefix("between ") {
-            Some(rest) if self.kind.is_table() => rest.replacen(" and ", "-", 1),
-            _ => long,
         }
     }
 
@@ -651,7 +631,7 @@ impl Adjuster {
     /// record of its clicks (`clicks.<adjuster>`) where it keeps one and
     /// the position is a whole click.
     fn write_clicks(self, axle: &mut Axle, position: f64) {
-        let Some((_, _, table)) = click_map(axle, self.place) else { return };
+        let Some(table) = click_map(axle, self.place).map(|d| d.clicks) else { return };
         let coefficient = crate::units::Damping::new(table_value(&table, position));
         match (&mut axle.suspension, self.place) {
             (Suspension::Corner(c), _) => c.damper = coefficient,
@@ -675,10 +655,7 @@ impl Adjuster {
     fn position_of(self, axle: &Axle) -> f64 {
         match self.kind {
             Kind::Bar => bar_position(axle),
-            k if k.is_clicks() => match (self.table(axle), damper_coefficient(axle, self.place)) {
-                (Some((table, _)), Some((c, _))) => table_position(&table, c),
-                _ => 0.0,
-            },
+            k if k.is_clicks() => click_map(axle, self.place).map_or(0.0, |d| table_position(&d.clicks, d.coefficient)),
             kind => length_adjuster(axle, kind)
                 .map_or(0.0, |l| if self.side() == 0 { l.position.left.si() } else { l.position.right.si() }),
         }
@@ -695,16 +672,15 @@ impl Adjuster {
         let mut keys = Vec::new();
         match self.kind {
             k if k.is_clicks() => {
-                if let Some((c, key)) = damper_coefficient(axle, self.place) {
-                    let text = format_display(c, Dimension::Damping);
-                    keys.push((format!("{name}.suspension.{key}"), toml_edit::Value::from(text)));
-                }
-                if let Some((element, spec, _)) = click_map(axle, self.place)
-                    && let Some(map) = &spec.click_map
-                    && let Some(click) = spec.clicks.as_ref().and_then(|c| c.get(&map.adjuster))
-                {
-                    let key = format!("{name}.dampers.{element}.clicks.{}", map.adjuster);
-                    keys.push((key, toml_edit::Value::from(*click)));
+                if let Some(d) = click_map(axle, self.place) {
+                    let text = format_display(d.coefficient, Dimension::Damping);
+                    keys.push((format!("{name}.suspension.{}", d.coefficient_key), toml_edit::Value::from(text)));
+                    if let Some(map) = &d.spec.click_map
+                        && let Some(click) = d.spec.clicks.as_ref().and_then(|c| c.get(&map.adjuster))
+                    {
+                        let key = format!("{name}.dampers.{}.clicks.{}", d.element, map.adjuster);
+                        keys.push((key, toml_edit::Value::from(*click)));
+                    }
                 }
             }
             Kind::Bar => {
