@@ -153,9 +153,9 @@ fn push_exact(out: &mut Vec<u8>, v: f64) {
 
 /// Rows read, then evaluated over every core, per chunk: enough to keep the
 /// cores busy, few enough that memory does not grow with the file.
-const CHUNK_ROWS: usize = 16_384;
+const CHUNK_ROWS: usize = 4_096;
 /// Rows one task of a chunk parses, evaluates and formats.
-const TASK_ROWS: usize = 1_024;
+const TASK_ROWS: usize = 256;
 
 /// Where the columns of an `--inputs` file are.
 struct InputColumns {
@@ -219,22 +219,27 @@ impl InputColumns {
     }
 }
 
-/// Read up to `records.len()` records into `records` (reused); the count,
-/// and the CSV error that stopped the read early, if any, naming its line.
+/// Read up to [`CHUNK_ROWS`] records into `records`, reusing the records
+/// it holds and adding more only while the file has them (a short file
+/// allocates only what it needs); the count, and the CSV error that
+/// stopped the read early, if any, naming its line.
 fn read_chunk(
     reader: &mut csv::Reader<std::fs::File>,
-    records: &mut [csv::StringRecord],
+    records: &mut Vec<csv::StringRecord>,
     first_line: usize,
     file: &str,
 ) -> (usize, Option<CliError>) {
-    for (filled, record) in records.iter_mut().enumerate() {
-        match reader.read_record(record) {
+    for filled in 0..CHUNK_ROWS {
+        if filled == records.len() {
+            records.push(csv::StringRecord::new());
+        }
+        match reader.read_record(&mut records[filled]) {
             Ok(true) => {}
             Ok(false) => return (filled, None),
             Err(e) => return (filled, Some(CliError::bad(format!("{file}:{}: {e}", first_line + filled)))),
         }
     }
-    (records.len(), None)
+    (CHUNK_ROWS, None)
 }
 
 /// Read `reader` in chunks of [`CHUNK_ROWS`] reused records; `work` a chunk
@@ -248,8 +253,8 @@ fn pipeline<S: Send>(
     work: impl Fn(&[csv::StringRecord], usize, &mut S) -> Result<(), CliError> + Sync,
     mut emit: impl FnMut(&mut S) -> Result<(), CliError>,
 ) -> Result<(), CliError> {
-    let mut current = vec![csv::StringRecord::new(); CHUNK_ROWS];
-    let mut next = vec![csv::StringRecord::new(); CHUNK_ROWS];
+    let mut current = Vec::new();
+    let mut next = Vec::new();
     let mut first_line = 2;
     let (mut filled, mut failure) = read_chunk(reader, &mut current, first_line, file);
     loop {
