@@ -2,7 +2,8 @@
 //! ISO 8608 road (or every road of a scenario file).
 
 use std::io::Write;
-use std::path::PathBuf;
+use std::ops::ControlFlow;
+use std::path::{Path, PathBuf};
 
 use serde_json::{Value, json};
 
@@ -12,10 +13,10 @@ use super::vehicle_args::{AxleArg, ModelArg, RoadChoice, metrics_json, quarter_c
 use crate::dynamics::ModelKind;
 use crate::dynamics::metrics::RideMetrics;
 use crate::dynamics::model::RideModel;
-use crate::dynamics::scenario::{RoadRun, RunError, time_run, time_run_on_profile};
+use crate::dynamics::scenario::{RoadRun, RunError, road_profile, time_run_observed};
 use crate::dynamics::scenario_file::{NamedRun, parse_scenario};
-use crate::dynamics::time_domain::TimeHistory;
-use crate::road::FrequencyBand;
+use crate::dynamics::time_domain::{RunSummary, Step, StepObserver};
+use crate::road::{FrequencyBand, Profile};
 
 use super::quantity_arg::{self, quantity};
 use crate::units::{Length, dim};
@@ -93,13 +94,13 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<(), CliError> {
     }
     let setup = super::load_resolved(&args.file)?;
     let kind: ModelKind = args.model.into();
+    let front = args.axle == AxleArg::Front;
+    let time_series = args.time_series.as_deref().map(|path| (path, args.force));
     if let Some(csv) = &args.road_csv {
         let profile = crate::road::csv_import::read_profile_csv(csv)?;
         let v = speed(&args.speed)?;
-        let (model, history, m) = time_run_on_profile(&setup, kind, args.axle == AxleArg::Front, &profile, v)?;
-        if let Some(path) = &args.time_series {
-            write_time_series(path, &model, &history, args.force)?;
-        }
+        let (model, summary, m) =
+            observed_run(time_series, |observer| time_run_observed(&setup, kind, front, &profile, v, observer))?;
         let run = RoadRun {
             psd: crate::road::RoadPsd { gd_n0: f64::NAN, w: f64::NAN },
             band: FrequencyBand::ISO,
@@ -110,7 +111,7 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<(), CliError> {
         };
         let named = NamedRun { name: csv.display().to_string(), weight: 1.0, run };
         return match args.format {
-            OutputFormat::Json => write_json(out, &run_json(&named, &model, &history, &m, kind)),
+            OutputFormat::Json => write_json(out, &run_json(&named, &model, &summary, &m, kind)),
             _ => {
                 writeln!(out, "{}: {:?} car on {} at {:.1} km/h\n", setup.car.name, kind, named.name, v * 3.6)?;
                 out.write_all(metrics_table(&m).as_bytes())?;
@@ -120,13 +121,14 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<(), CliError> {
     }
     let list = runs(&args.road, args.scenario.as_ref(), &args.speed, args.length.si(), args.dx.si(), args.seed)?;
     let mut results = Vec::new();
-    for named in &list {
-        let (model, history, metrics) = time_run(&setup, kind, args.axle == AxleArg::Front, &named.run)?;
-        results.push((named, model, history, metrics));
-    }
-    if let Some(path) = &args.time_series {
-        let (_, model, history, _) = &results[0];
-        write_time_series(path, model, history, args.force)?;
+    for (index, named) in list.iter().enumerate() {
+        let profile: Profile = road_profile(&setup, kind, &named.run)?;
+        // The time series is the first run's.
+        let series = if index == 0 { time_series } else { None };
+        let (model, summary, metrics) = observed_run(series, |observer| {
+            time_run_observed(&setup, kind, front, &profile, named.run.speed, observer)
+        })?;
+        results.push((named, model, summary, metrics));
     }
     match args.format {
         OutputFormat::Json => {
@@ -156,12 +158,146 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<(), CliError> {
     }
 }
 
-fn run_json(named: &NamedRun, model: &RideModel, history: &TimeHistory, m: &RideMetrics, kind: ModelKind) -> Value {
+/// Make a run with `run`, its time series streamed to `time_series`
+/// (path, overwrite) as it is made when asked for: written atomically, so
+/// a run that fails leaves no file (and an existing one untouched). The
+/// run steps on its own thread and hands blocks of steps to this one,
+/// which formats and writes them: the two overlap, and memory holds only
+/// the blocks in flight.
+fn observed_run<T: Send>(
+    time_series: Option<(&Path, bool)>,
+    run: impl FnOnce(&mut dyn StepObserver) -> Result<T, RunError> + Send,
+) -> Result<T, CliError> {
+    let Some((path, force)) = time_series else {
+        return Ok(run(&mut ())?);
+    };
+    let mut outcome = None;
+    let written = crate::atomic_write::write_atomic_with(path, force, |out| {
+        let (sender, receiver) = std::sync::mpsc::sync_channel(BLOCKS_IN_FLIGHT);
+        std::thread::scope(|scope| {
+            let stepping = scope.spawn(move || run(&mut StepBlocks { sender, stride: 0, block: Vec::new() }));
+            let written = write_blocks(out, &receiver);
+            // A write error drops the receiver, which stops the run at its next block.
+            drop(receiver);
+            let result = stepping.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic));
+            let failed = result.is_err();
+            outcome = Some(result);
+            match written {
+                Err(e) => Err(e),
+                Ok(()) if failed => Err(std::io::Error::other("the run failed")),
+                Ok(()) => Ok(()),
+            }
+        })
+    });
+    match (outcome, written) {
+        (Some(Err(e)), _) => Err(e.into()),
+        (_, Err(e)) => Err(super::output_error("--time-series", path, &e)),
+        (Some(Ok(value)), Ok(())) => Ok(value),
+        (None, Ok(())) => unreachable!("the writer ran the run"),
+    }
+}
+
+/// Steps a block holds, and blocks queued between the run and the writer.
+const BLOCK_STEPS: usize = 4096;
+const BLOCKS_IN_FLIGHT: usize = 2;
+
+/// What the run's thread sends the writer.
+enum TimeSeriesBlock {
+    /// The CSV header line and the numbers a row has.
+    Header(String, usize),
+    /// Rows of numbers, a row after the other.
+    Rows(Vec<f64>),
+}
+
+/// The observer on the run's thread: each step's numbers, in the order of
+/// the time series' columns, gathered into blocks and sent.
+struct StepBlocks {
+    sender: std::sync::mpsc::SyncSender<TimeSeriesBlock>,
+    /// Numbers a row has.
+    stride: usize,
+    block: Vec<f64>,
+}
+
+impl StepBlocks {
+    fn send(&mut self, block: TimeSeriesBlock) -> ControlFlow<()> {
+        match self.sender.send(block) {
+            Ok(()) => ControlFlow::Continue(()),
+            Err(_) => ControlFlow::Break(()),
+        }
+    }
+}
+
+impl StepObserver for StepBlocks {
+    fn start(&mut self, model: &RideModel, _dt: f64, _steps: usize) {
+        let mut header = String::from("t,body_accel,pitch_accel,roll_accel");
+        for c in &model.corners {
+            header.push_str(&format!(",travel_{0},tyre_load_{0}", c.name));
+        }
+        header.push('\n');
+        self.stride = 4 + 2 * model.corners.len();
+        self.block = Vec::with_capacity(BLOCK_STEPS * self.stride);
+        let _ = self.send(TimeSeriesBlock::Header(header, self.stride));
+    }
+
+    fn step(&mut self, step: &Step) -> ControlFlow<()> {
+        self.block.extend_from_slice(&[step.t, step.body_accel, step.pitch_accel, step.roll_accel]);
+        for (travel, load) in step.travel.iter().zip(step.tyre_load) {
+            self.block.extend_from_slice(&[*travel, *load]);
+        }
+        if self.block.len() < BLOCK_STEPS * self.stride {
+            return ControlFlow::Continue(());
+        }
+        let full = std::mem::replace(&mut self.block, Vec::with_capacity(BLOCK_STEPS * self.stride));
+        self.send(TimeSeriesBlock::Rows(full))
+    }
+}
+
+impl Drop for StepBlocks {
+    /// The last, partly filled block, when the run ends.
+    fn drop(&mut self) {
+        if !self.block.is_empty() {
+            let rest = std::mem::take(&mut self.block);
+            let _ = self.send(TimeSeriesBlock::Rows(rest));
+        }
+    }
+}
+
+/// Write the time series as its blocks arrive: the header, then a row per
+/// step, `t,body_accel,pitch_accel,roll_accel` and `travel_<corner>,tyre_load_<corner>`
+/// per corner (SI: s, m/s^2, rad/s^2, m, N), numbers as Rust's `{}`.
+fn write_blocks(out: &mut dyn Write, receiver: &std::sync::mpsc::Receiver<TimeSeriesBlock>) -> std::io::Result<()> {
+    let mut stride = 1;
+    let mut text = Vec::new();
+    for block in receiver {
+        match block {
+            TimeSeriesBlock::Header(header, numbers) => {
+                stride = numbers;
+                out.write_all(header.as_bytes())?;
+            }
+            TimeSeriesBlock::Rows(values) => {
+                text.clear();
+                for row in values.chunks(stride) {
+                    for (i, value) in row.iter().enumerate() {
+                        if i > 0 {
+                            text.push(b',');
+                        }
+                        crate::number_text::push_shortest(&mut text, *value);
+                    }
+                    text.push(b'\n');
+                }
+                out.write_all(&text)?;
+            }
+        }
+    }
+    Ok(())
+}
+
+fn run_json(named: &NamedRun, model: &RideModel, summary: &RunSummary, m: &RideMetrics, kind: ModelKind) -> Value {
     let mut map = metrics_json(m);
     map.insert("name".into(), json!(named.name));
     map.insert("speed".into(), json!(named.run.speed));
-    map.insert("time_step".into(), json!(history.dt));
-    map.insert("unconverged_steps".into(), json!(history.unconverged_steps));
+    map.insert("time_step".into(), json!(summary.dt));
+    map.insert("unconverged_steps".into(), json!(summary.unconverged_steps));
     if kind == ModelKind::Quarter {
         map.insert("quarter_car".into(), quarter_car_json(model));
     }
@@ -190,32 +326,4 @@ pub fn metrics_table(m: &RideMetrics) -> String {
         ]);
     }
     format!("{}{}", body.render(), corners.render())
-}
-
-fn write_time_series(path: &std::path::Path, model: &RideModel, h: &TimeHistory, force: bool) -> Result<(), CliError> {
-    use crate::number_text::push_shortest;
-    let mut header = String::from("t,body_accel,pitch_accel,roll_accel");
-    for c in &model.corners {
-        header.push_str(&format!(",travel_{0},tyre_load_{0}", c.name));
-    }
-    header.push('\n');
-    crate::atomic_write::write_atomic_with(path, force, |out| {
-        out.write_all(header.as_bytes())?;
-        crate::text_output::write_rows(out, h.time.len(), |k, row| {
-            for (i, value) in [h.time[k], h.body_accel[k], h.pitch_accel[k], h.roll_accel[k]].into_iter().enumerate() {
-                if i > 0 {
-                    row.push(b',');
-                }
-                push_shortest(row, value);
-            }
-            for i in 0..model.corners.len() {
-                row.push(b',');
-                push_shortest(row, h.travel[i][k]);
-                row.push(b',');
-                push_shortest(row, h.tyre_load[i][k]);
-            }
-            row.push(b'\n');
-        })
-    })
-    .map_err(|e| super::output_error("--time-series", path, &e))
 }

@@ -15,6 +15,7 @@ pub(crate) mod model;
 pub(crate) mod newmark;
 pub(crate) mod piecewise_linear;
 pub(crate) mod road_input;
+pub(crate) mod run_metrics;
 pub(crate) mod scenario;
 pub(crate) mod scenario_file;
 pub(crate) mod spectral;
@@ -29,8 +30,12 @@ pub use metrics::{CornerMetrics, RideMetrics};
 pub use modal::{Mode, modes};
 pub use model::{Corner, ModelDamper, ModelError, ModelKind, RideModel, Track, build_model};
 pub use road_input::ProfileRoad;
+pub use run_metrics::MetricsObserver;
 pub use scenario::{GridMemo, RoadRun, RunError, RunGrid, SPECTRAL_POINTS, road_profile, spectral_run, time_run};
 pub use scenario_file::{NamedRun, ScenarioError, default_run, own_scenario, parse_scenario};
 pub use spectral::{SpectralOptions, TwoTrackSpectrum};
 pub use spectral_grid::SpectralGrid;
-pub use time_domain::{RoadInputs, SimulationError, TimeHistory, TimeOptions, metrics, simulate, simulate_newton};
+pub use time_domain::{
+    RoadInputs, RunSummary, SimulationError, Step, StepObserver, TimeHistory, TimeOptions, metrics, simulate,
+    simulate_newton, simulate_observed,
+};

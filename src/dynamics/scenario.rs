@@ -5,9 +5,10 @@
 use super::metrics::RideMetrics;
 use super::model::{ModelError, ModelKind, RideModel, build_model};
 use super::road_input::{ProfileRoad, PsdRoad};
+use super::run_metrics::MetricsObserver;
 use super::spectral::{SpectralOptions, spectral_response_on, spectral_responses_on};
 use super::spectral_grid::SpectralGrid;
-use super::time_domain::{SimulationError, TimeHistory, TimeOptions, metrics, simulate};
+use super::time_domain::{RunSummary, SimulationError, StepObserver, TimeHistory, TimeOptions, simulate_observed};
 use crate::kinematics::Resolved;
 use crate::road::{FrequencyBand, IsotropicCoherence, Method, Profile, RoadError, RoadPsd, RoadSpec, Tracks, generate};
 use crate::setup::Setup;
@@ -193,8 +194,8 @@ pub fn road_profile(setup: &Setup, kind: ModelKind, run: &RoadRun) -> Result<Pro
     generate(&spec, Method::Ifft)
 }
 
-/// Time-domain run on a generated road; the first second is start-up and
-/// left out of the metrics.
+/// Time-domain run on a generated road, the whole run kept (the TUI plots
+/// it); the first second is start-up and left out of the metrics.
 pub fn time_run(
     setup: &Resolved,
     kind: ModelKind,
@@ -205,10 +206,20 @@ pub fn time_run(
     time_run_on_profile(setup, kind, front_axle, &profile, run.speed)
 }
 
-/// Time-domain run on any profile (generated, or measured and read from
-/// CSV) at `speed` [m/s]; a one-track profile feeds both sides of a full
-/// car. The first second (at most a fifth of the run) is start-up and left
-/// out of the metrics.
+/// The metrics of a time-domain run on a generated road, without keeping
+/// the run (studies and the optimiser's verification need only these).
+pub fn time_metrics(
+    setup: &Resolved,
+    kind: ModelKind,
+    front_axle: bool,
+    run: &RoadRun,
+) -> Result<(RunSummary, RideMetrics), RunError> {
+    let profile = road_profile(setup, kind, run)?;
+    let (_, summary, m) = time_run_observed(setup, kind, front_axle, &profile, run.speed, &mut ())?;
+    Ok((summary, m))
+}
+
+/// [`time_run_observed`] keeping the whole run.
 pub fn time_run_on_profile(
     setup: &Resolved,
     kind: ModelKind,
@@ -216,13 +227,31 @@ pub fn time_run_on_profile(
     profile: &Profile,
     speed: f64,
 ) -> Result<(RideModel, TimeHistory, RideMetrics), RunError> {
+    let mut history = TimeHistory::empty();
+    let (model, summary, m) = time_run_observed(setup, kind, front_axle, profile, speed, &mut history)?;
+    history.unconverged_steps = summary.unconverged_steps;
+    Ok((model, history, m))
+}
+
+/// Time-domain run on any profile (generated, or measured and read from
+/// CSV) at `speed` [m/s], each step handed to `observer` as it is made;
+/// a one-track profile feeds both sides of a full car. The first second
+/// (at most a fifth of the run) is start-up and left out of the metrics.
+pub fn time_run_observed(
+    setup: &Resolved,
+    kind: ModelKind,
+    front_axle: bool,
+    profile: &Profile,
+    speed: f64,
+    observer: &mut dyn StepObserver,
+) -> Result<(RideModel, RunSummary, RideMetrics), RunError> {
     let model = build_model(setup, kind, front_axle)?;
     let road = ProfileRoad::new(profile, speed, model.wheelbase);
     let warmup = 1.0_f64.min(0.2 * road.duration());
     let options = TimeOptions { duration: road.duration(), max_step: profile.dx() / speed, warmup };
-    let history = simulate(&model, &road, &options)?;
-    let m = metrics(&model, &history, warmup);
-    Ok((model, history, m))
+    let mut metrics = MetricsObserver::new(warmup);
+    let summary = simulate_observed(&model, &road, &options, &mut [&mut metrics, observer])?;
+    Ok((model, summary, metrics.finish()))
 }
 
 #[cfg(test)]

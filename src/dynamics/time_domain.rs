@@ -20,12 +20,13 @@
 use crate::work_bounds::{self, TooMuchWork};
 use nalgebra::{DMatrix, DVector};
 
-use super::metrics::{CornerMetrics, RideMetrics, peak, rms};
+use super::metrics::RideMetrics;
 use super::modal::modes;
 use super::model::{Corner, RideModel};
 use super::newmark::{Forces, Newmark, StepStatus};
 use super::piecewise_linear::{CachedNewmark, PiecewiseLinearForces};
-use super::wk::weighted_rms;
+use super::run_metrics::MetricsObserver;
+use std::ops::ControlFlow;
 
 /// Road elevation and its rate under a tyre at a time.
 pub trait RoadInputs {
@@ -63,6 +64,111 @@ pub struct TimeHistory {
     pub tyre_load: Vec<Vec<f64>>,
     /// Steps where Newton did not converge.
     pub unconverged_steps: usize,
+}
+
+/// One step of a run, as a [`StepObserver`] sees it (ISO axes of the model, SI).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Step<'a> {
+    /// Time [s].
+    pub t: f64,
+    /// Body vertical acceleration at the sprung CG [m/s^2].
+    pub body_accel: f64,
+    /// Pitch acceleration [rad/s^2] (0 for the quarter car).
+    pub pitch_accel: f64,
+    /// Roll acceleration [rad/s^2] (0 unless full car).
+    pub roll_accel: f64,
+    /// Suspension compression per corner, in the model's corner order [m].
+    pub travel: &'a [f64],
+    /// Dynamic tyre load per corner (load minus static) [N].
+    pub tyre_load: &'a [f64],
+}
+
+/// What watches a run step by step, so that nothing has to hold the whole
+/// run: the metrics ([`MetricsObserver`]), a CSV writer streaming the
+/// time series, or a [`TimeHistory`] where the whole run is wanted.
+pub trait StepObserver {
+    /// Called once before the first step, with the time step [s] and the
+    /// number of steps after the initial state.
+    fn start(&mut self, _model: &RideModel, _dt: f64, _steps: usize) {}
+    /// One step (the initial state is step 0); `Break` ends the run there.
+    fn step(&mut self, step: &Step) -> ControlFlow<()>;
+}
+
+/// `()` watches nothing: a run for its metrics alone.
+impl StepObserver for () {
+    fn step(&mut self, _step: &Step) -> ControlFlow<()> {
+        ControlFlow::Continue(())
+    }
+}
+
+/// A run's time step and convergence, what a run reports besides its steps.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RunSummary {
+    /// Time step used [s].
+    pub dt: f64,
+    /// Steps where Newton did not converge.
+    pub unconverged_steps: usize,
+}
+
+impl StepObserver for TimeHistory {
+    fn start(&mut self, model: &RideModel, dt: f64, steps: usize) {
+        let corners = model.corners.len();
+        *self = TimeHistory {
+            dt,
+            time: Vec::with_capacity(steps + 1),
+            body_accel: Vec::with_capacity(steps + 1),
+            pitch_accel: Vec::with_capacity(steps + 1),
+            roll_accel: Vec::with_capacity(steps + 1),
+            travel: vec![Vec::with_capacity(steps + 1); corners],
+            tyre_load: vec![Vec::with_capacity(steps + 1); corners],
+            unconverged_steps: 0,
+        };
+    }
+
+    fn step(&mut self, step: &Step) -> ControlFlow<()> {
+        self.time.push(step.t);
+        self.body_accel.push(step.body_accel);
+        self.pitch_accel.push(step.pitch_accel);
+        self.roll_accel.push(step.roll_accel);
+        for (i, (travel, load)) in step.travel.iter().zip(step.tyre_load).enumerate() {
+            self.travel[i].push(*travel);
+            self.tyre_load[i].push(*load);
+        }
+        ControlFlow::Continue(())
+    }
+}
+
+impl TimeHistory {
+    /// An empty history, filled by running with it as the observer.
+    pub fn empty() -> Self {
+        TimeHistory {
+            dt: 0.0,
+            time: Vec::new(),
+            body_accel: Vec::new(),
+            pitch_accel: Vec::new(),
+            roll_accel: Vec::new(),
+            travel: Vec::new(),
+            tyre_load: Vec::new(),
+            unconverged_steps: 0,
+        }
+    }
+
+    /// Step `k` as the run produced it (`travel` and `tyre_load` are
+    /// scratch of the corner count).
+    fn replay<'a>(&self, k: usize, travel: &'a mut [f64], tyre_load: &'a mut [f64]) -> Step<'a> {
+        for i in 0..travel.len() {
+            travel[i] = self.travel[i][k];
+            tyre_load[i] = self.tyre_load[i][k];
+        }
+        Step {
+            t: self.time[k],
+            body_accel: self.body_accel[k],
+            pitch_accel: self.pitch_accel[k],
+            roll_accel: self.roll_accel[k],
+            travel,
+            tyre_load,
+        }
+    }
 }
 
 /// Why a run could not be made.
@@ -219,7 +325,7 @@ const TOLERANCE: f64 = 1e-12;
 /// Newton iterations allowed per step.
 const MAX_ITERATIONS: usize = 20;
 
-/// Simulate `model` over `road` for `options`.
+/// Simulate `model` over `road` for `options`, the whole run kept.
 ///
 /// Between events (a tyre leaving or touching the road, a bump stop
 /// engaging, a damper crossing a knee or zero velocity) the model is
@@ -232,7 +338,21 @@ pub fn simulate(
     road: &dyn RoadInputs,
     options: &TimeOptions,
 ) -> Result<TimeHistory, SimulationError> {
-    run(model, road, options, Solver::Cached)
+    let mut history = TimeHistory::empty();
+    let summary = run(model, road, options, Solver::Cached, &mut [&mut history])?;
+    history.unconverged_steps = summary.unconverged_steps;
+    Ok(history)
+}
+
+/// [`simulate`] handing each step to `observers` as it is made, in their
+/// order, instead of keeping it: memory does not grow with the run.
+pub fn simulate_observed(
+    model: &RideModel,
+    road: &dyn RoadInputs,
+    options: &TimeOptions,
+    observers: &mut [&mut dyn StepObserver],
+) -> Result<RunSummary, SimulationError> {
+    run(model, road, options, Solver::Cached, observers)
 }
 
 /// [`simulate`] with a full Newton iteration (fresh tangent and
@@ -243,7 +363,10 @@ pub fn simulate_newton(
     road: &dyn RoadInputs,
     options: &TimeOptions,
 ) -> Result<TimeHistory, SimulationError> {
-    run(model, road, options, Solver::Newton)
+    let mut history = TimeHistory::empty();
+    let summary = run(model, road, options, Solver::Newton, &mut [&mut history])?;
+    history.unconverged_steps = summary.unconverged_steps;
+    Ok(history)
 }
 
 fn run(
@@ -251,7 +374,8 @@ fn run(
     road: &dyn RoadInputs,
     options: &TimeOptions,
     solver: Solver,
-) -> Result<TimeHistory, SimulationError> {
+    observers: &mut [&mut dyn StepObserver],
+) -> Result<RunSummary, SimulationError> {
     if !(options.duration.is_finite() && options.duration > 0.0 && options.duration > options.warmup) {
         return Err(SimulationError::BadDuration(options.duration));
     }
@@ -274,16 +398,12 @@ fn run(
     let zero = DVector::zeros(n);
     let dof = |name: &str| model.dofs.iter().position(|d| *d == name);
     let (heave, pitch, roll) = (dof("heave").unwrap_or(0), dof("pitch"), dof("roll"));
-    let mut history = TimeHistory {
-        dt,
-        time: Vec::with_capacity(steps + 1),
-        body_accel: Vec::with_capacity(steps + 1),
-        pitch_accel: Vec::with_capacity(steps + 1),
-        roll_accel: Vec::with_capacity(steps + 1),
-        travel: vec![Vec::with_capacity(steps + 1); model.corners.len()],
-        tyre_load: vec![Vec::with_capacity(steps + 1); model.corners.len()],
-        unconverged_steps: 0,
-    };
+    for observer in observers.iter_mut() {
+        observer.start(model, dt, steps);
+    }
+    let mut summary = RunSummary { dt, unconverged_steps: 0 };
+    let corners = model.corners.len();
+    let (mut travel, mut tyre_load) = (vec![0.0; corners], vec![0.0; corners]);
     fn newmark<'a, 'f>(mass: &'a DMatrix<f64>, forces: &'a RideForces<'f>, dt: f64) -> Newmark<'a, RideForces<'f>> {
         Newmark { mass, forces, dt, tolerance: TOLERANCE, max_iterations: MAX_ITERATIONS }
     }
@@ -304,58 +424,50 @@ fn run(
                 }
             };
             if !matches!(status, StepStatus::Converged { .. }) {
-                history.unconverged_steps += 1;
+                summary.unconverged_steps += 1;
             }
         }
-        history.time.push(t);
-        history.body_accel.push(state.a[heave]);
-        history.pitch_accel.push(pitch.map_or(0.0, |p| state.a[p]));
-        history.roll_accel.push(roll.map_or(0.0, |r| state.a[r]));
         let (x, v) = (state.x.as_slice(), state.v.as_slice());
         for (i, c) in model.corners.iter().enumerate() {
-            history.travel[i].push(RideForces::compression(c, x));
-            history.tyre_load[i].push(forces.tyre_load(i, x, v) - c.static_load);
+            travel[i] = RideForces::compression(c, x);
+            tyre_load[i] = forces.tyre_load(i, x, v) - c.static_load;
+        }
+        let step = Step {
+            t,
+            body_accel: state.a[heave],
+            pitch_accel: pitch.map_or(0.0, |p| state.a[p]),
+            roll_accel: roll.map_or(0.0, |r| state.a[r]),
+            travel: &travel,
+            tyre_load: &tyre_load,
+        };
+        for observer in observers.iter_mut() {
+            if observer.step(&step).is_break() {
+                return Ok(summary);
+            }
         }
     }
-    Ok(history)
+    Ok(summary)
 }
 
-/// Ride metrics of a history, skipping the first `warmup` seconds.
+/// Ride metrics of a history, skipping the first `warmup` seconds (all of
+/// it if no step is that late): the history replayed through a
+/// [`MetricsObserver`], the one place the metrics are computed.
 pub fn metrics(model: &RideModel, history: &TimeHistory, warmup: f64) -> RideMetrics {
-    let start = history.time.iter().position(|t| *t >= warmup).unwrap_or(0);
-    // The series after the warm-up are borrowed: a copy would double the peak memory of a long run.
-    let body = &history.body_accel[start..];
-    let corners = model
-        .corners
-        .iter()
-        .enumerate()
-        .map(|(i, c)| {
-            let travel = &history.travel[i][start..];
-            let load = &history.tyre_load[i][start..];
-            let low = load.iter().filter(|l| **l + c.static_load < 0.1 * c.static_load).count();
-            CornerMetrics {
-                name: c.name.to_string(),
-                travel_rms: rms(travel),
-                travel_max: Some(peak(travel)),
-                tyre_load_rms: rms(load),
-                tyre_load_rms_ratio: rms(load) / c.static_load,
-                lift_off_fraction: low as f64 / load.len().max(1) as f64,
-            }
-        })
-        .collect();
-    RideMetrics {
-        body_accel_rms: rms(body),
-        body_accel_peak: Some(peak(body)),
-        body_accel_weighted_rms: weighted_rms(body, history.dt),
-        pitch_accel_rms: rms(&history.pitch_accel[start..]),
-        roll_accel_rms: rms(&history.roll_accel[start..]),
-        corners,
+    let warmup = if history.time.iter().any(|t| *t >= warmup) { warmup } else { f64::NEG_INFINITY };
+    let mut observer = MetricsObserver::new(warmup);
+    observer.start(model, history.dt, history.time.len().saturating_sub(1));
+    let corners = model.corners.len();
+    let (mut travel, mut tyre_load) = (vec![0.0; corners], vec![0.0; corners]);
+    for k in 0..history.time.len() {
+        let _ = observer.step(&history.replay(k, &mut travel, &mut tyre_load));
     }
+    observer.finish()
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::dynamics::metrics::rms;
     use crate::dynamics::model::{ModelKind, Track, build_model};
     use crate::setup::{EMBEDDED_DEFAULT, parse_setup};
     use std::f64::consts::PI;
@@ -480,5 +592,62 @@ mod tests {
         assert!(m.corners[0].lift_off_fraction > 0.05, "{}", m.corners[0].lift_off_fraction);
         let static_load = model.corners[0].static_load;
         assert!(h.tyre_load[0].iter().all(|l| l + static_load >= -1e-9));
+    }
+
+    /// The metrics accumulated step by step are the statistics of the
+    /// stored series after the warm-up, by their definitions over slices
+    /// (RMS sqrt(sum v^2 / n), peak max |v|, the share of steps below 10 %
+    /// of static load). Summed in the same order, they agree to the last
+    /// bit; the Wk RMS is the same function of the same series.
+    #[test]
+    fn step_by_step_metrics_are_the_statistics_of_the_stored_series() {
+        use crate::dynamics::metrics::peak;
+        use crate::dynamics::wk::weighted_rms;
+        let setup = parse_setup(EMBEDDED_DEFAULT, "t").unwrap();
+        let model = build_model(&crate::kinematics::resolve(&setup).unwrap(), ModelKind::Full, true).unwrap();
+        let road = SineRoad { amplitude: 0.03, wavelength: 1.3, speed: 18.0, right_phase: 1.0 };
+        let warmup = 0.7;
+        let h = simulate(&model, &road, &TimeOptions { duration: 2.0, max_step: 5e-4, warmup }).unwrap();
+        let m = metrics(&model, &h, warmup);
+        let start = h.time.iter().position(|t| *t >= warmup).unwrap();
+        assert!(start > 0);
+        assert_eq!(m.body_accel_rms, rms(&h.body_accel[start..]));
+        assert_eq!(m.body_accel_peak, Some(peak(&h.body_accel[start..])));
+        assert_eq!(m.body_accel_weighted_rms, weighted_rms(&h.body_accel[start..], h.dt));
+        assert_eq!(m.pitch_accel_rms, rms(&h.pitch_accel[start..]));
+        assert_eq!(m.roll_accel_rms, rms(&h.roll_accel[start..]));
+        let mut lifted = 0;
+        for (i, (c, got)) in model.corners.iter().zip(&m.corners).enumerate() {
+            let load = &h.tyre_load[i][start..];
+            let low = load.iter().filter(|l| **l + c.static_load < 0.1 * c.static_load).count();
+            lifted += low;
+            assert_eq!(got.travel_rms, rms(&h.travel[i][start..]), "{}", c.name);
+            assert_eq!(got.travel_max, Some(peak(&h.travel[i][start..])), "{}", c.name);
+            assert_eq!(got.tyre_load_rms, rms(load), "{}", c.name);
+            assert_eq!(got.tyre_load_rms_ratio, rms(load) / c.static_load, "{}", c.name);
+            assert_eq!(got.lift_off_fraction, low as f64 / load.len() as f64, "{}", c.name);
+        }
+        assert!(lifted > 0, "the road should lift a wheel");
+    }
+
+    /// An observer that breaks ends the run at that step; the steps before
+    /// it are those of the whole run.
+    #[test]
+    fn an_observer_can_stop_a_run() {
+        struct FirstSteps(Vec<f64>, usize);
+        impl StepObserver for FirstSteps {
+            fn step(&mut self, step: &Step) -> ControlFlow<()> {
+                self.0.push(step.body_accel);
+                if self.0.len() == self.1 { ControlFlow::Break(()) } else { ControlFlow::Continue(()) }
+            }
+        }
+        let setup = parse_setup(EMBEDDED_DEFAULT, "t").unwrap();
+        let model = build_model(&crate::kinematics::resolve(&setup).unwrap(), ModelKind::Half, true).unwrap();
+        let road = SineRoad { amplitude: 0.01, wavelength: 2.0, speed: 15.0, right_phase: 0.0 };
+        let options = TimeOptions { duration: 1.0, max_step: 1e-3, warmup: 0.1 };
+        let whole = simulate(&model, &road, &options).unwrap();
+        let mut first = FirstSteps(Vec::new(), 50);
+        simulate_observed(&model, &road, &options, &mut [&mut first]).unwrap();
+        assert_eq!(first.0, whole.body_accel[..50]);
     }
 }

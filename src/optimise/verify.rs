@@ -2,7 +2,7 @@
 //! optimiser never saw (the spectral objective uses no seed at all).
 //!
 //! For each scenario and seed, the baseline and the chosen setup run on the
-//! same generated road (`dynamics::scenario::time_run`: Newmark, nonlinear
+//! same generated road (`dynamics::scenario::time_metrics`: Newmark, nonlinear
 //! tyre contact that can lift off); the change of each metric is a paired
 //! difference, so the road's own randomness largely cancels. Reported per
 //! metric: the predicted (spectral) change, the mean simulated change over
@@ -15,7 +15,7 @@ use super::OptimiseError;
 use super::objective::{Evaluation, ScenarioMetrics, scenario_metrics};
 use super::problem::{FullCarProblem, Scenario};
 use crate::dynamics::ModelKind;
-use crate::dynamics::scenario::{RoadRun, time_run};
+use crate::dynamics::scenario::{RoadRun, time_metrics};
 
 /// First seed of the check (the scenarios' own seeds start at 1) [-].
 pub const FIRST_SEED: u64 = 1001;
@@ -83,7 +83,7 @@ pub fn verify(
             let run = RoadRun { seed, length: VERIFY_LENGTH, ..scenario.run };
             let seeded = Scenario { run, ..scenario.clone() };
             let metrics = |setup| -> Result<ScenarioMetrics, OptimiseError> {
-                let (_, _, m) = time_run(setup, ModelKind::Full, true, &run)
+                let (_, m) = time_metrics(setup, ModelKind::Full, true, &run)
                     .map_err(|e| OptimiseError::Road { reason: e.to_string() })?;
                 Ok(scenario_metrics(problem, &seeded, &m))
             };

@@ -1,7 +1,7 @@
 //! One point of a study: the setup with the point's values, its static
 //! ride report (`ride::ride_report`, as `setupbench ride`), and per
 //! scenario the full car's spectral run (`dynamics::scenario::spectral_run`,
-//! as `setupbench response`) or time runs (`dynamics::scenario::time_run`,
+//! as `setupbench response`) or time runs (`dynamics::scenario::time_metrics`,
 //! as `setupbench simulate`). A row depends on nothing but its point, so
 //! rows are the same whatever thread computes them.
 //!
@@ -17,7 +17,7 @@ use super::parameter::apply;
 use super::plan::Study;
 use crate::dynamics::ModelKind;
 use crate::dynamics::metrics::RideMetrics;
-use crate::dynamics::scenario::{RoadRun, RunGrid, spectral_run, spectral_runs, time_run};
+use crate::dynamics::scenario::{RoadRun, RunGrid, spectral_run, spectral_runs, time_metrics};
 use crate::kinematics::Resolved;
 use crate::ride::ride_report;
 
@@ -115,7 +115,7 @@ fn dynamic(
             let mut runs = Vec::with_capacity(seeds);
             for k in 0..seeds as u64 {
                 let seeded = RoadRun { seed: run.seed + k, ..*run };
-                let (_, _, m) = time_run(setup, ModelKind::Full, true, &seeded).map_err(|e| e.to_string())?;
+                let (_, m) = time_metrics(setup, ModelKind::Full, true, &seeded).map_err(|e| e.to_string())?;
                 runs.push(m);
             }
             let reason = runs.iter().find_map(lift_off);

@@ -153,39 +153,50 @@ fn road_csv_is_byte_identical_to_fixed_decimal_formatting() {
     }
 }
 
+/// The time series is streamed from the run's thread in blocks of 4096
+/// steps: over several blocks (2 km at 5 cm, 7200 steps) and through
+/// lift-off and bump-stop contact (the club car on class H at 100 km/h),
+/// it is the whole-run history of `time_run`, formatted row by row.
 #[test]
 fn time_series_is_byte_identical_to_row_by_row_formatting() {
-    let dir = tempfile::tempdir().unwrap();
-    let out = dir.path().join("ts.csv");
-    let setup_path = root().join("setups/fsae_2022.toml");
-    setupbench()
-        .args(["simulate", setup_path.to_str().unwrap(), "--road-class", "C", "--length", "200m", "--time-series"])
-        .arg(&out)
-        .assert()
-        .success();
-    let setup = load_setup(&setup_path).unwrap();
-    let run = RoadRun {
-        psd: RoadPsd::iso_class(RoadClass::C),
-        band: FrequencyBand::ISO,
-        speed: 60.0 / 3.6,
-        length: 200.0,
-        dx: 0.05,
-        seed: 1,
-    };
-    let (model, h, _) =
-        time_run(&setupbench::kinematics::resolve(&setup).unwrap(), ModelKind::Full, true, &run).unwrap();
-    let mut expected = String::from("t,body_accel,pitch_accel,roll_accel");
-    for c in &model.corners {
-        write!(expected, ",travel_{0},tyre_load_{0}", c.name).unwrap();
-    }
-    expected.push('\n');
-    for k in 0..h.time.len() {
-        write!(expected, "{},{},{},{}", h.time[k], h.body_accel[k], h.pitch_accel[k], h.roll_accel[k]).unwrap();
-        for i in 0..model.corners.len() {
-            write!(expected, ",{},{}", h.travel[i][k], h.tyre_load[i][k]).unwrap();
+    for (setup_file, class, speed_kmh, length) in [
+        ("setups/fsae_2022.toml", RoadClass::C, 60.0, 2000.0),
+        ("setups/club_single_seater.toml", RoadClass::H, 100.0, 300.0),
+    ] {
+        let dir = tempfile::tempdir().unwrap();
+        let out = dir.path().join("ts.csv");
+        let setup_path = root().join(setup_file);
+        setupbench()
+            .args(["simulate", setup_path.to_str().unwrap(), "--road-class", class.letter().to_string().as_str()])
+            .args(["--speed", &format!("{speed_kmh}km/h"), "--length", &format!("{length}m"), "--time-series"])
+            .arg(&out)
+            .assert()
+            .success();
+        let setup = load_setup(&setup_path).unwrap();
+        let run = RoadRun {
+            psd: RoadPsd::iso_class(class),
+            band: FrequencyBand::ISO,
+            speed: speed_kmh / 3.6,
+            length,
+            dx: 0.05,
+            seed: 1,
+        };
+        let (model, h, _) =
+            time_run(&setupbench::kinematics::resolve(&setup).unwrap(), ModelKind::Full, true, &run).unwrap();
+        let mut expected = String::from("t,body_accel,pitch_accel,roll_accel");
+        for c in &model.corners {
+            write!(expected, ",travel_{0},tyre_load_{0}", c.name).unwrap();
         }
         expected.push('\n');
+        for k in 0..h.time.len() {
+            write!(expected, "{},{},{},{}", h.time[k], h.body_accel[k], h.pitch_accel[k], h.roll_accel[k]).unwrap();
+            for i in 0..model.corners.len() {
+                write!(expected, ",{},{}", h.travel[i][k], h.tyre_load[i][k]).unwrap();
+            }
+            expected.push('\n');
+        }
+        let got = std::fs::read_to_string(&out).unwrap();
+        assert!(h.time.len() > 4096 || class == RoadClass::H, "{setup_file}: {} steps, one block", h.time.len());
+        assert!(got == expected, "{setup_file}: time series differs from row-by-row formatting");
     }
-    let got = std::fs::read_to_string(&out).unwrap();
-    assert!(got == expected, "time series differs from row-by-row formatting");
 }

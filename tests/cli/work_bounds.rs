@@ -45,6 +45,16 @@ fn an_absurd_tyre_rate_is_refused_by_the_time_step_bound_not_an_allocation() {
     // 5 km at 60 km/h.
     let e = refused(&["simulate", &with_rate("2e6 N/mm"), "--length", "5km"]);
     assert!(e.contains("time steps") && e.contains("highest mode") && e.contains("tyre rate"), "{e}");
+    // The time series is written as the run goes: a run refused leaves no
+    // file, and an existing one (replaced only by --force) untouched.
+    let series = dir.path().join("series.csv");
+    let series_arg = series.to_str().unwrap();
+    refused(&["simulate", &with_rate("2e6 N/mm"), "--length", "5km", "--time-series", series_arg]);
+    assert!(!series.exists());
+    fs::write(&series, "earlier run\n").unwrap();
+    refused(&["simulate", &with_rate("2e6 N/mm"), "--length", "5km", "--time-series", series_arg, "--force"]);
+    assert_eq!(fs::read_to_string(&series).unwrap(), "earlier run\n");
+    assert_eq!(fs::read_dir(dir.path()).unwrap().count(), 2, "a temporary file was left");
 }
 
 #[test]

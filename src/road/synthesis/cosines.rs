@@ -19,7 +19,9 @@ const LANES: usize = 8;
 
 /// `z_j = Re sum_k c_k exp(2 pi i (first + k) j / N)`, j = 0..N, by direct summation.
 pub fn evaluate_cosines(coefficients: &[Complex64], first: usize, samples: usize) -> Vec<f64> {
-    let mut z = vec![0.0; samples];
+    // Room for the periodic closure's extra sample (as `evaluate_ifft`).
+    let mut z = Vec::with_capacity(samples + 1);
+    z.resize(samples, 0.0);
     let two_pi_over_n = 2.0 * std::f64::consts::PI / samples as f64;
     // Exact phase of line index i at sample j: 2 pi ((i j) mod N) / N + arg c.
     let cosine_at = |i: usize, c: Complex64, j: usize| {
