@@ -15,10 +15,20 @@ pub fn write_json<T: Serialize>(out: &mut dyn Write, value: &T) -> io::Result<()
 
 /// Write CSV rows after the `header` row.
 pub fn write_csv(out: &mut dyn Write, header: &[&str], rows: impl IntoIterator<Item = Vec<String>>) -> io::Result<()> {
+    try_write_csv(out, header, rows.into_iter().map(Ok))
+}
+
+/// [`write_csv`] of rows that can fail as they are made (read from a file
+/// as they are written): the first error stops the writing and is returned.
+pub fn try_write_csv(
+    out: &mut dyn Write,
+    header: &[&str],
+    rows: impl IntoIterator<Item = io::Result<Vec<String>>>,
+) -> io::Result<()> {
     let mut writer = csv::Writer::from_writer(out);
     writer.write_record(header).map_err(csv_to_io)?;
     for row in rows {
-        writer.write_record(&row).map_err(csv_to_io)?;
+        writer.write_record(&row?).map_err(csv_to_io)?;
     }
     writer.flush()
 }

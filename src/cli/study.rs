@@ -15,6 +15,7 @@ use crate::study::journal;
 use crate::study::run::{RunOptions, order, rows_to_compute, run as run_study};
 use crate::study::scenario::{default_scenarios, from_file, parse_inline};
 use crate::study::sensitivity::{DEFAULT_STEP, Sensitivities, sensitivities, sensitivity_study};
+use crate::study::table::{write_csv_rows, write_json_rows};
 use crate::study::{Design, Domain, Shard, Study, StudyError, StudyScenario, StudyTable, html, merge};
 
 impl From<StudyError> for CliError {
@@ -227,14 +228,12 @@ pub fn run(args: &StudyArgs, out: &mut dyn Write) -> Result<(), CliError> {
         return finish(&study, rows, format, &title, None, out);
     };
     let journal_path = journal_path(path);
-    let mut rows = Vec::new();
     let mut journal_file = None;
     if args.resume {
         if journal_path.exists() {
             let text = read(&journal_path)?;
             let (done, good) = journal::read(&text, &study, &journal_path.display().to_string())?;
             options.done = done.iter().map(|r| (r.point, r.scenario)).collect();
-            rows = done;
             let f = std::fs::OpenOptions::new()
                 .write(true)
                 .open(&journal_path)
@@ -281,12 +280,38 @@ pub fn run(args: &StudyArgs, out: &mut dyn Write) -> Result<(), CliError> {
     bar.finish_and_clear();
     journal_file.flush()?;
     drop(journal_file);
-    // The journal holds every row now: read it back rather than keeping rows in memory.
-    let (all, _) = journal::read(&read(&journal_path)?, &study, &journal_path.display().to_string())?;
-    rows.clear();
-    rows.extend(all);
-    finish(&study, rows, format, &title, Some(path), out)?;
+    finish_from_journal(&study, &journal_path, format, &title, path, out)?;
     std::fs::remove_file(&journal_path).map_err(|e| CliError::Internal(format!("{}: {e}", journal_path.display())))
+}
+
+/// Write `path` from the journal, which holds every row now, in design
+/// order. CSV and JSON are written a row at a time from the journal (what
+/// is held is where each row sits, 24 bytes a row); HTML plots every row,
+/// so its rows are read whole.
+fn finish_from_journal(
+    study: &Study,
+    journal_path: &Path,
+    format: StudyFormat,
+    title: &str,
+    path: &Path,
+    out: &mut dyn Write,
+) -> Result<(), CliError> {
+    let name = journal_path.display().to_string();
+    if format == StudyFormat::Html {
+        let (all, _) = journal::read(&read(journal_path)?, study, &name)?;
+        return finish(study, all, format, title, Some(path), out);
+    }
+    let index = journal::sorted_index(journal_path, study)?;
+    let mut journal = std::fs::File::open(journal_path).map_err(|e| CliError::Internal(format!("{name}: {e}")))?;
+    let (hash, columns) = (study.hash(), study.columns());
+    crate::atomic_write::write_atomic_with(path, true, |w| {
+        let rows = index.iter().map(|at| journal::row_at(&mut journal, at).map(|row| StudyTable::cells(study, &row)));
+        match format {
+            StudyFormat::Json => write_json_rows(&hash, &columns, rows, w),
+            _ => write_csv_rows(&hash, &columns, rows, w),
+        }
+    })
+    .map_err(|e| super::output_error("-o", path, &e))
 }
 
 /// The journal beside `out`: `OUT.partial.jsonl`.

@@ -7,6 +7,9 @@
 //! numbers are written as the shortest decimal that reads back to the same
 //! double, so a resumed study writes the bytes an uninterrupted one does.
 
+use std::io::{self, BufRead, Read, Seek, SeekFrom};
+use std::path::Path;
+
 use serde_json::{Value, json};
 
 use super::StudyError;
@@ -49,10 +52,64 @@ fn parse_row(line: &str) -> Option<Row> {
 /// its whole, readable lines (the rest is a line cut by a kill). `file`
 /// names it in errors; a journal of another study is refused.
 pub fn read(text: &str, study: &Study, file: &str) -> Result<(Vec<Row>, usize), StudyError> {
+    let mut rows = Vec::new();
+    let good = scan(&mut text.as_bytes(), study, file, &mut |row, _| rows.push(row))?;
+    Ok((rows, good))
+}
+
+/// Where a row sits in a journal: its point and scenario (the design
+/// order) and its line's bytes (start, length without the newline).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct RowAt {
+    /// Design point index.
+    pub point: usize,
+    /// Scenario index.
+    pub scenario: usize,
+    offset: u64,
+    len: usize,
+}
+
+/// The journal at `path`'s whole, readable rows in design order, each as
+/// where it sits (24 bytes a row, not the row: the output is then written
+/// a row at a time, [`row_at`]).
+pub fn sorted_index(path: &Path, study: &Study) -> Result<Vec<RowAt>, StudyError> {
+    let file = path.display().to_string();
+    let opened = std::fs::File::open(path).map_err(|e| StudyError::Internal(format!("{file}: {e}")))?;
+    let mut index = Vec::new();
+    scan(&mut io::BufReader::new(opened), study, &file, &mut |row, (offset, len)| {
+        index.push(RowAt { point: row.point, scenario: row.scenario, offset, len })
+    })?;
+    // A row's (point, scenario) is unique in a journal, so the unstable
+    // sort (in place, no buffer of half the index) gives the one order.
+    index.sort_unstable_by_key(|r| (r.point, r.scenario));
+    Ok(index)
+}
+
+/// The row at `at` of the journal `journal` (the file [`sorted_index`] read).
+pub fn row_at(journal: &mut std::fs::File, at: &RowAt) -> io::Result<Row> {
+    let mut line = vec![0; at.len];
+    journal.seek(SeekFrom::Start(at.offset))?;
+    journal.read_exact(&mut line)?;
+    std::str::from_utf8(&line).ok().and_then(parse_row).ok_or_else(|| {
+        io::Error::new(io::ErrorKind::InvalidData, format!("the journal changed under the study at byte {}", at.offset))
+    })
+}
+
+/// Hand each whole, readable row line of a journal (header first) to
+/// `each` with its bytes (start, length without the newline), stopping at
+/// the first line that is not one (a line cut by a kill); the length of
+/// the lines handed, header included.
+fn scan(
+    reader: &mut dyn BufRead,
+    study: &Study,
+    file: &str,
+    each: &mut dyn FnMut(Row, (u64, usize)),
+) -> Result<usize, StudyError> {
     let expected = study.hash();
-    let mut lines = text.split_inclusive('\n');
-    let header = lines.next().unwrap_or("");
-    let found: Option<String> = serde_json::from_str::<Value>(header)
+    let read_error = |e: io::Error| StudyError::Internal(format!("{file}: {e}"));
+    let mut line = String::new();
+    reader.read_line(&mut line).map_err(read_error)?;
+    let found: Option<String> = serde_json::from_str::<Value>(&line)
         .ok()
         .and_then(|v| v.get("study").and_then(Value::as_str).map(str::to_string));
     let Some(found) = found else {
@@ -67,9 +124,13 @@ pub fn read(text: &str, study: &Study, file: &str) -> Result<(Vec<Row>, usize), 
         });
     }
     let columns = study.metric_columns().len();
-    let mut rows = Vec::new();
-    let mut good = header.len();
-    for line in lines {
+    let mut good = line.len();
+    loop {
+        line.clear();
+        // Text that is not UTF-8 ends the readable lines, as any other bad line.
+        if reader.read_line(&mut line).unwrap_or(0) == 0 {
+            break;
+        }
         let row = line.strip_suffix('\n').and_then(parse_row).filter(|r| {
             r.scenario < study.scenarios.len()
                 && r.point < study.points()
@@ -78,11 +139,11 @@ pub fn read(text: &str, study: &Study, file: &str) -> Result<(Vec<Row>, usize), 
         });
         match row {
             Some(r) => {
-                rows.push(r);
+                each(r, (good as u64, line.len() - 1));
                 good += line.len();
             }
             None => break,
         }
     }
-    Ok((rows, good))
+    Ok(good)
 }

@@ -116,34 +116,12 @@ impl StudyTable {
 
     /// Write the CSV form.
     pub fn write_csv(&self, out: &mut dyn Write) -> io::Result<()> {
-        writeln!(out, "# study {}", self.study)?;
-        let header: Vec<&str> = self.columns.iter().map(String::as_str).collect();
-        let rows = self.rows.iter().map(|r| r.iter().map(csv_text).collect::<Vec<_>>());
-        crate::text_output::write_csv(out, &header, rows)
+        write_csv_rows(&self.study, &self.columns, self.rows.iter().map(|r| Ok(r.clone())), out)
     }
 
     /// Write the JSON form, one row object per line.
     pub fn write_json(&self, out: &mut dyn Write) -> io::Result<()> {
-        writeln!(out, "{{\n  \"study\": {},\n  \"rows\": [", json(&self.study))?;
-        for (i, row) in self.rows.iter().enumerate() {
-            let fields: Vec<String> = self
-                .columns
-                .iter()
-                .zip(row)
-                .map(|(c, cell)| {
-                    let value = match cell {
-                        Cell::Int(i) => i.to_string(),
-                        Cell::Num(x) => serde_json::to_string(x).unwrap_or_else(|_| "null".into()),
-                        Cell::Text(t) => json(t),
-                        Cell::Empty => "null".into(),
-                    };
-                    format!("{}: {value}", json(c))
-                })
-                .collect();
-            let comma = if i + 1 < self.rows.len() { "," } else { "" };
-            writeln!(out, "    {{{}}}{comma}", fields.join(", "))?;
-        }
-        writeln!(out, "  ]\n}}")
+        write_json_rows(&self.study, &self.columns, self.rows.iter().map(|r| Ok(r.clone())), out)
     }
 
     /// Read the CSV form back (`file` names it in errors).
@@ -234,6 +212,49 @@ impl StudyTable {
             _ => None,
         }
     }
+}
+
+/// Write the CSV form of a study (its hash and columns) whose rows, cells
+/// in column order, come one at a time (read from a journal while they are
+/// written): the first error stops the writing and is returned.
+pub fn write_csv_rows(
+    study: &str,
+    columns: &[String],
+    rows: impl Iterator<Item = io::Result<Vec<Cell>>>,
+    out: &mut dyn Write,
+) -> io::Result<()> {
+    writeln!(out, "# study {study}")?;
+    let header: Vec<&str> = columns.iter().map(String::as_str).collect();
+    crate::text_output::try_write_csv(out, &header, rows.map(|r| r.map(|cells| cells.iter().map(csv_text).collect())))
+}
+
+/// Write the JSON form of a study, rows one at a time as [`write_csv_rows`].
+pub fn write_json_rows(
+    study: &str,
+    columns: &[String],
+    rows: impl Iterator<Item = io::Result<Vec<Cell>>>,
+    out: &mut dyn Write,
+) -> io::Result<()> {
+    writeln!(out, "{{\n  \"study\": {},\n  \"rows\": [", json(study))?;
+    let mut rows = rows.peekable();
+    while let Some(row) = rows.next() {
+        let fields: Vec<String> = columns
+            .iter()
+            .zip(&row?)
+            .map(|(c, cell)| {
+                let value = match cell {
+                    Cell::Int(i) => i.to_string(),
+                    Cell::Num(x) => serde_json::to_string(x).unwrap_or_else(|_| "null".into()),
+                    Cell::Text(t) => json(t),
+                    Cell::Empty => "null".into(),
+                };
+                format!("{}: {value}", json(c))
+            })
+            .collect();
+        let comma = if rows.peek().is_some() { "," } else { "" };
+        writeln!(out, "    {{{}}}{comma}", fields.join(", "))?;
+    }
+    writeln!(out, "  ]\n}}")
 }
 
 fn csv_text(cell: &Cell) -> String {

@@ -252,3 +252,22 @@ fn bad_input_exits_2_with_a_clear_message() {
     let assert = bin().args(["study", "merge"]).arg(&a).arg(&a).arg("-o").arg(&merged).assert().code(2);
     assert!(String::from_utf8_lossy(&assert.get_output().stderr).contains("point 0"));
 }
+
+/// With `-o` the output is written a row at a time from the journal (rows
+/// in completion order, sorted by where they sit); without it the rows are
+/// kept and sorted in memory. Both give the same bytes, in CSV and JSON,
+/// on 2 threads (rayon hands each thread a half of the points, so the
+/// journal interleaves them out of design order).
+#[test]
+fn output_from_the_journal_equals_the_rows_kept_in_memory() {
+    let dir = tempfile::tempdir().unwrap();
+    for (format, name) in [("csv", "s.csv"), ("json", "s.json")] {
+        let file = study(dir.path(), name, &["--threads", "2", "--format", format]);
+        let kept = bin()
+            .args(["study", SETUP, "--vary", VARY, "--scenario", "B@60km/h,90km/h", "--threads", "2"])
+            .args(["--format", format])
+            .assert()
+            .success();
+        assert!(file == kept.get_output().stdout, "{format}: -o differs from standard output");
+    }
+}
