@@ -120,16 +120,21 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<(), CliError> {
         };
     }
     let list = runs(&args.road, args.scenario.as_ref(), &args.speed, args.length.si(), args.dx.si(), args.seed)?;
-    let mut results = Vec::new();
-    for (index, named) in list.iter().enumerate() {
+    let mut results = Vec::with_capacity(list.len());
+    // The time series is the first run's, and that run is made last: its
+    // file is saved only once every other run has succeeded, so a run that
+    // fails leaves no file (and an existing one untouched).
+    for index in (1..list.len()).chain([0]) {
+        let named = &list[index];
         let profile: Profile = road_profile(&setup, kind, &named.run)?;
-        // The time series is the first run's.
         let series = if index == 0 { time_series } else { None };
         let (model, summary, metrics) = observed_run(series, |observer| {
             time_run_observed(&setup, kind, front, &profile, named.run.speed, observer)
         })?;
         results.push((named, model, summary, metrics));
     }
+    // Back into the order of the runs.
+    results.rotate_right(1);
     match args.format {
         OutputFormat::Json => {
             let objects: Vec<Value> = results.iter().map(|(n, model, h, m)| run_json(n, model, h, m, kind)).collect();

@@ -304,14 +304,25 @@ fn finish_from_journal(
     let index = journal::sorted_index(journal_path, study)?;
     let mut journal = std::fs::File::open(journal_path).map_err(|e| CliError::Internal(format!("{name}: {e}")))?;
     let (hash, columns) = (study.hash(), study.columns());
-    crate::atomic_write::write_atomic_with(path, true, |w| {
-        let rows = index.iter().map(|at| journal::row_at(&mut journal, at).map(|row| StudyTable::cells(study, &row)));
+    // A failure to read the journal is reported against the journal, not as a write of -o.
+    let mut read_failure = None;
+    let written = crate::atomic_write::write_atomic_with(path, true, |w| {
+        let rows = index.iter().map(|at| match journal::row_at(&mut journal, at) {
+            Ok(row) => Ok(StudyTable::cells(study, &row)),
+            Err(e) => {
+                read_failure = Some(e);
+                Err(std::io::Error::other("the journal could not be read"))
+            }
+        });
         match format {
             StudyFormat::Json => write_json_rows(&hash, &columns, rows, w),
             _ => write_csv_rows(&hash, &columns, rows, w),
         }
-    })
-    .map_err(|e| super::output_error("-o", path, &e))
+    });
+    if let Some(e) = read_failure {
+        return Err(CliError::Internal(format!("{name}: {e}; the journal is kept")));
+    }
+    written.map_err(|e| super::output_error("-o", path, &e))
 }
 
 /// The journal beside `out`: `OUT.partial.jsonl`.

@@ -32,7 +32,11 @@ struct CornerSums {
     low_steps: usize,
 }
 
-/// Accumulates the ride metrics of the steps at or after `warmup`.
+/// Accumulates the ride metrics of the steps at or after `warmup`. With
+/// no such step every RMS and peak is 0 (and Wk of an empty series 0):
+/// [`super::time_domain::metrics`] measures the whole run instead, and
+/// the runs of [`super::scenario`] always have steps past their warm-up
+/// (at most a fifth of the run).
 #[derive(Debug, Clone)]
 pub struct MetricsObserver {
     /// Start of the measured part of the run [s].

@@ -72,16 +72,29 @@ pub struct RowAt {
 /// The journal at `path`'s whole, readable rows in design order, each as
 /// where it sits (24 bytes a row, not the row: the output is then written
 /// a row at a time, [`row_at`]).
+///
+/// The journal was written whole by this run, so a line that is not a row
+/// is an error here (naming the journal, which is then kept), not the end
+/// of the rows as it is for `--resume`. An I/O failure on the study's own
+/// file is an internal error (exit 1), not bad input.
 pub fn sorted_index(path: &Path, study: &Study) -> Result<Vec<RowAt>, StudyError> {
     let file = path.display().to_string();
-    let opened = std::fs::File::open(path).map_err(|e| StudyError::Internal(format!("{file}: {e}")))?;
+    let io_error = |e: io::Error| StudyError::Internal(format!("{file}: {e}"));
+    let opened = std::fs::File::open(path).map_err(io_error)?;
+    let length = opened.metadata().map_err(io_error)?.len();
     let mut index = Vec::new();
-    scan(&mut io::BufReader::new(opened), study, &file, &mut |row, (offset, len)| {
+    let good = scan(&mut io::BufReader::new(opened), study, &file, &mut |row, (offset, len)| {
         index.push(RowAt { point: row.point, scenario: row.scenario, offset, len })
     })?;
-    // A row's (point, scenario) is unique in a journal, so the unstable
-    // sort (in place, no buffer of half the index) gives the one order.
-    index.sort_unstable_by_key(|r| (r.point, r.scenario));
+    if good as u64 != length {
+        return Err(StudyError::Internal(format!(
+            "{file}: the line at byte {good} is not a whole row of this study; the journal is kept"
+        )));
+    }
+    // In place (no buffer of half the index, as a stable sort takes); the
+    // offset keeps rows of one (point, scenario), if ever there were two,
+    // in journal order, as a stable sort would.
+    index.sort_unstable_by_key(|r| (r.point, r.scenario, r.offset));
     Ok(index)
 }
 
@@ -90,9 +103,16 @@ pub fn row_at(journal: &mut std::fs::File, at: &RowAt) -> io::Result<Row> {
     let mut line = vec![0; at.len];
     journal.seek(SeekFrom::Start(at.offset))?;
     journal.read_exact(&mut line)?;
-    std::str::from_utf8(&line).ok().and_then(parse_row).ok_or_else(|| {
-        io::Error::new(io::ErrorKind::InvalidData, format!("the journal changed under the study at byte {}", at.offset))
-    })
+    std::str::from_utf8(&line)
+        .ok()
+        .and_then(parse_row)
+        .filter(|row| row.point == at.point && row.scenario == at.scenario)
+        .ok_or_else(|| {
+            io::Error::new(
+                io::ErrorKind::InvalidData,
+                format!("the journal changed under the study at byte {}", at.offset),
+            )
+        })
 }
 
 /// Hand each whole, readable row line of a journal (header first) to
@@ -127,8 +147,7 @@ fn scan(
     let mut good = line.len();
     loop {
         line.clear();
-        // Text that is not UTF-8 ends the readable lines, as any other bad line.
-        if reader.read_line(&mut line).unwrap_or(0) == 0 {
+        if reader.read_line(&mut line).map_err(read_error)? == 0 {
             break;
         }
         let row = line.strip_suffix('\n').and_then(parse_row).filter(|r| {
@@ -146,4 +165,67 @@ fn scan(
         }
     }
     Ok(good)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::study::evaluate::Status;
+    use crate::study::scenario::parse_inline;
+    use crate::study::{Design, Domain};
+
+    fn study() -> Study {
+        let setup = crate::setup::parse_setup(crate::setup::EMBEDDED_DEFAULT, "t").unwrap();
+        let vary = ["front.tyre_rate=150N/mm..250N/mm:3".to_string()];
+        let metrics = ["heave_frequency".to_string()];
+        Study::new(setup, &vary, Design::Grid, parse_inline("B@60km/h,90km/h").unwrap(), &metrics, Domain::Spectral)
+            .unwrap()
+    }
+
+    fn row(point: usize, scenario: usize) -> Row {
+        Row {
+            point,
+            scenario,
+            values: vec![150e3 + 5e4 * point as f64],
+            metrics: vec![Some(1.0 / (1 + point + scenario) as f64)],
+            status: if point == 1 { Status::Infeasible } else { Status::Ok },
+            reason: if point == 1 { "a, \"quoted\" reason".into() } else { String::new() },
+        }
+    }
+
+    /// Rows journaled out of design order come back in design order, each
+    /// as it was written; a line that is not a row (here cut in the middle
+    /// of the journal) is an error naming the journal, where `--resume`
+    /// would stop reading there.
+    #[test]
+    fn the_sorted_index_reads_every_row_back_in_design_order() {
+        let study = study();
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("j.partial.jsonl");
+        let order = [(2, 1), (0, 0), (1, 1), (2, 0), (0, 1), (1, 0)];
+        let mut text = header_line(&study);
+        for (p, s) in order {
+            text.push_str(&row_line(&row(p, s)));
+        }
+        std::fs::write(&path, &text).unwrap();
+        let index = sorted_index(&path, &study).unwrap();
+        let keys: Vec<(usize, usize)> = index.iter().map(|at| (at.point, at.scenario)).collect();
+        assert_eq!(keys, [(0, 0), (0, 1), (1, 0), (1, 1), (2, 0), (2, 1)]);
+        let mut file = std::fs::File::open(&path).unwrap();
+        for at in &index {
+            let got = row_at(&mut file, at).unwrap();
+            let want = row(at.point, at.scenario);
+            assert_eq!(
+                (got.values, got.metrics, got.status, got.reason),
+                (want.values, want.metrics, want.status, want.reason)
+            );
+        }
+        // A cut line in the middle: resume reads the rows before it, the index refuses.
+        let lines: Vec<&str> = text.split_inclusive('\n').collect();
+        let cut = format!("{}{}{}\n{}", lines[0], lines[1], &lines[2][..10], lines[3]);
+        std::fs::write(&path, &cut).unwrap();
+        assert_eq!(read(&cut, &study, "j").unwrap().0.len(), 1);
+        let e = sorted_index(&path, &study).unwrap_err().to_string();
+        assert!(e.contains("j.partial.jsonl") && e.contains("not a whole row"), "{e}");
+    }
 }

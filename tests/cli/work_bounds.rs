@@ -57,6 +57,30 @@ fn an_absurd_tyre_rate_is_refused_by_the_time_step_bound_not_an_allocation() {
     assert_eq!(fs::read_dir(dir.path()).unwrap().count(), 2, "a temporary file was left");
 }
 
+/// The time series is the first run's; a later run of a scenario that is
+/// refused leaves no file either (the first run is made last, its file
+/// saved only once every other run has succeeded).
+#[test]
+fn a_refused_later_run_of_a_scenario_leaves_no_time_series() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = dir.path().join("two.toml");
+    let text = "length = \"100 m\"\n\n[[road]]\nname = \"fine\"\nclass = \"C\"\nspeed = \"60 km/h\"\n\n\
+                [[road]]\nname = \"crawl\"\nclass = \"C\"\nspeed = \"1e-12 m/s\"\n";
+    fs::write(&scenario, text).unwrap();
+    let series = dir.path().join("series.csv");
+    let e = refused(&[
+        "simulate",
+        "setups/fsae_2022.toml",
+        "--scenario",
+        scenario.to_str().unwrap(),
+        "--time-series",
+        series.to_str().unwrap(),
+    ]);
+    assert!(e.contains("time steps"), "{e}");
+    assert!(!series.exists());
+    assert_eq!(fs::read_dir(dir.path()).unwrap().count(), 1, "a temporary file was left");
+}
+
 #[test]
 fn a_fine_road_spacing_on_the_default_length_is_refused_by_the_time_step_bound() {
     // 500 m at 60 km/h is 30 s; a 0.1 mm spacing sets the step to 6e-6 s:
