@@ -39,13 +39,15 @@ pub fn push_shortest(out: &mut Vec<u8>, v: f64) {
     let mut buffer = zmij::Buffer::new();
     let text = buffer.format_finite(v).as_bytes();
     // Żmij writes 1e-5 <= |v| < 1e16 without an exponent, as the standard
-    // library does, but an integer with a trailing `.0`. An exponent
-    // (`e-6` to `e-324`, `e+16` to `e+308`) puts its `e` 3 to 5 bytes from
-    // the end, so only those are looked at (a scan of the whole text was
-    // a fifth of the time of a number).
-    let exponent = text.len() >= 3 && text[text.len().saturating_sub(5)..text.len() - 2].contains(&b'e');
-    if !exponent {
-        out.extend_from_slice(text.strip_suffix(b".0").unwrap_or(text));
+    // library does, but an integer with a trailing `.0` (no other shortest
+    // form ends in a zero). Both are decided from the value, not by reading
+    // back the text just written: that read waited on Żmij's stores and was
+    // a quarter of the time of a number. The test below pins the bounds
+    // (powers of ten and their neighbours) and the debug checks the layout.
+    if (1e-5..1e16).contains(&v.abs()) {
+        let integer = v.trunc() == v;
+        debug_assert!(!text.contains(&b'e') && text.ends_with(b".0") == integer, "{v:e}");
+        out.extend_from_slice(if integer { &text[..text.len() - 2] } else { text });
         return;
     }
     lay_out_shortest(out, text);
