@@ -228,8 +228,7 @@ pub fn time_run_on_profile(
     speed: f64,
 ) -> Result<(RideModel, TimeHistory, RideMetrics), RunError> {
     let mut history = TimeHistory::empty();
-    let (model, summary, m) = time_run_observed(setup, kind, front_axle, profile, speed, &mut history)?;
-    history.unconverged_steps = summary.unconverged_steps;
+    let (model, _, m) = time_run_observed(setup, kind, front_axle, profile, speed, &mut history)?;
     Ok((model, history, m))
 }
 

@@ -92,6 +92,8 @@ pub trait StepObserver {
     fn start(&mut self, _model: &RideModel, _dt: f64, _steps: usize) {}
     /// One step (the initial state is step 0); `Break` ends the run there.
     fn step(&mut self, step: &Step) -> ControlFlow<()>;
+    /// Called once after the last step (the run's end or a `Break`).
+    fn end(&mut self, _summary: &RunSummary) {}
 }
 
 /// `()` watches nothing: a run for its metrics alone.
@@ -135,6 +137,10 @@ impl StepObserver for TimeHistory {
             self.tyre_load[i].push(*load);
         }
         ControlFlow::Continue(())
+    }
+
+    fn end(&mut self, summary: &RunSummary) {
+        self.unconverged_steps = summary.unconverged_steps;
     }
 }
 
@@ -339,8 +345,7 @@ pub fn simulate(
     options: &TimeOptions,
 ) -> Result<TimeHistory, SimulationError> {
     let mut history = TimeHistory::empty();
-    let summary = run(model, road, options, Solver::Cached, &mut [&mut history])?;
-    history.unconverged_steps = summary.unconverged_steps;
+    run(model, road, options, Solver::Cached, &mut [&mut history])?;
     Ok(history)
 }
 
@@ -364,8 +369,7 @@ pub fn simulate_newton(
     options: &TimeOptions,
 ) -> Result<TimeHistory, SimulationError> {
     let mut history = TimeHistory::empty();
-    let summary = run(model, road, options, Solver::Newton, &mut [&mut history])?;
-    history.unconverged_steps = summary.unconverged_steps;
+    run(model, road, options, Solver::Newton, &mut [&mut history])?;
     Ok(history)
 }
 
@@ -440,11 +444,12 @@ fn run(
             travel: &travel,
             tyre_load: &tyre_load,
         };
-        for observer in observers.iter_mut() {
-            if observer.step(&step).is_break() {
-                return Ok(summary);
-            }
+        if observers.iter_mut().any(|observer| observer.step(&step).is_break()) {
+            break;
         }
+    }
+    for observer in observers.iter_mut() {
+        observer.end(&summary);
     }
     Ok(summary)
 }
