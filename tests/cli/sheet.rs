@@ -167,6 +167,12 @@ fn sheet_fields_and_cross_weight_of_the_club_car() {
     close(value(&rows, "corners.fr", "cold_pressure"), 130_000.0, "pressure"); // one value, both sides
     close(value(&rows, "header", "track_temperature"), 26.0 + 273.15, "temperature"); // "26 degC"
     close(value(&rows, "axles.front", "caster"), 8.0_f64.to_radians(), "caster");
+    // The caster at the design position is the side-view lean of the kingpin
+    // axis through the ball joints of setups/club_single_seater.toml: front
+    // upper_outer 39.351 mm behind lower_outer over 410 - 130 = 280 mm, rear
+    // 5 mm over 420 - 130 = 290 mm.
+    close(value(&rows, "alignment.fl", "caster"), (39.3514337166696_f64 / 280.0).atan(), "front caster");
+    close(value(&rows, "alignment.rr", "caster"), (5.0_f64 / 290.0).atan(), "rear caster");
     let text = |s: &str, n: &str| rows.iter().find(|r| r.0 == s && r.1 == n).unwrap().2.clone();
     assert_eq!(text("header", "driver"), "A. Driver");
     assert_eq!(text("corners.rl", "tyre_set"), "set 2");
