@@ -45,7 +45,9 @@ pub fn push_shortest(out: &mut Vec<u8>, v: f64) {
     // a quarter of the time of a number. The test below pins the bounds
     // (powers of ten and their neighbours) and the debug checks the layout.
     if (1e-5..1e16).contains(&v.abs()) {
-        let integer = v.trunc() == v;
+        // |v| < 1e16 < 2^63: the cast truncates exactly (`trunc` is a libm
+        // call on baseline x86-64, a conversion pair is two instructions).
+        let integer = (v as i64) as f64 == v;
         debug_assert!(!text.contains(&b'e') && text.ends_with(b".0") == integer, "{v:e}");
         out.extend_from_slice(if integer { &text[..text.len() - 2] } else { text });
         return;
