@@ -15,6 +15,7 @@ pub mod atomic_write;
 pub mod bridge;
 #[cfg(feature = "cli")]
 pub mod cli;
+pub mod csv_header;
 pub mod damper;
 pub mod dynamics;
 pub mod handling;

@@ -169,13 +169,17 @@ struct InputColumns {
 
 impl InputColumns {
     fn find(headers: &csv::StringRecord, file: &str) -> Result<Self, CliError> {
-        let find = |name: &str| headers.iter().position(|h| h.trim().eq_ignore_ascii_case(name));
+        let find = |name: &str| {
+            crate::csv_header::find_unique(headers, name, |cell, name| cell.trim().eq_ignore_ascii_case(name))
+                .map_err(|twice| CliError::bad(format!("{file}: {twice}")))
+        };
         let mut index = [0usize; 6];
         for (slot, name) in index.iter_mut().zip(INPUT_COLUMNS) {
-            *slot = find(name).ok_or_else(|| {
+            *slot = find(name)?.ok_or_else(|| {
                 CliError::bad(format!(
-                    "{file}: missing column {name}; the inputs need columns {} (SI, radians)",
-                    INPUT_COLUMNS.join(",")
+                    "{file}: missing column {name}; the inputs need columns {} (SI, radians){}",
+                    INPUT_COLUMNS.join(","),
+                    crate::csv_header::separator_hint(headers)
                 ))
             })?;
         }
@@ -187,7 +191,7 @@ impl InputColumns {
                     .any(|o| headers[i].trim().eq_ignore_ascii_case(o))
             })
             .collect();
-        Ok(InputColumns { index, phit: find("phit"), kept })
+        Ok(InputColumns { index, phit: find("phit")?, kept })
     }
 
     /// The operating point of one record (file line `line`), checked.

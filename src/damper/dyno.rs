@@ -48,11 +48,15 @@ pub fn parse_dyno(text: &str, file: &str) -> Result<DynoData, DamperError> {
     let mut reader =
         csv::ReaderBuilder::new().comment(Some(b'#')).trim(csv::Trim::All).flexible(false).from_reader(text.as_bytes());
     let headers = reader.headers().map_err(|e| data_err(format!("cannot read the header row: {e}")))?.clone();
+    if let Some(twice) = crate::csv_header::first_duplicate(&headers, |a, b| a == b) {
+        return Err(data_err(format!("{twice} (velocity, force and each adjuster)")));
+    }
     let column = |name: &str| headers.iter().position(|h| h == name);
     let (Some(v_col), Some(f_col)) = (column("velocity"), column("force")) else {
         return Err(data_err(format!(
-            "the header must name `velocity` (m/s) and `force` (N) columns and one column per adjuster; found: {}",
-            headers.iter().collect::<Vec<_>>().join(",")
+            "the header must name `velocity` (m/s) and `force` (N) columns and one column per adjuster; found: {}{}",
+            headers.iter().collect::<Vec<_>>().join(","),
+            crate::csv_header::separator_hint(&headers)
         )));
     };
     let adjuster_cols: Vec<usize> = (0..headers.len()).filter(|&i| i != v_col && i != f_col).collect();
@@ -170,5 +174,19 @@ mod tests {
         assert!(e.contains("velocity"), "{e}");
         let e = parse_dyno("velocity,force,ls\n0.1,50\n", "d.csv").unwrap_err().to_string();
         assert!(e.contains("d.csv:2"), "{e}");
+    }
+
+    /// Two columns of one name would leave which is the force, or which
+    /// adjuster a click belongs to, a guess; a `;` export is named.
+    #[test]
+    fn a_column_named_twice_or_a_semicolon_header_is_refused() {
+        for (text, expected) in [
+            ("velocity,force,ls,hs,ls\n0.1,50,1,2,3\n", "column `ls` is named twice (columns 3 and 5)"),
+            ("velocity,force,force,ls\n0.1,50,60,1\n", "column `force` is named twice (columns 2 and 3)"),
+            ("velocity;force;ls\n0,1;50;1\n", "separated by `;`"),
+        ] {
+            let e = parse_dyno(text, "d.csv").unwrap_err().to_string();
+            assert!(e.contains("d.csv") && e.contains(expected), "{e}");
+        }
     }
 }

@@ -66,7 +66,10 @@ pub fn parse_profile_csv(text: &str, path: &Path) -> Result<Profile, RoadError> 
                     line,
                     "header",
                     &record.iter().collect::<Vec<_>>().join(","),
-                    "expected columns `x,z` or `x,z_left,z_right` (metres)".into(),
+                    format!(
+                        "expected columns `x,z` or `x,z_left,z_right` (metres){}",
+                        crate::csv_header::separator_hint(&record)
+                    ),
                 ));
             }
             columns = Some(names);
@@ -182,6 +185,15 @@ mod tests {
         assert!(matches!(err, RoadError::CsvField { line: 3, ref column, .. } if column == "z_right"), "{err}");
         let err = parse("x,y\n0,1\n").unwrap_err();
         assert!(matches!(err, RoadError::CsvField { line: 1, ref column, .. } if column == "header"), "{err}");
+        // A `;` export, with or without its header row, is named as one.
+        for text in ["x;z\n0;0,001\n", "0;0,001\n0,1;0\n"] {
+            let err = parse(text).unwrap_err();
+            assert!(
+                matches!(err, RoadError::CsvField { line: 1, ref column, .. } if column == "header")
+                    && err.to_string().contains("separated by `;`"),
+                "{err}"
+            );
+        }
         let err = parse("x,z\n0,0\n0.1,0\n0.3,0\n").unwrap_err();
         assert!(matches!(err, RoadError::CsvField { line: 4, ref column, .. } if column == "x"), "{err}");
         let err = parse("x,z\n0,0\n-0.1,0\n").unwrap_err();

@@ -133,8 +133,11 @@ impl StudyTable {
             .map(|h| h.trim().to_string())
             .ok_or_else(|| bad(1, "the first line must be `# study HASH` (a study's CSV output)".into()))?;
         let mut reader = csv::ReaderBuilder::new().has_headers(true).from_reader(rest.as_bytes());
-        let columns: Vec<String> =
-            reader.headers().map_err(|e| bad(2, e.to_string()))?.iter().map(str::to_string).collect();
+        let headers = reader.headers().map_err(|e| bad(2, e.to_string()))?;
+        if let Some(twice) = crate::csv_header::first_duplicate(headers, |a, b| a == b) {
+            return Err(bad(2, twice.to_string()));
+        }
+        let columns: Vec<String> = headers.iter().map(str::to_string).collect();
         let mut table = StudyTable { study, columns, rows: Vec::new() };
         table.check_columns(file)?;
         for (i, record) in reader.records().enumerate() {
@@ -339,5 +342,17 @@ mod tests {
         assert_eq!(back, t);
         assert_eq!(t.parameter_names(), ["front_heave_spring"]);
         assert_eq!(t.metric_names(), ["lltd_front"]);
+    }
+
+    /// A hand-edited output that names a column twice is refused: which of
+    /// the two a comparison would read is a guess.
+    #[test]
+    fn a_column_named_twice_is_refused() {
+        let text = "# study abc\npoint,scenario,lltd_front,lltd_front,status,reason\n0,s,0.5,0.6,ok,\n";
+        let e = StudyTable::parse_csv(text, "t.csv").unwrap_err().to_string();
+        assert!(
+            e.contains("t.csv: line 2") && e.contains("column `lltd_front` is named twice (columns 3 and 4)"),
+            "{e}"
+        );
     }
 }

@@ -282,6 +282,38 @@ fn bad_inputs_exit_2_with_a_message() {
         .stderr(predicate::str::contains("--vx"));
 }
 
+/// A header that names an input twice, in any case, is refused in every
+/// output format (which of the two columns is the load would be a guess),
+/// and a semicolon-separated export is named as such.
+#[test]
+fn inputs_named_twice_or_split_by_semicolons_exit_2_naming_them() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("points.csv");
+    let tir = root().join("tire_files/FSAE_Defaults.tir");
+    for (text, message) in [
+        (
+            "Fz,kappa,alpha,gamma,Vx,p,fz\n1000,0,0,0,10,,2000\n",
+            "points.csv: column `Fz` is named twice (columns 1 and 7); name each column once",
+        ),
+        (
+            "Fz,kappa,alpha,gamma,Vx,p,phit,PHIT\n1000,0,0,0,10,,0,0.1\n",
+            "column `phit` is named twice (columns 7 and 8)",
+        ),
+        ("Fz;kappa;alpha;gamma;Vx;p\n1000;0;0;0;10;\n", "the file looks separated by `;`"),
+    ] {
+        std::fs::write(&csv, text).unwrap();
+        for format in ["csv", "json", "table"] {
+            setupbench()
+                .args(["tyre", tir.to_str().unwrap(), "--format", format, "--inputs"])
+                .arg(&csv)
+                .assert()
+                .code(2)
+                .stdout(predicate::str::is_empty())
+                .stderr(predicate::str::contains(message));
+        }
+    }
+}
+
 /// A shipped file with an extra line inserted after `[section]`'s header.
 fn fsae_with(section: &str, line: &str) -> String {
     let text = std::fs::read_to_string(root().join("tire_files/FSAE_Defaults.tir")).unwrap();

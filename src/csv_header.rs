@@ -1,0 +1,121 @@
+//! Reading a CSV header the same way in every reader (tyre `--inputs`,
+//! damper dyno files, road profiles): a column named twice is refused (which
+//! of the two holds the data is a guess, and a wrong guess is a wrong number
+//! nobody sees), and a header whose cells hold `;` or a tab is named as a
+//! file with another separator (a spreadsheet's export in a decimal-comma
+//! locale), rather than only as a file missing its columns.
+
+/// A column named twice in a header (positions 1-based, as a spreadsheet counts).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct DuplicateColumn {
+    /// The name, as the header spells it at the first position.
+    pub name: String,
+    /// The first position [column number, 1-based].
+    pub first: usize,
+    /// The second position [column number, 1-based].
+    pub second: usize,
+}
+
+impl std::fmt::Display for DuplicateColumn {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "column `{}` is named twice (columns {} and {}); name each column once",
+            self.name, self.first, self.second
+        )
+    }
+}
+
+/// The position (0-based) of the column `name` in `headers`, where `same`
+/// decides whether a header cell names it; `None` if no cell does, an
+/// error if two do.
+pub fn find_unique(
+    headers: &csv::StringRecord,
+    name: &str,
+    same: impl Fn(&str, &str) -> bool,
+) -> Result<Option<usize>, DuplicateColumn> {
+    let mut found = headers.iter().enumerate().filter(|(_, cell)| same(cell, name));
+    match (found.next(), found.next()) {
+        (None, _) => Ok(None),
+        (Some((i, _)), None) => Ok(Some(i)),
+        (Some((i, cell)), Some((j, _))) => {
+            Err(DuplicateColumn { name: cell.trim().to_string(), first: i + 1, second: j + 1 })
+        }
+    }
+}
+
+/// The first name that two cells of `headers` share under `same`, if any.
+pub fn first_duplicate(headers: &csv::StringRecord, same: impl Fn(&str, &str) -> bool) -> Option<DuplicateColumn> {
+    let cells: Vec<&str> = headers.iter().collect();
+    cells.iter().enumerate().find_map(|(i, a)| {
+        cells[i + 1..].iter().position(|b| same(a, b)).map(|k| DuplicateColumn {
+            name: a.trim().to_string(),
+            first: i + 1,
+            second: i + k + 2,
+        })
+    })
+}
+
+/// For a header row with a cell holding `;` or a tab (such a file split at
+/// its decimal commas, if any, gives cells like `0;0` and `001`), the
+/// sentence that says so (starting with "; "), to append to the error of
+/// a missing or unexpected column; empty otherwise.
+pub fn separator_hint<'a>(cells: impl IntoIterator<Item = &'a str>) -> String {
+    let mut separator = None;
+    for cell in cells {
+        if cell.contains(';') {
+            separator = Some("`;`");
+            break;
+        }
+        if cell.contains('\t') {
+            separator = Some("a tab");
+        }
+    }
+    let Some(separator) = separator else {
+        return String::new();
+    };
+    format!(
+        "; a header cell holds {separator}: the file looks separated by {separator}, \
+         and only comma-separated files are read (with decimal points, not commas)"
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn header(cells: &[&str]) -> csv::StringRecord {
+        csv::StringRecord::from(cells.to_vec())
+    }
+
+    fn same_ignoring_case(cell: &str, name: &str) -> bool {
+        cell.trim().eq_ignore_ascii_case(name.trim())
+    }
+
+    #[test]
+    fn a_column_is_found_once_or_refused_when_named_twice() {
+        let h = header(&["Fz", "kappa", " fz "]);
+        assert_eq!(find_unique(&h, "kappa", same_ignoring_case), Ok(Some(1)));
+        assert_eq!(find_unique(&h, "alpha", same_ignoring_case), Ok(None));
+        let twice = find_unique(&h, "FZ", same_ignoring_case).unwrap_err();
+        assert_eq!(twice, DuplicateColumn { name: "Fz".into(), first: 1, second: 3 });
+        assert_eq!(twice.to_string(), "column `Fz` is named twice (columns 1 and 3); name each column once");
+    }
+
+    #[test]
+    fn the_first_duplicate_of_a_header_is_named() {
+        let h = header(&["velocity", "force", "ls_bump", "hs_bump", "ls_bump"]);
+        let twice = first_duplicate(&h, |a, b| a == b).unwrap();
+        assert_eq!((twice.name.as_str(), twice.first, twice.second), ("ls_bump", 3, 5));
+        assert_eq!(first_duplicate(&header(&["a", "b", "c"]), |a, b| a == b), None);
+    }
+
+    #[test]
+    fn a_header_with_another_separator_is_named() {
+        assert!(separator_hint(["Fz;kappa;alpha"]).contains("separated by `;`"));
+        assert!(separator_hint(["x\tz"]).contains("separated by a tab"));
+        assert!(separator_hint(["0;0", "001"]).contains("separated by `;`"));
+        assert_eq!(separator_hint(["Fz", "kappa"]), "");
+        assert_eq!(separator_hint(std::iter::empty()), "");
+    }
+}
