@@ -1,9 +1,9 @@
 //! Reading a CSV header the same way in every reader (tyre `--inputs`,
 //! damper dyno files, road profiles): a column named twice is refused (which
 //! of the two holds the data is a guess, and a wrong guess is a wrong number
-//! nobody sees), and a header whose cells hold `;` or a tab is named as a
-//! file with another separator (a spreadsheet's export in a decimal-comma
-//! locale), rather than only as a file missing its columns.
+//! nobody sees), and a header that reads as `;`- or tab-separated column
+//! names is named as a file with another separator (a spreadsheet's export
+//! in a decimal-comma locale), rather than only as one missing its columns.
 
 /// A column named twice in a header (positions 1-based, as a spreadsheet counts).
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -56,27 +56,32 @@ pub fn first_duplicate(headers: &csv::StringRecord, same: impl Fn(&str, &str) ->
     })
 }
 
-/// For a header row with a cell holding `;` or a tab (such a file split at
-/// its decimal commas, if any, gives cells like `0;0` and `001`), the
-/// sentence that says so (starting with "; "), to append to the error of
-/// a missing or unexpected column; empty otherwise.
-pub fn separator_hint<'a>(cells: impl IntoIterator<Item = &'a str>) -> String {
-    let mut separator = None;
-    for cell in cells {
-        if cell.contains(';') {
-            separator = Some("`;`");
-            break;
-        }
-        if cell.contains('\t') {
-            separator = Some("a tab");
-        }
-    }
-    let Some(separator) = separator else {
+/// For a header row read as comma-separated whose cells split on `;` (or
+/// a tab) into at least two parts that are `expected` column names
+/// (case-insensitive) or numbers (a headerless row; decimal commas split
+/// the cells further, so `0;0,001` gives `0;0` and `001`), the sentence
+/// that says the file looks separated that way (starting with "; "), to
+/// append to the error of a missing or unexpected column; empty otherwise
+/// (a user's column named `a;b` alone does not raise it).
+pub fn separator_hint<'a>(cells: impl IntoIterator<Item = &'a str>, expected: &[&str]) -> String {
+    let known = |part: &str| {
+        let part = part.trim();
+        part.parse::<f64>().is_ok() || expected.iter().any(|name| part.eq_ignore_ascii_case(name))
+    };
+    let cells: Vec<&str> = cells.into_iter().collect();
+    let looks_split_by = |separator: char| {
+        cells.iter().any(|cell| cell.contains(separator) && cell.split(separator).filter(|p| known(p)).count() >= 2)
+    };
+    let separator = if looks_split_by(';') {
+        "`;`"
+    } else if looks_split_by('\t') {
+        "a tab"
+    } else {
         return String::new();
     };
     format!(
-        "; a header cell holds {separator}: the file looks separated by {separator}, \
-         and only comma-separated files are read (with decimal points, not commas)"
+        "; the header looks separated by {separator}: only comma-separated files are read \
+         (with decimal points, not commas)"
     )
 }
 
@@ -112,10 +117,13 @@ mod tests {
 
     #[test]
     fn a_header_with_another_separator_is_named() {
-        assert!(separator_hint(["Fz;kappa;alpha"]).contains("separated by `;`"));
-        assert!(separator_hint(["x\tz"]).contains("separated by a tab"));
-        assert!(separator_hint(["0;0", "001"]).contains("separated by `;`"));
-        assert_eq!(separator_hint(["Fz", "kappa"]), "");
-        assert_eq!(separator_hint(std::iter::empty()), "");
+        let names = ["Fz", "kappa", "alpha", "x", "z"];
+        assert!(separator_hint(["Fz;KAPPA;alpha"], &names).contains("separated by `;`"));
+        assert!(separator_hint(["x\tz"], &names).contains("separated by a tab"));
+        assert!(separator_hint(["0;0", "001"], &names).contains("separated by `;`"));
+        assert!(separator_hint(["Fz;kappa;my own"], &names).contains("separated by `;`"));
+        assert_eq!(separator_hint(["Fz", "kappa"], &names), "");
+        assert_eq!(separator_hint(["Fz", "note;x"], &names), "");
+        assert_eq!(separator_hint(std::iter::empty(), &names), "");
     }
 }

@@ -179,7 +179,7 @@ impl InputColumns {
                 CliError::bad(format!(
                     "{file}: missing column {name}; the inputs need columns {} (SI, radians){}",
                     INPUT_COLUMNS.join(","),
-                    crate::csv_header::separator_hint(headers)
+                    crate::csv_header::separator_hint(headers, &INPUT_COLUMNS)
                 ))
             })?;
         }

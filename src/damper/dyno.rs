@@ -56,7 +56,7 @@ pub fn parse_dyno(text: &str, file: &str) -> Result<DynoData, DamperError> {
         return Err(data_err(format!(
             "the header must name `velocity` (m/s) and `force` (N) columns and one column per adjuster; found: {}{}",
             headers.iter().collect::<Vec<_>>().join(","),
-            crate::csv_header::separator_hint(&headers)
+            crate::csv_header::separator_hint(&headers, &["velocity", "force"])
         )));
     };
     let adjuster_cols: Vec<usize> = (0..headers.len()).filter(|&i| i != v_col && i != f_col).collect();

@@ -68,7 +68,7 @@ pub fn parse_profile_csv(text: &str, path: &Path) -> Result<Profile, RoadError> 
                     &record.iter().collect::<Vec<_>>().join(","),
                     format!(
                         "expected columns `x,z` or `x,z_left,z_right` (metres){}",
-                        crate::csv_header::separator_hint(&record)
+                        crate::csv_header::separator_hint(&record, &["x", "z", "z_left", "z_right"])
                     ),
                 ));
             }

@@ -299,7 +299,7 @@ fn inputs_named_twice_or_split_by_semicolons_exit_2_naming_them() {
             "Fz,kappa,alpha,gamma,Vx,p,phit,PHIT\n1000,0,0,0,10,,0,0.1\n",
             "column `phit` is named twice (columns 7 and 8)",
         ),
-        ("Fz;kappa;alpha;gamma;Vx;p\n1000;0;0;0;10;\n", "the file looks separated by `;`"),
+        ("Fz;kappa;alpha;gamma;Vx;p\n1000;0;0;0;10;\n", "the header looks separated by `;`"),
     ] {
         std::fs::write(&csv, text).unwrap();
         for format in ["csv", "json", "table"] {
