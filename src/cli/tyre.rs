@@ -101,7 +101,7 @@ pub fn run(args: &TyreArgs, out: &mut dyn Write) -> Result<(), CliError> {
     if args.info {
         return write_info(&model.info(), args.format, out);
     }
-    warn_absent(&model);
+    warn_file_wide(&model);
     let limited = match &args.inputs {
         Some(path) => run_inputs(&model, path, args, &options, out)?,
         None if sweeping => run_sweep(&model, args, &options, out)?,
@@ -117,9 +117,10 @@ pub fn run(args: &TyreArgs, out: &mut dyn Write) -> Result<(), CliError> {
     Ok(())
 }
 
-/// The file's defaulted coefficients, once, on stderr (the table of `--info` lists them too).
-fn warn_absent(model: &TyreModel) {
-    for w in model.warnings.iter().filter(|w| w.key == crate::tyre::model::ABSENT_COEFFICIENTS) {
+/// The file-wide warnings (line 0: the defaulted coefficients, an encoding
+/// other than UTF-8), once, on stderr; `--info` lists them with the rest.
+fn warn_file_wide(model: &TyreModel) {
+    for w in model.warnings.iter().filter(|w| w.line == 0) {
         eprintln!("setupbench: warning: {}: {}", model.file, w.message);
     }
 }

@@ -108,9 +108,31 @@ const NON_PARAMETER_SECTIONS: &[&str] = &["UNITS", "MDI_HEADER"];
 impl TyreModel {
     /// Read and build a model from a `.tir` file on disk.
     pub fn from_file(path: &Path) -> Result<Self, TyreError> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| TyreError::Io { path: path.to_path_buf(), reason: e.to_string() })?;
-        Self::from_text(&text, &path.display().to_string())
+        let bytes =
+            std::fs::read(path).map_err(|e| TyreError::Io { path: path.to_path_buf(), reason: e.to_string() })?;
+        Self::from_bytes(&bytes, &path.display().to_string())
+    }
+
+    /// Build a model from the bytes of a property file ([`tir_file::decode`]:
+    /// a file that is not UTF-8 is read as Latin-1, with a warning); `file`
+    /// names it in messages.
+    pub fn from_bytes(bytes: &[u8], file: &str) -> Result<Self, TyreError> {
+        let (text, latin1) = tir_file::decode(bytes);
+        let mut model = Self::from_text(&text, file)?;
+        if latin1 {
+            model.warnings.insert(
+                0,
+                TirWarning {
+                    line: 0,
+                    section: String::new(),
+                    key: "encoding".into(),
+                    message: "not UTF-8: read as Latin-1 (ISO 8859-1); keys and numbers are ASCII in both, \
+                              only comments and texts could read differently"
+                        .into(),
+                },
+            );
+        }
+        Ok(model)
     }
 
     /// Build a model from the text of a property file; `file` names it in messages.

@@ -69,8 +69,24 @@ impl TirDocument {
     }
 }
 
+/// The text of a property file's bytes: UTF-8 as it is; otherwise read as
+/// Latin-1 (ISO 8859-1, each byte one character), with `true` to say so.
+/// Files written on Windows carry a degree sign or a `µ` in a comment or
+/// the header as one Latin-1 byte; the keys and numbers are ASCII, which
+/// both encodings read alike, so such a file is read, not refused.
+pub fn decode(bytes: &[u8]) -> (std::borrow::Cow<'_, str>, bool) {
+    // A UTF-8 byte-order mark goes first, so a Latin-1 body after one does not read it as `ï»¿`.
+    let bytes = bytes.strip_prefix(b"\xef\xbb\xbf").unwrap_or(bytes);
+    match std::str::from_utf8(bytes) {
+        Ok(text) => (std::borrow::Cow::Borrowed(text), false),
+        Err(_) => (std::borrow::Cow::Owned(bytes.iter().map(|&b| char::from(b)).collect()), true),
+    }
+}
+
 /// Read the text of a property file. `file` names it in error messages.
+/// A leading byte-order mark (as Windows editors write) is skipped.
 pub fn parse(text: &str, file: &str) -> Result<TirDocument, TyreError> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut doc = TirDocument { file: file.to_string(), ..TirDocument::default() };
     let mut section = String::new();
     for (index, raw) in text.lines().enumerate() {
@@ -203,6 +219,21 @@ mod tests {
     fn comment_characters_inside_quotes_are_kept() {
         let doc = parse("[A]\nNAME = 'a$b!c' $ comment\n", "t").unwrap();
         assert_eq!(doc.get("A", "NAME").unwrap().value, TirValue::Text("a$b!c".into()));
+    }
+
+    #[test]
+    fn a_byte_order_mark_is_skipped_and_latin1_bytes_are_read_as_latin1() {
+        let doc = parse("\u{feff}[A]\nB = 1\n", "t").unwrap();
+        assert_eq!(doc.get("A", "B").unwrap().value, TirValue::Number(1.0));
+        let (text, latin1) = decode(b"[A]\nB = 1 $ 2\xb0 camber\nNAME = 'M\xfcller'\n");
+        assert!(latin1);
+        assert_eq!(text, "[A]\nB = 1 $ 2\u{b0} camber\nNAME = 'M\u{fc}ller'\n");
+        let doc = parse(&text, "t").unwrap();
+        assert_eq!(doc.get("A", "NAME").unwrap().value, TirValue::Text("M\u{fc}ller".into()));
+        let (text, latin1) = decode("B = 1 $ 2\u{b0}".as_bytes());
+        assert!(!latin1 && text == "B = 1 $ 2\u{b0}");
+        let (text, latin1) = decode(b"\xef\xbb\xbfB = 1 $ 2\xb0");
+        assert!(latin1 && text == "B = 1 $ 2\u{b0}");
     }
 
     #[test]

@@ -314,6 +314,38 @@ fn inputs_named_twice_or_split_by_semicolons_exit_2_naming_them() {
     }
 }
 
+/// A shipped file saved by a Windows editor (byte-order mark, CRLF, a
+/// Latin-1 degree sign in a comment) gives the same numbers as the file
+/// itself; the encoding is named in a warning, not refused.
+#[test]
+fn a_tir_file_with_a_byte_order_mark_crlf_and_latin1_comment_reads_as_the_original() {
+    let dir = tempfile::tempdir().unwrap();
+    let original = root().join("tire_files/MagicFormula61_Parameters.tir");
+    let text = std::fs::read(&original).unwrap();
+    let mut windows = b"\xef\xbb\xbf$ camber limits in \xb0, written on Windows\r\n".to_vec();
+    for line in text.split(|&b| b == b'\n') {
+        windows.extend_from_slice(line.strip_suffix(b"\r").unwrap_or(line));
+        windows.extend_from_slice(b"\r\n");
+    }
+    let edited = dir.path().join("windows.tir");
+    std::fs::write(&edited, &windows).unwrap();
+    let run = |path: &Path| {
+        let out = setupbench()
+            .args(["tyre", path.to_str().unwrap(), "--fz", "4000 N", "--alpha-deg", "4", "--kappa", "0.05"])
+            .args(["--gamma-deg", "1", "--format", "json"])
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        (json["points"].clone(), String::from_utf8(out.stderr).unwrap())
+    };
+    let (expected, _) = run(&original);
+    let (got, warnings) = run(&edited);
+    assert!(expected.as_array().is_some_and(|p| !p.is_empty()), "{expected}");
+    assert_eq!(got, expected);
+    assert!(warnings.contains("windows.tir: not UTF-8: read as Latin-1"), "{warnings}");
+}
+
 /// A shipped file with an extra line inserted after `[section]`'s header.
 fn fsae_with(section: &str, line: &str) -> String {
     let text = std::fs::read_to_string(root().join("tire_files/FSAE_Defaults.tir")).unwrap();

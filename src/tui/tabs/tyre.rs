@@ -171,9 +171,9 @@ pub fn load_tyre(path: &Path) -> (String, Result<TyreModel, String>) {
         return (shown, crate::setup::read_named_tyre(path).map_err(|e| e.to_string()));
     }
     let full = if path.is_relative() { Path::new(env!("CARGO_MANIFEST_DIR")).join(path) } else { path.to_path_buf() };
-    match std::fs::read_to_string(&full) {
-        Ok(text) => {
-            let model = TyreModel::from_text(&text, &shown).map_err(|e| e.to_string());
+    match std::fs::read(&full) {
+        Ok(bytes) => {
+            let model = TyreModel::from_bytes(&bytes, &shown).map_err(|e| e.to_string());
             (shown, model)
         }
         Err(_) if path == Path::new(DEFAULT_TYRE_FILE) => {
