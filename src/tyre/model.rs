@@ -114,19 +114,20 @@ impl TyreModel {
     }
 
     /// Build a model from the bytes of a property file ([`tir_file::decode`]:
-    /// a file that is not UTF-8 is read as Latin-1, with a warning); `file`
-    /// names it in messages.
+    /// a file that is not UTF-8 is read as Windows-1252, with a file-wide
+    /// warning; a UTF-16 one is refused); `file` names it in messages.
     pub fn from_bytes(bytes: &[u8], file: &str) -> Result<Self, TyreError> {
-        let (text, latin1) = tir_file::decode(bytes);
+        let (text, encoding) =
+            tir_file::decode(bytes).map_err(|reason| TyreError::Io { path: file.into(), reason: reason.into() })?;
         let mut model = Self::from_text(&text, file)?;
-        if latin1 {
+        if encoding == tir_file::Encoding::Windows1252 {
             model.warnings.insert(
                 0,
                 TirWarning {
                     line: 0,
                     section: String::new(),
                     key: "encoding".into(),
-                    message: "not UTF-8: read as Latin-1 (ISO 8859-1); keys and numbers are ASCII in both, \
+                    message: "not UTF-8: read as Windows-1252 (Latin-1); keys and numbers are ASCII in both, \
                               only comments and texts could read differently"
                         .into(),
                 },

@@ -69,18 +69,55 @@ impl TirDocument {
     }
 }
 
-/// The text of a property file's bytes: UTF-8 as it is; otherwise read as
-/// Latin-1 (ISO 8859-1, each byte one character), with `true` to say so.
-/// Files written on Windows carry a degree sign or a `µ` in a comment or
-/// the header as one Latin-1 byte; the keys and numbers are ASCII, which
-/// both encodings read alike, so such a file is read, not refused.
-pub fn decode(bytes: &[u8]) -> (std::borrow::Cow<'_, str>, bool) {
-    // A UTF-8 byte-order mark goes first, so a Latin-1 body after one does not read it as `ï»¿`.
-    let bytes = bytes.strip_prefix(b"\xef\xbb\xbf").unwrap_or(bytes);
-    match std::str::from_utf8(bytes) {
-        Ok(text) => (std::borrow::Cow::Borrowed(text), false),
-        Err(_) => (std::borrow::Cow::Owned(bytes.iter().map(|&b| char::from(b)).collect()), true),
+/// How [`decode`] read a property file's bytes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Encoding {
+    /// UTF-8 (ASCII included), with or without a byte-order mark.
+    Utf8,
+    /// Not UTF-8: read as Windows-1252.
+    Windows1252,
+}
+
+/// Windows-1252's characters for the bytes 0x80-0x9F (where it differs
+/// from Latin-1, whose C1 controls could act on a terminal); the five
+/// unassigned bytes read as U+FFFD (Microsoft's code page 1252, as
+/// Python's `cp1252` codec decodes it).
+const WINDOWS_1252_HIGH: [char; 32] = [
+    '\u{20ac}', '\u{fffd}', '\u{201a}', '\u{0192}', '\u{201e}', '\u{2026}', '\u{2020}', '\u{2021}', '\u{02c6}',
+    '\u{2030}', '\u{0160}', '\u{2039}', '\u{0152}', '\u{fffd}', '\u{017d}', '\u{fffd}', '\u{fffd}', '\u{2018}',
+    '\u{2019}', '\u{201c}', '\u{201d}', '\u{2022}', '\u{2013}', '\u{2014}', '\u{02dc}', '\u{2122}', '\u{0161}',
+    '\u{203a}', '\u{0153}', '\u{fffd}', '\u{017e}', '\u{0178}',
+];
+
+/// The text of a property file's bytes: UTF-8 as it is (a leading
+/// byte-order mark dropped); otherwise read as Windows-1252 (Latin-1 with
+/// its 0x80-0x9F punctuation). Files written on Windows carry a degree
+/// sign or a `µ` in a comment or the header as one such byte; keys and
+/// numbers are ASCII, which every one of these encodings reads alike, so
+/// such a file is read, not refused. A UTF-16 file (a `FF FE` or `FE FF`
+/// mark) or one holding NUL bytes is none of these: the reason is given.
+pub fn decode(bytes: &[u8]) -> Result<(std::borrow::Cow<'_, str>, Encoding), &'static str> {
+    if bytes.starts_with(b"\xff\xfe") || bytes.starts_with(b"\xfe\xff") {
+        return Err("the file is UTF-16; save it as UTF-8 (or ASCII)");
     }
+    if bytes.contains(&0) {
+        return Err("the file holds NUL bytes: not a text file (or UTF-16 without its mark); save it as UTF-8");
+    }
+    // A UTF-8 byte-order mark goes first, so a Windows-1252 body after one does not read it as `ï»¿`.
+    let bytes = bytes.strip_prefix(b"\xef\xbb\xbf").unwrap_or(bytes);
+    Ok(match std::str::from_utf8(bytes) {
+        Ok(text) => (std::borrow::Cow::Borrowed(text), Encoding::Utf8),
+        Err(_) => {
+            let text =
+                bytes
+                    .iter()
+                    .map(|&b| {
+                        if (0x80..0xa0).contains(&b) { WINDOWS_1252_HIGH[usize::from(b - 0x80)] } else { char::from(b) }
+                    })
+                    .collect();
+            (std::borrow::Cow::Owned(text), Encoding::Windows1252)
+        }
+    })
 }
 
 /// Read the text of a property file. `file` names it in error messages.
@@ -222,18 +259,28 @@ mod tests {
     }
 
     #[test]
-    fn a_byte_order_mark_is_skipped_and_latin1_bytes_are_read_as_latin1() {
+    fn a_byte_order_mark_is_skipped_and_other_bytes_are_read_as_windows_1252() {
         let doc = parse("\u{feff}[A]\nB = 1\n", "t").unwrap();
         assert_eq!(doc.get("A", "B").unwrap().value, TirValue::Number(1.0));
-        let (text, latin1) = decode(b"[A]\nB = 1 $ 2\xb0 camber\nNAME = 'M\xfcller'\n");
-        assert!(latin1);
-        assert_eq!(text, "[A]\nB = 1 $ 2\u{b0} camber\nNAME = 'M\u{fc}ller'\n");
+        let (text, encoding) = decode(b"[A]\nB = 1 $ 2\xb0 camber \x96 \x80\x81\nNAME = 'M\xfcller'\n").unwrap();
+        assert_eq!(encoding, Encoding::Windows1252);
+        assert_eq!(text, "[A]\nB = 1 $ 2\u{b0} camber \u{2013} \u{20ac}\u{fffd}\nNAME = 'M\u{fc}ller'\n");
         let doc = parse(&text, "t").unwrap();
         assert_eq!(doc.get("A", "NAME").unwrap().value, TirValue::Text("M\u{fc}ller".into()));
-        let (text, latin1) = decode("B = 1 $ 2\u{b0}".as_bytes());
-        assert!(!latin1 && text == "B = 1 $ 2\u{b0}");
-        let (text, latin1) = decode(b"\xef\xbb\xbfB = 1 $ 2\xb0");
-        assert!(latin1 && text == "B = 1 $ 2\u{b0}");
+        assert_eq!(decode("B = 1 $ 2\u{b0}".as_bytes()).unwrap(), ("B = 1 $ 2\u{b0}".into(), Encoding::Utf8));
+        assert_eq!(decode(b"\xef\xbb\xbfB = 1 $ 2\xb0").unwrap(), ("B = 1 $ 2\u{b0}".into(), Encoding::Windows1252));
+        // Every byte maps to one character, none of them a C1 control.
+        let all: Vec<u8> = (1..=255).collect();
+        let (text, _) = decode(&all).unwrap();
+        assert_eq!(text.chars().count(), 255);
+        assert!(text.chars().all(|c| !('\u{80}'..'\u{a0}').contains(&c)));
+    }
+
+    #[test]
+    fn utf16_and_nul_bytes_are_refused_with_the_reason() {
+        assert!(decode(b"\xff\xfe[\0A\0]\0").unwrap_err().contains("UTF-16"));
+        assert!(decode(b"\xfe\xff\0[\0A\0]").unwrap_err().contains("UTF-16"));
+        assert!(decode(b"[A]\nB = 1\0\n").unwrap_err().contains("NUL"));
     }
 
     #[test]

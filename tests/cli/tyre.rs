@@ -316,7 +316,8 @@ fn inputs_named_twice_or_split_by_semicolons_exit_2_naming_them() {
 
 /// A shipped file saved by a Windows editor (byte-order mark, CRLF, a
 /// Latin-1 degree sign in a comment) gives the same numbers as the file
-/// itself; the encoding is named in a warning, not refused.
+/// itself; the encoding is named in one warning, not refused. A UTF-16
+/// save is refused, saying so.
 #[test]
 fn a_tir_file_with_a_byte_order_mark_crlf_and_latin1_comment_reads_as_the_original() {
     let dir = tempfile::tempdir().unwrap();
@@ -343,7 +344,17 @@ fn a_tir_file_with_a_byte_order_mark_crlf_and_latin1_comment_reads_as_the_origin
     let (got, warnings) = run(&edited);
     assert!(expected.as_array().is_some_and(|p| !p.is_empty()), "{expected}");
     assert_eq!(got, expected);
-    assert!(warnings.contains("windows.tir: not UTF-8: read as Latin-1"), "{warnings}");
+    assert_eq!(warnings.matches("windows.tir: not UTF-8: read as Windows-1252").count(), 1, "{warnings}");
+    let mut utf16 = b"\xff\xfe".to_vec();
+    for b in text.iter().take(200) {
+        utf16.extend_from_slice(&[*b, 0]);
+    }
+    std::fs::write(&edited, &utf16).unwrap();
+    setupbench()
+        .args(["tyre", edited.to_str().unwrap(), "--info"])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("windows.tir: cannot read the tyre property file: the file is UTF-16"));
 }
 
 /// A shipped file with an extra line inserted after `[section]`'s header.
