@@ -44,16 +44,26 @@ pub fn find_unique(
     }
 }
 
-/// The first name that two cells of `headers` share under `same`, if any.
-pub fn first_duplicate(headers: &csv::StringRecord, same: impl Fn(&str, &str) -> bool) -> Option<DuplicateColumn> {
-    let cells: Vec<&str> = headers.iter().collect();
-    cells.iter().enumerate().find_map(|(i, a)| {
-        cells[i + 1..].iter().position(|b| same(a, b)).map(|k| DuplicateColumn {
-            name: a.trim().to_string(),
-            first: i + 1,
-            second: i + k + 2,
-        })
-    })
+/// The first name that two cells of `headers` share once put through
+/// `normalise` (the identity for exact names, lower case for names
+/// matched case-insensitively), if any; empty (or blank) cells are not
+/// names and are skipped ([`first_unnamed`] finds them).
+pub fn first_duplicate(headers: &csv::StringRecord, normalise: impl Fn(&str) -> String) -> Option<DuplicateColumn> {
+    let mut seen = std::collections::HashMap::new();
+    for (i, cell) in headers.iter().enumerate() {
+        if cell.trim().is_empty() {
+            continue;
+        }
+        if let Some(first) = seen.insert(normalise(cell), i) {
+            return Some(DuplicateColumn { name: headers[first].trim().to_string(), first: first + 1, second: i + 1 });
+        }
+    }
+    None
+}
+
+/// The 1-based number of the first header cell that is empty or blank, if any.
+pub fn first_unnamed(headers: &csv::StringRecord) -> Option<usize> {
+    headers.iter().position(|cell| cell.trim().is_empty()).map(|i| i + 1)
 }
 
 /// For a header row read as comma-separated whose cells split on `;` (or
@@ -65,7 +75,8 @@ pub fn first_duplicate(headers: &csv::StringRecord, same: impl Fn(&str, &str) ->
 /// (a user's column named `a;b` alone does not raise it).
 pub fn separator_hint<'a>(cells: impl IntoIterator<Item = &'a str>, expected: &[&str]) -> String {
     let known = |part: &str| {
-        let part = part.trim();
+        // A quoted export (`"Fz";"kappa"`) reaches here as one cell with its inner quotes.
+        let part = part.trim().trim_matches('"').trim();
         part.parse::<f64>().is_ok() || expected.iter().any(|name| part.eq_ignore_ascii_case(name))
     };
     let cells: Vec<&str> = cells.into_iter().collect();
@@ -110,9 +121,15 @@ mod tests {
     #[test]
     fn the_first_duplicate_of_a_header_is_named() {
         let h = header(&["velocity", "force", "ls_bump", "hs_bump", "ls_bump"]);
-        let twice = first_duplicate(&h, |a, b| a == b).unwrap();
+        let twice = first_duplicate(&h, str::to_string).unwrap();
         assert_eq!((twice.name.as_str(), twice.first, twice.second), ("ls_bump", 3, 5));
-        assert_eq!(first_duplicate(&header(&["a", "b", "c"]), |a, b| a == b), None);
+        assert_eq!(first_duplicate(&header(&["a", "b", "c"]), str::to_string), None);
+        let blank = header(&["velocity", "force", "ls", "", " "]);
+        assert_eq!(first_duplicate(&blank, str::to_string), None);
+        assert_eq!(first_unnamed(&blank), Some(4));
+        assert_eq!(first_unnamed(&h), None);
+        let lower = first_duplicate(&header(&["Fz", "x", "FZ"]), |c| c.trim().to_ascii_lowercase()).unwrap();
+        assert_eq!((lower.first, lower.second), (1, 3));
     }
 
     #[test]
@@ -122,6 +139,8 @@ mod tests {
         assert!(separator_hint(["x\tz"], &names).contains("separated by a tab"));
         assert!(separator_hint(["0;0", "001"], &names).contains("separated by `;`"));
         assert!(separator_hint(["Fz;kappa;my own"], &names).contains("separated by `;`"));
+        // Quoted cells as a `;` export writes them, read as one comma-separated cell.
+        assert!(separator_hint(["Fz;\"kappa\";\"alpha\""], &names).contains("separated by `;`"));
         assert_eq!(separator_hint(["Fz", "kappa"], &names), "");
         assert_eq!(separator_hint(["Fz", "note;x"], &names), "");
         assert_eq!(separator_hint(std::iter::empty(), &names), "");

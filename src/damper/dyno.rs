@@ -48,8 +48,14 @@ pub fn parse_dyno(text: &str, file: &str) -> Result<DynoData, DamperError> {
     let mut reader =
         csv::ReaderBuilder::new().comment(Some(b'#')).trim(csv::Trim::All).flexible(false).from_reader(text.as_bytes());
     let headers = reader.headers().map_err(|e| data_err(format!("cannot read the header row: {e}")))?.clone();
-    if let Some(twice) = crate::csv_header::first_duplicate(&headers, |a, b| a == b) {
+    if let Some(twice) = crate::csv_header::first_duplicate(&headers, str::to_string) {
         return Err(data_err(format!("{twice} (velocity, force and each adjuster)")));
+    }
+    if let Some(column) = crate::csv_header::first_unnamed(&headers) {
+        return Err(data_err(format!(
+            "header column {column} has no name: name every column (velocity, force, one per adjuster) \
+             or delete the empty ones"
+        )));
     }
     let column = |name: &str| headers.iter().position(|h| h == name);
     let (Some(v_col), Some(f_col)) = (column("velocity"), column("force")) else {
@@ -184,6 +190,8 @@ mod tests {
             ("velocity,force,ls,hs,ls\n0.1,50,1,2,3\n", "column `ls` is named twice (columns 3 and 5)"),
             ("velocity,force,force,ls\n0.1,50,60,1\n", "column `force` is named twice (columns 2 and 3)"),
             ("velocity;force;ls\n0,1;50;1\n", "separated by `;`"),
+            ("\"velocity\";\"force\";\"ls\"\n0,1;50;1\n", "separated by `;`"),
+            ("velocity,force,ls,,\n0.1,50,1,,\n", "header column 4 has no name"),
         ] {
             let e = parse_dyno(text, "d.csv").unwrap_err().to_string();
             assert!(e.contains("d.csv") && e.contains(expected), "{e}");

@@ -109,7 +109,13 @@ impl StudyTable {
             Err(StudyError::BadFile {
                 file: file.into(),
                 line: 2,
-                reason: "not a study output (columns point, ..., scenario, ..., status, reason)".into(),
+                reason: format!(
+                    "not a study output (columns point, ..., scenario, ..., status, reason){}",
+                    crate::csv_header::separator_hint(
+                        self.columns.iter().map(String::as_str),
+                        &["point", "scenario", "status", "reason"]
+                    )
+                ),
             })
         }
     }
@@ -134,7 +140,7 @@ impl StudyTable {
             .ok_or_else(|| bad(1, "the first line must be `# study HASH` (a study's CSV output)".into()))?;
         let mut reader = csv::ReaderBuilder::new().has_headers(true).from_reader(rest.as_bytes());
         let headers = reader.headers().map_err(|e| bad(2, e.to_string()))?;
-        if let Some(twice) = crate::csv_header::first_duplicate(headers, |a, b| a == b) {
+        if let Some(twice) = crate::csv_header::first_duplicate(headers, str::to_string) {
             return Err(bad(2, twice.to_string()));
         }
         let columns: Vec<String> = headers.iter().map(str::to_string).collect();
@@ -344,10 +350,13 @@ mod tests {
         assert_eq!(t.metric_names(), ["lltd_front"]);
     }
 
-    /// A hand-edited output that names a column twice is refused: which of
-    /// the two a comparison would read is a guess.
+    /// A hand-edited output that names a column twice is refused (which of
+    /// the two a comparison would read is a guess); a `;` re-save is named.
     #[test]
     fn a_column_named_twice_is_refused() {
+        let text = "# study abc\npoint;scenario;status;reason\n0;s;ok;\n";
+        let e = StudyTable::parse_csv(text, "t.csv").unwrap_err().to_string();
+        assert!(e.contains("t.csv: line 2") && e.contains("separated by `;`"), "{e}");
         let text = "# study abc\npoint,scenario,lltd_front,lltd_front,status,reason\n0,s,0.5,0.6,ok,\n";
         let e = StudyTable::parse_csv(text, "t.csv").unwrap_err().to_string();
         assert!(
