@@ -255,11 +255,9 @@ impl StepObserver for StepBlocks {
         let full = std::mem::replace(&mut self.block, Vec::with_capacity(BLOCK_STEPS * self.stride));
         self.send(TimeSeriesBlock::Rows(full))
     }
-}
 
-impl Drop for StepBlocks {
-    /// The last, partly filled block, when the run ends.
-    fn drop(&mut self) {
+    /// The last, partly filled block.
+    fn end(&mut self, _summary: &RunSummary) {
         if !self.block.is_empty() {
             let rest = std::mem::take(&mut self.block);
             let _ = self.send(TimeSeriesBlock::Rows(rest));

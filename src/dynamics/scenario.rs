@@ -227,7 +227,7 @@ pub fn time_run_on_profile(
     profile: &Profile,
     speed: f64,
 ) -> Result<(RideModel, TimeHistory, RideMetrics), RunError> {
-    let mut history = TimeHistory::empty();
+    let mut history = TimeHistory::default();
     let (model, _, m) = time_run_observed(setup, kind, front_axle, profile, speed, &mut history)?;
     Ok((model, history, m))
 }

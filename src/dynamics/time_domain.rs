@@ -45,8 +45,9 @@ pub struct TimeOptions {
     pub warmup: f64,
 }
 
-/// Histories of a run, sampled every `dt`.
-#[derive(Debug, Clone, PartialEq)]
+/// Histories of a run, sampled every `dt` (empty by default, filled by
+/// running with it as the observer).
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct TimeHistory {
     /// Time step used [s].
     pub dt: f64,
@@ -145,20 +146,6 @@ impl StepObserver for TimeHistory {
 }
 
 impl TimeHistory {
-    /// An empty history, filled by running with it as the observer.
-    pub fn empty() -> Self {
-        TimeHistory {
-            dt: 0.0,
-            time: Vec::new(),
-            body_accel: Vec::new(),
-            pitch_accel: Vec::new(),
-            roll_accel: Vec::new(),
-            travel: Vec::new(),
-            tyre_load: Vec::new(),
-            unconverged_steps: 0,
-        }
-    }
-
     /// Step `k` as the run produced it (`travel` and `tyre_load` are
     /// scratch of the corner count).
     fn replay<'a>(&self, k: usize, travel: &'a mut [f64], tyre_load: &'a mut [f64]) -> Step<'a> {
@@ -344,7 +331,7 @@ pub fn simulate(
     road: &dyn RoadInputs,
     options: &TimeOptions,
 ) -> Result<TimeHistory, SimulationError> {
-    let mut history = TimeHistory::empty();
+    let mut history = TimeHistory::default();
     run(model, road, options, Solver::Cached, &mut [&mut history])?;
     Ok(history)
 }
@@ -368,7 +355,7 @@ pub fn simulate_newton(
     road: &dyn RoadInputs,
     options: &TimeOptions,
 ) -> Result<TimeHistory, SimulationError> {
-    let mut history = TimeHistory::empty();
+    let mut history = TimeHistory::default();
     run(model, road, options, Solver::Newton, &mut [&mut history])?;
     Ok(history)
 }
