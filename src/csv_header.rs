@@ -26,15 +26,16 @@ impl std::fmt::Display for DuplicateColumn {
     }
 }
 
-/// The position (0-based) of the column `name` in `headers`, where `same`
-/// decides whether a header cell names it; `None` if no cell does, an
-/// error if two do.
+/// The position (0-based) of the column `name` in `headers`, a cell naming
+/// it when both are equal once put through `normalise` (as in
+/// [`first_duplicate`]); `None` if no cell does, an error if two do.
 pub fn find_unique(
     headers: &csv::StringRecord,
     name: &str,
-    same: impl Fn(&str, &str) -> bool,
+    normalise: impl Fn(&str) -> String,
 ) -> Result<Option<usize>, DuplicateColumn> {
-    let mut found = headers.iter().enumerate().filter(|(_, cell)| same(cell, name));
+    let wanted = normalise(name);
+    let mut found = headers.iter().enumerate().filter(|(_, cell)| normalise(cell) == wanted);
     match (found.next(), found.next()) {
         (None, _) => Ok(None),
         (Some((i, _)), None) => Ok(Some(i)),
@@ -104,16 +105,16 @@ mod tests {
         csv::StringRecord::from(cells.to_vec())
     }
 
-    fn same_ignoring_case(cell: &str, name: &str) -> bool {
-        cell.trim().eq_ignore_ascii_case(name.trim())
+    fn ignoring_case(name: &str) -> String {
+        name.trim().to_ascii_lowercase()
     }
 
     #[test]
     fn a_column_is_found_once_or_refused_when_named_twice() {
         let h = header(&["Fz", "kappa", " fz "]);
-        assert_eq!(find_unique(&h, "kappa", same_ignoring_case), Ok(Some(1)));
-        assert_eq!(find_unique(&h, "alpha", same_ignoring_case), Ok(None));
-        let twice = find_unique(&h, "FZ", same_ignoring_case).unwrap_err();
+        assert_eq!(find_unique(&h, "kappa", ignoring_case), Ok(Some(1)));
+        assert_eq!(find_unique(&h, "alpha", ignoring_case), Ok(None));
+        let twice = find_unique(&h, "FZ", ignoring_case).unwrap_err();
         assert_eq!(twice, DuplicateColumn { name: "Fz".into(), first: 1, second: 3 });
         assert_eq!(twice.to_string(), "column `Fz` is named twice (columns 1 and 3); name each column once");
     }

@@ -171,7 +171,7 @@ struct InputColumns {
 impl InputColumns {
     fn find(headers: &csv::StringRecord, file: &str) -> Result<Self, CliError> {
         let find = |name: &str| {
-            crate::csv_header::find_unique(headers, name, |cell, name| cell.trim().eq_ignore_ascii_case(name))
+            crate::csv_header::find_unique(headers, name, |cell| cell.trim().to_ascii_lowercase())
                 .map_err(|twice| CliError::bad(format!("{file}: {twice}")))
         };
         let mut index = [0usize; 6];
